@@ -4,12 +4,24 @@
 
 use std::time::Instant;
 
-use wheelset_hunting::fmi2::api::*;
-use wheelset_hunting::fmi2::model_description::guid;
+use wheelset_hunting::fmi2::model_description;
 use wheelset_hunting::fmi2::types::*;
+use wheelset_hunting::fmi2::wheelset::Values;
 use wheelset_hunting::integrator::{Dopri5, Tolerances};
 use wheelset_hunting::model::wheelset::NOMINALS;
 use wheelset_hunting::model::{FrameMotion, InitialState, Wheelset, WheelsetParams};
+
+/// The wheelset FMU's exported functions, compiled into the benchmark.
+mod exports {
+    #![allow(non_snake_case, dead_code)]
+    type Model = wheelset_hunting::fmi2::wheelset::Values;
+    include!("../src/fmi2/exports.rs");
+}
+use exports::*;
+
+fn guid() -> &'static str {
+    model_description::guid::<Values>()
+}
 
 fn median(mut v: Vec<f64>) -> f64 {
     v.sort_by(f64::total_cmp);

@@ -4,8 +4,8 @@
 
 mod common;
 
+use common::exports::*;
 use common::{vr, Fmu};
-use wheelset_hunting::fmi2::api::*;
 use wheelset_hunting::fmi2::types::fmi2Status::*;
 use wheelset_hunting::fmi2::types::*;
 

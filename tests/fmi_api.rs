@@ -5,9 +5,8 @@ mod common;
 
 use std::ffi::CString;
 
-use common::{vr, Fmu};
-use wheelset_hunting::fmi2::api::*;
-use wheelset_hunting::fmi2::model_description::guid;
+use common::exports::*;
+use common::{guid, vr, Fmu};
 use wheelset_hunting::fmi2::types::fmi2Status::*;
 use wheelset_hunting::fmi2::types::*;
 

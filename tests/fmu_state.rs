@@ -3,8 +3,8 @@
 
 mod common;
 
+use common::exports::*;
 use common::Fmu;
-use wheelset_hunting::fmi2::api::*;
 use wheelset_hunting::fmi2::types::fmi2Status::*;
 
 const OUTPUTS: [&str; 6] = ["y", "psi", "Y", "Fy", "E_diss", "frame_moment_z"];

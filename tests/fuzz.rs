@@ -13,12 +13,12 @@ use std::alloc::{GlobalAlloc, Layout, System};
 use std::ffi::c_char;
 use std::sync::atomic::{AtomicIsize, Ordering};
 
+use common::exports::*;
 use common::{vr, Fmu};
-use wheelset_hunting::fmi2::api::*;
 use wheelset_hunting::fmi2::instance::Instance;
 use wheelset_hunting::fmi2::types::fmi2Status::*;
 use wheelset_hunting::fmi2::types::*;
-use wheelset_hunting::fmi2::variables::variables;
+use wheelset_hunting::fmi2::wheelset::{variables, Values};
 
 /// Counts the bytes allocated and not yet freed, to find leaks.
 struct Counting;
@@ -337,7 +337,7 @@ impl Session {
     /// Steps the integrator of this instance took so far.
     fn integrator_steps(&self) -> u64 {
         // SAFETY: the component is a live instance of this crate's Instance type.
-        let instance = unsafe { &*(self.fmu.c as *const Instance) };
+        let instance = unsafe { &*(self.fmu.c as *const Instance<Values>) };
         let stats = instance.sim.solver.stats;
         stats.accepted + stats.rejected
     }

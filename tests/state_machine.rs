@@ -6,12 +6,13 @@ mod common;
 
 use std::ffi::c_char;
 
+use common::exports::*;
 use common::{vr, Fmu};
-use wheelset_hunting::fmi2::api::*;
 use wheelset_hunting::fmi2::fmu_state::serialize;
 use wheelset_hunting::fmi2::instance::{Kind, Simulation, State};
 use wheelset_hunting::fmi2::types::fmi2Status::*;
 use wheelset_hunting::fmi2::types::*;
+use wheelset_hunting::fmi2::wheelset::Values;
 
 /// The states, by the codes the table below uses.
 const CS_STATES: [&str; 6] = ["I", "Init", "C", "F", "T", "E"];
@@ -31,7 +32,7 @@ fn instance_in(kind: fmi2Type, code: &str) -> Fmu {
     // States reached only through a failure are restored from a state made for them, as a
     // master restores one with fmi2SetFMUstate.
     let restored = |fmu: &Fmu, state: State| {
-        let mut sim = Simulation::new(if kind == fmi2CoSimulation {
+        let mut sim = Simulation::<Values>::new(if kind == fmi2CoSimulation {
             Kind::CoSimulation
         } else {
             Kind::ModelExchange

@@ -16,7 +16,7 @@
 //! Columns: `time`, then `front.` and `rear.` `y,yd,psi,psid,E_diss,frame_force_y,
 //! frame_moment_z`, then `frame.y,frame.yd,frame.psi,frame.psid`.
 
-use wheelset_hunting::fmi2::variables::{by_name, Values};
+use wheelset_hunting::fmi2::wheelset::{by_name, Values};
 use wheelset_hunting::model::bogie::{
     self, Bogie, BogieOnTrack, FrameParams, Position, SampledTrack, FRAME,
 };

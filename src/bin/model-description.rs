@@ -1,14 +1,34 @@
-//! Prints the `modelDescription.xml` of this build, or with the argument `html` the
+//! Prints the `modelDescription.xml` of one of the FMUs of this build, or with `html` its
 //! `documentation/index.html` (both used by `scripts/build_fmu.sh`).
+//!
+//! ```text
+//! model-description [WheelsetHunting|BogieFrame] [html]
+//! ```
 
-use wheelset_hunting::fmi2::{documentation, model_description};
+use wheelset_hunting::fmi2::model::FmuModel;
+use wheelset_hunting::fmi2::{documentation, frame, model_description, wheelset};
+
+fn print<M: FmuModel>(html: bool) {
+    if html {
+        print!("{}", documentation::documentation_html::<M>());
+    } else {
+        print!("{}", model_description::model_description::<M>());
+    }
+}
 
 fn main() {
-    match std::env::args().nth(1).as_deref() {
-        None => print!("{}", model_description::model_description()),
-        Some("html") => print!("{}", documentation::documentation_html()),
+    let mut args: Vec<String> = std::env::args().skip(1).collect();
+    let html = args.last().is_some_and(|a| a == "html");
+    if html {
+        args.pop();
+    }
+    match args.first().map(String::as_str) {
+        None | Some("WheelsetHunting") => print::<wheelset::Values>(html),
+        Some("BogieFrame") => print::<frame::Values>(html),
         Some(other) => {
-            eprintln!("usage: model-description [html]  (unknown argument {other:?})");
+            eprintln!(
+                "usage: model-description [WheelsetHunting|BogieFrame] [html]  (unknown model {other:?})"
+            );
             std::process::exit(2);
         }
     }

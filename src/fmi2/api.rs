@@ -9,6 +9,7 @@ use super::fmu_state::{deserialize, serialize, FmuState};
 use super::guard::{c_array, c_array_mut, guard, write_out};
 use super::instance::{Allowed, Failure, Instance, Kind, Simulation, State, States};
 use super::logging::{Category, Logger};
+use super::model::FmuModel;
 use super::model_description::guid;
 use super::types::*;
 
@@ -74,20 +75,17 @@ fn unsupported(what: &str) -> Result<fmi2Status, Failure> {
     )))
 }
 
-#[no_mangle]
 pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
     c"default".as_ptr()
 }
 
-#[no_mangle]
 pub extern "C" fn fmi2GetVersion() -> *const c_char {
     c"2.0".as_ptr()
 }
 
 /// # Safety
 /// Pointers as the FMI 2.0 standard demands; null pointers are rejected.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2Instantiate(
+pub unsafe extern "C" fn fmi2Instantiate<M: FmuModel>(
     instanceName: fmi2String,
     fmuType: fmi2Type,
     fmuGUID: fmi2String,
@@ -134,17 +132,17 @@ pub unsafe extern "C" fn fmi2Instantiate(
             }
         };
         match c_str(fmuGUID, "fmuGUID") {
-            Ok(g) if g == guid() => {}
+            Ok(g) if g == guid::<M>() => {}
             Ok(g) => {
                 return fail(format!(
                     "fmuGUID {g} does not match this binary's {}: the modelDescription.xml \
                      belongs to another build",
-                    guid()
+                    guid::<M>()
                 ))
             }
             Err(f) => return fail(f.message),
         }
-        let instance = Box::new(Instance::new(logger, kind));
+        let instance = Box::new(Instance::<M>::new(logger, kind));
         Box::into_raw(instance) as fmi2Component
     }));
     result.unwrap_or(std::ptr::null_mut())
@@ -152,24 +150,22 @@ pub unsafe extern "C" fn fmi2Instantiate(
 
 /// # Safety
 /// `c` must be null or a live instance from [`fmi2Instantiate`].
-#[no_mangle]
-pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+pub unsafe extern "C" fn fmi2FreeInstance<M: FmuModel>(c: fmi2Component) {
     if c.is_null() {
         return;
     }
-    let _ = catch_unwind(|| drop(Box::from_raw(c as *mut Instance)));
+    let _ = catch_unwind(|| drop(Box::from_raw(c as *mut Instance<M>)));
 }
 
 /// # Safety
 /// As for every function taking an instance.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetDebugLogging(
+pub unsafe extern "C" fn fmi2SetDebugLogging<M: FmuModel>(
     c: fmi2Component,
     loggingOn: fmi2Boolean,
     nCategories: usize,
     categories: *const fmi2String,
 ) -> fmi2Status {
-    guard(c, "fmi2SetDebugLogging", ANY, |inst| {
+    guard::<M>(c, "fmi2SetDebugLogging", ANY, |inst| {
         let names = c_array(categories, nCategories, "categories")?
             .iter()
             .map(|&s| c_str(s, "a category").map(str::to_owned))
@@ -180,8 +176,7 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
 
 /// # Safety
 /// As for every function taking an instance.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetupExperiment(
+pub unsafe extern "C" fn fmi2SetupExperiment<M: FmuModel>(
     c: fmi2Component,
     toleranceDefined: fmi2Boolean,
     tolerance: fmi2Real,
@@ -189,7 +184,7 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
     stopTimeDefined: fmi2Boolean,
     stopTime: fmi2Real,
 ) -> fmi2Status {
-    guard(c, "fmi2SetupExperiment", ONLY_INSTANTIATED, |inst| {
+    guard::<M>(c, "fmi2SetupExperiment", ONLY_INSTANTIATED, |inst| {
         inst.setup_experiment(
             to_bool(toleranceDefined).then_some(tolerance),
             startTime,
@@ -200,9 +195,8 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
 
 /// # Safety
 /// As for every function taking an instance.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
-    guard(
+pub unsafe extern "C" fn fmi2EnterInitializationMode<M: FmuModel>(c: fmi2Component) -> fmi2Status {
+    guard::<M>(
         c,
         "fmi2EnterInitializationMode",
         ONLY_INSTANTIATED,
@@ -212,9 +206,8 @@ pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2St
 
 /// # Safety
 /// As for every function taking an instance.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
-    guard(
+pub unsafe extern "C" fn fmi2ExitInitializationMode<M: FmuModel>(c: fmi2Component) -> fmi2Status {
+    guard::<M>(
         c,
         "fmi2ExitInitializationMode",
         ONLY_INITIALIZATION,
@@ -224,28 +217,25 @@ pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Sta
 
 /// # Safety
 /// As for every function taking an instance.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
-    guard(c, "fmi2Terminate", TERMINABLE, |inst| inst.terminate())
+pub unsafe extern "C" fn fmi2Terminate<M: FmuModel>(c: fmi2Component) -> fmi2Status {
+    guard::<M>(c, "fmi2Terminate", TERMINABLE, |inst| inst.terminate())
 }
 
 /// # Safety
 /// As for every function taking an instance.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
-    guard(c, "fmi2Reset", ANY, |inst| inst.reset())
+pub unsafe extern "C" fn fmi2Reset<M: FmuModel>(c: fmi2Component) -> fmi2Status {
+    guard::<M>(c, "fmi2Reset", ANY, |inst| inst.reset())
 }
 
 /// # Safety
 /// `vr` and `value` must hold `nvr` elements (null is rejected).
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetReal(
+pub unsafe extern "C" fn fmi2GetReal<M: FmuModel>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    guard(c, "fmi2GetReal", READABLE, |inst| {
+    guard::<M>(c, "fmi2GetReal", READABLE, |inst| {
         let refs = c_array(vr, nvr, "vr")?;
         let out = c_array_mut(value, nvr, "value")?;
         inst.get_real(refs, out)
@@ -254,14 +244,13 @@ pub unsafe extern "C" fn fmi2GetReal(
 
 /// # Safety
 /// `vr` and `value` must hold `nvr` elements (null is rejected).
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetReal(
+pub unsafe extern "C" fn fmi2SetReal<M: FmuModel>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *const fmi2Real,
 ) -> fmi2Status {
-    guard(c, "fmi2SetReal", WRITABLE, |inst| {
+    guard::<M>(c, "fmi2SetReal", WRITABLE, |inst| {
         let refs = c_array(vr, nvr, "vr")?;
         let values = c_array(value, nvr, "value")?;
         inst.set_real(refs, values)
@@ -279,7 +268,7 @@ fn no_variables_of_type(kind: &str, refs: &[fmi2ValueReference]) -> Result<fmi2S
 }
 
 /// Body of the getters of the types this FMU has no variables of.
-unsafe fn get_none<T>(
+unsafe fn get_none<M: FmuModel, T>(
     c: fmi2Component,
     function: &'static str,
     vr: *const fmi2ValueReference,
@@ -287,14 +276,14 @@ unsafe fn get_none<T>(
     value: *mut T,
     kind: &str,
 ) -> fmi2Status {
-    guard(c, function, READABLE, |_| {
+    guard::<M>(c, function, READABLE, |_| {
         c_array_mut(value, nvr, "value")?;
         no_variables_of_type(kind, c_array(vr, nvr, "vr")?)
     })
 }
 
 /// Body of the setters of the types this FMU has no variables of.
-unsafe fn set_none<T>(
+unsafe fn set_none<M: FmuModel, T>(
     c: fmi2Component,
     function: &'static str,
     vr: *const fmi2ValueReference,
@@ -302,7 +291,7 @@ unsafe fn set_none<T>(
     value: *const T,
     kind: &str,
 ) -> fmi2Status {
-    guard(c, function, WRITABLE, |_| {
+    guard::<M>(c, function, WRITABLE, |_| {
         c_array(value, nvr, "value")?;
         no_variables_of_type(kind, c_array(vr, nvr, "vr")?)
     })
@@ -310,82 +299,78 @@ unsafe fn set_none<T>(
 
 /// # Safety
 /// `vr` and `value` must hold `nvr` elements (null is rejected).
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetInteger(
+pub unsafe extern "C" fn fmi2GetInteger<M: FmuModel>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *mut fmi2Integer,
 ) -> fmi2Status {
-    get_none(c, "fmi2GetInteger", vr, nvr, value, "Integer")
+    get_none::<M, _>(c, "fmi2GetInteger", vr, nvr, value, "Integer")
 }
 
 /// # Safety
 /// `vr` and `value` must hold `nvr` elements (null is rejected).
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetBoolean(
+pub unsafe extern "C" fn fmi2GetBoolean<M: FmuModel>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    get_none(c, "fmi2GetBoolean", vr, nvr, value, "Boolean")
+    get_none::<M, _>(c, "fmi2GetBoolean", vr, nvr, value, "Boolean")
 }
 
 /// # Safety
 /// `vr` and `value` must hold `nvr` elements (null is rejected).
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetString(
+pub unsafe extern "C" fn fmi2GetString<M: FmuModel>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *mut fmi2String,
 ) -> fmi2Status {
-    get_none(c, "fmi2GetString", vr, nvr, value, "String")
+    get_none::<M, _>(c, "fmi2GetString", vr, nvr, value, "String")
 }
 
 /// # Safety
 /// `vr` and `value` must hold `nvr` elements (null is rejected).
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetInteger(
+pub unsafe extern "C" fn fmi2SetInteger<M: FmuModel>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *const fmi2Integer,
 ) -> fmi2Status {
-    set_none(c, "fmi2SetInteger", vr, nvr, value, "Integer")
+    set_none::<M, _>(c, "fmi2SetInteger", vr, nvr, value, "Integer")
 }
 
 /// # Safety
 /// `vr` and `value` must hold `nvr` elements (null is rejected).
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetBoolean(
+pub unsafe extern "C" fn fmi2SetBoolean<M: FmuModel>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *const fmi2Boolean,
 ) -> fmi2Status {
-    set_none(c, "fmi2SetBoolean", vr, nvr, value, "Boolean")
+    set_none::<M, _>(c, "fmi2SetBoolean", vr, nvr, value, "Boolean")
 }
 
 /// # Safety
 /// `vr` and `value` must hold `nvr` elements (null is rejected).
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetString(
+pub unsafe extern "C" fn fmi2SetString<M: FmuModel>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *const fmi2String,
 ) -> fmi2Status {
-    set_none(c, "fmi2SetString", vr, nvr, value, "String")
+    set_none::<M, _>(c, "fmi2SetString", vr, nvr, value, "String")
 }
 
 /// The state object behind a pointer from [`fmi2GetFMUstate`] or [`fmi2DeSerializeFMUstate`].
 ///
 /// # Safety
 /// `state` must be null or such a pointer not yet freed.
-unsafe fn state_object<'a>(state: fmi2FMUstate) -> Result<&'a mut FmuState, Failure> {
-    let object = (state as *mut FmuState)
+unsafe fn state_object<'a, M: FmuModel>(
+    state: fmi2FMUstate,
+) -> Result<&'a mut FmuState<M>, Failure> {
+    let object = (state as *mut FmuState<M>)
         .as_mut()
         .ok_or_else(|| Failure::rejected("FMUstate is NULL"))?;
     if !object.is_valid() {
@@ -398,36 +383,40 @@ unsafe fn state_object<'a>(state: fmi2FMUstate) -> Result<&'a mut FmuState, Fail
 ///
 /// # Safety
 /// `FMUstate` must be null or valid for reads and writes.
-unsafe fn store_state(FMUstate: *mut fmi2FMUstate, sim: Simulation) -> Result<fmi2Status, Failure> {
+unsafe fn store_state<M: FmuModel>(
+    FMUstate: *mut fmi2FMUstate,
+    sim: Simulation<M>,
+) -> Result<fmi2Status, Failure> {
     if FMUstate.is_null() || !FMUstate.is_aligned() {
         return Err(Failure::rejected("FMUstate is NULL or misaligned"));
     }
     if (*FMUstate).is_null() {
         *FMUstate = Box::into_raw(Box::new(FmuState::new(sim))) as fmi2FMUstate;
     } else {
-        state_object(*FMUstate)?.sim = sim;
+        state_object::<M>(*FMUstate)?.sim = sim;
     }
     Ok(fmi2Status::fmi2OK)
 }
 
 /// # Safety
 /// As for every function taking an instance; `FMUstate` points to null or to a state.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetFMUstate(
+pub unsafe extern "C" fn fmi2GetFMUstate<M: FmuModel>(
     c: fmi2Component,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    guard(c, "fmi2GetFMUstate", ANY, |inst| {
+    guard::<M>(c, "fmi2GetFMUstate", ANY, |inst| {
         store_state(FMUstate, inst.sim.clone())
     })
 }
 
 /// # Safety
 /// As for every function taking an instance; `FMUstate` is a state of this FMU.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
-    guard(c, "fmi2SetFMUstate", ANY, |inst| {
-        let saved = &state_object(FMUstate)?.sim;
+pub unsafe extern "C" fn fmi2SetFMUstate<M: FmuModel>(
+    c: fmi2Component,
+    FMUstate: fmi2FMUstate,
+) -> fmi2Status {
+    guard::<M>(c, "fmi2SetFMUstate", ANY, |inst| {
+        let saved = &state_object::<M>(FMUstate)?.sim;
         if saved.kind != inst.sim.kind {
             return Err(Failure::rejected(format!(
                 "the state was taken from a {:?} instance, this one is {:?}",
@@ -441,20 +430,19 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstat
 
 /// # Safety
 /// As for every function taking an instance; `*FMUstate` is null or a state of this FMU.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2FreeFMUstate(
+pub unsafe extern "C" fn fmi2FreeFMUstate<M: FmuModel>(
     c: fmi2Component,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    guard(c, "fmi2FreeFMUstate", ANY, |_| {
+    guard::<M>(c, "fmi2FreeFMUstate", ANY, |_| {
         if FMUstate.is_null() || !FMUstate.is_aligned() {
             return Err(Failure::rejected("FMUstate is NULL or misaligned"));
         }
         if (*FMUstate).is_null() {
             return Ok(fmi2Status::fmi2OK);
         }
-        state_object(*FMUstate)?.invalidate();
-        drop(Box::from_raw(*FMUstate as *mut FmuState));
+        state_object::<M>(*FMUstate)?.invalidate();
+        drop(Box::from_raw(*FMUstate as *mut FmuState<M>));
         *FMUstate = std::ptr::null_mut();
         Ok(fmi2Status::fmi2OK)
     })
@@ -462,14 +450,13 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
 
 /// # Safety
 /// As for every function taking an instance.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize<M: FmuModel>(
     c: fmi2Component,
     FMUstate: fmi2FMUstate,
     size: *mut usize,
 ) -> fmi2Status {
-    guard(c, "fmi2SerializedFMUstateSize", ANY, |_| {
-        let bytes = serialize(&state_object(FMUstate)?.sim);
+    guard::<M>(c, "fmi2SerializedFMUstateSize", ANY, |_| {
+        let bytes = serialize(&state_object::<M>(FMUstate)?.sim);
         write_out(size, bytes.len(), "size")?;
         Ok(fmi2Status::fmi2OK)
     })
@@ -477,15 +464,14 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
 
 /// # Safety
 /// As for every function taking an instance; `serializedState` holds `size` bytes.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SerializeFMUstate(
+pub unsafe extern "C" fn fmi2SerializeFMUstate<M: FmuModel>(
     c: fmi2Component,
     FMUstate: fmi2FMUstate,
     serializedState: *mut fmi2Byte,
     size: usize,
 ) -> fmi2Status {
-    guard(c, "fmi2SerializeFMUstate", ANY, |_| {
-        let bytes = serialize(&state_object(FMUstate)?.sim);
+    guard::<M>(c, "fmi2SerializeFMUstate", ANY, |_| {
+        let bytes = serialize(&state_object::<M>(FMUstate)?.sim);
         if size < bytes.len() {
             return Err(Failure::rejected(format!(
                 "the buffer holds {size} bytes, the state needs {} (fmi2SerializedFMUstateSize)",
@@ -500,24 +486,22 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
 
 /// # Safety
 /// As for every function taking an instance; `serializedState` holds `size` bytes.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+pub unsafe extern "C" fn fmi2DeSerializeFMUstate<M: FmuModel>(
     c: fmi2Component,
     serializedState: *const fmi2Byte,
     size: usize,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    guard(c, "fmi2DeSerializeFMUstate", ANY, |_| {
+    guard::<M>(c, "fmi2DeSerializeFMUstate", ANY, |_| {
         let bytes = c_array(serializedState as *const u8, size, "serializedState")?;
-        let sim = deserialize(bytes).map_err(Failure::rejected)?;
+        let sim = deserialize::<M>(bytes).map_err(Failure::rejected)?;
         store_state(FMUstate, sim)
     })
 }
 
 /// # Safety
 /// As for every function taking an instance; arrays hold the lengths given.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+pub unsafe extern "C" fn fmi2GetDirectionalDerivative<M: FmuModel>(
     c: fmi2Component,
     vUnknown_ref: *const fmi2ValueReference,
     nUnknown: usize,
@@ -526,7 +510,7 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     dvKnown: *const fmi2Real,
     dvUnknown: *mut fmi2Real,
 ) -> fmi2Status {
-    guard(c, "fmi2GetDirectionalDerivative", READABLE, |inst| {
+    guard::<M>(c, "fmi2GetDirectionalDerivative", READABLE, |inst| {
         let unknowns = c_array(vUnknown_ref, nUnknown, "vUnknown_ref")?;
         let knowns = c_array(vKnown_ref, nKnown, "vKnown_ref")?;
         let seed = c_array(dvKnown, nKnown, "dvKnown")?;
@@ -537,15 +521,14 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
 
 /// # Safety
 /// As for every function taking an instance.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+pub unsafe extern "C" fn fmi2SetRealInputDerivatives<M: FmuModel>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     order: *const fmi2Integer,
     value: *const fmi2Real,
 ) -> fmi2Status {
-    guard(
+    guard::<M>(
         c,
         "fmi2SetRealInputDerivatives",
         INPUT_DERIVATIVES,
@@ -560,15 +543,14 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
 
 /// # Safety
 /// As for every function taking an instance; arrays hold `nvr` elements.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+pub unsafe extern "C" fn fmi2GetRealOutputDerivatives<M: FmuModel>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     order: *const fmi2Integer,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    guard(
+    guard::<M>(
         c,
         "fmi2GetRealOutputDerivatives",
         OUTPUT_DERIVATIVES,
@@ -583,25 +565,23 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
 
 /// # Safety
 /// As for every function taking an instance.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2DoStep(
+pub unsafe extern "C" fn fmi2DoStep<M: FmuModel>(
     c: fmi2Component,
     currentCommunicationPoint: fmi2Real,
     communicationStepSize: fmi2Real,
     noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
 ) -> fmi2Status {
     let _ = noSetFMUStatePriorToCurrentPoint;
-    guard(c, "fmi2DoStep", STEPPING, |inst| {
+    guard::<M>(c, "fmi2DoStep", STEPPING, |inst| {
         inst.do_step(currentCommunicationPoint, communicationStepSize)
     })
 }
 
 /// # Safety
 /// As for every function taking an instance.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
+pub unsafe extern "C" fn fmi2CancelStep<M: FmuModel>(c: fmi2Component) -> fmi2Status {
     // Allowed only in stepInProgress, which this synchronous FMU never enters.
-    guard(c, "fmi2CancelStep", NEVER, |_| {
+    guard::<M>(c, "fmi2CancelStep", NEVER, |_| {
         unsupported("fmi2CancelStep")
     })
 }
@@ -616,13 +596,12 @@ fn status_not_available(kind: fmi2StatusKind) -> Result<fmi2Status, Failure> {
 
 /// # Safety
 /// `value` must be valid for writes (null is rejected).
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetStatus(
+pub unsafe extern "C" fn fmi2GetStatus<M: FmuModel>(
     c: fmi2Component,
     s: fmi2StatusKind,
     value: *mut fmi2Status,
 ) -> fmi2Status {
-    guard(c, "fmi2GetStatus", STATUS, |inst| match s {
+    guard::<M>(c, "fmi2GetStatus", STATUS, |inst| match s {
         fmi2DoStepStatus => {
             write_out(value, inst.sim.last_step_status, "value")?;
             Ok(fmi2Status::fmi2OK)
@@ -633,13 +612,12 @@ pub unsafe extern "C" fn fmi2GetStatus(
 
 /// # Safety
 /// `value` must be valid for writes (null is rejected).
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetRealStatus(
+pub unsafe extern "C" fn fmi2GetRealStatus<M: FmuModel>(
     c: fmi2Component,
     s: fmi2StatusKind,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    guard(c, "fmi2GetRealStatus", STATUS, |inst| match s {
+    guard::<M>(c, "fmi2GetRealStatus", STATUS, |inst| match s {
         fmi2LastSuccessfulTime => {
             write_out(value, inst.sim.time, "value")?;
             Ok(fmi2Status::fmi2OK)
@@ -650,27 +628,25 @@ pub unsafe extern "C" fn fmi2GetRealStatus(
 
 /// # Safety
 /// `value` must be valid for writes (null is rejected).
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetIntegerStatus(
+pub unsafe extern "C" fn fmi2GetIntegerStatus<M: FmuModel>(
     c: fmi2Component,
     s: fmi2StatusKind,
     value: *mut fmi2Integer,
 ) -> fmi2Status {
     let _ = value;
-    guard(c, "fmi2GetIntegerStatus", STATUS, |_| {
+    guard::<M>(c, "fmi2GetIntegerStatus", STATUS, |_| {
         status_not_available(s)
     })
 }
 
 /// # Safety
 /// `value` must be valid for writes (null is rejected).
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetBooleanStatus(
+pub unsafe extern "C" fn fmi2GetBooleanStatus<M: FmuModel>(
     c: fmi2Component,
     s: fmi2StatusKind,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    guard(c, "fmi2GetBooleanStatus", STATUS, |inst| match s {
+    guard::<M>(c, "fmi2GetBooleanStatus", STATUS, |inst| match s {
         fmi2Terminated => {
             let terminated = if inst.sim.wants_to_terminate {
                 fmi2True
@@ -686,14 +662,13 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
 
 /// # Safety
 /// `value` must be valid for writes (null is rejected).
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetStringStatus(
+pub unsafe extern "C" fn fmi2GetStringStatus<M: FmuModel>(
     c: fmi2Component,
     s: fmi2StatusKind,
     value: *mut fmi2String,
 ) -> fmi2Status {
     let _ = value;
-    guard(c, "fmi2GetStringStatus", STATUS, |_| {
+    guard::<M>(c, "fmi2GetStringStatus", STATUS, |_| {
         status_not_available(s)
     })
 }
@@ -702,22 +677,20 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
 
 /// # Safety
 /// As for every function taking an instance.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
-    guard(c, "fmi2EnterEventMode", EVENT_OR_CONTINUOUS, |inst| {
+pub unsafe extern "C" fn fmi2EnterEventMode<M: FmuModel>(c: fmi2Component) -> fmi2Status {
+    guard::<M>(c, "fmi2EnterEventMode", EVENT_OR_CONTINUOUS, |inst| {
         inst.enter_mode(State::EventMode)
     })
 }
 
 /// # Safety
 /// As for every function taking an instance; `eventInfo` is valid for writes.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2NewDiscreteStates(
+pub unsafe extern "C" fn fmi2NewDiscreteStates<M: FmuModel>(
     c: fmi2Component,
     eventInfo: *mut fmi2EventInfo,
 ) -> fmi2Status {
     // No discrete states and no time events: nothing changes at an event.
-    guard(c, "fmi2NewDiscreteStates", EVENT, |_| {
+    guard::<M>(c, "fmi2NewDiscreteStates", EVENT, |_| {
         write_out(eventInfo, fmi2EventInfo::default(), "eventInfo")?;
         Ok(fmi2Status::fmi2OK)
     })
@@ -725,24 +698,22 @@ pub unsafe extern "C" fn fmi2NewDiscreteStates(
 
 /// # Safety
 /// As for every function taking an instance.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
-    guard(c, "fmi2EnterContinuousTimeMode", EVENT, |inst| {
+pub unsafe extern "C" fn fmi2EnterContinuousTimeMode<M: FmuModel>(c: fmi2Component) -> fmi2Status {
+    guard::<M>(c, "fmi2EnterContinuousTimeMode", EVENT, |inst| {
         inst.enter_mode(State::ContinuousTimeMode)
     })
 }
 
 /// # Safety
 /// As for every function taking an instance; the out-pointers are valid for writes.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
+pub unsafe extern "C" fn fmi2CompletedIntegratorStep<M: FmuModel>(
     c: fmi2Component,
     noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
     enterEventMode: *mut fmi2Boolean,
     terminateSimulation: *mut fmi2Boolean,
 ) -> fmi2Status {
     let _ = noSetFMUStatePriorToCurrentPoint;
-    guard(c, "fmi2CompletedIntegratorStep", CONTINUOUS, |_| {
+    guard::<M>(c, "fmi2CompletedIntegratorStep", CONTINUOUS, |_| {
         write_out(enterEventMode, fmi2False, "enterEventMode")?;
         write_out(terminateSimulation, fmi2False, "terminateSimulation")?;
         Ok(fmi2Status::fmi2OK)
@@ -751,74 +722,68 @@ pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
 
 /// # Safety
 /// As for every function taking an instance.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, time: fmi2Real) -> fmi2Status {
-    guard(c, "fmi2SetTime", EVENT_OR_CONTINUOUS, |inst| {
+pub unsafe extern "C" fn fmi2SetTime<M: FmuModel>(c: fmi2Component, time: fmi2Real) -> fmi2Status {
+    guard::<M>(c, "fmi2SetTime", EVENT_OR_CONTINUOUS, |inst| {
         inst.set_time(time)
     })
 }
 
 /// # Safety
 /// As for every function taking an instance; `x` holds `nx` values.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetContinuousStates(
+pub unsafe extern "C" fn fmi2SetContinuousStates<M: FmuModel>(
     c: fmi2Component,
     x: *const fmi2Real,
     nx: usize,
 ) -> fmi2Status {
-    guard(c, "fmi2SetContinuousStates", CONTINUOUS, |inst| {
+    guard::<M>(c, "fmi2SetContinuousStates", CONTINUOUS, |inst| {
         inst.set_continuous_states(c_array(x, nx, "x")?)
     })
 }
 
 /// # Safety
 /// As for every function taking an instance; `derivatives` holds `nx` values.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetDerivatives(
+pub unsafe extern "C" fn fmi2GetDerivatives<M: FmuModel>(
     c: fmi2Component,
     derivatives: *mut fmi2Real,
     nx: usize,
 ) -> fmi2Status {
-    guard(c, "fmi2GetDerivatives", ME_READABLE, |inst| {
+    guard::<M>(c, "fmi2GetDerivatives", ME_READABLE, |inst| {
         inst.get_derivatives(c_array_mut(derivatives, nx, "derivatives")?)
     })
 }
 
 /// # Safety
 /// As for every function taking an instance; `eventIndicators` holds `ni` values.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetEventIndicators(
+pub unsafe extern "C" fn fmi2GetEventIndicators<M: FmuModel>(
     c: fmi2Component,
     eventIndicators: *mut fmi2Real,
     ni: usize,
 ) -> fmi2Status {
-    guard(c, "fmi2GetEventIndicators", ME_READABLE, |inst| {
+    guard::<M>(c, "fmi2GetEventIndicators", ME_READABLE, |inst| {
         inst.get_event_indicators(c_array_mut(eventIndicators, ni, "eventIndicators")?)
     })
 }
 
 /// # Safety
 /// As for every function taking an instance; `x` holds `nx` values.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetContinuousStates(
+pub unsafe extern "C" fn fmi2GetContinuousStates<M: FmuModel>(
     c: fmi2Component,
     x: *mut fmi2Real,
     nx: usize,
 ) -> fmi2Status {
-    guard(c, "fmi2GetContinuousStates", ME_READABLE, |inst| {
+    guard::<M>(c, "fmi2GetContinuousStates", ME_READABLE, |inst| {
         inst.get_continuous_states(c_array_mut(x, nx, "x")?)
     })
 }
 
 /// # Safety
 /// As for every function taking an instance; `x_nominal` holds `nx` values.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
+pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates<M: FmuModel>(
     c: fmi2Component,
     x_nominal: *mut fmi2Real,
     nx: usize,
 ) -> fmi2Status {
-    guard(c, "fmi2GetNominalsOfContinuousStates", NOMINALS, |inst| {
+    guard::<M>(c, "fmi2GetNominalsOfContinuousStates", NOMINALS, |inst| {
         inst.get_nominals(c_array_mut(x_nominal, nx, "x_nominal")?)
     })
 }

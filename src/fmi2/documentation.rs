@@ -1,10 +1,8 @@
 //! `documentation/index.html` of the `.fmu`: equations, variables (from the same table as
 //! `modelDescription.xml`) and the errata of the paper.
 
-use super::model_description::{
-    guid, DEFAULT_STEP_SIZE, DEFAULT_STOP_TIME, DEFAULT_TOLERANCE, MODEL_IDENTIFIER,
-};
-use super::variables::variables;
+use super::model::FmuModel;
+use super::model_description::{guid, DEFAULT_TOLERANCE};
 
 fn escape(text: &str) -> String {
     text.replace('&', "&amp;")
@@ -13,7 +11,9 @@ fn escape(text: &str) -> String {
         .replace('"', "&quot;")
 }
 
-const EQUATIONS: &str = r#"
+/// The wheelset FMU's page: title, equations, numerics, errata.
+pub const WHEELSET: &str = r#"
+<h1>WheelsetHunting: railway wheelset hunting with anti-hunting dampers</h1>
 <h2>Model</h2>
 <p>A wheelset with elastic joints to the bogie frame: lateral displacement <i>y</i> and yaw
 <i>&psi;</i>, at forward speed <i>v</i>, with linear creep forces and one spring and one damper
@@ -76,25 +76,57 @@ I<sub>0z</sub> = m<sub>0</sub> e<sup>2</sup>; <code>v_crit_linear</code> is exac
 </ul>
 "#;
 
-/// The page, complete.
-pub fn documentation_html() -> String {
+/// The bogie-frame FMU's page.
+pub const FRAME: &str = r#"
+<h1>BogieFrame: the frame of a two-axle bogie, for co-simulation with two wheelsets</h1>
+<h2>Model</h2>
+<p>The frame of a bogie, lateral displacement <i>y</i> and yaw <i>&psi;</i> of its centre,
+joined to a carbody taken as fixed by the secondary suspension: one spring and one damper per
+side in each direction, at lateral distance &plusmn;b2. Its inputs are the suspension reactions
+of its two wheelsets (the <code>frame_force_y</code> and <code>frame_moment_z</code> outputs of
+two <code>WheelsetHunting</code> FMUs); its outputs are the frame motion at each wheelset, the
+<code>frame_*</code> inputs of those FMUs. The front wheelset sits at x = +a, the rear one at
+x = &minus;a.</p>
+<p>m<sub>f</sub> y&#776; = F<sub>front</sub> + F<sub>rear</sub> &minus; 2 k<sub>y2</sub> y &minus; 2 c<sub>y2</sub> y&#775;<br>
+I<sub>fz</sub> &psi;&#776; = M<sub>front</sub> + M<sub>rear</sub> + a (F<sub>front</sub> &minus; F<sub>rear</sub>)
+&minus; 2 b2<sup>2</sup> (k<sub>x2</sub> &psi; + c<sub>x2</sub> &psi;&#775;)<br>
+front: y + a &psi;, y&#775; + a &psi;&#775;; rear: y &minus; a &psi;, y&#775; &minus; a &psi;&#775;.
+<code>E_diss</code> integrates the power of the secondary dampers.</p>
+<p>The default parameters are assumptions of the order of a passenger bogie's (the paper
+has no frame): 2600 kg, 1400 kg&middot;m<sup>2</sup>, a = 1.25 m, 0.15 MN/m per secondary spring in
+each direction, 20 kN&middot;s/m per lateral secondary damper, no yaw damper, b2 = 1 m.</p>
+<h2>Numerics and interfaces</h2>
+<p>The same FMI layer as <code>WheelsetHunting</code>: Dormand&ndash;Prince 5(4) under the
+tolerance of <code>fmi2SetupExperiment</code>, Co-Simulation with input interpolation and
+output derivatives, Model Exchange (five states, no event indicators), FMU states with
+serialization, directional derivatives from the analytical Jacobian.</p>
+"#;
+
+/// The page of model `M`, complete.
+pub fn documentation_html<M: FmuModel>() -> String {
+    let info = &M::INFO;
     let mut html = format!(
         "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n\
-         <title>{MODEL_IDENTIFIER}</title>\n<style>body{{font-family:sans-serif;max-width:60em;\
+         <title>{}</title>\n<style>body{{font-family:sans-serif;max-width:60em;\
          margin:auto}}table{{border-collapse:collapse}}td,th{{border:1px solid #999;padding:2px 6px;\
-         text-align:left}}</style>\n</head>\n<body>\n<h1>{MODEL_IDENTIFIER}: railway wheelset \
-         hunting with anti-hunting dampers</h1>\n<p>FMI 2.0 Co-Simulation, GUID <code>{}</code>. \
-         Default experiment: 0 to {DEFAULT_STOP_TIME} s, tolerance {DEFAULT_TOLERANCE:e}, \
-         communication step {DEFAULT_STEP_SIZE} s.</p>\n",
-        guid()
+         text-align:left}}</style>\n</head>\n<body>\n",
+        info.identifier
     );
-    html.push_str(EQUATIONS);
+    html.push_str(info.documentation);
+    html.push_str(&format!(
+        "<h2>Run</h2>\n<p>FMI 2.0 Co-Simulation and Model Exchange, GUID <code>{}</code>. \
+         Default experiment: 0 to {} s, tolerance {DEFAULT_TOLERANCE:e}, communication step \
+         {} s.</p>\n",
+        guid::<M>(),
+        info.default_stop_time,
+        info.default_step_size
+    ));
     html.push_str(
         "<h2>Variables</h2>\n<table>\n<tr><th>name</th><th>value reference</th>\
          <th>causality</th><th>variability</th><th>unit</th><th>start</th><th>range</th>\
          <th>description</th></tr>\n",
     );
-    for v in variables() {
+    for v in M::variables() {
         let range = match (v.min, v.max) {
             (Some(a), Some(b)) => format!("[{a}, {b}]"),
             (Some(a), None) => format!("&ge; {a}"),

@@ -8,37 +8,45 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::instance::{solver, Kind, Simulation, State};
+use super::instance::{Kind, Simulation, State};
+use super::model::{FmuModel, Solver};
 use super::model_description::{fnv1a_128, guid};
 use super::types::fmi2Status;
-use super::variables::Values;
+use super::variables::inputs;
 use crate::integrator::Statistics;
-use crate::model::wheelset::INPUT_LEN;
-use crate::model::{FrameMotion, InitialState, TrackInput, WheelsetParams, STATE_LEN};
 
 const MAGIC: &[u8; 8] = b"WHSTATE\0";
 /// Bumped whenever [`Snapshot`] changes.
-pub const FORMAT_VERSION: u32 = 2;
+pub const FORMAT_VERSION: u32 = 3;
 const GUID_LEN: usize = 38;
 const HEADER_LEN: usize = 8 + 4 + GUID_LEN + 4;
 const CHECKSUM_LEN: usize = 16;
 
 /// The object behind an `fmi2FMUstate` pointer. The tag catches a pointer that is not one
 /// of ours before it is used as one.
-pub struct FmuState {
+pub struct FmuState<M: FmuModel> {
     tag: u64,
-    pub sim: Simulation,
+    pub sim: Simulation<M>,
 }
 
 const TAG: u64 = 0x5748_5354_4154_4531;
 
-impl FmuState {
-    pub fn new(sim: Simulation) -> FmuState {
-        FmuState { tag: TAG, sim }
+impl<M: FmuModel> FmuState<M> {
+    pub fn new(sim: Simulation<M>) -> FmuState<M> {
+        FmuState {
+            tag: Self::tag(),
+            sim,
+        }
+    }
+
+    /// Differs between models, so that a state of one model's library handed to another's
+    /// (both can be loaded in one process) is refused.
+    fn tag() -> u64 {
+        TAG ^ fnv1a_128(M::INFO.identifier.as_bytes()) as u64
     }
 
     pub fn is_valid(&self) -> bool {
-        self.tag == TAG
+        self.tag == Self::tag()
     }
 
     /// Makes the object unrecognisable before it is freed.
@@ -48,15 +56,11 @@ impl FmuState {
 }
 
 #[derive(Serialize, Deserialize)]
-struct Snapshot {
+#[serde(bound = "")]
+struct Snapshot<M: FmuModel> {
     kind: u8,
     state: u8,
-    params: WheelsetParams,
-    init: InitialState,
-    frame: FrameMotion,
-    v: f64,
-    track: TrackInput,
-    x: [f64; STATE_LEN],
+    values: M,
     time: f64,
     start_time: f64,
     stop_time: Option<f64>,
@@ -65,7 +69,7 @@ struct Snapshot {
     stats: [u64; 4],
     last_step_status: u8,
     wants_to_terminate: bool,
-    input_rates: [f64; INPUT_LEN],
+    input_rates: Vec<f64>,
 }
 
 const KINDS: [Kind; 2] = [Kind::ModelExchange, Kind::CoSimulation];
@@ -89,48 +93,49 @@ fn decode<T: Copy>(table: &[T], code: u8, what: &str) -> Result<T, String> {
         .ok_or_else(|| format!("invalid {what} code {code}"))
 }
 
-impl From<&Simulation> for Snapshot {
-    fn from(sim: &Simulation) -> Snapshot {
-        let s = sim.solver.stats;
+impl<M: FmuModel> From<&Simulation<M>> for Snapshot<M> {
+    fn from(sim: &Simulation<M>) -> Snapshot<M> {
+        let s = sim.solver.statistics();
         Snapshot {
             kind: code(&KINDS, &sim.kind),
             state: code(&State::ALL, &sim.state),
-            params: sim.values.params,
-            init: sim.values.init,
-            frame: sim.values.frame,
-            v: sim.values.v,
-            track: sim.values.track,
-            x: sim.values.x,
+            values: sim.values.clone(),
             time: sim.time,
             start_time: sim.start_time,
             stop_time: sim.stop_time,
             tolerance: sim.tolerance,
-            next_step: sim.solver.next_step,
+            next_step: sim.solver.next_step(),
             stats: [s.accepted, s.rejected, s.switching_points, s.evaluations],
             last_step_status: code(&STATUSES, &sim.last_step_status),
             wants_to_terminate: sim.wants_to_terminate,
-            input_rates: sim.input_rates,
+            input_rates: sim.input_rates.clone(),
         }
     }
 }
 
-impl Snapshot {
-    /// Back to a simulation, checking everything a corrupt or hand-made state could break.
-    fn into_simulation(self) -> Result<Simulation, String> {
-        let values = Values::new(
-            self.params,
-            self.init,
-            self.frame,
-            self.v,
-            self.track,
-            self.x,
-        );
+impl<M: FmuModel> Snapshot<M> {
+    /// The simulation, after checking everything again as `fmi2SetReal` would: bytes that
+    /// pass the checksum may still come from a damaged or forged file.
+    fn into_simulation(self) -> Result<Simulation<M>, String> {
+        let values = self.values;
+        for var in M::variables().iter().filter(|v| v.set.is_some()) {
+            var.check_range((var.get)(&values))?;
+        }
         values.validate()?;
-        let finite = self
-            .x
+        if values.state().len() != M::nominals().len() {
+            return Err("wrong number of continuous states".into());
+        }
+        if self.input_rates.len() != inputs::<M>().count() {
+            return Err(format!(
+                "{} input rates for {} inputs",
+                self.input_rates.len(),
+                inputs::<M>().count()
+            ));
+        }
+        let finite = values
+            .state()
             .iter()
             .chain(&self.input_rates)
-            .chain([&self.track.y, &self.track.yd])
             .chain([&self.time, &self.start_time, &self.next_step])
             .all(|v| v.is_finite());
         if !finite || self.stop_time.is_some_and(|t| !t.is_finite()) || self.next_step < 0.0 {
@@ -139,15 +144,17 @@ impl Snapshot {
         if !(1e-14..1.0).contains(&self.tolerance) {
             return Err(format!("tolerance {} out of range", self.tolerance));
         }
-        let mut solver = solver(self.tolerance);
-        solver.next_step = self.next_step;
+        let mut solver = M::solver(self.tolerance);
         let [accepted, rejected, switching_points, evaluations] = self.stats;
-        solver.stats = Statistics {
-            accepted,
-            rejected,
-            switching_points,
-            evaluations,
-        };
+        solver.resume(
+            self.next_step,
+            Statistics {
+                accepted,
+                rejected,
+                switching_points,
+                evaluations,
+            },
+        );
         Ok(Simulation {
             kind: decode(&KINDS, self.kind, "interface")?,
             state: decode(&State::ALL, self.state, "state")?,
@@ -165,12 +172,12 @@ impl Snapshot {
 }
 
 /// The bytes of a state.
-pub fn serialize(sim: &Simulation) -> Vec<u8> {
+pub fn serialize<M: FmuModel>(sim: &Simulation<M>) -> Vec<u8> {
     let payload = postcard::to_stdvec(&Snapshot::from(sim)).expect("plain data serializes");
     let mut bytes = Vec::with_capacity(HEADER_LEN + payload.len() + CHECKSUM_LEN);
     bytes.extend_from_slice(MAGIC);
     bytes.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
-    bytes.extend_from_slice(guid().as_bytes());
+    bytes.extend_from_slice(guid::<M>().as_bytes());
     bytes.extend_from_slice(&(payload.len() as u32).to_le_bytes());
     bytes.extend_from_slice(&payload);
     let checksum = fnv1a_128(&bytes);
@@ -179,7 +186,7 @@ pub fn serialize(sim: &Simulation) -> Vec<u8> {
 }
 
 /// A state from bytes, or why the bytes are not a state of this model.
-pub fn deserialize(bytes: &[u8]) -> Result<Simulation, String> {
+pub fn deserialize<M: FmuModel>(bytes: &[u8]) -> Result<Simulation<M>, String> {
     if bytes.len() < HEADER_LEN + CHECKSUM_LEN || &bytes[..8] != MAGIC {
         return Err("not a serialized state of this FMU (no WHSTATE header)".into());
     }
@@ -189,7 +196,7 @@ pub fn deserialize(bytes: &[u8]) -> Result<Simulation, String> {
             "state format version {version}; this FMU reads version {FORMAT_VERSION}"
         ));
     }
-    if &bytes[12..12 + GUID_LEN] != guid().as_bytes() {
+    if &bytes[12..12 + GUID_LEN] != guid::<M>().as_bytes() {
         return Err("the state belongs to another model or build (GUID differs)".into());
     }
     let length = u32::from_le_bytes(bytes[12 + GUID_LEN..HEADER_LEN].try_into().unwrap()) as usize;
@@ -204,7 +211,7 @@ pub fn deserialize(bytes: &[u8]) -> Result<Simulation, String> {
     if fnv1a_128(body) != u128::from_le_bytes(checksum.try_into().unwrap()) {
         return Err("checksum mismatch: the state was altered".into());
     }
-    let snapshot: Snapshot =
+    let snapshot: Snapshot<M> =
         postcard::from_bytes(&body[HEADER_LEN..]).map_err(|e| format!("undecodable state: {e}"))?;
     snapshot.into_simulation()
 }

@@ -5,6 +5,7 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use super::instance::{Allowed, Failure, Instance, Outcome, State, States};
 use super::logging::Category;
+use super::model::FmuModel;
 use super::types::{fmi2Component, fmi2Status};
 
 /// Runs `body` on the instance behind `component` if the instance is in one of `allowed`.
@@ -12,18 +13,18 @@ use super::types::{fmi2Component, fmi2Status};
 /// A null component gives `fmi2Error` (there is no logger to tell). A failure is logged under
 /// `logStatusError` and may move the instance to another state. A panic, which would be a
 /// bug, is caught here and leaves the instance in `Error`, from which it can be reset.
-pub fn guard(
+pub fn guard<M: FmuModel>(
     component: fmi2Component,
     function: &'static str,
     allowed: Allowed,
-    body: impl FnOnce(&mut Instance) -> Outcome,
+    body: impl FnOnce(&mut Instance<M>) -> Outcome,
 ) -> fmi2Status {
     if component.is_null() {
         return fmi2Status::fmi2Error;
     }
     // SAFETY: a non-null component is a pointer that fmi2Instantiate returned (the standard
     // forbids anything else) and that fmi2FreeInstance has not freed yet.
-    let instance = unsafe { &mut *(component as *mut Instance) };
+    let instance = unsafe { &mut *(component as *mut Instance<M>) };
     let result = catch_unwind(AssertUnwindSafe(|| {
         let states = allowed.for_kind(instance.sim.kind);
         if !states.contains(instance.sim.state) {

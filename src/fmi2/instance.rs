@@ -2,12 +2,11 @@
 //! Exchange), its values, and the operations behind the C entry points, in safe Rust.
 
 use super::logging::{Category, Logger};
+use super::model::{FmuModel, Solver};
 use super::model_description::DEFAULT_TOLERANCE;
 use super::types::fmi2Status;
-use super::variables::{by_reference, input_index, Causality, Values, Variability, Variable};
-use crate::integrator::{Dopri5, IntegrationError, Tolerances};
-use crate::model::wheelset::{InputRamp, INPUT_LEN, NOMINALS, SWITCH_LEN};
-use crate::model::STATE_LEN;
+use super::variables::{by_reference, input_index, inputs, Causality, Variability, Variable};
+use crate::integrator::IntegrationError;
 
 /// The interface an instance was created for.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -143,52 +142,44 @@ pub type Outcome = Result<fmi2Status, Failure>;
 /// Everything that an FMU state (`fmi2GetFMUstate`) captures: the whole instance but its
 /// logger. Restoring it and repeating the same calls repeats the same results bit for bit.
 #[derive(Clone, Debug)]
-pub struct Simulation {
+pub struct Simulation<M: FmuModel> {
     pub kind: Kind,
     pub state: State,
-    pub values: Values,
+    pub values: M,
     pub time: f64,
     pub start_time: f64,
     pub stop_time: Option<f64>,
     pub tolerance: f64,
-    pub solver: Dopri5<STATE_LEN>,
+    pub solver: M::Solver,
     pub last_step_status: fmi2Status,
     /// Set when a step failed for good: `fmi2GetBooleanStatus(fmi2Terminated)` says so.
     pub wants_to_terminate: bool,
-    /// Time derivatives of the inputs `[frame_y, frame_yd, frame_psi, frame_psid, v, track_y,
-    /// track_yd]` for the next `fmi2DoStep` (`fmi2SetRealInputDerivatives`).
-    pub input_rates: [f64; INPUT_LEN],
+    /// Time derivatives of the inputs, in table order, for the next `fmi2DoStep`
+    /// (`fmi2SetRealInputDerivatives`).
+    pub input_rates: Vec<f64>,
 }
 
-/// The integrator for a tolerance: relative `tolerance`, absolute `tolerance * nominal`.
-pub fn solver(tolerance: f64) -> Dopri5<STATE_LEN> {
-    Dopri5::new(Tolerances {
-        rel_tol: tolerance,
-        abs_tol: NOMINALS.map(|n| n * tolerance),
-    })
-}
-
-impl Simulation {
-    pub fn new(kind: Kind) -> Simulation {
+impl<M: FmuModel> Simulation<M> {
+    pub fn new(kind: Kind) -> Simulation<M> {
         Simulation {
             kind,
             state: State::Instantiated,
-            values: Values::default(),
+            values: M::default(),
             time: 0.0,
             start_time: 0.0,
             stop_time: None,
             tolerance: DEFAULT_TOLERANCE,
-            solver: solver(DEFAULT_TOLERANCE),
+            solver: M::solver(DEFAULT_TOLERANCE),
             last_step_status: fmi2Status::fmi2OK,
             wants_to_terminate: false,
-            input_rates: [0.0; INPUT_LEN],
+            input_rates: vec![0.0; inputs::<M>().count()],
         }
     }
 }
 
-pub struct Instance {
+pub struct Instance<M: FmuModel> {
     pub logger: Logger,
-    pub sim: Simulation,
+    pub sim: Simulation<M>,
 }
 
 fn exact_length(what: &str, n: usize, expected: usize) -> Result<(), Failure> {
@@ -201,12 +192,12 @@ fn exact_length(what: &str, n: usize, expected: usize) -> Result<(), Failure> {
     }
 }
 
-fn variable(vr: u32) -> Result<&'static Variable, Failure> {
-    by_reference(vr).ok_or_else(|| Failure::rejected(format!("unknown value reference {vr}")))
+fn variable<M: FmuModel>(vr: u32) -> Result<&'static Variable<M>, Failure> {
+    by_reference::<M>(vr).ok_or_else(|| Failure::rejected(format!("unknown value reference {vr}")))
 }
 
-impl Instance {
-    pub fn new(logger: Logger, kind: Kind) -> Instance {
+impl<M: FmuModel> Instance<M> {
+    pub fn new(logger: Logger, kind: Kind) -> Instance<M> {
         Instance {
             logger,
             sim: Simulation::new(kind),
@@ -283,7 +274,7 @@ impl Instance {
     pub fn exit_initialization_mode(&mut self) -> Outcome {
         let sim = &mut self.sim;
         sim.values.validate().map_err(Failure::rejected)?;
-        sim.solver = solver(sim.tolerance);
+        sim.solver = M::solver(sim.tolerance);
         sim.state = match sim.kind {
             Kind::CoSimulation => State::StepComplete,
             Kind::ModelExchange => State::EventMode,
@@ -304,7 +295,7 @@ impl Instance {
 
     pub fn get_real(&self, references: &[u32], values: &mut [f64]) -> Outcome {
         for (vr, out) in references.iter().zip(values.iter_mut()) {
-            *out = (variable(*vr)?.get)(&self.sim.values);
+            *out = (variable::<M>(*vr)?.get)(&self.sim.values);
         }
         Ok(fmi2Status::fmi2OK)
     }
@@ -317,7 +308,7 @@ impl Instance {
         let mut candidate = self.sim.values.clone();
         let mut parameter_changed = false;
         for (vr, value) in references.iter().zip(values) {
-            let var = variable(*vr)?;
+            let var = variable::<M>(*vr)?;
             let setter = var.set.ok_or_else(|| {
                 Failure::rejected(format!(
                     "{} is a {} and cannot be set",
@@ -376,30 +367,15 @@ impl Instance {
                 )));
             }
         }
-        let before = sim.solver.stats;
+        let before = sim.solver.statistics();
         let mut t = sim.time;
-        let mut x = sim.values.x;
-        let result = if sim.input_rates == [0.0; INPUT_LEN] {
-            let system = sim.values.wheelset();
-            sim.solver.integrate(&system, &mut t, &mut x, target)
-        } else {
-            let ramp = InputRamp {
-                start: sim.values.wheelset(),
-                t0: sim.time,
-                rates: sim.input_rates,
-            };
-            let result = sim.solver.integrate(&ramp, &mut t, &mut x, target);
-            let end = ramp.at(t);
-            sim.values.frame = end.frame;
-            sim.values.v = end.v;
-            sim.values.track = end.track;
-            sim.input_rates = [0.0; INPUT_LEN];
-            result
-        };
+        let result = sim
+            .values
+            .integrate(&mut sim.solver, &mut t, target, &sim.input_rates);
+        sim.input_rates.fill(0.0);
         sim.time = if result.is_ok() { target } else { t };
-        sim.values.x = x;
         if self.logger.enabled(Category::Integrator) {
-            let s = self.sim.solver.stats;
+            let s = self.sim.solver.statistics();
             self.log(
                 fmi2Status::fmi2OK,
                 Category::Integrator,
@@ -409,7 +385,7 @@ impl Instance {
                     s.accepted - before.accepted,
                     s.rejected - before.rejected,
                     s.switching_points - before.switching_points,
-                    self.sim.solver.next_step
+                    self.sim.solver.next_step()
                 ),
             );
         }
@@ -446,9 +422,9 @@ impl Instance {
         orders: &[i32],
         values: &[f64],
     ) -> Outcome {
-        let mut rates = self.sim.input_rates;
+        let mut rates = self.sim.input_rates.clone();
         for ((vr, order), value) in references.iter().zip(orders).zip(values) {
-            let var = variable(*vr)?;
+            let var = variable::<M>(*vr)?;
             let index = input_index(var)
                 .ok_or_else(|| Failure::rejected(format!("{} is not an input", var.name)))?;
             if *order != 1 {
@@ -478,12 +454,12 @@ impl Instance {
         out: &mut [f64],
     ) -> Outcome {
         let values = &self.sim.values;
-        let wheelset = values.wheelset();
-        let jacobian = wheelset.jacobian(&values.x);
-        let xdot = wheelset.derivatives(&values.x);
-        let direction: Vec<f64> = xdot.iter().chain(&self.sim.input_rates).copied().collect();
+        let jacobian = values.jacobian();
+        let mut direction = vec![0.0; values.state().len()];
+        values.derivatives(&mut direction);
+        direction.extend_from_slice(&self.sim.input_rates);
         for ((vr, order), value) in references.iter().zip(orders).zip(out.iter_mut()) {
-            let var = variable(*vr)?;
+            let var = variable::<M>(*vr)?;
             let row = match (var.causality, var.jacobian) {
                 (Causality::Output, Some(row)) => row(&jacobian),
                 _ => return Err(Failure::rejected(format!("{} is not an output", var.name))),
@@ -494,7 +470,12 @@ impl Instance {
                     var.name
                 )));
             }
-            *value = row.iter().zip(&direction).map(|(a, b)| a * b).sum();
+            *value = row
+                .as_ref()
+                .iter()
+                .zip(&direction)
+                .map(|(a, b)| a * b)
+                .sum();
         }
         Ok(fmi2Status::fmi2OK)
     }
@@ -508,24 +489,27 @@ impl Instance {
         seed: &[f64],
         out: &mut [f64],
     ) -> Outcome {
-        let values = &self.sim.values;
-        let jacobian = values.wheelset().jacobian(&values.x);
+        let jacobian = self.sim.values.jacobian();
         let mut columns = Vec::with_capacity(knowns.len());
         for vr in knowns {
-            let var = variable(*vr)?;
+            let var = variable::<M>(*vr)?;
             columns.push(var.jacobian_column().ok_or_else(|| {
                 Failure::rejected(format!("{} is neither a state nor an input", var.name))
             })?);
         }
         for (vr, value) in unknowns.iter().zip(out.iter_mut()) {
-            let var = variable(*vr)?;
+            let var = variable::<M>(*vr)?;
             let row = var.jacobian.ok_or_else(|| {
                 Failure::rejected(format!(
                     "{} is neither an output nor a state derivative",
                     var.name
                 ))
             })?(&jacobian);
-            *value = columns.iter().zip(seed).map(|(&k, dv)| row[k] * dv).sum();
+            *value = columns
+                .iter()
+                .zip(seed)
+                .map(|(&k, dv)| row.as_ref()[k] * dv)
+                .sum();
         }
         Ok(fmi2Status::fmi2OK)
     }
@@ -543,39 +527,38 @@ impl Instance {
     }
 
     pub fn set_continuous_states(&mut self, x: &[f64]) -> Outcome {
-        exact_length("continuous states", x.len(), STATE_LEN)?;
+        exact_length("continuous states", x.len(), M::nominals().len())?;
         if let Some(bad) = x.iter().position(|v| !v.is_finite()) {
             return Err(Failure::rejected(format!(
                 "continuous state {bad} must be finite, got {}",
                 x[bad]
             )));
         }
-        self.sim.values.x.copy_from_slice(x);
+        self.sim.values.state_mut().copy_from_slice(x);
         Ok(fmi2Status::fmi2OK)
     }
 
     pub fn get_continuous_states(&self, out: &mut [f64]) -> Outcome {
-        exact_length("continuous states", out.len(), STATE_LEN)?;
-        out.copy_from_slice(&self.sim.values.x);
+        exact_length("continuous states", out.len(), M::nominals().len())?;
+        out.copy_from_slice(self.sim.values.state());
         Ok(fmi2Status::fmi2OK)
     }
 
     pub fn get_derivatives(&self, out: &mut [f64]) -> Outcome {
-        exact_length("derivatives", out.len(), STATE_LEN)?;
-        out.copy_from_slice(&self.sim.values.derivatives());
+        exact_length("derivatives", out.len(), M::nominals().len())?;
+        self.sim.values.derivatives(out);
         Ok(fmi2Status::fmi2OK)
     }
 
     pub fn get_event_indicators(&self, out: &mut [f64]) -> Outcome {
-        exact_length("event indicators", out.len(), SWITCH_LEN)?;
-        let values = &self.sim.values;
-        out.copy_from_slice(&values.wheelset().switching(&values.x));
+        exact_length("event indicators", out.len(), M::EVENT_INDICATORS)?;
+        self.sim.values.event_indicators(out);
         Ok(fmi2Status::fmi2OK)
     }
 
     pub fn get_nominals(&self, out: &mut [f64]) -> Outcome {
-        exact_length("continuous states", out.len(), STATE_LEN)?;
-        out.copy_from_slice(&NOMINALS);
+        exact_length("continuous states", out.len(), M::nominals().len())?;
+        out.copy_from_slice(M::nominals());
         Ok(fmi2Status::fmi2OK)
     }
 

@@ -1,22 +1,18 @@
 //! `modelDescription.xml`, written with quick-xml from the variable table.
 
 use std::io;
-use std::sync::OnceLock;
 
 use quick_xml::events::{BytesDecl, Event};
 use quick_xml::Writer;
 
 use super::logging::Category;
-use super::variables::{variables, Causality, Variable};
+use super::model::FmuModel;
+use super::variables::{Causality, Variable};
 
-/// The `modelIdentifier`: name of the shared library inside the `.fmu`.
-pub const MODEL_IDENTIFIER: &str = "WheelsetHunting";
-
-/// `DefaultExperiment`: the paper's default case, 20 s at 1 ms communication steps.
+/// `DefaultExperiment` of every model: the start time and the tolerance (the stop time and
+/// the step are the model's, [`super::model::ModelInfo`]).
 pub const DEFAULT_START_TIME: f64 = 0.0;
-pub const DEFAULT_STOP_TIME: f64 = 20.0;
 pub const DEFAULT_TOLERANCE: f64 = 1e-8;
-pub const DEFAULT_STEP_SIZE: f64 = 1e-3;
 
 /// A unit as SI base-unit exponents `(kg, m, s, rad)`, with display units and their factors
 /// (`value_display = factor * value`).
@@ -99,6 +95,11 @@ const UNITS: &[UnitDefinition] = &[
         exponents: [0, 0, -2, 1],
         display: &[],
     },
+    UnitDefinition {
+        name: "Hz",
+        exponents: [0, 0, -1, 0],
+        display: &[],
+    },
 ];
 
 /// Whether `unit` is declared and `display` (if any) is one of its display units.
@@ -110,11 +111,10 @@ pub fn unit_is_declared(unit: &str, display: Option<&str>) -> bool {
 
 /// The GUID: a digest of the model description itself, so any change of the interface
 /// gives a new GUID and a master can never pair a binary with a foreign description.
-pub fn guid() -> &'static str {
+pub fn guid<M: FmuModel>() -> &'static str {
     // Kept inline (no heap), so that unloading the library leaves nothing allocated.
-    static GUID: OnceLock<[u8; 38]> = OnceLock::new();
-    let bytes = GUID.get_or_init(|| {
-        let hex = format!("{:032x}", fnv1a_128(render("").as_bytes()));
+    let bytes = M::guid_cell().get_or_init(|| {
+        let hex = format!("{:032x}", fnv1a_128(render::<M>("").as_bytes()));
         let text = format!(
             "{{{}-{}-{}-{}-{}}}",
             &hex[0..8],
@@ -131,8 +131,8 @@ pub fn guid() -> &'static str {
 }
 
 /// The complete `modelDescription.xml`.
-pub fn model_description() -> String {
-    render(guid())
+pub fn model_description<M: FmuModel>() -> String {
+    render::<M>(guid::<M>())
 }
 
 /// 128-bit FNV-1a: not cryptographic, which a GUID need not be.
@@ -148,57 +148,50 @@ fn number(x: f64) -> String {
     format!("{x:?}")
 }
 
-fn render(guid: &str) -> String {
+fn render<M: FmuModel>(guid: &str) -> String {
     let mut writer = Writer::new_with_indent(Vec::new(), b' ', 2);
-    write_document(&mut writer, guid).expect("writing to a Vec cannot fail");
+    write_document::<M>(&mut writer, guid).expect("writing to a Vec cannot fail");
     let mut text = String::from_utf8(writer.into_inner()).expect("quick-xml writes UTF-8");
     text.push('\n');
     text
 }
 
-fn write_document(w: &mut Writer<Vec<u8>>, guid: &str) -> io::Result<()> {
+fn write_document<M: FmuModel>(w: &mut Writer<Vec<u8>>, guid: &str) -> io::Result<()> {
+    let info = &M::INFO;
+    let event_indicators = M::EVENT_INDICATORS.to_string();
     w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
     w.create_element("fmiModelDescription")
         .with_attributes([
             ("fmiVersion", "2.0"),
-            ("modelName", MODEL_IDENTIFIER),
+            ("modelName", info.identifier),
             ("guid", guid),
-            (
-                "description",
-                "Railway wheelset with elastic joints and linear or nonlinear \
-                 (displacement-dependent) anti-hunting dampers, linear creep forces",
-            ),
+            ("description", info.description),
             ("version", env!("CARGO_PKG_VERSION")),
             (
                 "generationTool",
                 concat!("wheelset_hunting ", env!("CARGO_PKG_VERSION")),
             ),
             ("variableNamingConvention", "structured"),
-            ("numberOfEventIndicators", EVENT_INDICATORS),
+            ("numberOfEventIndicators", event_indicators.as_str()),
         ])
         .write_inner_content(|w| {
-            write_model_exchange(w)?;
-            write_co_simulation(w)?;
+            write_model_exchange(w, info.identifier)?;
+            write_co_simulation(w, info.identifier)?;
             write_units(w)?;
             write_log_categories(w)?;
             w.create_element("DefaultExperiment")
                 .with_attributes([
                     ("startTime", number(DEFAULT_START_TIME).as_str()),
-                    ("stopTime", number(DEFAULT_STOP_TIME).as_str()),
+                    ("stopTime", number(info.default_stop_time).as_str()),
                     ("tolerance", number(DEFAULT_TOLERANCE).as_str()),
-                    ("stepSize", number(DEFAULT_STEP_SIZE).as_str()),
+                    ("stepSize", number(info.default_step_size).as_str()),
                 ])
                 .write_empty()?;
-            write_variables(w)?;
-            write_structure(w)
+            write_variables::<M>(w)?;
+            write_structure::<M>(w)
         })?;
     Ok(())
 }
-
-/// One event indicator per switching function of the damper law (zero stroke and zero
-/// stroke rate of each damper), so that a Model Exchange solver restarts at each kink.
-const EVENT_INDICATORS: &str = "4";
-const _: () = assert!(crate::model::wheelset::SWITCH_LEN == 4);
 
 /// Capabilities common to both interfaces; each is implemented and tested.
 const COMMON_CAPABILITIES: [(&str, &str); 6] = [
@@ -210,9 +203,9 @@ const COMMON_CAPABILITIES: [(&str, &str); 6] = [
     ("providesDirectionalDerivative", "true"),
 ];
 
-fn write_model_exchange(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
+fn write_model_exchange(w: &mut Writer<Vec<u8>>, identifier: &str) -> io::Result<()> {
     w.create_element("ModelExchange")
-        .with_attribute(("modelIdentifier", MODEL_IDENTIFIER))
+        .with_attribute(("modelIdentifier", identifier))
         // No discrete states: nothing to do at the end of an integrator step.
         .with_attribute(("completedIntegratorStepNotNeeded", "true"))
         .with_attributes(COMMON_CAPABILITIES)
@@ -220,9 +213,9 @@ fn write_model_exchange(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
     Ok(())
 }
 
-fn write_co_simulation(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
+fn write_co_simulation(w: &mut Writer<Vec<u8>>, identifier: &str) -> io::Result<()> {
     w.create_element("CoSimulation")
-        .with_attribute(("modelIdentifier", MODEL_IDENTIFIER))
+        .with_attribute(("modelIdentifier", identifier))
         .with_attributes([
             ("canHandleVariableCommunicationStepSize", "true"),
             ("canInterpolateInputs", "true"),
@@ -282,10 +275,10 @@ fn write_log_categories(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
     Ok(())
 }
 
-fn write_variables(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
+fn write_variables<M: FmuModel>(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
     w.create_element("ModelVariables")
         .write_inner_content(|w| {
-            for (index, var) in variables().iter().enumerate() {
+            for (index, var) in M::variables().iter().enumerate() {
                 w.write_event(Event::Comment(quick_xml::events::BytesText::new(&format!(
                     " index {} ",
                     index + 1
@@ -297,7 +290,7 @@ fn write_variables(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
     Ok(())
 }
 
-fn write_variable(w: &mut Writer<Vec<u8>>, var: &Variable) -> io::Result<()> {
+fn write_variable<M: FmuModel>(w: &mut Writer<Vec<u8>>, var: &Variable<M>) -> io::Result<()> {
     let vr = var.vr.to_string();
     w.create_element("ScalarVariable")
         .with_attributes([
@@ -325,7 +318,7 @@ fn write_variable(w: &mut Writer<Vec<u8>>, var: &Variable) -> io::Result<()> {
                 attributes.push(("start", number(start)));
             }
             if let Some(k) = var.derivative_of {
-                attributes.push(("derivative", state_variable_index(k).to_string()));
+                attributes.push(("derivative", state_variable_index::<M>(k).to_string()));
             }
             w.create_element("Real")
                 .with_attributes(attributes.iter().map(|(k, v)| (*k, v.as_str())))
@@ -336,8 +329,8 @@ fn write_variable(w: &mut Writer<Vec<u8>>, var: &Variable) -> io::Result<()> {
 }
 
 /// 1-based position of the variable called `name` in `ModelVariables`.
-fn index_of(name: &str) -> usize {
-    variables()
+fn index_of<M: FmuModel>(name: &str) -> usize {
+    M::variables()
         .iter()
         .position(|v| v.name == name)
         .unwrap_or_else(|| panic!("dependency on unknown variable {name}"))
@@ -345,16 +338,20 @@ fn index_of(name: &str) -> usize {
 }
 
 /// 1-based position in `ModelVariables` of continuous state `k`.
-fn state_variable_index(k: usize) -> usize {
-    variables()
+fn state_variable_index<M: FmuModel>(k: usize) -> usize {
+    M::variables()
         .iter()
         .position(|v| v.state == Some(k))
         .expect("every state has a variable")
         + 1
 }
 
-fn write_unknown(w: &mut Writer<Vec<u8>>, index: usize, deps: &[&str]) -> io::Result<()> {
-    let mut indices: Vec<usize> = deps.iter().map(|d| index_of(d)).collect();
+fn write_unknown<M: FmuModel>(
+    w: &mut Writer<Vec<u8>>,
+    index: usize,
+    deps: &[&str],
+) -> io::Result<()> {
+    let mut indices: Vec<usize> = deps.iter().map(|d| index_of::<M>(d)).collect();
     indices.sort_unstable();
     let list = |item: &dyn Fn(usize) -> String| {
         indices
@@ -376,19 +373,19 @@ fn write_unknown(w: &mut Writer<Vec<u8>>, index: usize, deps: &[&str]) -> io::Re
     Ok(())
 }
 
-fn write_structure(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
-    let indexed = || variables().iter().enumerate().map(|(i, v)| (i + 1, v));
+fn write_structure<M: FmuModel>(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
+    let indexed = || M::variables().iter().enumerate().map(|(i, v)| (i + 1, v));
     w.create_element("ModelStructure")
         .write_inner_content(|w| {
             w.create_element("Outputs").write_inner_content(|w| {
                 for (index, var) in indexed().filter(|(_, v)| v.causality == Causality::Output) {
-                    write_unknown(w, index, var.output_dependencies)?;
+                    write_unknown::<M>(w, index, var.output_dependencies)?;
                 }
                 Ok(())
             })?;
             w.create_element("Derivatives").write_inner_content(|w| {
                 for (index, var) in indexed().filter(|(_, v)| v.derivative_of.is_some()) {
-                    write_unknown(w, index, var.output_dependencies)?;
+                    write_unknown::<M>(w, index, var.output_dependencies)?;
                 }
                 Ok(())
             })?;
@@ -402,7 +399,7 @@ fn write_structure(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
                             Causality::Output | Causality::CalculatedParameter
                         ) || v.derivative_of.is_some()
                     }) {
-                        write_unknown(w, index, var.initial_dependencies)?;
+                        write_unknown::<M>(w, index, var.initial_dependencies)?;
                     }
                     Ok(())
                 })?;

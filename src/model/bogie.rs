@@ -20,83 +20,14 @@
 
 use nalgebra::{DMatrix, SMatrix};
 
+use super::frame::Frame;
+pub use super::frame::{
+    FrameParams, Position, Reaction, E_SECONDARY, FRAME_LEN, PSIDF, PSIF, YDF, YF,
+};
 use super::wheelset::{self, Gradient, FRAME_PSI, FRAME_PSID, FRAME_Y, FRAME_YD, NOMINALS};
 use super::{FrameMotion, InitialState, TrackInput, Wheelset, WheelsetParams};
 use crate::integrator::{Dopri5, IntegrationError, OdeSystem, Tolerances};
 
-/// Bogie frame and secondary suspension. The defaults are ASSUMPTIONS (the paper has no
-/// frame): round values of the order of a passenger bogie's (frame mass of 2.6 t and yaw
-/// inertia of 1.4 t m^2, semi-wheelbase 1.25 m, air-spring secondary suspension), chosen to
-/// be typical, not taken from one vehicle.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct FrameParams {
-    /// Frame mass `m_f` [kg].
-    pub mass: f64,
-    /// Frame yaw moment of inertia `I_fz` [kg m^2].
-    pub yaw_inertia: f64,
-    /// Semi-wheelbase `a` [m]: the wheelsets sit at `+a` (front) and `-a` (rear).
-    pub semi_wheelbase: f64,
-    /// Secondary lateral stiffness, one per side `ky2` [N/m].
-    pub ky2: f64,
-    /// Secondary lateral damper, one per side `cy2` [N s/m].
-    pub cy2: f64,
-    /// Secondary longitudinal stiffness, one per side `kx2` [N/m]; with `b2` it gives the
-    /// yaw stiffness `2*b2^2*kx2` of the frame against the carbody.
-    pub kx2: f64,
-    /// Secondary longitudinal (yaw) damper, one per side `cx2` [N s/m].
-    pub cx2: f64,
-    /// Lateral semi-spacing of the secondary springs and dampers `b2` [m].
-    pub b2: f64,
-}
-
-impl Default for FrameParams {
-    fn default() -> Self {
-        FrameParams {
-            mass: 2600.0,
-            yaw_inertia: 1400.0,
-            semi_wheelbase: 1.25,
-            // Air spring, lateral: ~0.15 MN/m each.
-            ky2: 1.5e5,
-            // Secondary lateral damper: ~20 kN s/m each.
-            cy2: 2.0e4,
-            // Air spring, longitudinal: ~0.15 MN/m each.
-            kx2: 1.5e5,
-            // No yaw dampers: the anti-hunting damping is the paper's primary dampers.
-            cx2: 0.0,
-            b2: 1.0,
-        }
-    }
-}
-
-impl FrameParams {
-    pub fn validate(&self) -> Result<(), String> {
-        let positive = [
-            ("frame mass", self.mass),
-            ("frame yaw inertia", self.yaw_inertia),
-            ("semi-wheelbase", self.semi_wheelbase),
-            ("b2", self.b2),
-        ];
-        for (name, value) in positive {
-            if !(value.is_finite() && value > 0.0) {
-                return Err(format!("{name} must be finite and > 0, got {value}"));
-            }
-        }
-        for (name, value) in [
-            ("ky2", self.ky2),
-            ("cy2", self.cy2),
-            ("kx2", self.kx2),
-            ("cx2", self.cx2),
-        ] {
-            if !(value.is_finite() && value >= 0.0) {
-                return Err(format!("{name} must be finite and >= 0, got {value}"));
-            }
-        }
-        Ok(())
-    }
-}
-
-/// Frame states `[y_f, yd_f, psi_f, psid_f, e_diss_secondary]`.
-pub const FRAME_LEN: usize = 5;
 /// Bogie states: front wheelset (5), rear wheelset (5), frame (5).
 pub const BOGIE_LEN: usize = 2 * wheelset::STATE_LEN + FRAME_LEN;
 /// Switching functions: the four of each wheelset (the secondary dampers are linear).
@@ -105,12 +36,6 @@ pub const BOGIE_SWITCH_LEN: usize = 2 * wheelset::SWITCH_LEN;
 pub const FRONT: usize = 0;
 pub const REAR: usize = wheelset::STATE_LEN;
 pub const FRAME: usize = 2 * wheelset::STATE_LEN;
-/// Frame states, relative to [`FRAME`].
-pub const YF: usize = 0;
-pub const YDF: usize = 1;
-pub const PSIF: usize = 2;
-pub const PSIDF: usize = 3;
-pub const E_SECONDARY: usize = 4;
 /// Mechanical states (the energies left out): the size of the linearisation.
 pub const MECHANICAL_LEN: usize = 12;
 
@@ -137,13 +62,6 @@ pub struct Bogie {
     pub v: f64,
 }
 
-/// Which wheelset: the front one at `+a`, the rear one at `-a`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Position {
-    Front,
-    Rear,
-}
-
 impl Position {
     /// Index of the wheelset's first state.
     pub fn offset(self) -> usize {
@@ -152,21 +70,6 @@ impl Position {
             Position::Rear => REAR,
         }
     }
-
-    /// Longitudinal coordinate of the wheelset on the frame, in units of `a`.
-    pub fn sign(self) -> f64 {
-        match self {
-            Position::Front => 1.0,
-            Position::Rear => -1.0,
-        }
-    }
-}
-
-/// Reaction of one wheelset's suspension on the frame.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Reaction {
-    pub force_y: f64,
-    pub moment_z: f64,
 }
 
 impl Bogie {
@@ -225,31 +128,6 @@ impl Bogie {
         }
     }
 
-    /// Frame accelerations `(ydd_f, psidd_f)` and secondary dissipated power from the frame
-    /// state and the two wheelset reactions (the frame equations of the module header).
-    /// This is the frame model on its own, as a co-simulated frame would compute it.
-    pub fn frame_derivatives(
-        frame: &FrameParams,
-        f: &[f64; FRAME_LEN],
-        front: Reaction,
-        rear: Reaction,
-    ) -> [f64; FRAME_LEN] {
-        let p = frame;
-        let a = p.semi_wheelbase;
-        let b2sq = p.b2 * p.b2;
-        let lateral = front.force_y + rear.force_y - 2.0 * p.ky2 * f[YF] - 2.0 * p.cy2 * f[YDF];
-        let yaw = front.moment_z + rear.moment_z + a * (front.force_y - rear.force_y)
-            - 2.0 * b2sq * (p.kx2 * f[PSIF] + p.cx2 * f[PSIDF]);
-        let power = 2.0 * p.cy2 * f[YDF] * f[YDF] + 2.0 * b2sq * p.cx2 * f[PSIDF] * f[PSIDF];
-        [
-            f[YDF],
-            lateral / p.mass,
-            f[PSIDF],
-            yaw / p.yaw_inertia,
-            power,
-        ]
-    }
-
     /// Right-hand side of the bogie on a straight, perfect track.
     pub fn derivatives(&self, x: &[f64; BOGIE_LEN]) -> [f64; BOGIE_LEN] {
         self.derivatives_on_track(x, TrackInput::default(), TrackInput::default())
@@ -270,12 +148,12 @@ impl Bogie {
             dx[at.offset()..at.offset() + wheelset::STATE_LEN].copy_from_slice(&d);
         }
         let f: [f64; FRAME_LEN] = std::array::from_fn(|i| x[FRAME + i]);
-        let df = Self::frame_derivatives(
-            &self.frame,
-            &f,
-            self.reaction(x, Position::Front, track_front),
-            self.reaction(x, Position::Rear, track_rear),
-        );
+        let df = Frame {
+            params: self.frame,
+            front: self.reaction(x, Position::Front, track_front),
+            rear: self.reaction(x, Position::Rear, track_rear),
+        }
+        .derivatives(&f);
         dx[FRAME..].copy_from_slice(&df);
         dx
     }

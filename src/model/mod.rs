@@ -5,6 +5,7 @@
 pub mod bogie;
 pub mod creep;
 pub mod damper;
+pub mod frame;
 pub mod linear;
 pub mod params;
 pub mod wheelset;

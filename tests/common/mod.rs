@@ -2,38 +2,28 @@
 //! exactly as a C master would (through the `extern "C"` entry points) and keeps the log.
 #![allow(dead_code)]
 
-use std::ffi::{c_char, c_void, CStr, CString};
+use std::ffi::{c_char, CString};
 use std::sync::Mutex;
 
-use wheelset_hunting::fmi2::api::*;
-use wheelset_hunting::fmi2::model_description::guid;
+mod log;
+pub use log::{recording_callbacks, Log};
+
+use wheelset_hunting::fmi2::model_description;
 use wheelset_hunting::fmi2::types::*;
-use wheelset_hunting::fmi2::variables::by_name;
+use wheelset_hunting::fmi2::wheelset::{by_name, Values};
 
-/// Messages logged by one instance: (status, category, text).
-pub type Log = Mutex<Vec<(fmi2Status, String, String)>>;
+/// The exported functions of the wheelset FMU (the same source as its shared library),
+/// compiled into this test binary.
+pub mod exports {
+    #![allow(non_snake_case, dead_code)]
+    type Model = wheelset_hunting::fmi2::wheelset::Values;
+    include!("../../src/fmi2/exports.rs");
+}
+use exports::*;
 
-/// Logger that records the message. It reads the fifth argument as the format and the sixth
-/// as its single `%s` argument, which is how the FMU must call it. Stable Rust cannot define
-/// a C-variadic function, so this fixed-arity one stands in for it, as ctypes masters (fmpy)
-/// do: on x86-64 the first six arguments travel in the same registers either way.
-unsafe extern "C" fn record(
-    env: fmi2ComponentEnvironment,
-    _instance: fmi2String,
-    status: fmi2Status,
-    category: fmi2String,
-    format: fmi2String,
-    text: *const c_char,
-) {
-    let log = &*(env as *const Log);
-    let format = CStr::from_ptr(format).to_string_lossy().into_owned();
-    let text = if format == "%s" {
-        CStr::from_ptr(text).to_string_lossy().into_owned()
-    } else {
-        format!("FORMAT IS NOT %s: {format}")
-    };
-    let category = CStr::from_ptr(category).to_string_lossy().into_owned();
-    log.lock().unwrap().push((status, category, text));
+/// The wheelset FMU's GUID.
+pub fn guid() -> &'static str {
+    model_description::guid::<Values>()
 }
 
 pub struct Fmu {
@@ -56,19 +46,7 @@ impl Fmu {
     /// Instantiates for `kind` (`fmi2CoSimulation` or `fmi2ModelExchange`).
     pub fn instantiate_as(kind: fmi2Type, logging_on: bool) -> Fmu {
         let log: Box<Log> = Box::new(Mutex::new(Vec::new()));
-        let callbacks = fmi2CallbackFunctions {
-            // SAFETY: see `record`.
-            logger: Some(unsafe {
-                std::mem::transmute::<
-                    unsafe extern "C" fn(_, _, _, _, _, *const c_char),
-                    unsafe extern "C" fn(_, _, _, _, _, ...),
-                >(record)
-            }),
-            allocateMemory: None,
-            freeMemory: None,
-            stepFinished: None,
-            componentEnvironment: &*log as *const Log as *mut c_void,
-        };
+        let callbacks = recording_callbacks(&log);
         let name = CString::new("wheelset").unwrap();
         let guid = CString::new(guid()).unwrap();
         let c = unsafe {

@@ -1,0 +1,7 @@
+//! The shared library of the `BogieFrame` FMU: the FMI 2.0 entry points for the bogie-frame
+//! model. Everything is in the `wheelset_hunting` crate; this crate only names the model.
+#![allow(non_snake_case)]
+
+type Model = wheelset_hunting::fmi2::frame::Values;
+
+include!("../../../src/fmi2/exports.rs");

@@ -1,0 +1,284 @@
+//! The bogie frame on its own: lateral displacement `y_f` and yaw `psi_f`, joined to a
+//! carbody taken as fixed by the secondary suspension (one spring and one damper per side in
+//! each direction), and loaded by the suspension reactions of its two wheelsets. It is the
+//! model of the `BogieFrame` FMU and the frame part of the monolithic [`super::bogie`].
+//!
+//! Geometry (x forward, y lateral, z up): the front wheelset sits at `x = +a`, the rear one at
+//! `x = -a`. A small yaw `psi_f` moves the frame at `x` by `x*psi_f`, so the frame motion at a
+//! wheelset is `y_f +/- a*psi_f`, `psi_f` and their rates: the `frame_*` inputs of that
+//! wheelset's eq. (3). The reaction `F`, `M` of a wheelset's primary suspension on the frame
+//! (the wheelset FMU's outputs `frame_force_y`, `frame_moment_z`) acts at `x = +/-a`, so it
+//! yaws the frame by `M +/- a*F` (virtual work of `F` on `y_f +/- a*psi_f`):
+//! ```text
+//! m_f  * ydd_f   = F_front + F_rear - 2*ky2*y_f - 2*cy2*yd_f
+//! I_fz * psidd_f = M_front + M_rear + a*(F_front - F_rear) - 2*b2^2*(kx2*psi_f + cx2*psid_f)
+//! ```
+//! `b2` is the lateral semi-spacing of the secondary springs and dampers. The secondary
+//! dampers are linear, so the frame is a linear system and has no switching points.
+
+use serde::{Deserialize, Serialize};
+
+use super::FrameMotion;
+use crate::integrator::OdeSystem;
+
+/// Bogie frame and secondary suspension. The defaults are ASSUMPTIONS (the paper has no
+/// frame): round values of the order of a passenger bogie's (frame mass of 2.6 t and yaw
+/// inertia of 1.4 t m^2, semi-wheelbase 1.25 m, air-spring secondary suspension), chosen to
+/// be typical, not taken from one vehicle.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct FrameParams {
+    /// Frame mass `m_f` [kg].
+    pub mass: f64,
+    /// Frame yaw moment of inertia `I_fz` [kg m^2].
+    pub yaw_inertia: f64,
+    /// Semi-wheelbase `a` [m]: the wheelsets sit at `+a` (front) and `-a` (rear).
+    pub semi_wheelbase: f64,
+    /// Secondary lateral stiffness, one per side `ky2` [N/m].
+    pub ky2: f64,
+    /// Secondary lateral damper, one per side `cy2` [N s/m].
+    pub cy2: f64,
+    /// Secondary longitudinal stiffness, one per side `kx2` [N/m]; with `b2` it gives the
+    /// yaw stiffness `2*b2^2*kx2` of the frame against the carbody.
+    pub kx2: f64,
+    /// Secondary longitudinal (yaw) damper, one per side `cx2` [N s/m].
+    pub cx2: f64,
+    /// Lateral semi-spacing of the secondary springs and dampers `b2` [m].
+    pub b2: f64,
+}
+
+impl Default for FrameParams {
+    fn default() -> Self {
+        FrameParams {
+            mass: 2600.0,
+            yaw_inertia: 1400.0,
+            semi_wheelbase: 1.25,
+            // Air spring, lateral: ~0.15 MN/m each.
+            ky2: 1.5e5,
+            // Secondary lateral damper: ~20 kN s/m each.
+            cy2: 2.0e4,
+            // Air spring, longitudinal: ~0.15 MN/m each.
+            kx2: 1.5e5,
+            // No yaw dampers: the anti-hunting damping is the paper's primary dampers.
+            cx2: 0.0,
+            b2: 1.0,
+        }
+    }
+}
+
+impl FrameParams {
+    pub fn validate(&self) -> Result<(), String> {
+        let positive = [
+            ("frame mass", self.mass),
+            ("frame yaw inertia", self.yaw_inertia),
+            ("semi-wheelbase", self.semi_wheelbase),
+            ("b2", self.b2),
+        ];
+        for (name, value) in positive {
+            if !(value.is_finite() && value > 0.0) {
+                return Err(format!("{name} must be finite and > 0, got {value}"));
+            }
+        }
+        for (name, value) in [
+            ("ky2", self.ky2),
+            ("cy2", self.cy2),
+            ("kx2", self.kx2),
+            ("cx2", self.cx2),
+        ] {
+            if !(value.is_finite() && value >= 0.0) {
+                return Err(format!("{name} must be finite and >= 0, got {value}"));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Frame states `[y_f, yd_f, psi_f, psid_f, e_diss_secondary]`.
+pub const FRAME_LEN: usize = 5;
+pub const YF: usize = 0;
+pub const YDF: usize = 1;
+pub const PSIF: usize = 2;
+pub const PSIDF: usize = 3;
+/// Energy dissipated in the secondary dampers [J].
+pub const E_SECONDARY: usize = 4;
+/// Typical magnitudes of the frame states (the absolute tolerances scale with them).
+pub const FRAME_NOMINALS: [f64; FRAME_LEN] = [1e-3, 1e-2, 1e-3, 1e-2, 1.0];
+
+/// Inputs, in the order of the frame FMU's table: the reactions of the front and the rear
+/// wheelset.
+pub const FRAME_INPUT_LEN: usize = 4;
+pub const FRONT_FORCE_Y: usize = FRAME_LEN;
+pub const FRONT_MOMENT_Z: usize = FRAME_LEN + 1;
+pub const REAR_FORCE_Y: usize = FRAME_LEN + 2;
+pub const REAR_MOMENT_Z: usize = FRAME_LEN + 3;
+/// Partial derivatives by `[states, inputs]`.
+pub type FrameGradient = [f64; FRAME_LEN + FRAME_INPUT_LEN];
+
+/// Which wheelset: the front one at `+a`, the rear one at `-a`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Position {
+    Front,
+    Rear,
+}
+
+impl Position {
+    /// Longitudinal coordinate of the wheelset on the frame, in units of `a`.
+    pub fn sign(self) -> f64 {
+        match self {
+            Position::Front => 1.0,
+            Position::Rear => -1.0,
+        }
+    }
+}
+
+/// Reaction of one wheelset's primary suspension on the frame: lateral force [N] and yaw
+/// moment [N m].
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Reaction {
+    pub force_y: f64,
+    pub moment_z: f64,
+}
+
+/// The frame under given wheelset reactions.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Frame {
+    pub params: FrameParams,
+    pub front: Reaction,
+    pub rear: Reaction,
+}
+
+/// Analytical Jacobian of the frame: rows of the state derivatives and of the motion at each
+/// wheelset (`y, yd, psi, psid` there), over `[states, inputs]`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FrameJacobian {
+    pub derivatives: [FrameGradient; FRAME_LEN],
+    pub front: [FrameGradient; 4],
+    pub rear: [FrameGradient; 4],
+}
+
+impl Frame {
+    /// `[yd_f, ydd_f, psid_f, psidd_f, power dissipated in the secondary dampers]`, the
+    /// equations of the module header.
+    pub fn derivatives(&self, f: &[f64; FRAME_LEN]) -> [f64; FRAME_LEN] {
+        let p = &self.params;
+        let (front, rear) = (self.front, self.rear);
+        let a = p.semi_wheelbase;
+        let b2sq = p.b2 * p.b2;
+        let lateral = front.force_y + rear.force_y - 2.0 * p.ky2 * f[YF] - 2.0 * p.cy2 * f[YDF];
+        let yaw = front.moment_z + rear.moment_z + a * (front.force_y - rear.force_y)
+            - 2.0 * b2sq * (p.kx2 * f[PSIF] + p.cx2 * f[PSIDF]);
+        let power = 2.0 * p.cy2 * f[YDF] * f[YDF] + 2.0 * b2sq * p.cx2 * f[PSIDF] * f[PSIDF];
+        [
+            f[YDF],
+            lateral / p.mass,
+            f[PSIDF],
+            yaw / p.yaw_inertia,
+            power,
+        ]
+    }
+
+    /// The frame motion at a wheelset: what that wheelset's `frame_*` inputs receive.
+    pub fn motion_at(&self, f: &[f64; FRAME_LEN], at: Position) -> FrameMotion {
+        let arm = at.sign() * self.params.semi_wheelbase;
+        FrameMotion {
+            y: f[YF] + arm * f[PSIF],
+            yd: f[YDF] + arm * f[PSIDF],
+            psi: f[PSIF],
+            psid: f[PSIDF],
+        }
+    }
+
+    /// Kinetic energy of the frame plus the potential energy of the secondary springs [J].
+    /// Its rate is the power of the reactions minus the secondary dissipation.
+    pub fn mechanical_energy(&self, f: &[f64; FRAME_LEN]) -> f64 {
+        let p = &self.params;
+        0.5 * p.mass * f[YDF].powi(2)
+            + 0.5 * p.yaw_inertia * f[PSIDF].powi(2)
+            + p.ky2 * f[YF].powi(2)
+            + p.kx2 * (p.b2 * f[PSIF]).powi(2)
+    }
+
+    pub fn jacobian(&self, f: &[f64; FRAME_LEN]) -> FrameJacobian {
+        let p = &self.params;
+        let a = p.semi_wheelbase;
+        let b2sq = p.b2 * p.b2;
+        let (m, i) = (p.mass, p.yaw_inertia);
+        let mut d = [[0.0; FRAME_LEN + FRAME_INPUT_LEN]; FRAME_LEN];
+        d[YF][YDF] = 1.0;
+        d[YDF][YF] = -2.0 * p.ky2 / m;
+        d[YDF][YDF] = -2.0 * p.cy2 / m;
+        d[YDF][FRONT_FORCE_Y] = 1.0 / m;
+        d[YDF][REAR_FORCE_Y] = 1.0 / m;
+        d[PSIF][PSIDF] = 1.0;
+        d[PSIDF][PSIF] = -2.0 * b2sq * p.kx2 / i;
+        d[PSIDF][PSIDF] = -2.0 * b2sq * p.cx2 / i;
+        d[PSIDF][FRONT_FORCE_Y] = a / i;
+        d[PSIDF][FRONT_MOMENT_Z] = 1.0 / i;
+        d[PSIDF][REAR_FORCE_Y] = -a / i;
+        d[PSIDF][REAR_MOMENT_Z] = 1.0 / i;
+        d[E_SECONDARY][YDF] = 4.0 * p.cy2 * f[YDF];
+        d[E_SECONDARY][PSIDF] = 4.0 * b2sq * p.cx2 * f[PSIDF];
+        let motion = |sign: f64| {
+            let mut rows = [[0.0; FRAME_LEN + FRAME_INPUT_LEN]; 4];
+            rows[0][YF] = 1.0;
+            rows[0][PSIF] = sign * a;
+            rows[1][YDF] = 1.0;
+            rows[1][PSIDF] = sign * a;
+            rows[2][PSIF] = 1.0;
+            rows[3][PSIDF] = 1.0;
+            rows
+        };
+        FrameJacobian {
+            derivatives: d,
+            front: motion(1.0),
+            rear: motion(-1.0),
+        }
+    }
+}
+
+impl OdeSystem<FRAME_LEN, 0> for Frame {
+    fn derivatives(&self, _t: f64, x: &[f64; FRAME_LEN]) -> [f64; FRAME_LEN] {
+        Frame::derivatives(self, x)
+    }
+
+    fn switching(&self, _t: f64, _x: &[f64; FRAME_LEN]) -> [f64; 0] {
+        []
+    }
+}
+
+/// The frame with reactions that change linearly in time from `t0`, rates in the order
+/// `[front force, front moment, rear force, rear moment]`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FrameRamp {
+    pub start: Frame,
+    pub t0: f64,
+    pub rates: [f64; FRAME_INPUT_LEN],
+}
+
+impl FrameRamp {
+    /// The frame with its reactions at time `t`.
+    pub fn at(&self, t: f64) -> Frame {
+        let dt = t - self.t0;
+        let (f, r, s) = (&self.start.front, &self.start.rear, &self.rates);
+        Frame {
+            params: self.start.params,
+            front: Reaction {
+                force_y: f.force_y + s[0] * dt,
+                moment_z: f.moment_z + s[1] * dt,
+            },
+            rear: Reaction {
+                force_y: r.force_y + s[2] * dt,
+                moment_z: r.moment_z + s[3] * dt,
+            },
+        }
+    }
+}
+
+impl OdeSystem<FRAME_LEN, 0> for FrameRamp {
+    fn derivatives(&self, t: f64, x: &[f64; FRAME_LEN]) -> [f64; FRAME_LEN] {
+        self.at(t).derivatives(x)
+    }
+
+    fn switching(&self, _t: f64, _x: &[f64; FRAME_LEN]) -> [f64; 0] {
+        []
+    }
+}

@@ -1,0 +1,50 @@
+//! A logger callback that records what an FMU logs, for the Rust tests of both FMUs.
+#![allow(dead_code)]
+
+use std::ffi::{c_char, c_void, CStr};
+use std::sync::Mutex;
+
+use wheelset_hunting::fmi2::types::*;
+
+/// Messages logged by one instance: (status, category, text).
+pub type Log = Mutex<Vec<(fmi2Status, String, String)>>;
+
+/// Logger that records the message. It reads the fifth argument as the format and the sixth
+/// as its single `%s` argument, which is how the FMU must call it. Stable Rust cannot define
+/// a C-variadic function, so this fixed-arity one stands in for it, as ctypes masters (fmpy)
+/// do: on x86-64 the first six arguments travel in the same registers either way.
+unsafe extern "C" fn record(
+    env: fmi2ComponentEnvironment,
+    _instance: fmi2String,
+    status: fmi2Status,
+    category: fmi2String,
+    format: fmi2String,
+    text: *const c_char,
+) {
+    let log = &*(env as *const Log);
+    let format = CStr::from_ptr(format).to_string_lossy().into_owned();
+    let text = if format == "%s" {
+        CStr::from_ptr(text).to_string_lossy().into_owned()
+    } else {
+        format!("FORMAT IS NOT %s: {format}")
+    };
+    let category = CStr::from_ptr(category).to_string_lossy().into_owned();
+    log.lock().unwrap().push((status, category, text));
+}
+
+/// Callbacks that log into `log` (which must outlive the instance).
+pub fn recording_callbacks(log: &Log) -> fmi2CallbackFunctions {
+    fmi2CallbackFunctions {
+        // SAFETY: see `record`.
+        logger: Some(unsafe {
+            std::mem::transmute::<
+                unsafe extern "C" fn(_, _, _, _, _, *const c_char),
+                unsafe extern "C" fn(_, _, _, _, _, ...),
+            >(record)
+        }),
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: log as *const Log as *mut c_void,
+    }
+}
