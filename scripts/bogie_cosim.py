@@ -1,20 +1,21 @@
 """A bogie co-simulated with fmpy: two instances of the wheelset FMU (front at +a, rear at -a)
-coupled to a bogie frame, by a master loop of our own, against the monolithic Rust reference
-(`target/release/bogie-reference`, `src/model/bogie.rs`).
+and one of the bogie-frame FMU (build/BogieFrame.fmu, src/model/frame.rs), coupled by a master
+loop of our own, against the monolithic Rust reference (`target/release/bogie-reference`,
+`src/model/bogie.rs`). This is the script to copy for coupling the wheelset FMU to your own
+frame or carbody FMU: `Slave` drives any FMU of this kind, `cosimulate` is the master.
 
-The frame here is a small numpy model (STEPPING STONE: issue 5 wants a frame FMU from the same
-workspace). Its equations, written independently of the Rust reference:
-
-    m_f  * ydd_f   = F_front + F_rear - 2*ky2*y_f - 2*cy2*yd_f
-    I_fz * psidd_f = M_front + M_rear + a*(F_front - F_rear) - 2*b2^2*(kx2*psi_f + cx2*psid_f)
-
-F, M are the wheelsets' outputs `frame_force_y`, `frame_moment_z`; the wheelsets get the frame
-motion at their position, `frame_y = y_f +/- a*psi_f`, `frame_yd = yd_f +/- a*psid_f`,
-`frame_psi = psi_f`, `frame_psid = psid_f`. The frame is linear: over a communication step it
-is advanced exactly (matrix exponential) for the input the master gives it.
+Connections: each wheelset's outputs `frame_force_y`, `frame_moment_z` go to the frame's
+inputs `<side>_force_y`, `<side>_moment_z`; the frame's outputs `<side>_y, _yd, _psi, _psid`
+(its motion at the wheelset, `y_f +/- a*psi_f`, ...) go to that wheelset's `frame_y, _yd,
+_psi, _psid`. The reactions depend directly on the frame motion (the primary springs and
+dampers act on the motion relative to the frame); the frame's outputs are states only, so the
+loop has no algebraic loop.
 
 Masters (communication step h):
-- jacobi: all three advance from t_n with each other's values at t_n, held over the step.
+- jacobi: all three advance from t_n with each other's values at t_n, held over the step;
+  the new frame motion is sent before the reactions are read, so those are consistent.
+- jacobi-outputs-first: Jacobi in libcosim's order: all outputs are read right after the
+  steps, before any input is set, so the reactions sent carry the old frame motion.
 - jacobi-extrapolated: Jacobi with first-order extrapolation of every input over the step:
   the wheelsets get the frame motion's rates (fmi2SetRealInputDerivatives), the frame gets the
   reactions ramped with their rates (fmi2GetRealOutputDerivatives).
@@ -35,7 +36,6 @@ from itertools import takewhile
 from pathlib import Path
 
 import numpy as np
-from scipy.linalg import expm
 
 REPO = Path(__file__).resolve().parents[1]
 REFERENCE_BINARY = REPO / "target" / "release" / "bogie-reference"
@@ -44,61 +44,17 @@ REFERENCE_BINARY = REPO / "target" / "release" / "bogie-reference"
 # explicitly to the reference so that both sides use these numbers.
 FRAME = {"mass": 2600.0, "yaw_inertia": 1400.0, "a": 1.25, "ky2": 1.5e5, "cy2": 2.0e4,
          "kx2": 1.5e5, "cx2": 0.0, "b2": 1.0}
+FRAME_FMU = REPO / "build" / "BogieFrame.fmu"
 WHEELSET_INPUTS = ["frame_y", "frame_yd", "frame_psi", "frame_psid"]
 REACTIONS = ["frame_force_y", "frame_moment_z"]
+# The frame FMU's names: inputs <side>_force_y, <side>_moment_z, outputs <side>_y, ... .
+REACTIONS_AT_FRAME = ["force_y", "moment_z"]
+MOTION = ["y", "yd", "psi", "psid"]
 
 
-class Frame:
-    """The bogie frame, state z = [y_f, yd_f, psi_f, psid_f], input
-    u = [F_front, F_rear, M_front, M_rear]."""
-
-    def __init__(self, mass, yaw_inertia, a, ky2, cy2, kx2, cx2, b2):
-        self.a = a
-        yaw_k, yaw_c = 2 * b2**2 * kx2, 2 * b2**2 * cx2
-        self.A = np.array([[0, 1, 0, 0],
-                           [-2 * ky2 / mass, -2 * cy2 / mass, 0, 0],
-                           [0, 0, 0, 1],
-                           [0, 0, -yaw_k / yaw_inertia, -yaw_c / yaw_inertia]], dtype=float)
-        self.B = np.array([[0, 0, 0, 0],
-                           [1 / mass, 1 / mass, 0, 0],
-                           [0, 0, 0, 0],
-                           [a / yaw_inertia, -a / yaw_inertia, 1 / yaw_inertia, 1 / yaw_inertia]])
-        self.z = np.zeros(4)
-        self._step = None
-
-    def discretise(self, h):
-        """Exact zero-order-hold step: z+ = Phi z + Gamma u."""
-        n, m = self.B.shape
-        block = np.zeros((n + m, n + m))
-        block[:n, :n], block[:n, n:] = self.A, self.B
-        e = expm(block * h)
-        self._step = (e[:n, :n], e[:n, n:])
-        # With a ramp u(t) = u0 + u1*(t - t_n): states [z, u0, u1], du0/dt = u1.
-        ramp = np.zeros((n + 2 * m, n + 2 * m))
-        ramp[:n, :n], ramp[:n, n:n + m], ramp[n:n + m, n + m:] = self.A, self.B, np.eye(m)
-        e = expm(ramp * h)
-        self._ramp_step = (e[:n, :n], e[:n, n:n + m], e[:n, n + m:])
-
-    def advance(self, u, u_rate=None):
-        if u_rate is None:
-            phi, gamma = self._step
-            self.z = phi @ self.z + gamma @ u
-        else:
-            phi, gamma0, gamma1 = self._ramp_step
-            self.z = phi @ self.z + gamma0 @ u + gamma1 @ u_rate
-
-    def rates(self, u):
-        """dz/dt for the reactions u."""
-        return self.A @ self.z + self.B @ u
-
-    def motion_at(self, sign, z=None):
-        """[frame_y, frame_yd, frame_psi, frame_psid] at the wheelset at sign*a."""
-        y, yd, psi, psid = self.z if z is None else z
-        return np.array([y + sign * self.a * psi, yd + sign * self.a * psid, psi, psid])
-
-
-class WheelsetSlave:
-    """One instance of the wheelset FMU through fmpy's FMU2Slave."""
+class Slave:
+    """One instance of an FMU of this workspace through fmpy's FMU2Slave, initialised with
+    `start_values` (parameters and inputs, by name)."""
 
     def __init__(self, fmu_path, name, start_values, tolerance=1e-10):
         from fmpy import extract, read_model_description
@@ -115,25 +71,20 @@ class WheelsetSlave:
         names = list(start_values)
         self.slave.setReal([self.vr[n] for n in names], [float(start_values[n]) for n in names])
         self.slave.exitInitializationMode()
-        self.inputs = [self.vr[n] for n in WHEELSET_INPUTS]
 
     def get(self, names):
         return np.array(self.slave.getReal([self.vr[n] for n in names]))
 
-    def set_frame(self, motion, rates=None):
-        self.slave.setReal(self.inputs, list(map(float, motion)))
+    def set(self, names, values, rates=None):
+        """Sets inputs, and with `rates` their slopes over the next step."""
+        refs = [self.vr[n] for n in names]
+        self.slave.setReal(refs, list(map(float, values)))
         if rates is not None:
-            self.slave.setRealInputDerivatives(self.inputs, [1] * 4, list(map(float, rates)))
+            self.slave.setRealInputDerivatives(refs, [1] * len(refs), list(map(float, rates)))
 
-    def set_track(self, value, rate):
-        """track_y, track_yd at the start of the step and their slopes over it."""
-        refs = [self.vr["track_y"], self.vr["track_yd"]]
-        self.slave.setReal(refs, list(map(float, value)))
-        self.slave.setRealInputDerivatives(refs, [1, 1], list(map(float, rate)))
-
-    def reaction_rates(self):
-        return np.array(self.slave.getRealOutputDerivatives(
-            [self.vr[n] for n in REACTIONS], [1] * len(REACTIONS)))
+    def output_rates(self, names):
+        return np.array(self.slave.getRealOutputDerivatives([self.vr[n] for n in names],
+                                                            [1] * len(names)))
 
     def step(self, t, h):
         # fmpy raises an FMICallException on any status but fmi2OK/fmi2Warning.
@@ -142,6 +93,37 @@ class WheelsetSlave:
     def free(self):
         self.slave.terminate()
         self.slave.freeInstance()
+
+
+class WheelsetSlave(Slave):
+    """One instance of the wheelset FMU."""
+
+    def set_frame(self, motion, rates=None):
+        self.set(WHEELSET_INPUTS, motion, rates)
+
+    def set_track(self, value, rate):
+        """track_y, track_yd at the start of the step and their slopes over it."""
+        self.set(["track_y", "track_yd"], value, rate)
+
+    def reactions(self):
+        return self.get(REACTIONS)
+
+    def reaction_rates(self):
+        return self.output_rates(REACTIONS)
+
+
+class FrameSlave(Slave):
+    """The bogie-frame FMU: the reactions of the wheelset at `side` ("front", "rear") in,
+    the frame motion there out."""
+
+    def set_reactions(self, side, reaction, rates=None):
+        self.set([f"{side}_{r}" for r in REACTIONS_AT_FRAME], reaction, rates)
+
+    def motion(self, side):
+        return self.get([f"{side}_{m}" for m in MOTION])
+
+    def motion_rates(self, side):
+        return self.output_rates([f"{side}_{m}" for m in MOTION])
 
 
 def track_at(track, t):
@@ -154,17 +136,17 @@ def track_at(track, t):
 
 
 def cosimulate(fmu_path, method, h, t_end, v=83.33, front_y0=0.005, rear_y0=0.0,
-               wheelset=None, frame=None, track=None):
-    """Runs the co-simulated bogie; returns {time, front.y, rear.y, frame.y, frame.psi}.
-    `track` = (time, track_y, track_yd) under the front wheelset; the rear one meets it 2a/v
-    later. The track is known in advance, so each step gets its exact chord as a ramp."""
+               wheelset=None, frame=None, track=None, frame_fmu=FRAME_FMU, tolerance=1e-10):
+    """Runs the co-simulated bogie (two wheelset FMUs, one frame FMU); returns {time,
+    front.y, rear.y, frame.y, frame.psi} at the communication points. `track` = (time,
+    track_y, track_yd) under the front wheelset; the rear one meets it 2a/v later. The track
+    is known in advance, so each step gets its exact chord as a ramp."""
     frame_params = dict(FRAME, **(frame or {}))
     common = dict(wheelset or {}, v=v)
-    front = WheelsetSlave(fmu_path, "front", dict(common, y0=front_y0))
-    rear = WheelsetSlave(fmu_path, "rear", dict(common, y0=rear_y0))
-    body = Frame(**frame_params)
-    body.discretise(h)
-    pairs = ((front, 1.0), (rear, -1.0))
+    front = WheelsetSlave(fmu_path, "front", dict(common, y0=front_y0), tolerance)
+    rear = WheelsetSlave(fmu_path, "rear", dict(common, y0=rear_y0), tolerance)
+    body = FrameSlave(str(frame_fmu), "frame", frame_params, tolerance)
+    wheelsets = {"front": front, "rear": rear}
     steps = int(round(t_end / h))
     out = {k: np.empty(steps + 1) for k in ("time", "front.y", "rear.y", "frame.y", "frame.psi")}
 
@@ -172,53 +154,65 @@ def cosimulate(fmu_path, method, h, t_end, v=83.33, front_y0=0.005, rear_y0=0.0,
         out["time"][k] = t
         out["front.y"][k] = front.get(["y"])[0]
         out["rear.y"][k] = rear.get(["y"])[0]
-        out["frame.y"][k], out["frame.psi"][k] = body.z[0], body.z[2]
+        out["frame.y"][k], out["frame.psi"][k] = body.get(["y", "psi"])
+
+    def send_motion():
+        for side, ws in wheelsets.items():
+            ws.set_frame(body.motion(side))
+
+    def send_reactions(rates=None):
+        for side, ws in wheelsets.items():
+            body.set_reactions(side, ws.reactions(), None if rates is None else rates[side])
 
     try:
-        for ws, sign in pairs:
-            ws.set_frame(body.motion_at(sign))
+        send_motion()
+        send_reactions()
         record(0, 0.0)
         for k in range(steps):
             t = k * h
-            # Reactions at t_n, consistent with the frame motion at t_n the wheelsets hold.
-            f_front, m_front = front.get(REACTIONS)
-            f_rear, m_rear = rear.get(REACTIONS)
-            u = np.array([f_front, f_rear, m_front, m_rear])
             if track is not None:
                 for ws, delay in ((front, 0.0), (rear, 2 * frame_params["a"] / v)):
                     now, then = track_at(track, t - delay), track_at(track, t + h - delay)
                     ws.set_track(now, (then - now) / h)
             if method == "jacobi":
-                for ws, _ in pairs:
-                    ws.step(t, h)
-                body.advance(u)
-                for ws, sign in pairs:
-                    ws.set_frame(body.motion_at(sign))
+                # The frame holds the reactions at t_n, consistent with the frame motion at
+                # t_n that the wheelsets hold.
+                for unit in (front, rear, body):
+                    unit.step(t, h)
+                send_motion()
+                send_reactions()
+            elif method == "jacobi-outputs-first":
+                # libcosim's order: every output is read right after the steps, before any
+                # new input is set, so the reactions carry the frame motion of t_n.
+                for unit in (front, rear, body):
+                    unit.step(t, h)
+                motion = {side: body.motion(side) for side in wheelsets}
+                send_reactions()
+                for side, ws in wheelsets.items():
+                    ws.set_frame(motion[side])
             elif method == "jacobi-extrapolated":
-                dz = body.rates(u)
-                for ws, sign in pairs:
-                    ws.set_frame(body.motion_at(sign), body.motion_at(sign, dz))
-                (df_front, dm_front), (df_rear, dm_rear) = (front.reaction_rates(),
-                                                            rear.reaction_rates())
-                u_rate = np.array([df_front, df_rear, dm_front, dm_rear])
-                for ws, _ in pairs:
-                    ws.step(t, h)
-                body.advance(u, u_rate)
-                for ws, sign in pairs:
-                    ws.set_frame(body.motion_at(sign))
+                for side, ws in wheelsets.items():
+                    ws.set_frame(body.motion(side), body.motion_rates(side))
+                send_reactions({side: ws.reaction_rates() for side, ws in wheelsets.items()})
+                for unit in (front, rear, body):
+                    unit.step(t, h)
+                send_motion()
+                send_reactions()
             elif method == "gauss-seidel":
-                before = body.z.copy()
-                body.advance(u)
-                for ws, sign in pairs:
-                    start, end = body.motion_at(sign, before), body.motion_at(sign)
-                    ws.set_frame(start, (end - start) / h)
-                    ws.step(t, h)  # ends the step with the inputs at `end`
+                # The frame first, with the reactions at t_n; the wheelsets then see its
+                # motion ramped from t_n to t_n+1 (canInterpolateInputs).
+                before = {side: body.motion(side) for side in wheelsets}
+                body.step(t, h)
+                for side, ws in wheelsets.items():
+                    ws.set_frame(before[side], (body.motion(side) - before[side]) / h)
+                    ws.step(t, h)  # ends the step with the inputs at the new motion
+                send_reactions()
             else:
                 raise ValueError(f"unknown method {method!r}")
             record(k + 1, (k + 1) * h)
     finally:
-        front.free()
-        rear.free()
+        for unit in (front, rear, body):
+            unit.free()
     return out
 
 
@@ -250,13 +244,14 @@ def coupling_error(cosim, ref, a=FRAME["a"]):
     return worst
 
 
-METHODS = ("jacobi", "jacobi-extrapolated", "gauss-seidel")
+METHODS = ("jacobi", "jacobi-outputs-first", "jacobi-extrapolated", "gauss-seidel")
 STEPS = [1e-4, 2e-4, 5e-4, 1e-3, 2e-3, 5e-3, 1e-2]
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--fmu", default=str(REPO / "build" / "WheelsetHunting.fmu"))
+    parser.add_argument("--frame-fmu", default=str(FRAME_FMU))
     parser.add_argument("--v", type=float, default=30.0,
                         help="m/s; the default frame has no yaw damper: linear critical speed 31.5 m/s")
     parser.add_argument("--t-end", type=float, default=2.0)
@@ -270,7 +265,9 @@ def main():
     for h in STEPS:
         for method in METHODS:
             try:
-                error = coupling_error(cosimulate(args.fmu, method, h, args.t_end, v=args.v), ref)
+                run = cosimulate(args.fmu, method, h, args.t_end, v=args.v,
+                                 frame_fmu=args.frame_fmu)
+                error = coupling_error(run, ref)
             except Exception as failure:  # noqa: BLE001 - a diverging master is a result too
                 error = float("inf")
                 print(f"  {method} at h = {h}: {failure}")

@@ -25,7 +25,7 @@ variable names (no prefix), as libcosim reads them.
 Masters (both Jacobi with inputs held over the step, both unlike bogie_cosim's "jacobi" in
 one point: they read the outputs right after the steps, before the new inputs are set, so the
 reactions that the frame gets (direct feedthrough of frame_y, ...) carry the frame motion of
-the start of the step; jacobi_like_libcosim is bogie_cosim's master in that order):
+the start of the step; bogie_cosim's "jacobi-outputs-first" is its master in that order):
 - run_libcosim: libcosim (libcosimpy) loads the .ssp itself (fixed-step algorithm).
 - run_fmpy_ssp: fmpy.ssp.simulation.simulate_ssp. It ignores the SSD's parameter bindings
   (read here and passed as its `parameter_set`) and starts every connector at 0, so the frame
@@ -358,54 +358,6 @@ def run_fmpy_ssp(ssp_path, t_end=2.0, step=1e-3, signals=SIGNALS):
     return out
 
 
-def jacobi_like_libcosim(wheelset_fmu, h, t_end, v=30.0, front_y0=0.005, rear_y0=0.0,
-                         wheelset=None, frame=None, tolerance=1e-8):
-    """bogie_cosim's Jacobi master (fmpy FMU2Slave wheelsets, numpy frame advanced exactly)
-    with libcosim's order of the transfers: the outputs are read right after the steps,
-    *before* the new inputs are set, so the reactions (direct feedthrough of frame_y, ...)
-    handed to the frame carry the frame motion of the start of the step; bogie_cosim's
-    "jacobi" reads them after setting the new motion. tolerance: libcosim calls
-    fmi2SetupExperiment without one, so the FMU's default (1e-8) applies there."""
-    import bogie_cosim as bc
-
-    frame_params = dict(FRAME, **(frame or {}))
-    common = dict(wheelset or {}, v=v)
-    front = bc.WheelsetSlave(str(wheelset_fmu), "front", dict(common, y0=front_y0), tolerance)
-    rear = bc.WheelsetSlave(str(wheelset_fmu), "rear", dict(common, y0=rear_y0), tolerance)
-    body = bc.Frame(**frame_params)
-    body.discretise(h)
-    pairs = ((front, 1.0), (rear, -1.0))
-    steps = int(round(t_end / h))
-    out = {k: np.empty(steps + 1) for k in ("time", *SIGNALS)}
-
-    def reactions():
-        (f_front, m_front), (f_rear, m_rear) = front.get(REACTIONS), rear.get(REACTIONS)
-        return np.array([f_front, f_rear, m_front, m_rear])
-
-    def record(k):
-        out["time"][k] = k * h
-        out["front.y"][k], out["rear.y"][k] = front.get(["y"])[0], rear.get(["y"])[0]
-        out["frame.y"][k], out["frame.psi"][k] = body.z[0], body.z[2]
-
-    try:
-        for ws, sign in pairs:
-            ws.set_frame(body.motion_at(sign))
-        u = reactions()
-        record(0)
-        for k in range(steps):
-            for ws, _ in pairs:
-                ws.step(k * h, h)
-            body.advance(u)
-            u = reactions()  # before the new frame motion reaches the wheelsets
-            for ws, sign in pairs:
-                ws.set_frame(body.motion_at(sign))
-            record(k + 1)
-    finally:
-        front.free()
-        rear.free()
-    return out
-
-
 def relative_difference(a, b, names=tuple(SIGNALS)):
     """Largest |a - b| over the peak of |b|, over the signals (each its own scale), at the
     common time points."""
@@ -414,32 +366,55 @@ def relative_difference(a, b, names=tuple(SIGNALS)):
     return max(np.abs(a[k][-n:] - b[k][-n:]).max() / np.abs(b[k]).max() for k in names)
 
 
-def compare(ssp_path, t_end=2.0, steps=(1e-3, 1e-4), v=30.0, fmpy_ssp=True, fmpy_master=True,
-            wheelset_fmu=DEFAULT_WHEELSET, frame_fmu=DEFAULT_FRAME):
-    """Coupling errors (bogie_cosim.coupling_error) of the SSP runs against the monolithic
-    reference, and the largest difference from bogie_cosim's own Jacobi master at the same
-    step: {h: {column: error or difference}}."""
+def compare(ssp_path, t_end=2.0, steps=None, v=30.0, wheelset_fmu=DEFAULT_WHEELSET,
+            frame_fmu=DEFAULT_FRAME):
+    """Coupling errors (bogie_cosim.coupling_error) against the monolithic reference of
+    libcosim and fmpy.ssp running the .ssp and of every fmpy master of bogie_cosim.py with the
+    same FMUs, and the difference between libcosim and the fmpy master in libcosim's order:
+    {h: {column: error or difference}}. All at the FMUs' default tolerance 1e-8, the one
+    libcosim runs them at. A run that fails (diverges) counts as inf."""
     import bogie_cosim as bc
 
+    steps = bc.STEPS if steps is None else steps
     ref = bc.reference(t_end, min(1e-4, *steps), v=v)
+
+    def error(run):
+        try:
+            return bc.coupling_error(run(), ref)
+        except Exception:  # noqa: BLE001 - a diverging master is a result too
+            return float("inf")
+
     table = {}
     for h in steps:
         write_ssp(ssp_path, wheelset_fmu, frame_fmu, step=h, t_end=t_end, v=v)
         row = table.setdefault(h, {})
-        lib = run_libcosim(ssp_path, t_end, h)
-        row["libcosim"] = bc.coupling_error(lib, ref)
-        if fmpy_ssp:
-            by_fmpy = run_fmpy_ssp(ssp_path, t_end, h)
-            row["fmpy.ssp"] = bc.coupling_error(by_fmpy, ref)
-            row["fmpy.ssp vs libcosim"] = relative_difference(by_fmpy, lib)
-        if fmpy_master:
-            own = bc.cosimulate(str(wheelset_fmu), "jacobi", h, t_end, v=v)
-            row["bogie_cosim jacobi"] = bc.coupling_error(own, ref)
-            row["libcosim vs bogie_cosim jacobi"] = relative_difference(lib, own)
-            like = jacobi_like_libcosim(wheelset_fmu, h, t_end, v=v)
-            row["jacobi_like_libcosim"] = bc.coupling_error(like, ref)
-            row["libcosim vs jacobi_like_libcosim"] = relative_difference(lib, like)
+        runs = {"libcosim": lambda: run_libcosim(ssp_path, t_end, h),
+                "fmpy.ssp": lambda: run_fmpy_ssp(ssp_path, t_end, h)}
+        for method in bc.METHODS:
+            runs[f"fmpy {method}"] = (lambda m=method: bc.cosimulate(
+                str(wheelset_fmu), m, h, t_end, v=v, frame_fmu=frame_fmu, tolerance=1e-8))
+        results = {}
+        for name, run in runs.items():
+            def keep(run=run, name=name):
+                results[name] = run()
+                return results[name]
+            row[name] = error(keep)
+        if "libcosim" in results and "fmpy jacobi-outputs-first" in results:
+            row["libcosim vs fmpy jacobi-outputs-first"] = relative_difference(
+                results["libcosim"], results["fmpy jacobi-outputs-first"])
+        else:
+            row["libcosim vs fmpy jacobi-outputs-first"] = float("nan")
     return table
+
+
+def largest_step_under(table, column, limit=0.01):
+    """The largest step such that it and every smaller tested step stay under `limit`."""
+    best = None
+    for h in sorted(table):
+        if not table[h][column] < limit:
+            break
+        best = h
+    return best
 
 
 def main(argv=None):
@@ -456,8 +431,9 @@ def main(argv=None):
     parser.add_argument("--ssv", choices=("inline", "files"), default="inline")
     parser.add_argument("--validate", action="store_true")
     parser.add_argument("--compare", action="store_true",
-                        help="run at h = 1e-3 and 1e-4 s with libcosim and fmpy.ssp, "
-                             "errors vs target/release/bogie-reference")
+                        help="run at h = 1e-4 .. 1e-2 s with libcosim, fmpy.ssp and the fmpy "
+                             "masters of bogie_cosim.py, errors vs "
+                             "target/release/bogie-reference")
     args = parser.parse_args(argv)
     path = write_ssp(args.out, args.wheelset_fmu, None if args.no_frame else args.frame_fmu,
                      v=args.v, front_y0=args.front_y0, step=args.step, t_end=args.t_end,
@@ -473,6 +449,9 @@ def main(argv=None):
         print("|---" * (len(cols) + 1) + "|")
         for h, row in table.items():
             print(f"| {h:g} | " + " | ".join(f"{row[c]:.2e}" for c in cols) + " |")
+        for column in cols[:-1]:
+            print(f"largest step with error < 1%, {column}: "
+                  f"{largest_step_under(table, column) or 'none'}")
         write_ssp(args.out, args.wheelset_fmu, args.frame_fmu, v=args.v,
                   front_y0=args.front_y0, step=args.step, t_end=args.t_end, ssv=args.ssv)
 

@@ -1,5 +1,6 @@
-"""Shared fixtures: the built .fmu (scripts/build_fmu.sh makes it before pytest runs)."""
+"""Shared fixtures: the built .fmu files (scripts/build_fmu.sh makes them before pytest runs)."""
 
+import os
 import sys
 import zipfile
 from pathlib import Path
@@ -31,3 +32,11 @@ def description(fmu_path):
     from fmpy import read_model_description
 
     return read_model_description(fmu_path)
+
+
+@pytest.fixture(scope="session")
+def frame_fmu():
+    """The bogie-frame FMU; BOGIE_FRAME_FMU points the bogie tests at another one."""
+    path = Path(os.environ.get("BOGIE_FRAME_FMU", REPO / "build" / "BogieFrame.fmu"))
+    assert path.exists(), f"{path} is missing: run scripts/build_fmu.sh first"
+    return path

@@ -2,9 +2,7 @@
 FMU (build/BogieFrame.fmu) in one .ssp, checked against the SSP 1.0 schema and run by libcosim
 and fmpy, against the monolithic Rust reference (target/release/bogie-reference)."""
 
-import os
 import zipfile
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -14,13 +12,6 @@ import bogie_ssp as bs
 
 T_END = 2.0
 V = 30.0
-FRAME_FMU = Path(os.environ.get("BOGIE_FRAME_FMU", bs.DEFAULT_FRAME))
-
-
-@pytest.fixture(scope="module")
-def frame_fmu():
-    assert FRAME_FMU.exists(), f"{FRAME_FMU} is missing: run scripts/build_fmu.sh first"
-    return FRAME_FMU
 
 
 @pytest.fixture(scope="module")
@@ -104,15 +95,17 @@ def test_libcosim_agrees_with_the_reference(libcosim_runs, reference):
 
 
 @pytest.mark.parametrize("h", [1e-3, 1e-4])
-def test_libcosim_is_the_fmpy_jacobi_master_with_its_transfer_order(libcosim_runs, fmu_path,
-                                                                    h):
-    """At the same step, libcosim and the fmpy Jacobi master of bogie_cosim.py with the
-    transfers in libcosim's order (outputs read right after the steps, before the new inputs
-    are set) agree to the integrators' accuracy; with bogie_cosim's own order (reactions read
-    after the new frame motion is set) they differ by a first-order term."""
-    like = bs.jacobi_like_libcosim(fmu_path, h, T_END, v=V)
-    assert bs.relative_difference(libcosim_runs[h], like) < 1e-6
-    own = bc.cosimulate(fmu_path, "jacobi", h, T_END, v=V)
+def test_libcosim_and_the_fmpy_master_agree_at_the_same_step(libcosim_runs, fmu_path,
+                                                             frame_fmu, h):
+    """At the same step, libcosim and the fmpy master of bogie_cosim.py with the same FMUs
+    and the transfers in libcosim's order (outputs read right after the steps, before the new
+    inputs are set) agree to the integrators' accuracy; with the reactions read after the new
+    frame motion is set ("jacobi") they differ by a first-order term."""
+    same_order = bc.cosimulate(fmu_path, "jacobi-outputs-first", h, T_END, v=V,
+                               frame_fmu=frame_fmu, tolerance=1e-8)
+    assert bs.relative_difference(libcosim_runs[h], same_order) < 1e-6
+    own = bc.cosimulate(fmu_path, "jacobi", h, T_END, v=V, frame_fmu=frame_fmu,
+                        tolerance=1e-8)
     assert bs.relative_difference(libcosim_runs[h], own) < 150 * h
 
 
