@@ -2,6 +2,8 @@
 //! derivatives against central finite differences, the input extrapolation against a
 //! finely stepped reference, and the output derivatives against differences in time.
 
+/// The model under test (see `common`).
+type Model = wheelset_hunting::fmi2::wheelset::Values;
 mod common;
 
 use common::exports::*;

@@ -1,6 +1,8 @@
 //! The C entry points as a master sees them: the state machine, argument checks, atomic
 //! setters, error reporting through the logger and independent instances.
 
+/// The model under test (see `common`).
+type Model = wheelset_hunting::fmi2::wheelset::Values;
 mod common;
 
 use std::ffi::CString;

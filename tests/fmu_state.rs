@@ -1,6 +1,8 @@
 //! FMU states: restoring gives bit-identical reruns, serialized bytes restore identically,
 //! and damaged or foreign bytes are rejected with a message.
 
+/// The model under test (see `common`).
+type Model = wheelset_hunting::fmi2::wheelset::Values;
 mod common;
 
 use common::exports::*;

@@ -3,26 +3,22 @@
 //! balance, and the refusals every FMU of this workspace owes a master. The FMI layer itself
 //! (state machine, FMU states, fuzzing) is shared with the wheelset and tested there.
 
-#[path = "common/log.rs"]
-mod log;
+/// The model under test (see `common`).
+type Model = wheelset_hunting::fmi2::frame::Values;
+mod common;
+mod state_tables;
 
 use std::ffi::{c_char, CString};
 use std::sync::Mutex;
 
-use log::{recording_callbacks, Log};
+use common::exports::*;
+use common::{recording_callbacks, vr, Fmu, Log};
 use wheelset_hunting::fmi2::fmu_state::serialize;
 use wheelset_hunting::fmi2::instance::{Kind, Simulation};
 use wheelset_hunting::fmi2::model_description::guid;
 use wheelset_hunting::fmi2::types::fmi2Status::*;
 use wheelset_hunting::fmi2::types::*;
-use wheelset_hunting::fmi2::{frame, wheelset};
-
-mod exports {
-    #![allow(non_snake_case, dead_code)]
-    type Model = wheelset_hunting::fmi2::frame::Values;
-    include!("../src/fmi2/exports.rs");
-}
-use exports::*;
+use wheelset_hunting::fmi2::wheelset;
 
 // The defaults of the frame (README, "bogie"), restated here: the closed forms use these.
 const MASS: f64 = 2600.0;
@@ -35,87 +31,12 @@ const B2: f64 = 1.0;
 /// A yaw damper, so that the yaw mode decays too.
 const CX2: f64 = 1.0e4;
 
-fn vr(name: &str) -> u32 {
-    frame::by_name(name)
-        .unwrap_or_else(|| panic!("no variable {name}"))
-        .vr
-}
-
-struct Frame {
-    c: fmi2Component,
-    log: Box<Log>,
-}
-
-impl Frame {
-    fn instantiate(kind: fmi2Type) -> Frame {
-        let log: Box<Log> = Box::new(Mutex::new(Vec::new()));
-        let callbacks = recording_callbacks(&log);
-        let name = CString::new("frame").unwrap();
-        let guid = CString::new(guid::<frame::Values>()).unwrap();
-        let c = unsafe {
-            fmi2Instantiate(
-                name.as_ptr(),
-                kind,
-                guid.as_ptr(),
-                std::ptr::null(),
-                &callbacks,
-                fmi2False,
-                fmi2False,
-            )
-        };
-        assert!(!c.is_null(), "{:?}", log.lock().unwrap());
-        Frame { c, log }
-    }
-
-    /// A Co-Simulation instance with the yaw damper on, initialized with `values`.
-    fn started(values: &[(&str, f64)]) -> Frame {
-        let f = Frame::instantiate(fmi2CoSimulation);
-        unsafe {
-            assert_eq!(
-                fmi2SetupExperiment(f.c, fmi2True, 1e-10, 0.0, fmi2False, 0.0),
-                fmi2OK
-            );
-            assert_eq!(f.set("cx2", CX2), fmi2OK);
-            for (name, value) in values {
-                assert_eq!(f.set(name, *value), fmi2OK, "{name}");
-            }
-            assert_eq!(fmi2EnterInitializationMode(f.c), fmi2OK);
-            assert_eq!(fmi2ExitInitializationMode(f.c), fmi2OK);
-        }
-        f
-    }
-
-    fn set(&self, name: &str, value: f64) -> fmi2Status {
-        unsafe { fmi2SetReal(self.c, &vr(name), 1, &value) }
-    }
-
-    fn get(&self, name: &str) -> f64 {
-        let mut value = f64::NAN;
-        assert_eq!(
-            unsafe { fmi2GetReal(self.c, &vr(name), 1, &mut value) },
-            fmi2OK
-        );
-        value
-    }
-
-    fn step(&self, t: f64, h: f64) -> fmi2Status {
-        unsafe { fmi2DoStep(self.c, t, h, fmi2True) }
-    }
-
-    fn last_message(&self) -> String {
-        self.log
-            .lock()
-            .unwrap()
-            .last()
-            .map(|m| m.2.clone())
-            .unwrap_or_default()
-    }
-}
-
-impl Drop for Frame {
-    fn drop(&mut self) {
-        unsafe { fmi2FreeInstance(self.c) }
-    }
+/// A Co-Simulation instance at tolerance 1e-10 with the yaw damper on, initialized with
+/// `values`.
+fn started(values: &[(&str, f64)]) -> Fmu {
+    let mut all = vec![("cx2", CX2)];
+    all.extend_from_slice(values);
+    Fmu::started(1e-10, 100.0, &all)
 }
 
 /// Response from rest of `m*x'' + c*x' + k*x = f0 + rate*t` (underdamped), the textbook
@@ -151,7 +72,7 @@ fn yaw(moment: f64, rate: f64, t: f64) -> (f64, f64) {
 #[test]
 fn constant_reactions_give_the_closed_form_response() {
     let (ff, mf, fr, mr) = (1500.0, 400.0, -600.0, 250.0);
-    let f = Frame::started(&[
+    let f = started(&[
         ("front_force_y", ff),
         ("front_moment_z", mf),
         ("rear_force_y", fr),
@@ -189,7 +110,7 @@ fn constant_reactions_give_the_closed_form_response() {
 fn ramped_reactions_follow_the_closed_form_response() {
     // fmi2SetRealInputDerivatives before each step: F_front = 2000 N/s * t.
     let rate = 2000.0;
-    let f = Frame::started(&[]);
+    let f = started(&[]);
     let h = 5e-3;
     let mut worst: f64 = 0.0;
     for i in 0..400 {
@@ -213,7 +134,7 @@ fn ramped_reactions_follow_the_closed_form_response() {
 #[test]
 fn the_work_of_the_reactions_is_stored_or_dissipated() {
     let (ff, mf, fr, mr) = (1200.0, -300.0, 900.0, 100.0);
-    let f = Frame::started(&[
+    let f = started(&[
         ("front_force_y", ff),
         ("front_moment_z", mf),
         ("rear_force_y", fr),
@@ -241,7 +162,7 @@ fn the_work_of_the_reactions_is_stored_or_dissipated() {
 
 #[test]
 fn model_exchange_gives_the_equations_and_the_jacobian() {
-    let f = Frame::instantiate(fmi2ModelExchange);
+    let f = Fmu::instantiate_as(fmi2ModelExchange, false);
     unsafe {
         assert_eq!(
             fmi2SetupExperiment(f.c, fmi2False, 0.0, 0.0, fmi2False, 0.0),
@@ -304,7 +225,7 @@ fn model_exchange_gives_the_equations_and_the_jacobian() {
 
 #[test]
 fn bad_calls_are_refused_with_a_message_and_leave_the_instance_usable() {
-    let f = Frame::instantiate(fmi2CoSimulation);
+    let f = Fmu::instantiate_as(fmi2CoSimulation, false);
     assert_eq!(f.step(0.0, 1e-3), fmi2Error);
     assert!(f.last_message().contains("illegal call sequence"));
     for (name, value, expected) in [
@@ -361,7 +282,7 @@ fn bad_calls_are_refused_with_a_message_and_leave_the_instance_usable() {
 
 #[test]
 fn fmu_states_repeat_the_run_and_states_of_the_wheelset_are_refused() {
-    let f = Frame::started(&[("front_force_y", 800.0), ("rear_moment_z", -90.0)]);
+    let f = started(&[("front_force_y", 800.0), ("rear_moment_z", -90.0)]);
     let h = 1e-3;
     for i in 0..300 {
         assert_eq!(f.step(i as f64 * h, h), fmi2OK);
@@ -378,7 +299,7 @@ fn fmu_states_repeat_the_run_and_states_of_the_wheelset_are_refused() {
         );
         bytes
     };
-    let run = |f: &Frame| -> Vec<f64> {
+    let run = |f: &Fmu| -> Vec<f64> {
         (300..600)
             .map(|i| {
                 assert_eq!(f.step(i as f64 * h, h), fmi2OK);
@@ -392,7 +313,7 @@ fn fmu_states_repeat_the_run_and_states_of_the_wheelset_are_refused() {
     }
     assert_eq!(run(&f), first, "restored in place");
 
-    let other = Frame::instantiate(fmi2CoSimulation);
+    let other = Fmu::instantiate_as(fmi2CoSimulation, false);
     let mut restored: fmi2FMUstate = std::ptr::null_mut();
     unsafe {
         let status = fmi2DeSerializeFMUstate(
@@ -432,4 +353,9 @@ fn fmu_states_repeat_the_run_and_states_of_the_wheelset_are_refused() {
         assert_eq!(fmi2FreeFMUstate(f.c, &mut state), fmi2OK);
         assert_eq!(fmi2FreeFMUstate(other.c, &mut restored), fmi2OK);
     }
+}
+
+#[test]
+fn every_function_in_every_state_returns_what_the_standard_demands() {
+    state_tables::every_function_in_every_state_returns_what_the_standard_demands();
 }

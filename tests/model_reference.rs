@@ -2,6 +2,8 @@
 //! solution of the linear cases (matrix exponential), the Routh-Hurwitz stability boundary,
 //! the convergence of the limit cycle in the tolerance, and the energy balance.
 
+/// The model under test (see `common`).
+type Model = wheelset_hunting::fmi2::wheelset::Values;
 mod common;
 
 use common::Fmu;

@@ -1,5 +1,7 @@
 //! A small safe master over the exported C functions, for the Rust tests: it calls the FMU
 //! exactly as a C master would (through the `extern "C"` entry points) and keeps the log.
+//! The model is the `Model` type of the test crate that declares `mod common`: its entry
+//! points are compiled into that test binary from the same source as its shared library.
 #![allow(dead_code)]
 
 use std::ffi::{c_char, CString};
@@ -8,22 +10,23 @@ use std::sync::Mutex;
 mod log;
 pub use log::{recording_callbacks, Log};
 
-use wheelset_hunting::fmi2::model_description;
+use wheelset_hunting::fmi2::model::FmuModel;
 use wheelset_hunting::fmi2::types::*;
-use wheelset_hunting::fmi2::wheelset::{by_name, Values};
+use wheelset_hunting::fmi2::{model_description, variables};
 
-/// The exported functions of the wheelset FMU (the same source as its shared library),
-/// compiled into this test binary.
+use crate::Model;
+
+/// The exported functions of the model's FMU.
 pub mod exports {
     #![allow(non_snake_case, dead_code)]
-    type Model = wheelset_hunting::fmi2::wheelset::Values;
+    type Model = crate::Model;
     include!("../../src/fmi2/exports.rs");
 }
 use exports::*;
 
-/// The wheelset FMU's GUID.
+/// The model's GUID.
 pub fn guid() -> &'static str {
-    model_description::guid::<Values>()
+    model_description::guid::<Model>()
 }
 
 pub struct Fmu {
@@ -32,7 +35,7 @@ pub struct Fmu {
 }
 
 pub fn vr(name: &str) -> u32 {
-    by_name(name)
+    variables::by_name::<Model>(name)
         .unwrap_or_else(|| panic!("no variable {name}"))
         .vr
 }
@@ -47,7 +50,7 @@ impl Fmu {
     pub fn instantiate_as(kind: fmi2Type, logging_on: bool) -> Fmu {
         let log: Box<Log> = Box::new(Mutex::new(Vec::new()));
         let callbacks = recording_callbacks(&log);
-        let name = CString::new("wheelset").unwrap();
+        let name = CString::new(Model::INFO.identifier).unwrap();
         let guid = CString::new(guid()).unwrap();
         let c = unsafe {
             fmi2Instantiate(

@@ -1,0 +1,503 @@
+//! Every exported function in every state of both FMI 2.0 state machines, on a fresh
+//! instance each time, against the state tables of the standard (Co-Simulation section
+//! 4.2.4, Model Exchange section 3.2.3), written out here independently of the FMU's code.
+//! Generic over the test crate's `Model`: `tests/state_machine.rs` runs it on the wheelset,
+//! `tests/frame_fmu.rs` on the bogie frame.
+
+use std::ffi::c_char;
+
+use wheelset_hunting::fmi2::fmu_state::serialize;
+use wheelset_hunting::fmi2::instance::{Kind, Simulation, State};
+use wheelset_hunting::fmi2::model::FmuModel;
+use wheelset_hunting::fmi2::types::fmi2Status::*;
+use wheelset_hunting::fmi2::types::*;
+use wheelset_hunting::fmi2::variables::{inputs, Causality};
+
+use crate::common::exports::*;
+use crate::common::Fmu;
+use crate::Model;
+
+/// Value reference of the model's first input.
+fn an_input() -> u32 {
+    inputs::<Model>().next().expect("the model has inputs").vr
+}
+
+/// Value reference of the model's first output.
+fn an_output() -> u32 {
+    Model::variables()
+        .iter()
+        .find(|v| v.causality == Causality::Output)
+        .expect("the model has outputs")
+        .vr
+}
+
+fn state_count() -> usize {
+    Model::nominals().len()
+}
+
+/// The states, by the codes the table below uses.
+const CS_STATES: [&str; 6] = ["I", "Init", "C", "F", "T", "E"];
+const ME_STATES: [&str; 6] = ["I", "Init", "Ev", "Cont", "T", "E"];
+
+/// Brings a fresh instance of `kind` into the state `code`.
+fn instance_in(kind: fmi2Type, code: &str) -> Fmu {
+    let fmu = Fmu::instantiate_as(kind, false);
+    let init = |fmu: &Fmu| unsafe {
+        assert_eq!(fmi2SetupExperiment(fmu.c, 1, 1e-8, 0.0, 0, 0.0), fmi2OK);
+        assert_eq!(fmi2EnterInitializationMode(fmu.c), fmi2OK);
+    };
+    let stepping = |fmu: &Fmu| unsafe {
+        init(fmu);
+        assert_eq!(fmi2ExitInitializationMode(fmu.c), fmi2OK);
+    };
+    // States reached only through a failure are restored from a state made for them, as a
+    // master restores one with fmi2SetFMUstate.
+    let restored = |fmu: &Fmu, state: State| {
+        let mut sim = Simulation::<Model>::new(if kind == fmi2CoSimulation {
+            Kind::CoSimulation
+        } else {
+            Kind::ModelExchange
+        });
+        sim.state = state;
+        let (status, object) = fmu.deserialize(&serialize(&sim));
+        assert_eq!(status, fmi2OK);
+        let mut object = object;
+        unsafe {
+            assert_eq!(fmi2SetFMUstate(fmu.c, object), fmi2OK);
+            assert_eq!(fmi2FreeFMUstate(fmu.c, &mut object), fmi2OK);
+        }
+    };
+    unsafe {
+        match code {
+            "I" => {}
+            "Init" => init(&fmu),
+            "C" | "Ev" => stepping(&fmu),
+            "Cont" => {
+                stepping(&fmu);
+                assert_eq!(fmi2EnterContinuousTimeMode(fmu.c), fmi2OK);
+            }
+            "F" => restored(&fmu, State::StepFailed),
+            "T" => {
+                stepping(&fmu);
+                assert_eq!(fmi2Terminate(fmu.c), fmi2OK);
+            }
+            // (How a real error gets there: tests/fmi_api.rs.)
+            "E" => restored(&fmu, State::Error),
+            other => panic!("no state {other}"),
+        }
+    }
+    fmu
+}
+
+/// A state object and its bytes from a separate instance of the same kind.
+fn foreign_state(kind: fmi2Type) -> (Fmu, fmi2FMUstate, Vec<u8>) {
+    let donor = Fmu::instantiate_as(kind, false);
+    let state = donor.get_state();
+    let bytes = donor.serialize(state);
+    (donor, state, bytes)
+}
+
+type Call = fn(&Fmu, fmi2Type) -> fmi2Status;
+
+/// (function, states where the standard allows it for CS, for ME, the call with valid
+/// arguments, the status when allowed).
+fn table() -> Vec<(&'static str, &'static str, &'static str, Call, fmi2Status)> {
+    const ALL_CS: &str = "I Init C F T E";
+    const ALL_ME: &str = "I Init Ev Cont T E";
+    vec![
+        (
+            "fmi2SetDebugLogging",
+            ALL_CS,
+            ALL_ME,
+            |f, _| unsafe { fmi2SetDebugLogging(f.c, 1, 0, std::ptr::null()) },
+            fmi2OK,
+        ),
+        (
+            "fmi2SetupExperiment",
+            "I",
+            "I",
+            |f, _| unsafe { fmi2SetupExperiment(f.c, 0, 0.0, 0.0, 0, 0.0) },
+            fmi2OK,
+        ),
+        (
+            "fmi2EnterInitializationMode",
+            "I",
+            "I",
+            |f, _| unsafe { fmi2EnterInitializationMode(f.c) },
+            fmi2OK,
+        ),
+        (
+            "fmi2ExitInitializationMode",
+            "Init",
+            "Init",
+            |f, _| unsafe { fmi2ExitInitializationMode(f.c) },
+            fmi2OK,
+        ),
+        (
+            "fmi2Terminate",
+            "C F",
+            "Ev Cont",
+            |f, _| unsafe { fmi2Terminate(f.c) },
+            fmi2OK,
+        ),
+        (
+            "fmi2Reset",
+            ALL_CS,
+            ALL_ME,
+            |f, _| unsafe { fmi2Reset(f.c) },
+            fmi2OK,
+        ),
+        (
+            "fmi2GetReal",
+            "Init C F T E",
+            "Init Ev Cont T E",
+            |f, _| unsafe {
+                let mut x = 0.0;
+                fmi2GetReal(f.c, &an_output(), 1, &mut x)
+            },
+            fmi2OK,
+        ),
+        (
+            "fmi2SetReal",
+            "I Init C",
+            "I Init Ev Cont",
+            |f, _| unsafe { fmi2SetReal(f.c, &an_input(), 1, &80.0) },
+            fmi2OK,
+        ),
+        (
+            "fmi2GetInteger",
+            "Init C F T E",
+            "Init Ev Cont T E",
+            |f, _| unsafe { fmi2GetInteger(f.c, std::ptr::null(), 0, std::ptr::null_mut()) },
+            fmi2OK,
+        ),
+        (
+            "fmi2SetBoolean",
+            "I Init C",
+            "I Init Ev Cont",
+            |f, _| unsafe { fmi2SetBoolean(f.c, std::ptr::null(), 0, std::ptr::null()) },
+            fmi2OK,
+        ),
+        (
+            "fmi2GetFMUstate",
+            ALL_CS,
+            ALL_ME,
+            |f, _| unsafe {
+                let mut s: fmi2FMUstate = std::ptr::null_mut();
+                let status = fmi2GetFMUstate(f.c, &mut s);
+                if !s.is_null() {
+                    fmi2FreeFMUstate(f.c, &mut s);
+                }
+                status
+            },
+            fmi2OK,
+        ),
+        (
+            "fmi2SetFMUstate",
+            ALL_CS,
+            ALL_ME,
+            |f, kind| unsafe {
+                let (donor, mut s, _) = foreign_state(kind);
+                let status = fmi2SetFMUstate(f.c, s);
+                fmi2FreeFMUstate(donor.c, &mut s);
+                status
+            },
+            fmi2OK,
+        ),
+        (
+            "fmi2FreeFMUstate",
+            ALL_CS,
+            ALL_ME,
+            |f, kind| unsafe {
+                let (donor, mut s, _) = foreign_state(kind);
+                let status = fmi2FreeFMUstate(f.c, &mut s);
+                if !s.is_null() {
+                    fmi2FreeFMUstate(donor.c, &mut s);
+                }
+                status
+            },
+            fmi2OK,
+        ),
+        (
+            "fmi2SerializedFMUstateSize",
+            ALL_CS,
+            ALL_ME,
+            |f, kind| unsafe {
+                let (donor, mut s, _) = foreign_state(kind);
+                let mut size = 0;
+                let status = fmi2SerializedFMUstateSize(f.c, s, &mut size);
+                fmi2FreeFMUstate(donor.c, &mut s);
+                status
+            },
+            fmi2OK,
+        ),
+        (
+            "fmi2SerializeFMUstate",
+            ALL_CS,
+            ALL_ME,
+            |f, kind| unsafe {
+                let (donor, mut s, bytes) = foreign_state(kind);
+                let mut buffer = vec![0 as c_char; bytes.len()];
+                let status = fmi2SerializeFMUstate(f.c, s, buffer.as_mut_ptr(), buffer.len());
+                fmi2FreeFMUstate(donor.c, &mut s);
+                status
+            },
+            fmi2OK,
+        ),
+        (
+            "fmi2DeSerializeFMUstate",
+            ALL_CS,
+            ALL_ME,
+            |f, kind| unsafe {
+                let (donor, mut s, bytes) = foreign_state(kind);
+                let mut made: fmi2FMUstate = std::ptr::null_mut();
+                let status = fmi2DeSerializeFMUstate(
+                    f.c,
+                    bytes.as_ptr() as *const c_char,
+                    bytes.len(),
+                    &mut made,
+                );
+                if !made.is_null() {
+                    fmi2FreeFMUstate(donor.c, &mut made);
+                }
+                fmi2FreeFMUstate(donor.c, &mut s);
+                status
+            },
+            fmi2OK,
+        ),
+        (
+            "fmi2GetDirectionalDerivative",
+            "Init C F T E",
+            "Init Ev Cont T E",
+            |f, _| unsafe {
+                let mut dv = 0.0;
+                fmi2GetDirectionalDerivative(f.c, &an_output(), 1, &an_input(), 1, &1.0, &mut dv)
+            },
+            fmi2OK,
+        ),
+        (
+            "fmi2SetRealInputDerivatives",
+            "I Init C",
+            "",
+            |f, _| unsafe { fmi2SetRealInputDerivatives(f.c, &an_input(), 1, &1, &0.5) },
+            fmi2OK,
+        ),
+        (
+            "fmi2GetRealOutputDerivatives",
+            "C F T E",
+            "",
+            |f, _| unsafe {
+                let mut d = 0.0;
+                fmi2GetRealOutputDerivatives(f.c, &an_output(), 1, &1, &mut d)
+            },
+            fmi2OK,
+        ),
+        (
+            "fmi2DoStep",
+            "C",
+            "",
+            |f, _| unsafe { fmi2DoStep(f.c, 0.0, 1e-3, 1) },
+            fmi2OK,
+        ),
+        (
+            "fmi2CancelStep",
+            "",
+            "",
+            |f, _| unsafe { fmi2CancelStep(f.c) },
+            fmi2OK,
+        ),
+        (
+            "fmi2GetStatus",
+            "C F T",
+            "",
+            |f, _| unsafe {
+                let mut s = fmi2Fatal;
+                fmi2GetStatus(f.c, fmi2DoStepStatus, &mut s)
+            },
+            fmi2OK,
+        ),
+        (
+            "fmi2GetRealStatus",
+            "C F T",
+            "",
+            |f, _| unsafe {
+                let mut t = 0.0;
+                fmi2GetRealStatus(f.c, fmi2LastSuccessfulTime, &mut t)
+            },
+            fmi2OK,
+        ),
+        (
+            "fmi2GetIntegerStatus",
+            "C F T",
+            "",
+            |f, _| unsafe {
+                let mut i = 0;
+                fmi2GetIntegerStatus(f.c, fmi2DoStepStatus, &mut i)
+            },
+            fmi2Discard,
+        ),
+        (
+            "fmi2GetBooleanStatus",
+            "C F T",
+            "",
+            |f, _| unsafe {
+                let mut b = 0;
+                fmi2GetBooleanStatus(f.c, fmi2Terminated, &mut b)
+            },
+            fmi2OK,
+        ),
+        (
+            "fmi2GetStringStatus",
+            "C F T",
+            "",
+            |f, _| unsafe {
+                let mut s: fmi2String = std::ptr::null();
+                fmi2GetStringStatus(f.c, fmi2PendingStatus, &mut s)
+            },
+            fmi2Discard,
+        ),
+        (
+            "fmi2EnterEventMode",
+            "",
+            "Ev Cont",
+            |f, _| unsafe { fmi2EnterEventMode(f.c) },
+            fmi2OK,
+        ),
+        (
+            "fmi2NewDiscreteStates",
+            "",
+            "Ev",
+            |f, _| unsafe {
+                let mut info = fmi2EventInfo::default();
+                fmi2NewDiscreteStates(f.c, &mut info)
+            },
+            fmi2OK,
+        ),
+        (
+            "fmi2EnterContinuousTimeMode",
+            "",
+            "Ev",
+            |f, _| unsafe { fmi2EnterContinuousTimeMode(f.c) },
+            fmi2OK,
+        ),
+        (
+            "fmi2CompletedIntegratorStep",
+            "",
+            "Cont",
+            |f, _| unsafe {
+                let (mut enter, mut stop) = (1, 1);
+                fmi2CompletedIntegratorStep(f.c, 1, &mut enter, &mut stop)
+            },
+            fmi2OK,
+        ),
+        (
+            "fmi2SetTime",
+            "",
+            "Ev Cont",
+            |f, _| unsafe { fmi2SetTime(f.c, 0.25) },
+            fmi2OK,
+        ),
+        (
+            "fmi2SetContinuousStates",
+            "",
+            "Cont",
+            |f, _| unsafe {
+                {
+                    let mut x = vec![0.0; state_count()];
+                    x[0] = 0.001;
+                    fmi2SetContinuousStates(f.c, x.as_ptr(), x.len())
+                }
+            },
+            fmi2OK,
+        ),
+        (
+            "fmi2GetDerivatives",
+            "",
+            "Init Ev Cont T E",
+            |f, _| unsafe {
+                let mut d = vec![0.0; state_count()];
+                fmi2GetDerivatives(f.c, d.as_mut_ptr(), d.len())
+            },
+            fmi2OK,
+        ),
+        (
+            "fmi2GetEventIndicators",
+            "",
+            "Init Ev Cont T E",
+            |f, _| unsafe {
+                let mut z = vec![0.0; Model::EVENT_INDICATORS];
+                fmi2GetEventIndicators(f.c, z.as_mut_ptr(), z.len())
+            },
+            fmi2OK,
+        ),
+        (
+            "fmi2GetContinuousStates",
+            "",
+            "Init Ev Cont T E",
+            |f, _| unsafe {
+                let mut x = vec![0.0; state_count()];
+                fmi2GetContinuousStates(f.c, x.as_mut_ptr(), x.len())
+            },
+            fmi2OK,
+        ),
+        (
+            "fmi2GetNominalsOfContinuousStates",
+            "",
+            "I Ev Cont T E",
+            |f, _| unsafe {
+                let mut n = vec![0.0; state_count()];
+                fmi2GetNominalsOfContinuousStates(f.c, n.as_mut_ptr(), n.len())
+            },
+            fmi2OK,
+        ),
+    ]
+}
+
+/// The check: every function of the table in every state of both interfaces.
+pub fn every_function_in_every_state_returns_what_the_standard_demands() {
+    let mut checked = 0;
+    let mut wrong = vec![];
+    for (kind, states) in [
+        (fmi2CoSimulation, CS_STATES),
+        (fmi2ModelExchange, ME_STATES),
+    ] {
+        for (name, cs_allowed, me_allowed, call, when_allowed) in table() {
+            let allowed = if kind == fmi2CoSimulation {
+                cs_allowed
+            } else {
+                me_allowed
+            };
+            for state in states {
+                let fmu = instance_in(kind, state);
+                let expected = if allowed.split(' ').any(|s| s == state) {
+                    when_allowed
+                } else {
+                    fmi2Error
+                };
+                let got = call(&fmu, kind);
+                if got != expected {
+                    wrong.push(format!(
+                        "{name} in {state} ({}): {got:?}, expected {expected:?}; {}",
+                        if kind == fmi2CoSimulation { "CS" } else { "ME" },
+                        fmu.last_message()
+                    ));
+                }
+                if expected == fmi2Error {
+                    assert!(
+                        fmu.last_message().contains(name),
+                        "{name} in {state}: the refusal is logged, got {:?}",
+                        fmu.last_message()
+                    );
+                }
+                checked += 1;
+            }
+        }
+    }
+    assert!(
+        wrong.is_empty(),
+        "{} of {checked} wrong:\n{}",
+        wrong.len(),
+        wrong.join("\n")
+    );
+    assert_eq!(checked, 2 * 6 * table().len());
+}
