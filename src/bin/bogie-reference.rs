@@ -5,7 +5,10 @@
 //! bogie-reference [name=value ...]
 //! ```
 //! Names: `v` (m/s, 83.33), `t_end` (s, 2), `dt` (output interval, s, 1e-3), `tol` (relative
-//! tolerance, 1e-10), `front_y0`, `rear_y0` (m, 0.005 and 0), any wheelset parameter of the
+//! tolerance, 1e-10), `front_y0`, `rear_y0` (m, 0.005 and 0), the rest of the initial state
+//! `front_yd0`, `front_psi0`, `front_psid0` (same for `rear_`) and `frame_y0`, `frame_yd0`,
+//! `frame_psi0`, `frame_psid0` (all 0; SI units: to continue a run from its last CSV row),
+//! any wheelset parameter of the
 //! FMU's variable table (`chi`, `damper_y.c`, ...: the same for both wheelsets) and the frame
 //! parameters `frame.mass`, `frame.yaw_inertia`, `frame.a`, `frame.ky2`, `frame.cy2`,
 //! `frame.kx2`, `frame.cx2`, `frame.b2`. With the first argument `critical`, prints the linear
@@ -60,6 +63,8 @@ fn main() {
     let mut frame = FrameParams::default();
     let (mut t_end, mut dt, mut tol) = (2.0, 1e-3, 1e-10);
     let (mut front_y0, mut rear_y0) = (0.005, 0.0);
+    // yd0, psi0, psid0 of the front and rear wheelsets; y, yd, psi, psid of the frame.
+    let (mut front_rest, mut rear_rest, mut frame_x0) = ([0.0; 3], [0.0; 3], [0.0; 4]);
     let mut track = SampledTrack::default();
     for arg in &args {
         let (name, text) = arg
@@ -78,6 +83,16 @@ fn main() {
             "tol" => tol = value,
             "front_y0" => front_y0 = value,
             "rear_y0" => rear_y0 = value,
+            "front_yd0" => front_rest[0] = value,
+            "front_psi0" => front_rest[1] = value,
+            "front_psid0" => front_rest[2] = value,
+            "rear_yd0" => rear_rest[0] = value,
+            "rear_psi0" => rear_rest[1] = value,
+            "rear_psid0" => rear_rest[2] = value,
+            "frame_y0" => frame_x0[0] = value,
+            "frame_yd0" => frame_x0[1] = value,
+            "frame_psi0" => frame_x0[2] = value,
+            "frame_psid0" => frame_x0[3] = value,
             "frame.mass" => frame.mass = value,
             "frame.yaw_inertia" => frame.yaw_inertia = value,
             "frame.a" => frame.semi_wheelbase = value,
@@ -105,11 +120,14 @@ fn main() {
         );
         return;
     }
-    let start = |y0| InitialState {
+    let start = |y0, [yd0, psi0, psid0]: [f64; 3]| InitialState {
         y0,
-        ..InitialState::default()
+        yd0,
+        psi0,
+        psid0,
     };
-    let x0 = Bogie::initial_state(&start(front_y0), &start(rear_y0));
+    let mut x0 = Bogie::initial_state(&start(front_y0, front_rest), &start(rear_y0, rear_rest));
+    x0[FRAME..FRAME + 4].copy_from_slice(&frame_x0);
     let mut header = vec!["time".to_string()];
     for body in ["front", "rear"] {
         for column in [
