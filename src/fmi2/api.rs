@@ -1,5 +1,6 @@
-//! The exported FMI 2.0 functions (common and Co-Simulation interfaces). Each is a thin
-//! shell: decode the C arguments, then call [`Instance`] through [`guard`].
+//! The FMI 2.0 functions (common, Co-Simulation and Model Exchange interfaces), generic over
+//! the model; `exports.rs` exports them under the standard's names for one model. Each is a
+//! thin shell: decode the C arguments, then call [`Instance`] through [`guard`].
 #![allow(non_snake_case, non_upper_case_globals)]
 
 use std::ffi::{c_char, CStr};

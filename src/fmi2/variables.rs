@@ -238,7 +238,8 @@ impl<M: FmuModel> Variable<M> {
         self
     }
 
-    /// Column of this variable in a [`Gradient`]: states first, then inputs.
+    /// Column of this variable in a row of the Jacobian ([`FmuModel::Gradient`]): states
+    /// first, then inputs.
     pub fn jacobian_column(&self) -> Option<usize> {
         self.state
             .or_else(|| input_index(self).map(|i| M::nominals().len() + i))

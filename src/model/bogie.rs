@@ -2,20 +2,10 @@
 //! joined to a carbody taken as fixed by the secondary suspension. One ODE, the monolithic
 //! reference against which co-simulations of two wheelset units and a frame are measured.
 //!
-//! Geometry (x forward, y lateral, z up): the front wheelset sits at `x = +a`, the rear one at
-//! `x = -a` (`a` the semi-wheelbase). A small frame yaw `psi_f` moves the frame at `x` by
-//! `x*psi_f`, so each wheelset sees the frame motion `y_f +/- a*psi_f`, `psi_f` (and rates) as
-//! the input of its eq. (3). The suspension reaction of a wheelset on the frame, the outputs
-//! `frame_force_y` = F and `frame_moment_z` = M of [`Wheelset::outputs`], acts at `x = +/-a`:
-//! on the frame's yaw it gives `M +/- a*F` (virtual work of F on `y_f +/- a*psi_f`).
-//!
-//! Frame equations (secondary springs and dampers, one per side, `b2` their lateral
-//! semi-spacing):
-//! ```text
-//! m_f * ydd_f   = F_front + F_rear - 2*ky2*y_f - 2*cy2*yd_f
-//! I_fz * psidd_f = M_front + M_rear + a*(F_front - F_rear)
-//!                 - 2*b2^2*(kx2*psi_f + cx2*psid_f)
-//! ```
+//! The frame, its geometry and its equations are those of [`super::frame`] (the model of the
+//! `BogieFrame` FMU): each wheelset sees the frame motion `y_f +/- a*psi_f`, `psi_f` (and
+//! rates) as the input of its eq. (3), and its reaction, the outputs `frame_force_y` and
+//! `frame_moment_z` of [`Wheelset::outputs`], loads the frame at `x = +/-a`.
 //! The wheelsets' eq. (3) is reused unchanged from [`Wheelset::derivatives`].
 
 use nalgebra::{DMatrix, SMatrix};

@@ -2,9 +2,13 @@
  * N sessions (instantiate, set up, initialise, step, read, a few illegal calls, terminate,
  * free); every 100th session also takes, serializes, restores and frees FMU states, asks for
  * directional and output derivatives, and runs a Model Exchange instance. Run under valgrind
- * by tests/python/test_memory.py.
+ * by tests/python/test_memory.py, for each FMU of the workspace: the value references come
+ * from the command line (the test reads them from the modelDescription).
  *
- * usage: cycles LIBRARY GUID N */
+ * usage: cycles LIBRARY GUID N INPUT POSITIVE_PARAMETER OUTPUT OUTPUT2 CALCULATED NX NZ
+ *   INPUT: an input (set to NaN: refused), POSITIVE_PARAMETER: a parameter that must be > 0
+ *   (set to 0: refused), OUTPUT, OUTPUT2: outputs read every session, CALCULATED: a
+ *   calculated parameter read every 1000th, NX, NZ: numbers of states and event indicators. */
 #include <dlfcn.h>
 #include <math.h>
 #include <stdarg.h>
@@ -53,7 +57,11 @@ typedef __typeof__(&fmi2GetEventIndicators) fmi2GetEventIndicators_t;
 typedef __typeof__(&fmi2SetTime) fmi2SetTime_t;
 
 int main(int argc, char **argv) {
-    if (argc != 4) { fprintf(stderr, "usage: cycles LIBRARY GUID N\n"); return 2; }
+    if (argc != 11) {
+        fprintf(stderr, "usage: cycles LIBRARY GUID N INPUT POSITIVE_PARAMETER OUTPUT OUTPUT2 "
+                        "CALCULATED NX NZ\n");
+        return 2;
+    }
     void *lib = dlopen(argv[1], RTLD_NOW | RTLD_LOCAL);
     if (!lib) { fprintf(stderr, "%s\n", dlerror()); return 2; }
     LOAD(fmi2Instantiate) LOAD(fmi2FreeInstance) LOAD(fmi2SetupExperiment)
@@ -68,8 +76,13 @@ int main(int argc, char **argv) {
 
     fmi2CallbackFunctions callbacks = {logger, calloc, free, NULL, NULL};
     long n = atol(argv[3]);
-    const fmi2ValueReference refs[] = {40, 51, 60}; /* y, E_diss, v_crit_linear */
-    const fmi2ValueReference speed = 34, mass = 0;
+    const fmi2ValueReference input = (fmi2ValueReference)atol(argv[4]);
+    const fmi2ValueReference positive = (fmi2ValueReference)atol(argv[5]);
+    const fmi2ValueReference refs[] = {(fmi2ValueReference)atol(argv[6]),
+                                       (fmi2ValueReference)atol(argv[7]),
+                                       (fmi2ValueReference)atol(argv[8])};
+    const size_t nx = (size_t)atol(argv[9]), nz = (size_t)atol(argv[10]);
+    if (nx < 1 || nx > 16 || nz > 16) { fprintf(stderr, "NX, NZ out of range\n"); return 2; }
     double out[3], last_y = 0.0;
     int failures = 0;
     for (long i = 0; i < n; i++) {
@@ -78,8 +91,8 @@ int main(int argc, char **argv) {
         if (!c) { fprintf(stderr, "instantiate failed at cycle %ld\n", i); return 1; }
         double nan = NAN, zero = 0.0;
         failures += fmi2DoStep(c, 0.0, 1e-3, fmi2True) != fmi2Error;      /* too early */
-        failures += fmi2SetReal(c, &speed, 1, &nan) != fmi2Error;         /* NaN speed */
-        failures += fmi2SetReal(c, &mass, 1, &zero) != fmi2Error;         /* zero mass */
+        failures += fmi2SetReal(c, &input, 1, &nan) != fmi2Error;         /* NaN input */
+        failures += fmi2SetReal(c, &positive, 1, &zero) != fmi2Error;     /* zero mass */
         failures += fmi2SetupExperiment(c, fmi2True, 1e-8, 0.0, fmi2False, 0.0) != fmi2OK;
         failures += fmi2EnterInitializationMode(c) != fmi2OK;
         failures += fmi2ExitInitializationMode(c) != fmi2OK;
@@ -104,27 +117,26 @@ int main(int argc, char **argv) {
             failures += fmi2FreeFMUstate(c, &copy) != fmi2OK;
             free(bytes);
             /* Derivatives. */
-            const fmi2ValueReference tx = 44, y = 40;
             const fmi2Integer first = 1;
-            double one = 1.0, rate = -2.0, dtx = 0.0, dy = 0.0;
-            failures += fmi2GetDirectionalDerivative(c, &tx, 1, &speed, 1, &one, &dtx) != fmi2OK;
-            failures += fmi2SetRealInputDerivatives(c, &speed, 1, &first, &rate) != fmi2OK;
+            double one = 1.0, rate = -2.0, dout = 0.0, dy = 0.0;
+            failures += fmi2GetDirectionalDerivative(c, refs, 1, &input, 1, &one, &dout) != fmi2OK;
+            failures += fmi2SetRealInputDerivatives(c, &input, 1, &first, &rate) != fmi2OK;
             failures += fmi2DoStep(c, 1e-3, 1e-3, fmi2True) != fmi2OK;
-            failures += fmi2GetRealOutputDerivatives(c, &y, 1, &first, &dy) != fmi2OK;
-            failures += !isfinite(dtx) || !isfinite(dy);
+            failures += fmi2GetRealOutputDerivatives(c, refs, 1, &first, &dy) != fmi2OK;
+            failures += !isfinite(dout) || !isfinite(dy);
             /* A Model Exchange instance beside it. */
             fmi2Component me = fmi2Instantiate("me", fmi2ModelExchange, argv[2], NULL, &callbacks,
                                                fmi2False, fmi2False);
-            double x[5] = {0.002, 0.01, 0.0, 0.0, 0.0}, dx[5], z[4];
+            double x[16] = {0.002, 0.01}, dx[16], z[16];
             failures += me == NULL;
             failures += fmi2EnterInitializationMode(me) != fmi2OK;
             failures += fmi2ExitInitializationMode(me) != fmi2OK;
             failures += fmi2EnterContinuousTimeMode(me) != fmi2OK;
             failures += fmi2SetTime(me, 0.5) != fmi2OK;
-            failures += fmi2SetContinuousStates(me, x, 5) != fmi2OK;
-            failures += fmi2SetContinuousStates(me, x, 4) != fmi2Error;
-            failures += fmi2GetDerivatives(me, dx, 5) != fmi2OK;
-            failures += fmi2GetEventIndicators(me, z, 4) != fmi2OK;
+            failures += fmi2SetContinuousStates(me, x, nx) != fmi2OK;
+            failures += fmi2SetContinuousStates(me, x, nx - 1) != fmi2Error;
+            failures += fmi2GetDerivatives(me, dx, nx) != fmi2OK;
+            failures += fmi2GetEventIndicators(me, z, nz) != fmi2OK;
             failures += fmi2Terminate(me) != fmi2OK;
             fmi2FreeInstance(me);
         }
