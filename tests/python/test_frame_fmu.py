@@ -90,3 +90,17 @@ def test_static_deflection_and_natural_frequencies(frame_fmu, cx2):
     zeta = 2 * p["cy2"] / (2 * math.sqrt(2 * p["ky2"] * p["mass"]))
     overshoot = math.exp(-math.pi * zeta / math.sqrt(1 - zeta**2))
     assert np.max(result["y"]) == pytest.approx(y_static * (1 + overshoot), rel=1e-3)
+
+
+def test_model_exchange_with_cvode_agrees_with_co_simulation(frame_fmu):
+    """The same frame from a 2 mm, 1 mrad start under constant reactions, integrated by fmpy's
+    CVode through Model Exchange and by the FMU itself in Co-Simulation."""
+    start = {"y0": 0.002, "psi0": 0.001, "cx2": 1e4, "front_force_y": 900.0,
+             "rear_moment_z": -150.0}
+    common = dict(stop_time=3.0, output_interval=1e-3, start_values=start,
+                  output=["y", "psi", "E_diss"], relative_tolerance=1e-10)
+    me = simulate_fmu(str(frame_fmu), fmi_type="ModelExchange", solver="CVode", **common)
+    cs = simulate_fmu(str(frame_fmu), fmi_type="CoSimulation", **common)
+    for name, scale in (("y", 2e-3), ("psi", 1e-3)):
+        assert np.abs(me[name] - cs[name]).max() < 1e-7 * scale, name
+    assert me["E_diss"][-1] == pytest.approx(cs["E_diss"][-1], rel=1e-6)
