@@ -7,8 +7,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 # bogie-reference: the monolithic bogie that the co-simulation tests compare against.
-cargo build --release --quiet -p wheelset_hunting_fmu -p bogie_frame_fmu \
-    -p wheelset_hunting --bin model-description --bin bogie-reference
+# --lib: the two FMU libraries (fmus/*) and the shared rlib; --bins: model-description, bogie-reference.
+cargo build --release --quiet --workspace --lib --bins
 
 package() {
     local model_identifier=$1 library=$2
