@@ -599,7 +599,17 @@ def main(argv=None):
     parser.add_argument("--quick", action="store_true",
                         help="coarse sweeps (5 m/s, downward only), looser bisections, chi = 100")
     parser.add_argument("--chi", type=lambda t: [float(x) for x in t.split(",")], default=None)
+    parser.add_argument("--frame", action="append", default=[], metavar="NAME=VALUE",
+                        help="a frame parameter of the bogie (mass, yaw_inertia, a, ky2, cy2, "
+                             "kx2, cx2, b2), e.g. --frame cx2=2e5 for secondary yaw dampers")
+    parser.add_argument("--no-wheelset", action="store_true",
+                        help="the bogie only, without the single wheelset beside it")
     args = parser.parse_args(argv)
+    for item in args.frame:
+        name, _, value = item.partition("=")
+        VEHICLES["bogie"][f"frame.{name}"] = float(value)
+    if args.no_wheelset:
+        del VEHICLES["wheelset"]
     if not BINARY.exists():
         sys.exit(f"{BINARY} is missing: cargo build --release --bin bogie-reference")
     s = QUICK if args.quick else Settings()
