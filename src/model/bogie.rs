@@ -10,7 +10,7 @@
 
 use nalgebra::{DMatrix, SMatrix};
 
-use super::frame::Frame;
+use super::frame::{Frame, FRONT_FORCE_Y, FRONT_MOMENT_Z, REAR_FORCE_Y, REAR_MOMENT_Z};
 pub use super::frame::{
     FrameParams, Position, Reaction, E_SECONDARY, FRAME_LEN, PSIDF, PSIF, YDF, YF,
 };
@@ -87,13 +87,21 @@ impl Bogie {
     /// The frame motion at a wheelset: `y_f +/- a*psi_f`, `psi_f` and their rates. This is
     /// what a co-simulated frame sends to the wheelset's `frame_*` inputs.
     pub fn frame_motion_at(&self, x: &[f64; BOGIE_LEN], at: Position) -> FrameMotion {
-        let arm = at.sign() * self.frame.semi_wheelbase;
-        let f = &x[FRAME..FRAME + FRAME_LEN];
-        FrameMotion {
-            y: f[YF] + arm * f[PSIF],
-            yd: f[YDF] + arm * f[PSIDF],
-            psi: f[PSIF],
-            psid: f[PSIDF],
+        self.bare_frame().motion_at(&Self::frame_state(x), at)
+    }
+
+    /// The frame states of the bogie state.
+    fn frame_state(x: &[f64; BOGIE_LEN]) -> [f64; FRAME_LEN] {
+        std::array::from_fn(|i| x[FRAME + i])
+    }
+
+    /// The frame without reactions: for what does not depend on them (its motion at the
+    /// wheelsets, its energy, its Jacobian).
+    fn bare_frame(&self) -> Frame {
+        Frame {
+            params: self.frame,
+            front: Reaction::default(),
+            rear: Reaction::default(),
         }
     }
 
@@ -169,12 +177,7 @@ impl Bogie {
     /// (`chi = 0`) this plus the three dissipated energies stays constant.
     pub fn mechanical_energy(&self, x: &[f64; BOGIE_LEN]) -> f64 {
         let p = &self.wheelset;
-        let fp = &self.frame;
-        let f = &x[FRAME..FRAME + FRAME_LEN];
-        let mut energy = 0.5 * fp.mass * f[YDF].powi(2)
-            + 0.5 * fp.yaw_inertia * f[PSIDF].powi(2)
-            + fp.ky2 * f[YF].powi(2)
-            + fp.kx2 * (fp.b2 * f[PSIF]).powi(2);
+        let mut energy = self.bare_frame().mechanical_energy(&Self::frame_state(x));
         for at in [Position::Front, Position::Rear] {
             let w = Self::wheelset_state(x, at);
             let s = self.wheelset_at(x, at).strokes(&w);
@@ -191,19 +194,18 @@ impl Bogie {
     /// chain rule through each wheelset's [`Wheelset::jacobian`] (straight track).
     pub fn jacobian(&self, x: &[f64; BOGIE_LEN]) -> SMatrix<f64, BOGIE_LEN, BOGIE_LEN> {
         let a = self.frame.semi_wheelbase;
-        let fp = &self.frame;
         let mut jac = SMatrix::<f64, BOGIE_LEN, BOGIE_LEN>::zeros();
-        // Frame rows that do not involve the wheelsets.
-        let b2sq = fp.b2 * fp.b2;
-        jac[(FRAME + YF, FRAME + YDF)] = 1.0;
-        jac[(FRAME + PSIF, FRAME + PSIDF)] = 1.0;
-        jac[(FRAME + YDF, FRAME + YF)] = -2.0 * fp.ky2 / fp.mass;
-        jac[(FRAME + YDF, FRAME + YDF)] = -2.0 * fp.cy2 / fp.mass;
-        jac[(FRAME + PSIDF, FRAME + PSIF)] = -2.0 * b2sq * fp.kx2 / fp.yaw_inertia;
-        jac[(FRAME + PSIDF, FRAME + PSIDF)] = -2.0 * b2sq * fp.cx2 / fp.yaw_inertia;
-        let f = &x[FRAME..FRAME + FRAME_LEN];
-        jac[(FRAME + E_SECONDARY, FRAME + YDF)] = 4.0 * fp.cy2 * f[YDF];
-        jac[(FRAME + E_SECONDARY, FRAME + PSIDF)] = 4.0 * b2sq * fp.cx2 * f[PSIDF];
+        // The frame's own rows (by its states), and by its inputs the reactions, which the
+        // chain rule below takes through the wheelsets.
+        let frame = self
+            .bare_frame()
+            .jacobian(&Self::frame_state(x))
+            .derivatives;
+        for (i, row) in frame.iter().enumerate() {
+            for k in 0..FRAME_LEN {
+                jac[(FRAME + i, FRAME + k)] = row[k];
+            }
+        }
         for at in [Position::Front, Position::Rear] {
             let arm = at.sign() * a;
             let o = at.offset();
@@ -229,9 +231,15 @@ impl Bogie {
             }
             let force = bogie_row(&wj.frame_force_y);
             let moment = bogie_row(&wj.frame_moment_z);
-            for k in 0..BOGIE_LEN {
-                jac[(FRAME + YDF, k)] += force[k] / fp.mass;
-                jac[(FRAME + PSIDF, k)] += (moment[k] + arm * force[k]) / fp.yaw_inertia;
+            let (force_input, moment_input) = match at {
+                Position::Front => (FRONT_FORCE_Y, FRONT_MOMENT_Z),
+                Position::Rear => (REAR_FORCE_Y, REAR_MOMENT_Z),
+            };
+            for (i, row) in frame.iter().enumerate() {
+                for k in 0..BOGIE_LEN {
+                    jac[(FRAME + i, k)] +=
+                        row[force_input] * force[k] + row[moment_input] * moment[k];
+                }
             }
         }
         jac
