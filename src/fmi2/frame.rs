@@ -5,10 +5,10 @@ use std::sync::OnceLock;
 
 use serde::{Deserialize, Serialize};
 
-use super::model::{FmuModel, ModelInfo};
+use super::model::{dopri5, FmuModel, ModelInfo};
 use super::variables::units::*;
 use super::variables::{self, Variability, Variable};
-use crate::integrator::{Dopri5, IntegrationError, Tolerances};
+use crate::integrator::{Dopri5, IntegrationError};
 use crate::model::frame::{
     Frame, FrameGradient, FrameJacobian, FrameParams, FrameRamp, Position, Reaction, E_SECONDARY,
     FRAME_INPUT_LEN, FRAME_LEN, FRAME_NOMINALS, PSIDF, PSIF, YDF, YF,
@@ -126,10 +126,7 @@ impl FmuModel for Values {
     }
 
     fn solver(tolerance: f64) -> Dopri5<FRAME_LEN> {
-        Dopri5::new(Tolerances {
-            rel_tol: tolerance,
-            abs_tol: FRAME_NOMINALS.map(|n| n * tolerance),
-        })
+        dopri5(tolerance, &FRAME_NOMINALS)
     }
 
     fn integrate(
@@ -171,7 +168,6 @@ use Variability::{Fixed, Tunable};
 /// A variable of this table (the closures of the table need their type named).
 type Var = Variable<Values>;
 
-const START: [&str; 4] = ["y0", "yd0", "psi0", "psid0"];
 const INPUTS: [&str; 4] = [
     "front_force_y",
     "front_moment_z",
@@ -196,6 +192,9 @@ macro_rules! motion_output {
         .jacobian(|j| j.$side[$row])
     };
 }
+
+/// `y0`, `yd0`, `psi0`, `psid0`.
+const START_VARS: [Var; 4] = variables::start_values!(Var, 8);
 
 /// The table itself: a `static`, so that it is built by the compiler and never allocated.
 static VARIABLES: [Variable<Values>; 36] = [
@@ -280,42 +279,10 @@ static VARIABLES: [Variable<Values>; 36] = [
         |v, x| v.params.b2 = x,
     )
     .positive(),
-    Var::parameter(
-        8,
-        START[0],
-        Fixed,
-        LENGTH,
-        "Start value of the lateral displacement y",
-        |v| v.init.y0,
-        |v, x| v.init.y0 = x,
-    ),
-    Var::parameter(
-        9,
-        START[1],
-        Fixed,
-        Some(M_S),
-        "Start value of the lateral velocity yd",
-        |v| v.init.yd0,
-        |v, x| v.init.yd0 = x,
-    ),
-    Var::parameter(
-        10,
-        START[2],
-        Fixed,
-        Some(RAD),
-        "Start value of the yaw angle psi",
-        |v| v.init.psi0,
-        |v, x| v.init.psi0 = x,
-    ),
-    Var::parameter(
-        11,
-        START[3],
-        Fixed,
-        Some(RAD_S),
-        "Start value of the yaw rate psid",
-        |v| v.init.psid0,
-        |v, x| v.init.psid0 = x,
-    ),
+    START_VARS[0],
+    START_VARS[1],
+    START_VARS[2],
+    START_VARS[3],
     Var::input(
         12,
         INPUTS[0],

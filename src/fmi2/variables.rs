@@ -323,6 +323,53 @@ pub mod units {
     pub const FREQUENCY: (&str, &str) = ("Hz", "");
 }
 
+/// The four start values `y0`, `yd0`, `psi0`, `psid0` of a model whose values keep them in a
+/// field `init: InitialState`, at value references `$first_vr` to `$first_vr + 3`: a table
+/// type `$var` (`Variable<Values>`) and the reference of the first.
+macro_rules! start_values {
+    ($var:ty, $first_vr:expr) => {
+        [
+            <$var>::parameter(
+                $first_vr,
+                "y0",
+                $crate::fmi2::variables::Variability::Fixed,
+                Some($crate::fmi2::variables::units::M),
+                "Start value of the lateral displacement y",
+                |v| v.init.y0,
+                |v, x| v.init.y0 = x,
+            ),
+            <$var>::parameter(
+                $first_vr + 1,
+                "yd0",
+                $crate::fmi2::variables::Variability::Fixed,
+                Some($crate::fmi2::variables::units::M_S),
+                "Start value of the lateral velocity yd",
+                |v| v.init.yd0,
+                |v, x| v.init.yd0 = x,
+            ),
+            <$var>::parameter(
+                $first_vr + 2,
+                "psi0",
+                $crate::fmi2::variables::Variability::Fixed,
+                Some($crate::fmi2::variables::units::RAD),
+                "Start value of the yaw angle psi",
+                |v| v.init.psi0,
+                |v, x| v.init.psi0 = x,
+            ),
+            <$var>::parameter(
+                $first_vr + 3,
+                "psid0",
+                $crate::fmi2::variables::Variability::Fixed,
+                Some($crate::fmi2::variables::units::RAD_S),
+                "Start value of the yaw rate psid",
+                |v| v.init.psid0,
+                |v, x| v.init.psid0 = x,
+            ),
+        ]
+    };
+}
+pub(crate) use start_values;
+
 /// The variable with value reference `vr`.
 pub fn by_reference<M: FmuModel>(vr: u32) -> Option<&'static Variable<M>> {
     // Some fifty entries: a scan is as fast as an index, and needs no allocation that would

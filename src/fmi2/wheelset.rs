@@ -6,10 +6,10 @@ use std::sync::OnceLock;
 
 use serde::{Deserialize, Serialize};
 
-use super::model::{FmuModel, ModelInfo};
+use super::model::{dopri5, FmuModel, ModelInfo};
 use super::variables::units::*;
 use super::variables::{self, Variability, Variable};
-use crate::integrator::{Dopri5, IntegrationError, Tolerances};
+use crate::integrator::{Dopri5, IntegrationError};
 use crate::model::linear;
 use crate::model::wheelset::{
     unit, Gradient, InputRamp, Jacobian, E_DISS, INPUT_LEN, NOMINALS, PSI, PSID, SWITCH_LEN, Y, YD,
@@ -187,10 +187,7 @@ impl FmuModel for Values {
     }
 
     fn solver(tolerance: f64) -> Dopri5<STATE_LEN> {
-        Dopri5::new(Tolerances {
-            rel_tol: tolerance,
-            abs_tol: NOMINALS.map(|n| n * tolerance),
-        })
+        dopri5(tolerance, &NOMINALS)
     }
 
     fn integrate(
@@ -333,7 +330,6 @@ pub fn by_name(name: &str) -> Option<&'static Variable<Values>> {
     variables::by_name::<Values>(name)
 }
 
-const STATE_START: [&str; 4] = ["y0", "yd0", "psi0", "psid0"];
 const LINEAR_MODEL: &[&str] = &[
     "m0",
     "I0z",
@@ -360,6 +356,9 @@ const LINEAR_MODEL: &[&str] = &[
 const DAMPER_X_VARS: [Variable<Values>; 5] =
     damper_parameters!(10, DAMPER_X, damper_x, "longitudinal");
 const DAMPER_Y_VARS: [Variable<Values>; 5] = damper_parameters!(15, DAMPER_Y, damper_y, "lateral");
+
+/// `y0`, `yd0`, `psi0`, `psid0`.
+const START_VARS: [Var; 4] = variables::start_values!(Var, 20);
 
 /// The table itself: a `static`, so that it is built by the compiler and never allocated.
 static VARIABLES: [Variable<Values>; 52] = [
@@ -474,42 +473,10 @@ static VARIABLES: [Variable<Values>; 52] = [
     DAMPER_Y_VARS[2],
     DAMPER_Y_VARS[3],
     DAMPER_Y_VARS[4],
-    Var::parameter(
-        20,
-        STATE_START[0],
-        Fixed,
-        LENGTH,
-        "Start value of the lateral displacement y",
-        |v| v.init.y0,
-        |v, x| v.init.y0 = x,
-    ),
-    Var::parameter(
-        21,
-        STATE_START[1],
-        Fixed,
-        Some(M_S),
-        "Start value of the lateral velocity yd",
-        |v| v.init.yd0,
-        |v, x| v.init.yd0 = x,
-    ),
-    Var::parameter(
-        22,
-        STATE_START[2],
-        Fixed,
-        Some(RAD),
-        "Start value of the yaw angle psi",
-        |v| v.init.psi0,
-        |v, x| v.init.psi0 = x,
-    ),
-    Var::parameter(
-        23,
-        STATE_START[3],
-        Fixed,
-        Some(RAD_S),
-        "Start value of the yaw rate psid",
-        |v| v.init.psid0,
-        |v, x| v.init.psid0 = x,
-    ),
+    START_VARS[0],
+    START_VARS[1],
+    START_VARS[2],
+    START_VARS[3],
     Var::input(
         30,
         "frame_y",
