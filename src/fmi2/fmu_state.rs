@@ -122,9 +122,6 @@ impl<M: FmuModel> Snapshot<M> {
             var.check_range((var.get)(&values))?;
         }
         values.validate()?;
-        if values.state().len() != M::nominals().len() {
-            return Err("wrong number of continuous states".into());
-        }
         if self.input_rates.len() != inputs::<M>().count() {
             return Err(format!(
                 "{} input rates for {} inputs",

@@ -13,7 +13,7 @@ use crate::model::frame::{
     Frame, FrameGradient, FrameJacobian, FrameParams, FrameRamp, Position, Reaction, E_SECONDARY,
     FRAME_INPUT_LEN, FRAME_LEN, FRAME_NOMINALS, PSIDF, PSIF, YDF, YF,
 };
-use crate::model::{FrameMotion, InitialState};
+use crate::model::{unit, FrameMotion, InitialState};
 
 /// Everything a variable of the frame reads or writes.
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -576,13 +576,6 @@ static VARIABLES: [Variable<Values>; 36] = [
         &["yaw_inertia", "kx2", "b2"],
     ),
 ];
-
-/// The unit row: the derivative of state `k` by itself.
-fn unit(k: usize) -> FrameGradient {
-    let mut g = [0.0; FRAME_LEN + FRAME_INPUT_LEN];
-    g[k] = 1.0;
-    g
-}
 
 #[cfg(test)]
 mod tests {

@@ -10,10 +10,10 @@ use super::model::{dopri5, FmuModel, ModelInfo};
 use super::variables::units::*;
 use super::variables::{self, Variability, Variable};
 use crate::integrator::{Dopri5, IntegrationError};
-use crate::model::linear;
 use crate::model::wheelset::{
-    unit, Gradient, InputRamp, Jacobian, E_DISS, INPUT_LEN, NOMINALS, PSI, PSID, SWITCH_LEN, Y, YD,
+    Gradient, InputRamp, Jacobian, E_DISS, INPUT_LEN, NOMINALS, PSI, PSID, SWITCH_LEN, Y, YD,
 };
+use crate::model::{linear, unit};
 use crate::model::{
     FrameMotion, InitialState, Outputs, TrackInput, Wheelset, WheelsetParams, STATE_LEN,
 };
@@ -61,25 +61,6 @@ impl Default for Values {
 }
 
 impl Values {
-    pub fn new(
-        params: WheelsetParams,
-        init: InitialState,
-        frame: FrameMotion,
-        v: f64,
-        track: TrackInput,
-        x: [f64; STATE_LEN],
-    ) -> Values {
-        Values {
-            params,
-            init,
-            frame,
-            v,
-            track,
-            x,
-            derived: OnceCell::new(),
-        }
-    }
-
     pub fn wheelset(&self) -> Wheelset {
         Wheelset {
             track: self.track,
@@ -95,16 +76,6 @@ impl Values {
         self.wheelset().derivatives(&self.x)
     }
 
-    /// Puts the state back to the start values `y0 .. psid0`, with no energy dissipated.
-    pub fn restart_state(&mut self) {
-        self.x = Wheelset::initial_state(&self.init);
-    }
-
-    /// Forgets the calculated parameters after a parameter changed.
-    pub fn parameters_changed(&mut self) {
-        self.derived = OnceCell::new();
-    }
-
     fn derived(&self) -> Derived {
         *self.derived.get_or_init(|| Derived {
             v_crit_linear: linear::critical_speed(&self.params),
@@ -112,15 +83,6 @@ impl Values {
             v_c_formula8: linear::critical_speed_formula8(&self.params),
             v_c_formula8_approx: linear::critical_speed_formula8_approx(&self.params),
         })
-    }
-
-    /// Checks what a single variable's range cannot: combinations and strict bounds.
-    pub fn validate(&self) -> Result<(), String> {
-        self.params.validate()?;
-        if !(self.v.is_finite() && self.v > 0.0) {
-            return Err(format!("v must be finite and > 0, got {}", self.v));
-        }
-        Ok(())
     }
 }
 
@@ -162,16 +124,22 @@ impl FmuModel for Values {
         &mut self.x
     }
 
+    /// The start values `y0 .. psid0`, with no energy dissipated.
     fn restart_state(&mut self) {
-        Values::restart_state(self);
+        self.x = Wheelset::initial_state(&self.init);
     }
 
+    /// The calculated parameters are computed again on the next read.
     fn parameters_changed(&mut self) {
-        Values::parameters_changed(self);
+        self.derived = OnceCell::new();
     }
 
     fn validate(&self) -> Result<(), String> {
-        Values::validate(self)
+        self.params.validate()?;
+        if !(self.v.is_finite() && self.v > 0.0) {
+            return Err(format!("v must be finite and > 0, got {}", self.v));
+        }
+        Ok(())
     }
 
     fn derivatives(&self, out: &mut [f64]) {

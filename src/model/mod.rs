@@ -14,6 +14,11 @@ pub use damper::DamperLaw;
 pub use params::{FrameMotion, InitialState, TrackInput, WheelsetParams};
 pub use wheelset::{Outputs, Wheelset, STATE_LEN};
 
+/// The unit row `e_k` of a Jacobian: the partial derivatives of a state (or input) by itself.
+pub fn unit<const N: usize>(k: usize) -> [f64; N] {
+    std::array::from_fn(|i| if i == k { 1.0 } else { 0.0 })
+}
+
 /// The sign function of the paper: zero at zero (unlike `f64::signum`).
 pub fn sgn(x: f64) -> f64 {
     if x > 0.0 {

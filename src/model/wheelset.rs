@@ -1,7 +1,7 @@
 //! Equations of motion (3) of the wheelset joined to the bogie frame by springs and dampers.
 
 use super::creep::{creep_forces, CreepForces};
-use super::{FrameMotion, InitialState, TrackInput, WheelsetParams};
+use super::{unit, FrameMotion, InitialState, TrackInput, WheelsetParams};
 use crate::integrator::OdeSystem;
 
 /// State vector: `[y, yd, psi, psid, e_diss]`. The dissipated energy is integrated with the
@@ -188,11 +188,6 @@ pub struct Jacobian {
 
 fn combine(terms: &[(f64, &Gradient)]) -> Gradient {
     std::array::from_fn(|k| terms.iter().map(|(c, g)| c * g[k]).sum())
-}
-
-/// The gradient of the known in column `k`.
-pub fn unit(k: usize) -> Gradient {
-    std::array::from_fn(|i| if i == k { 1.0 } else { 0.0 })
 }
 
 impl Wheelset {
