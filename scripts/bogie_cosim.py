@@ -37,6 +37,8 @@ from pathlib import Path
 
 import numpy as np
 
+from couple_fmus import Unit
+
 REPO = Path(__file__).resolve().parents[1]
 REFERENCE_BINARY = REPO / "target" / "release" / "bogie-reference"
 
@@ -52,47 +54,32 @@ REACTIONS_AT_FRAME = ["force_y", "moment_z"]
 MOTION = ["y", "yd", "psi", "psid"]
 
 
-class Slave:
-    """One instance of an FMU of this workspace through fmpy's FMU2Slave, initialised with
-    `start_values` (parameters and inputs, by name)."""
+class Slave(Unit):
+    """One instance of an FMU of this workspace through fmpy's FMU2Slave (couple_fmus.Unit),
+    initialised with `start_values` (parameters and inputs, by name), with the calls the
+    masters below make by variable name."""
 
     def __init__(self, fmu_path, name, start_values, tolerance=1e-10):
-        from fmpy import extract, read_model_description
-        from fmpy.fmi2 import FMU2Slave
-
-        md = read_model_description(fmu_path)
-        self.vr = {v.name: v.valueReference for v in md.modelVariables}
-        self.slave = FMU2Slave(guid=md.guid, unzipDirectory=extract(fmu_path),
-                               modelIdentifier=md.coSimulation.modelIdentifier,
-                               instanceName=name)
-        self.slave.instantiate()
-        self.slave.setupExperiment(tolerance=tolerance, startTime=0.0)
-        self.slave.enterInitializationMode()
-        names = list(start_values)
-        self.slave.setReal([self.vr[n] for n in names], [float(start_values[n]) for n in names])
-        self.slave.exitInitializationMode()
+        super().__init__(name, fmu_path, start_values, tolerance)
 
     def get(self, names):
-        return np.array(self.slave.getReal([self.vr[n] for n in names]))
+        return np.array(self.fmu.getReal([self.vr[n] for n in names]))
 
     def set(self, names, values, rates=None):
         """Sets inputs, and with `rates` their slopes over the next step."""
         refs = [self.vr[n] for n in names]
-        self.slave.setReal(refs, list(map(float, values)))
+        self.fmu.setReal(refs, list(map(float, values)))
         if rates is not None:
-            self.slave.setRealInputDerivatives(refs, [1] * len(refs), list(map(float, rates)))
+            self.fmu.setRealInputDerivatives(refs, [1] * len(refs), list(map(float, rates)))
 
     def output_rates(self, names):
-        return np.array(self.slave.getRealOutputDerivatives([self.vr[n] for n in names],
+        return np.array(self.fmu.getRealOutputDerivatives([self.vr[n] for n in names],
                                                             [1] * len(names)))
 
     def step(self, t, h):
         # fmpy raises an FMICallException on any status but fmi2OK/fmi2Warning.
-        self.slave.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+        self.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
 
-    def free(self):
-        self.slave.terminate()
-        self.slave.freeInstance()
 
 
 class WheelsetSlave(Slave):

@@ -223,19 +223,17 @@ def test_with_yaw_dampers_hunting_coexists_with_stable_running_below_v_linear(bi
     """README, bogie with secondary yaw dampers (frame.cx2 = 2e5), displacement law, chi =
     200: the bifurcation is subcritical. At 55 m/s, below the eigenvalue critical speed, a
     0.1 mm start decays while a 5 mm start settles on a cycle over 5 mm: two attractors."""
-    import subprocess
+    import bogie_cosim
 
-    values = {**bc.law_values("displacement", 200.0), **FRAME_ARGS, "frame.cx2": 2e5}
-    v_linear, _ = bc.linear_critical(values)
+    law = bc.law_values("displacement", 200.0)
+    v_linear, _ = bc.linear_critical({**law, **FRAME_ARGS, "frame.cx2": 2e5})
     assert v_linear > 58.0, v_linear
 
     def late_peak(y0):
-        args = {**values, "v": 55.0, "t_end": 30.0, "dt": 0.01, "front_y0": y0}
-        text = subprocess.run([str(binary), *bc.arguments(args)], check=True,
-                              capture_output=True, text=True).stdout
-        data = np.genfromtxt(text.splitlines(), delimiter=",", names=True, deletechars="")
-        late = data["time"] > 25.0
-        return max(np.abs(data["front.y"][late]).max(), np.abs(data["rear.y"][late]).max())
+        run = bogie_cosim.reference(30.0, 0.01, v=55.0, front_y0=y0, wheelset=law,
+                                    frame={**FRAME, "cx2": 2e5})
+        late = run["time"] > 25.0
+        return max(np.abs(run["front.y"][late]).max(), np.abs(run["rear.y"][late]).max())
 
     assert late_peak(1e-4) < 1e-6
     assert late_peak(5e-3) > 5e-3
