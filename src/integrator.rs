@@ -316,7 +316,9 @@ impl<const N: usize> Dopri5<N> {
             // Stretch a step by up to 1% rather than leave a sliver before t_end.
             let to_end = h_proposed >= remaining * 0.99;
             let mut h = if to_end { remaining } else { h_proposed };
-            let h_min = 16.0 * f64::EPSILON * t.abs().max(t_end.abs()).max(1e-3);
+            // The smallest step that still moves the time: it depends on where the step
+            // starts, never on how far the call is asked to go.
+            let h_min = 16.0 * f64::EPSILON * t.abs().max(1e-3);
             let mut trial = self.attempt(sys, *t, x, &k1, h);
             let mut g1 = sys.switching(*t + h, &trial.x_new);
             let mut switched = false;

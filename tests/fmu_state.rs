@@ -139,13 +139,23 @@ fn damaged_or_foreign_bytes_are_rejected() {
 }
 
 #[test]
-fn a_state_of_the_other_interface_is_refused() {
+fn a_state_of_another_instance_or_interface_is_refused() {
     let cs = Fmu::started(1e-8, 1.0, &[]);
     let me = Fmu::instantiate_as(wheelset_hunting::fmi2::types::fmi2ModelExchange, false);
     let mut state = cs.get_state();
-    unsafe {
-        assert_eq!(fmi2SetFMUstate(me.c, state), fmi2Error);
-        assert_eq!(fmi2FreeFMUstate(cs.c, &mut state), fmi2OK);
-    }
-    assert!(me.last_message().contains("CoSimulation"));
+    // The handle belongs to the other instance: not looked at.
+    unsafe { assert_eq!(fmi2SetFMUstate(me.c, state), fmi2Error) };
+    assert!(me
+        .last_message()
+        .contains("not a live state of this instance"));
+    // Its bytes travel, but a Co-Simulation state does not fit a Model Exchange instance.
+    let bytes = cs.serialize(state);
+    let (status, copy) = me.deserialize(&bytes);
+    assert_eq!((status, copy), (fmi2Error, std::ptr::null_mut()));
+    assert!(
+        me.last_message().contains("CoSimulation"),
+        "{}",
+        me.last_message()
+    );
+    unsafe { assert_eq!(fmi2FreeFMUstate(cs.c, &mut state), fmi2OK) };
 }

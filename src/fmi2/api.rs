@@ -6,9 +6,9 @@
 use std::ffi::{c_char, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
-use super::fmu_state::{deserialize, serialize, FmuState};
-use super::guard::{c_array, c_array_mut, guard, write_out};
-use super::instance::{Allowed, Failure, Instance, Kind, Simulation, State, States};
+use super::fmu_state::{deserialize, serialize};
+use super::guard::{self, c_array, c_array_mut, guard, write_out};
+use super::instance::{Allowed, Failure, Instance, Kind, State, States};
 use super::logging::{Category, Logger};
 use super::model::FmuModel;
 use super::model_description::guid;
@@ -143,19 +143,18 @@ pub unsafe extern "C" fn fmi2Instantiate<M: FmuModel>(
             }
             Err(f) => return fail(f.message),
         }
-        let instance = Box::new(Instance::<M>::new(logger, kind));
-        Box::into_raw(instance) as fmi2Component
+        guard::register(Instance::<M>::new(logger, kind))
     }));
     result.unwrap_or(std::ptr::null_mut())
 }
 
+/// Frees the instance and every FMU state it handed out. A pointer that is not a live
+/// instance (null, freed already, another FMU's) is ignored.
+///
 /// # Safety
-/// `c` must be null or a live instance from [`fmi2Instantiate`].
+/// None beyond the standard's: the pointer is looked up, not trusted.
 pub unsafe extern "C" fn fmi2FreeInstance<M: FmuModel>(c: fmi2Component) {
-    if c.is_null() {
-        return;
-    }
-    let _ = catch_unwind(|| drop(Box::from_raw(c as *mut Instance<M>)));
+    guard::free::<M>(c)
 }
 
 /// # Safety
@@ -364,87 +363,56 @@ pub unsafe extern "C" fn fmi2SetString<M: FmuModel>(
     set_none::<M, _>(c, "fmi2SetString", vr, nvr, value, "String")
 }
 
-/// The state object behind a pointer from [`fmi2GetFMUstate`] or [`fmi2DeSerializeFMUstate`].
-///
-/// # Safety
-/// `state` must be null or such a pointer not yet freed.
-unsafe fn state_object<'a, M: FmuModel>(
-    state: fmi2FMUstate,
-) -> Result<&'a mut FmuState<M>, Failure> {
-    let object = (state as *mut FmuState<M>)
-        .as_mut()
-        .ok_or_else(|| Failure::rejected("FMUstate is NULL"))?;
-    if !object.is_valid() {
-        return Err(Failure::rejected("FMUstate is not a state of this FMU"));
-    }
-    Ok(object)
-}
-
-/// Stores `sim` in `*FMUstate`: in the object already there, or in a new one.
+/// The handle slot `*FMUstate` of the master, read (never the state behind it).
 ///
 /// # Safety
 /// `FMUstate` must be null or valid for reads and writes.
-unsafe fn store_state<M: FmuModel>(
-    FMUstate: *mut fmi2FMUstate,
-    sim: Simulation<M>,
-) -> Result<fmi2Status, Failure> {
+unsafe fn handle_slot<'a>(FMUstate: *mut fmi2FMUstate) -> Result<&'a mut fmi2FMUstate, Failure> {
     if FMUstate.is_null() || !FMUstate.is_aligned() {
         return Err(Failure::rejected("FMUstate is NULL or misaligned"));
     }
-    if (*FMUstate).is_null() {
-        *FMUstate = Box::into_raw(Box::new(FmuState::new(sim))) as fmi2FMUstate;
-    } else {
-        state_object::<M>(*FMUstate)?.sim = sim;
-    }
-    Ok(fmi2Status::fmi2OK)
+    Ok(&mut *FMUstate)
 }
 
+/// Copies the instance into `*FMUstate`: a new state if it is NULL, else the live state of
+/// this instance it names (anything else is refused and left alone).
+///
 /// # Safety
-/// As for every function taking an instance; `FMUstate` points to null or to a state.
+/// As for every function taking an instance; `FMUstate` is valid for reads and writes.
 pub unsafe extern "C" fn fmi2GetFMUstate<M: FmuModel>(
     c: fmi2Component,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
     guard::<M>(c, "fmi2GetFMUstate", ANY, |inst| {
-        store_state(FMUstate, inst.sim.clone())
-    })
-}
-
-/// # Safety
-/// As for every function taking an instance; `FMUstate` is a state of this FMU.
-pub unsafe extern "C" fn fmi2SetFMUstate<M: FmuModel>(
-    c: fmi2Component,
-    FMUstate: fmi2FMUstate,
-) -> fmi2Status {
-    guard::<M>(c, "fmi2SetFMUstate", ANY, |inst| {
-        let saved = &state_object::<M>(FMUstate)?.sim;
-        if saved.kind != inst.sim.kind {
-            return Err(Failure::rejected(format!(
-                "the state was taken from a {:?} instance, this one is {:?}",
-                saved.kind, inst.sim.kind
-            )));
-        }
-        inst.sim = saved.clone();
+        let slot = handle_slot(FMUstate)?;
+        let sim = inst.sim.clone();
+        inst.saved.store(slot, sim)?;
         Ok(fmi2Status::fmi2OK)
     })
 }
 
 /// # Safety
-/// As for every function taking an instance; `*FMUstate` is null or a state of this FMU.
+/// As for every function taking an instance; `FMUstate` is a handle, looked up, not trusted.
+pub unsafe extern "C" fn fmi2SetFMUstate<M: FmuModel>(
+    c: fmi2Component,
+    FMUstate: fmi2FMUstate,
+) -> fmi2Status {
+    guard::<M>(c, "fmi2SetFMUstate", ANY, |inst| {
+        // Every live state was taken from this instance, or checked on deserialization
+        // against its interface: it can be set as it is.
+        inst.sim = inst.saved.get(FMUstate)?.clone();
+        Ok(fmi2Status::fmi2OK)
+    })
+}
+
+/// # Safety
+/// As for every function taking an instance; `FMUstate` is valid for reads and writes.
 pub unsafe extern "C" fn fmi2FreeFMUstate<M: FmuModel>(
     c: fmi2Component,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    guard::<M>(c, "fmi2FreeFMUstate", ANY, |_| {
-        if FMUstate.is_null() || !FMUstate.is_aligned() {
-            return Err(Failure::rejected("FMUstate is NULL or misaligned"));
-        }
-        if (*FMUstate).is_null() {
-            return Ok(fmi2Status::fmi2OK);
-        }
-        state_object::<M>(*FMUstate)?.invalidate();
-        drop(Box::from_raw(*FMUstate as *mut FmuState<M>));
-        *FMUstate = std::ptr::null_mut();
+    guard::<M>(c, "fmi2FreeFMUstate", ANY, |inst| {
+        inst.saved.free(handle_slot(FMUstate)?)?;
         Ok(fmi2Status::fmi2OK)
     })
 }
@@ -456,8 +424,8 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize<M: FmuModel>(
     FMUstate: fmi2FMUstate,
     size: *mut usize,
 ) -> fmi2Status {
-    guard::<M>(c, "fmi2SerializedFMUstateSize", ANY, |_| {
-        let bytes = serialize(&state_object::<M>(FMUstate)?.sim);
+    guard::<M>(c, "fmi2SerializedFMUstateSize", ANY, |inst| {
+        let bytes = serialize(inst.saved.get(FMUstate)?);
         write_out(size, bytes.len(), "size")?;
         Ok(fmi2Status::fmi2OK)
     })
@@ -471,8 +439,8 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate<M: FmuModel>(
     serializedState: *mut fmi2Byte,
     size: usize,
 ) -> fmi2Status {
-    guard::<M>(c, "fmi2SerializeFMUstate", ANY, |_| {
-        let bytes = serialize(&state_object::<M>(FMUstate)?.sim);
+    guard::<M>(c, "fmi2SerializeFMUstate", ANY, |inst| {
+        let bytes = serialize(inst.saved.get(FMUstate)?);
         if size < bytes.len() {
             return Err(Failure::rejected(format!(
                 "the buffer holds {size} bytes, the state needs {} (fmi2SerializedFMUstateSize)",
@@ -485,6 +453,10 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate<M: FmuModel>(
     })
 }
 
+/// Decodes and checks the bytes, then stores the state in `*FMUstate`: a new state if it is
+/// NULL, else the live state of this instance it names. Bytes or a slot that are refused
+/// leave everything as it was.
+///
 /// # Safety
 /// As for every function taking an instance; `serializedState` holds `size` bytes.
 pub unsafe extern "C" fn fmi2DeSerializeFMUstate<M: FmuModel>(
@@ -493,10 +465,12 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate<M: FmuModel>(
     size: usize,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    guard::<M>(c, "fmi2DeSerializeFMUstate", ANY, |_| {
+    guard::<M>(c, "fmi2DeSerializeFMUstate", ANY, |inst| {
+        let slot = handle_slot(FMUstate)?;
         let bytes = c_array(serializedState as *const u8, size, "serializedState")?;
-        let sim = deserialize::<M>(bytes).map_err(Failure::rejected)?;
-        store_state(FMUstate, sim)
+        let sim = deserialize::<M>(bytes, inst.sim.kind).map_err(Failure::rejected)?;
+        inst.saved.store(slot, sim)?;
+        Ok(fmi2Status::fmi2OK)
     })
 }
 

@@ -6,12 +6,14 @@
 //! of everything before it (16 bytes). No pointer and no raw struct memory is written, so a
 //! state saved by one process can be restored by another.
 
+use std::collections::BTreeMap;
+
 use serde::{Deserialize, Serialize};
 
-use super::instance::{Kind, Simulation, State};
+use super::instance::{Failure, Kind, Simulation, State, MAX_TOLERANCE, MIN_TOLERANCE};
 use super::model::{FmuModel, Solver};
 use super::model_description::{fnv1a_128, guid};
-use super::types::fmi2Status;
+use super::types::{fmi2FMUstate, fmi2Status};
 use super::variables::inputs;
 use crate::integrator::Statistics;
 
@@ -22,36 +24,78 @@ const GUID_LEN: usize = 38;
 const HEADER_LEN: usize = 8 + 4 + GUID_LEN + 4;
 const CHECKSUM_LEN: usize = 16;
 
-/// The object behind an `fmi2FMUstate` pointer. The tag catches a pointer that is not one
-/// of ours before it is used as one.
-pub struct FmuState<M: FmuModel> {
-    tag: u64,
-    pub sim: Simulation<M>,
+/// The FMU states an instance handed out and has not freed. The master holds only their
+/// handles (`fmi2FMUstate`, the address of the boxed copy); a handle is looked up here and
+/// never dereferenced, so a freed, copied, foreign or made-up one is refused without reading
+/// anything through it. The states go with the instance: `fmi2FreeInstance` frees those the
+/// master did not.
+#[derive(Debug)]
+pub struct SavedStates<M: FmuModel> {
+    live: BTreeMap<usize, Box<Simulation<M>>>,
 }
 
-const TAG: u64 = 0x5748_5354_4154_4531;
-
-impl<M: FmuModel> FmuState<M> {
-    pub fn new(sim: Simulation<M>) -> FmuState<M> {
-        FmuState {
-            tag: Self::tag(),
-            sim,
+impl<M: FmuModel> Default for SavedStates<M> {
+    fn default() -> Self {
+        SavedStates {
+            live: BTreeMap::new(),
         }
     }
+}
 
-    /// Differs between models, so that a state of one model's library handed to another's
-    /// (both can be loaded in one process) is refused.
-    fn tag() -> u64 {
-        TAG ^ fnv1a_128(M::INFO.identifier.as_bytes()) as u64
+fn not_live(handle: fmi2FMUstate) -> Failure {
+    Failure::rejected(format!(
+        "FMUstate {handle:p} is not a live state of this instance (freed already, taken from \
+         another instance or FMU, or never an FMU state); nothing was read through it"
+    ))
+}
+
+impl<M: FmuModel> SavedStates<M> {
+    /// The state behind a handle of this instance.
+    pub fn get(&self, handle: fmi2FMUstate) -> Result<&Simulation<M>, Failure> {
+        if handle.is_null() {
+            return Err(Failure::rejected("FMUstate is NULL"));
+        }
+        self.live
+            .get(&(handle as usize))
+            .map(|b| &**b)
+            .ok_or_else(|| not_live(handle))
     }
 
-    pub fn is_valid(&self) -> bool {
-        self.tag == Self::tag()
+    /// Stores `sim` in the live state `*slot`, or in a new one if `*slot` is NULL (the
+    /// contract of `fmi2GetFMUstate` and `fmi2DeSerializeFMUstate`).
+    pub fn store(&mut self, slot: &mut fmi2FMUstate, sim: Simulation<M>) -> Result<(), Failure> {
+        if slot.is_null() {
+            let boxed = Box::new(sim);
+            let handle = &*boxed as *const Simulation<M> as fmi2FMUstate;
+            self.live.insert(handle as usize, boxed);
+            *slot = handle;
+        } else {
+            **self
+                .live
+                .get_mut(&(*slot as usize))
+                .ok_or_else(|| not_live(*slot))? = sim;
+        }
+        Ok(())
     }
 
-    /// Makes the object unrecognisable before it is freed.
-    pub fn invalidate(&mut self) {
-        self.tag = 0;
+    /// Frees the state `*slot` and sets `*slot` to NULL; NULL is a no-op.
+    pub fn free(&mut self, slot: &mut fmi2FMUstate) -> Result<(), Failure> {
+        if slot.is_null() {
+            return Ok(());
+        }
+        self.live
+            .remove(&(*slot as usize))
+            .ok_or_else(|| not_live(*slot))?;
+        *slot = std::ptr::null_mut();
+        Ok(())
+    }
+
+    pub fn len(&self) -> usize {
+        self.live.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.live.is_empty()
     }
 }
 
@@ -114,8 +158,9 @@ impl<M: FmuModel> From<&Simulation<M>> for Snapshot<M> {
 }
 
 impl<M: FmuModel> Snapshot<M> {
-    /// The simulation, after checking everything again as `fmi2SetReal` would: bytes that
-    /// pass the checksum may still come from a damaged or forged file.
+    /// The simulation, after checking every field again: bytes that pass the checksum may
+    /// still come from a damaged or forged file, and nothing of them may reach the instance
+    /// unless the whole is a state this FMU could have been in.
     fn into_simulation(self) -> Result<Simulation<M>, String> {
         let values = self.values;
         for var in M::variables().iter().filter(|v| v.set.is_some()) {
@@ -138,21 +183,19 @@ impl<M: FmuModel> Snapshot<M> {
         if !finite || self.stop_time.is_some_and(|t| !t.is_finite()) || self.next_step < 0.0 {
             return Err("non-finite state, time or step size".into());
         }
-        if !(1e-14..1.0).contains(&self.tolerance) {
+        if !(MIN_TOLERANCE..=MAX_TOLERANCE).contains(&self.tolerance) {
             return Err(format!("tolerance {} out of range", self.tolerance));
         }
-        let mut solver = M::solver(self.tolerance);
         let [accepted, rejected, switching_points, evaluations] = self.stats;
-        solver.resume(
-            self.next_step,
-            Statistics {
-                accepted,
-                rejected,
-                switching_points,
-                evaluations,
-            },
-        );
-        Ok(Simulation {
+        let statistics = Statistics {
+            accepted,
+            rejected,
+            switching_points,
+            evaluations,
+        };
+        let mut solver = M::solver(self.tolerance);
+        solver.resume(self.next_step, statistics);
+        let sim = Simulation {
             kind: decode(&KINDS, self.kind, "interface")?,
             state: decode(&State::ALL, self.state, "state")?,
             values,
@@ -164,7 +207,109 @@ impl<M: FmuModel> Snapshot<M> {
             last_step_status: decode(&STATUSES, self.last_step_status, "status")?,
             wants_to_terminate: self.wants_to_terminate,
             input_rates: self.input_rates,
-        })
+        };
+        sim.check_consistent()?;
+        Ok(sim)
+    }
+}
+
+/// Counters above this cannot come from a run (2^53: a step a nanosecond for 285 years), and
+/// they stay far from overflow.
+const MAX_COUNT: u64 = 1 << 53;
+
+impl<M: FmuModel> Simulation<M> {
+    /// What the state machine and the integrator guarantee of every state they produce.
+    fn check_consistent(&self) -> Result<(), String> {
+        use State::*;
+        let interface: &[State] = match self.kind {
+            Kind::CoSimulation => &[
+                Instantiated,
+                InitializationMode,
+                StepComplete,
+                StepFailed,
+                Terminated,
+                Error,
+            ],
+            Kind::ModelExchange => &[
+                Instantiated,
+                InitializationMode,
+                EventMode,
+                ContinuousTimeMode,
+                Terminated,
+                Error,
+            ],
+        };
+        if !interface.contains(&self.state) {
+            return Err(format!(
+                "state {:?} does not exist in the {:?} interface",
+                self.state, self.kind
+            ));
+        }
+        let s = self.solver.statistics();
+        let before_run = matches!(self.state, Instantiated | InitializationMode);
+        if before_run && (self.time != self.start_time || s != Statistics::default()) {
+            return Err(format!(
+                "in state {:?} the time must be the start time and no step taken",
+                self.state
+            ));
+        }
+        // Co-Simulation time only moves forward from the start, by steps that end at the
+        // latest at the stop time; a Model Exchange master sets the time itself.
+        let co_simulation = self.kind == Kind::CoSimulation;
+        if co_simulation && self.time < self.start_time {
+            return Err(format!(
+                "time {} s before the start time {} s",
+                self.time, self.start_time
+            ));
+        }
+        if let Some(stop) = self.stop_time.filter(|_| co_simulation) {
+            // fmi2DoStep accepts a step that ends past stopTime by its rounding slack.
+            let slack = 1e-6 * (self.time - self.start_time)
+                + 1e3 * f64::EPSILON * self.time.abs().max(self.start_time.abs()).max(1.0);
+            if stop < self.start_time || self.time > stop + slack {
+                return Err(format!(
+                    "stop time {stop} s outside [start time {} s, time {} s]",
+                    self.start_time, self.time
+                ));
+            }
+        }
+        let counts = [s.accepted, s.rejected, s.switching_points, s.evaluations];
+        if counts.iter().any(|&n| n > MAX_COUNT)
+            || s.switching_points > s.accepted
+            || s.evaluations < s.accepted + s.rejected
+        {
+            return Err(format!("impossible integrator counters {s:?}"));
+        }
+        let ran_ok = matches!(self.last_step_status, fmi2Status::fmi2OK);
+        let step_failed = matches!(
+            self.last_step_status,
+            fmi2Status::fmi2Discard | fmi2Status::fmi2Error
+        );
+        match self.kind {
+            Kind::ModelExchange => {
+                if !ran_ok || self.wants_to_terminate {
+                    return Err("a Model Exchange state with a step status".into());
+                }
+                if self.input_rates.iter().any(|&r| r != 0.0) {
+                    return Err("a Model Exchange state with input derivatives".into());
+                }
+            }
+            Kind::CoSimulation => {
+                if !(ran_ok || step_failed) {
+                    return Err(format!(
+                        "last step status {:?} is not one fmi2DoStep returns",
+                        self.last_step_status
+                    ));
+                }
+                if self.state == StepFailed && self.last_step_status != fmi2Status::fmi2Discard {
+                    return Err("state StepFailed without a discarded step".into());
+                }
+                if self.wants_to_terminate && self.last_step_status != fmi2Status::fmi2Discard {
+                    return Err("terminated without a discarded step".into());
+                }
+            }
+        }
+        Ok(())
     }
 }
 
@@ -182,8 +327,8 @@ pub fn serialize<M: FmuModel>(sim: &Simulation<M>) -> Vec<u8> {
     bytes
 }
 
-/// A state from bytes, or why the bytes are not a state of this model.
-pub fn deserialize<M: FmuModel>(bytes: &[u8]) -> Result<Simulation<M>, String> {
+/// A state from bytes for an instance of interface `kind`, or why the bytes are not one.
+pub fn deserialize<M: FmuModel>(bytes: &[u8], kind: Kind) -> Result<Simulation<M>, String> {
     if bytes.len() < HEADER_LEN + CHECKSUM_LEN || &bytes[..8] != MAGIC {
         return Err("not a serialized state of this FMU (no WHSTATE header)".into());
     }
@@ -210,5 +355,12 @@ pub fn deserialize<M: FmuModel>(bytes: &[u8]) -> Result<Simulation<M>, String> {
     }
     let snapshot: Snapshot<M> =
         postcard::from_bytes(&body[HEADER_LEN..]).map_err(|e| format!("undecodable state: {e}"))?;
-    snapshot.into_simulation()
+    let sim = snapshot.into_simulation()?;
+    if sim.kind != kind {
+        return Err(format!(
+            "the state was taken from a {:?} instance, this one is {kind:?}",
+            sim.kind
+        ));
+    }
+    Ok(sim)
 }

@@ -1,30 +1,203 @@
-//! The one gate every `extern "C"` entry point goes through: null check, state check,
-//! `catch_unwind`, logging of failures and mapping to an `fmi2Status`.
+//! The one gate every `extern "C"` entry point goes through: it finds the instance behind a
+//! component pointer without trusting the pointer, refuses re-entrant and concurrent calls,
+//! checks the call against the state machine, catches panics, logs failures and maps them to
+//! an `fmi2Status`.
+//!
+//! No component pointer is dereferenced unless `fmi2Instantiate` of this library returned it
+//! for this model and `fmi2FreeInstance` has not been called on it: the live components are
+//! kept in a process-wide registry (their addresses and model types; no simulation data),
+//! so a freed, foreign or made-up pointer gets `fmi2Error` instead of undefined behaviour.
+//!
+//! While a call runs, the instance is held exclusively. A call that arrives meanwhile (from
+//! the master's logger, which the FMU calls during the call, or from another thread) is
+//! refused with `fmi2Error`; the re-entrant case is logged once. `fmi2FreeInstance` from
+//! inside a callback is deferred until the running call returns.
 
+use std::any::TypeId;
+use std::cell::UnsafeCell;
+use std::collections::BTreeMap;
 use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::sync::atomic::{AtomicBool, AtomicU8, AtomicUsize, Ordering};
+use std::sync::{Arc, Mutex, MutexGuard};
 
 use super::instance::{Allowed, Failure, Instance, Outcome, State, States};
-use super::logging::Category;
+use super::logging::{Category, Logger};
 use super::model::FmuModel;
 use super::types::{fmi2Component, fmi2Status};
 
-/// Runs `body` on the instance behind `component` if the instance is in one of `allowed`.
+/// What a component pointer points to: the instance and what is needed to refuse a call
+/// without touching it.
+pub struct Component<M: FmuModel> {
+    /// [`IDLE`], [`BUSY`] or [`FREE_WHEN_DONE`].
+    gate: AtomicU8,
+    /// The thread that holds the gate (see [`thread_token`]).
+    holder: AtomicUsize,
+    /// Set while a refused re-entrant call is logged, so that a logger that calls back on
+    /// every message cannot recurse without end.
+    refusing: AtomicBool,
+    /// The same logger as the instance's: a refused call logs through it while the running
+    /// call holds the instance.
+    logger: Arc<Logger>,
+    instance: UnsafeCell<Instance<M>>,
+}
+
+const IDLE: u8 = 0;
+const BUSY: u8 = 1;
+/// Busy, and `fmi2FreeInstance` was called meanwhile: the running call frees the instance.
+const FREE_WHEN_DONE: u8 = 2;
+
+/// Addresses of the live components, with their model types (both FMUs' code may share one
+/// process, and the Rust tests put both models into one binary).
+static LIVE: Mutex<BTreeMap<usize, TypeId>> = Mutex::new(BTreeMap::new());
+
+fn live() -> MutexGuard<'static, BTreeMap<usize, TypeId>> {
+    // A panic never happens while the lock is held (only map operations run under it).
+    LIVE.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
+}
+
+/// An address unique to the calling thread among the running threads.
+fn thread_token() -> usize {
+    thread_local!(static TOKEN: u8 = const { 0 });
+    TOKEN.with(|t| t as *const u8 as usize)
+}
+
+/// Registers a new instance and returns its component pointer.
+pub fn register<M: FmuModel>(instance: Instance<M>) -> fmi2Component {
+    let logger = instance.logger.clone();
+    let component = Box::into_raw(Box::new(Component {
+        gate: AtomicU8::new(IDLE),
+        holder: AtomicUsize::new(0),
+        refusing: AtomicBool::new(false),
+        logger,
+        instance: UnsafeCell::new(instance),
+    }));
+    live().insert(component as usize, TypeId::of::<M>());
+    component as fmi2Component
+}
+
+/// `fmi2FreeInstance`: unregisters the component and frees it with all it holds, now or, if
+/// a call is running on it, when that call returns. Anything not live is ignored.
+pub fn free<M: FmuModel>(component: fmi2Component) {
+    let free_now = {
+        let mut live = live();
+        if live.get(&(component as usize)) != Some(&TypeId::of::<M>()) {
+            return;
+        }
+        live.remove(&(component as usize));
+        // SAFETY: it was live until now, and only this function frees it.
+        let c = unsafe { &*(component as *const Component<M>) };
+        // Nobody can enter any more; either nobody is inside, or the one inside frees it.
+        c.gate
+            .compare_exchange(BUSY, FREE_WHEN_DONE, Ordering::AcqRel, Ordering::Acquire)
+            .is_err()
+    };
+    if free_now {
+        // SAFETY: unregistered and idle: no other reference exists or can be made.
+        let _ = catch_unwind(AssertUnwindSafe(|| {
+            drop(unsafe { Box::from_raw(component as *mut Component<M>) })
+        }));
+    }
+}
+
+/// Why a call cannot enter.
+enum Refusal<'a, M: FmuModel> {
+    /// Null, freed, never ours, or of the other model.
+    NotLive,
+    /// Re-entered from a callback of a call that runs on this thread.
+    Reentrant(&'a Component<M>),
+    /// Another thread is inside.
+    Concurrent,
+}
+
+/// Takes the gate of a live component.
+fn enter<'a, M: FmuModel>(component: fmi2Component) -> Result<*const Component<M>, Refusal<'a, M>> {
+    let live = live();
+    if live.get(&(component as usize)) != Some(&TypeId::of::<M>()) {
+        return Err(Refusal::NotLive);
+    }
+    // SAFETY: registered, hence a live `Component<M>` that only `free` (which takes the same
+    // lock) can free; only shared references to it are ever formed.
+    let c = unsafe { &*(component as *const Component<M>) };
+    let me = thread_token();
+    if c.gate
+        .compare_exchange(IDLE, BUSY, Ordering::AcqRel, Ordering::Acquire)
+        .is_ok()
+    {
+        c.holder.store(me, Ordering::Release);
+        Ok(c as *const Component<M>)
+    } else if c.holder.load(Ordering::Acquire) == me {
+        // The running call is further up this thread's stack: the component outlives this one.
+        Err(Refusal::Reentrant(c))
+    } else {
+        Err(Refusal::Concurrent)
+    }
+}
+
+/// Releases the gate, or frees the component if `fmi2FreeInstance` came meanwhile. A raw
+/// pointer, not a reference: the memory may be freed here.
 ///
-/// A null component gives `fmi2Error` (there is no logger to tell). A failure is logged under
-/// `logStatusError` and may move the instance to another state. A panic, which would be a
-/// bug, is caught here and leaves the instance in `Error`, from which it can be reset.
+/// # Safety
+/// `component` came from a successful [`enter`], and no reference into it outlives this call.
+unsafe fn leave<M: FmuModel>(component: *const Component<M>) {
+    let released = (*component)
+        .gate
+        .compare_exchange(BUSY, IDLE, Ordering::AcqRel, Ordering::Acquire)
+        .is_ok();
+    if !released {
+        // FREE_WHEN_DONE: unregistered already; this is the last use.
+        let _ = catch_unwind(AssertUnwindSafe(|| {
+            drop(Box::from_raw(component as *mut Component<M>))
+        }));
+    }
+}
+
+/// Runs `body` on the instance behind `component` if it is live, free and in one of `allowed`.
+///
+/// A component that is not live gets `fmi2Error` (there is no logger to tell). A failure is
+/// logged under `logStatusError` and may move the instance to another state. A panic, which
+/// would be a bug, is caught here and leaves the instance in `Error`, from which it can be
+/// reset.
 pub fn guard<M: FmuModel>(
     component: fmi2Component,
     function: &'static str,
     allowed: Allowed,
     body: impl FnOnce(&mut Instance<M>) -> Outcome,
 ) -> fmi2Status {
-    if component.is_null() {
-        return fmi2Status::fmi2Error;
-    }
-    // SAFETY: a non-null component is a pointer that fmi2Instantiate returned (the standard
-    // forbids anything else) and that fmi2FreeInstance has not freed yet.
-    let instance = unsafe { &mut *(component as *mut Instance<M>) };
+    let c = match enter::<M>(component) {
+        Ok(c) => c,
+        Err(Refusal::Reentrant(c)) => {
+            if !c.refusing.swap(true, Ordering::AcqRel) {
+                c.logger.log(
+                    fmi2Status::fmi2Error,
+                    Category::StatusError,
+                    &format!(
+                        "{function}: called from a callback (the logger) while another call of \
+                         this instance runs; the FMU is not re-entrant, the call is refused"
+                    ),
+                );
+                c.refusing.store(false, Ordering::Release);
+            }
+            return fmi2Status::fmi2Error;
+        }
+        Err(Refusal::NotLive | Refusal::Concurrent) => return fmi2Status::fmi2Error,
+    };
+    // SAFETY: the gate is ours: no other reference to the instance exists until `leave`.
+    let status = run(
+        unsafe { &mut *(*c).instance.get() },
+        function,
+        allowed,
+        body,
+    );
+    unsafe { leave(c) };
+    status
+}
+
+fn run<M: FmuModel>(
+    instance: &mut Instance<M>,
+    function: &'static str,
+    allowed: Allowed,
+    body: impl FnOnce(&mut Instance<M>) -> Outcome,
+) -> fmi2Status {
     let result = catch_unwind(AssertUnwindSafe(|| {
         let states = allowed.for_kind(instance.sim.kind);
         if !states.contains(instance.sim.state) {
@@ -69,6 +242,19 @@ pub fn guard<M: FmuModel>(
             fmi2Status::fmi2Error
         }
     }
+}
+
+/// Reads the instance behind `component` if it is live and idle (for tests and tools that
+/// look inside: the integrator's statistics, the saved states).
+pub fn inspect<M: FmuModel, R>(
+    component: fmi2Component,
+    f: impl FnOnce(&Instance<M>) -> R,
+) -> Option<R> {
+    let c = enter::<M>(component).ok()?;
+    // SAFETY: as in `guard`.
+    let result = catch_unwind(AssertUnwindSafe(|| f(unsafe { &*(*c).instance.get() }))).ok();
+    unsafe { leave(c) };
+    result
 }
 
 /// A slice from a C array, rejecting a null or misaligned pointer when `n > 0`.

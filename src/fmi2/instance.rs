@@ -1,6 +1,9 @@
 //! One FMU instance: its place in the FMI 2.0 state machines (Co-Simulation and Model
 //! Exchange), its values, and the operations behind the C entry points, in safe Rust.
 
+use std::sync::Arc;
+
+use super::fmu_state::SavedStates;
 use super::logging::{Category, Logger};
 use super::model::{FmuModel, Solver};
 use super::model_description::DEFAULT_TOLERANCE;
@@ -177,9 +180,18 @@ impl<M: FmuModel> Simulation<M> {
     }
 }
 
+/// The range of relative tolerances the integrator supports: below it double precision
+/// cannot deliver, above it the error control means nothing. `fmi2SetupExperiment` clamps
+/// to it.
+pub const MIN_TOLERANCE: f64 = 1e-14;
+pub const MAX_TOLERANCE: f64 = 0.1;
+
 pub struct Instance<M: FmuModel> {
-    pub logger: Logger,
+    /// Shared with the component that holds this instance (see [`super::guard`]).
+    pub logger: Arc<Logger>,
     pub sim: Simulation<M>,
+    /// The FMU states handed out and not freed yet.
+    pub saved: SavedStates<M>,
 }
 
 fn exact_length(what: &str, n: usize, expected: usize) -> Result<(), Failure> {
@@ -199,8 +211,9 @@ fn variable<M: FmuModel>(vr: u32) -> Result<&'static Variable<M>, Failure> {
 impl<M: FmuModel> Instance<M> {
     pub fn new(logger: Logger, kind: Kind) -> Instance<M> {
         Instance {
-            logger,
+            logger: Arc::new(logger),
             sim: Simulation::new(kind),
+            saved: SavedStates::default(),
         }
     }
 
@@ -208,7 +221,7 @@ impl<M: FmuModel> Instance<M> {
         self.logger.log(status, category, message);
     }
 
-    pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> Outcome {
+    pub fn set_debug_logging(&self, on: bool, categories: &[String]) -> Outcome {
         if categories.is_empty() {
             self.logger.set_all(on);
             return Ok(fmi2Status::fmi2OK);
@@ -238,12 +251,6 @@ impl<M: FmuModel> Instance<M> {
         start_time: f64,
         stop_time: Option<f64>,
     ) -> Outcome {
-        let tolerance = tolerance.unwrap_or(DEFAULT_TOLERANCE);
-        if !(tolerance.is_finite() && (1e-14..1.0).contains(&tolerance)) {
-            return Err(Failure::rejected(format!(
-                "tolerance must lie in [1e-14, 1) (double precision cannot meet less), got {tolerance}"
-            )));
-        }
         if !start_time.is_finite() {
             return Err(Failure::rejected(format!(
                 "startTime must be finite, got {start_time}"
@@ -256,11 +263,31 @@ impl<M: FmuModel> Instance<M> {
                 )));
             }
         }
+        // Most masters abort on fmi2Error: a tolerance the integrator cannot use is replaced
+        // by the nearest one it can, with a warning that says which.
+        let asked = tolerance.unwrap_or(DEFAULT_TOLERANCE);
+        let used = if asked.is_nan() {
+            DEFAULT_TOLERANCE
+        } else {
+            asked.clamp(MIN_TOLERANCE, MAX_TOLERANCE)
+        };
         let sim = &mut self.sim;
-        sim.tolerance = tolerance;
+        sim.tolerance = used;
         sim.start_time = start_time;
+        sim.time = start_time;
         sim.stop_time = stop_time;
-        Ok(fmi2Status::fmi2OK)
+        if used == asked {
+            return Ok(fmi2Status::fmi2OK);
+        }
+        self.log(
+            fmi2Status::fmi2Warning,
+            Category::StatusWarning,
+            &format!(
+                "fmi2SetupExperiment: tolerance {asked:e} is outside the supported range \
+                 [{MIN_TOLERANCE:e}, {MAX_TOLERANCE:e}]; using {used:e}"
+            ),
+        );
+        Ok(fmi2Status::fmi2Warning)
     }
 
     pub fn enter_initialization_mode(&mut self) -> Outcome {
@@ -350,7 +377,7 @@ impl<M: FmuModel> Instance<M> {
                 "communicationStepSize must be finite and > 0, got {step}"
             )));
         }
-        let sim = &mut self.sim;
+        let sim = &self.sim;
         // Masters accumulate t += h and drift by a few ulps: accept that, relative to the step.
         let slack = 1e-6 * step + 1e3 * f64::EPSILON * sim.time.abs().max(1.0);
         if !current.is_finite() || (current - sim.time).abs() > slack {
@@ -367,6 +394,9 @@ impl<M: FmuModel> Instance<M> {
                 )));
             }
         }
+        let dt = target - sim.time;
+        self.check_ramp(dt, step)?;
+        let sim = &mut self.sim;
         let before = sim.solver.statistics();
         let mut t = sim.time;
         let result = sim
@@ -404,15 +434,54 @@ impl<M: FmuModel> Instance<M> {
                 })
             }
             Err(e) => {
+                // The step budget of one call is a limit of this call only: a shorter step
+                // from a restored state gets further. A step size that fell below the
+                // resolution of the time is a limit of the model at that point.
+                let terminal = matches!(e, IntegrationError::StepTooSmall { .. });
                 sim.last_step_status = fmi2Status::fmi2Discard;
-                sim.wants_to_terminate = true;
+                sim.wants_to_terminate = terminal;
+                let advice = if terminal {
+                    "the model cannot be integrated past this point (fmi2Terminated is true)"
+                } else {
+                    "restore a state saved before the step (fmi2SetFMUstate) and repeat it with \
+                     shorter communication steps (fmi2Terminated is false)"
+                };
                 Err(Failure {
                     status: fmi2Status::fmi2Discard,
-                    message: format!("{e}; the step ended at t = {} s", sim.time),
+                    message: format!("{e}; the step ended at t = {} s: {advice}", sim.time),
                     next_state: Some(State::StepFailed),
                 })
             }
         }
+    }
+
+    /// Refuses a step over which an input ramp of `fmi2SetRealInputDerivatives` would leave
+    /// the input's range (or make the model's values invalid): the inputs at the end of the
+    /// step are those the ramp reaches after `dt`, and a ramp is monotonic, so the end is
+    /// where it is furthest out. Nothing changes; the rates still apply to the next step.
+    fn check_ramp(&self, dt: f64, step: f64) -> Result<(), Failure> {
+        let rates = &self.sim.input_rates;
+        if rates.iter().all(|&r| r == 0.0) {
+            return Ok(());
+        }
+        let mut end = self.sim.values.clone();
+        for (var, &rate) in inputs::<M>().zip(rates).filter(|(_, &r)| r != 0.0) {
+            let start = (var.get)(&end);
+            // The same arithmetic as the models' input ramps.
+            let value = start + rate * dt;
+            let set = var.set.expect("inputs are settable");
+            if let Err(why) = var.check_range(value).and_then(|()| {
+                set(&mut end, value);
+                end.validate()
+            }) {
+                return Err(Failure::rejected(format!(
+                    "the step of {step} s is refused: {} ramps at {rate:e} per s from {start} \
+                     to {value}, and {why}; take a shorter step or set another derivative",
+                    var.name
+                )));
+            }
+        }
+        Ok(())
     }
 
     /// `fmi2SetRealInputDerivatives`: first derivatives of inputs for the next step.

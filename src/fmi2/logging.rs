@@ -1,6 +1,7 @@
 //! Log categories and the call into the master's logger.
 
 use std::ffi::CString;
+use std::sync::atomic::{AtomicU8, Ordering};
 
 use super::types::{fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Status};
 
@@ -48,13 +49,15 @@ impl Category {
     }
 }
 
-/// The master's logger with the instance's name and the categories switched on.
+/// The master's logger with the instance's name and the categories switched on. Used through
+/// shared references only (the categories are atomic): a call refused while another call of
+/// the instance runs logs through it too (see [`super::guard`]).
 #[derive(Debug)]
 pub struct Logger {
     callback: fmi2CallbackLogger,
     environment: fmi2ComponentEnvironment,
     instance_name: CString,
-    enabled: u8,
+    enabled: AtomicU8,
 }
 
 /// Text as a C string, with any interior NUL replaced so that nothing is lost silently.
@@ -70,11 +73,11 @@ impl Logger {
         instance_name: &str,
         logging_on: bool,
     ) -> Logger {
-        let mut logger = Logger {
+        let logger = Logger {
             callback,
             environment,
             instance_name: c_text(instance_name),
-            enabled: Category::StatusError.bit(),
+            enabled: AtomicU8::new(Category::StatusError.bit()),
         };
         if logging_on {
             logger.set_all(true);
@@ -86,20 +89,21 @@ impl Logger {
         self.instance_name.to_str().unwrap_or("?")
     }
 
-    pub fn set_all(&mut self, on: bool) {
-        self.enabled = if on { u8::MAX } else { 0 };
+    pub fn set_all(&self, on: bool) {
+        self.enabled
+            .store(if on { u8::MAX } else { 0 }, Ordering::Relaxed);
     }
 
-    pub fn set(&mut self, category: Category, on: bool) {
+    pub fn set(&self, category: Category, on: bool) {
         if on {
-            self.enabled |= category.bit();
+            self.enabled.fetch_or(category.bit(), Ordering::Relaxed);
         } else {
-            self.enabled &= !category.bit();
+            self.enabled.fetch_and(!category.bit(), Ordering::Relaxed);
         }
     }
 
     pub fn enabled(&self, category: Category) -> bool {
-        self.enabled & category.bit() != 0
+        self.enabled.load(Ordering::Relaxed) & category.bit() != 0
     }
 
     /// Sends `message` if `category` is on. The message goes through `"%s"`: it is never a

@@ -14,7 +14,7 @@ use std::alloc::{GlobalAlloc, Layout, System};
 use std::ffi::c_char;
 use std::sync::atomic::{AtomicIsize, Ordering};
 
-use wheelset_hunting::fmi2::instance::Instance;
+use wheelset_hunting::fmi2::guard;
 use wheelset_hunting::fmi2::model::FmuModel;
 use wheelset_hunting::fmi2::types::fmi2Status::*;
 use wheelset_hunting::fmi2::types::*;
@@ -340,10 +340,11 @@ impl Session {
 
     /// Steps the integrator of this instance took so far.
     fn integrator_steps(&self) -> u64 {
-        // SAFETY: the component is a live instance of this crate's Instance type.
-        let instance = unsafe { &*(self.fmu.c as *const Instance<Model>) };
-        let stats = instance.sim.solver.stats;
-        stats.accepted + stats.rejected
+        guard::inspect::<Model, _>(self.fmu.c, |instance| {
+            let stats = instance.sim.solver.stats;
+            stats.accepted + stats.rejected
+        })
+        .expect("a live instance")
     }
 
     fn close(self) {

@@ -59,6 +59,10 @@ fn instance_in(kind: fmi2Type, code: &str) -> Fmu {
             Kind::ModelExchange
         });
         sim.state = state;
+        if state == State::StepFailed {
+            // As a discarded step leaves it (a consistent state; others are refused).
+            sim.last_step_status = fmi2Discard;
+        }
         let (status, object) = fmu.deserialize(&serialize(&sim));
         assert_eq!(status, fmi2OK);
         let mut object = object;
@@ -89,12 +93,12 @@ fn instance_in(kind: fmi2Type, code: &str) -> Fmu {
     fmu
 }
 
-/// A state object and its bytes from a separate instance of the same kind.
-fn foreign_state(kind: fmi2Type) -> (Fmu, fmi2FMUstate, Vec<u8>) {
-    let donor = Fmu::instantiate_as(kind, false);
-    let state = donor.get_state();
-    let bytes = donor.serialize(state);
-    (donor, state, bytes)
+/// A state object of the instance itself and its bytes (FMU states belong to the instance
+/// that made them; another instance's handle is refused, tests/fmu_state.rs).
+fn own_state(fmu: &Fmu) -> (fmi2FMUstate, Vec<u8>) {
+    let state = fmu.get_state();
+    let bytes = fmu.serialize(state);
+    (state, bytes)
 }
 
 type Call = fn(&Fmu, fmi2Type) -> fmi2Status;
@@ -196,10 +200,10 @@ fn table() -> Vec<(&'static str, &'static str, &'static str, Call, fmi2Status)> 
             "fmi2SetFMUstate",
             ALL_CS,
             ALL_ME,
-            |f, kind| unsafe {
-                let (donor, mut s, _) = foreign_state(kind);
+            |f, _| unsafe {
+                let (mut s, _) = own_state(f);
                 let status = fmi2SetFMUstate(f.c, s);
-                fmi2FreeFMUstate(donor.c, &mut s);
+                fmi2FreeFMUstate(f.c, &mut s);
                 status
             },
             fmi2OK,
@@ -208,11 +212,11 @@ fn table() -> Vec<(&'static str, &'static str, &'static str, Call, fmi2Status)> 
             "fmi2FreeFMUstate",
             ALL_CS,
             ALL_ME,
-            |f, kind| unsafe {
-                let (donor, mut s, _) = foreign_state(kind);
+            |f, _| unsafe {
+                let (mut s, _) = own_state(f);
                 let status = fmi2FreeFMUstate(f.c, &mut s);
                 if !s.is_null() {
-                    fmi2FreeFMUstate(donor.c, &mut s);
+                    fmi2FreeFMUstate(f.c, &mut s);
                 }
                 status
             },
@@ -222,11 +226,11 @@ fn table() -> Vec<(&'static str, &'static str, &'static str, Call, fmi2Status)> 
             "fmi2SerializedFMUstateSize",
             ALL_CS,
             ALL_ME,
-            |f, kind| unsafe {
-                let (donor, mut s, _) = foreign_state(kind);
+            |f, _| unsafe {
+                let (mut s, _) = own_state(f);
                 let mut size = 0;
                 let status = fmi2SerializedFMUstateSize(f.c, s, &mut size);
-                fmi2FreeFMUstate(donor.c, &mut s);
+                fmi2FreeFMUstate(f.c, &mut s);
                 status
             },
             fmi2OK,
@@ -235,11 +239,11 @@ fn table() -> Vec<(&'static str, &'static str, &'static str, Call, fmi2Status)> 
             "fmi2SerializeFMUstate",
             ALL_CS,
             ALL_ME,
-            |f, kind| unsafe {
-                let (donor, mut s, bytes) = foreign_state(kind);
+            |f, _| unsafe {
+                let (mut s, bytes) = own_state(f);
                 let mut buffer = vec![0 as c_char; bytes.len()];
                 let status = fmi2SerializeFMUstate(f.c, s, buffer.as_mut_ptr(), buffer.len());
-                fmi2FreeFMUstate(donor.c, &mut s);
+                fmi2FreeFMUstate(f.c, &mut s);
                 status
             },
             fmi2OK,
@@ -248,8 +252,8 @@ fn table() -> Vec<(&'static str, &'static str, &'static str, Call, fmi2Status)> 
             "fmi2DeSerializeFMUstate",
             ALL_CS,
             ALL_ME,
-            |f, kind| unsafe {
-                let (donor, mut s, bytes) = foreign_state(kind);
+            |f, _| unsafe {
+                let (mut s, bytes) = own_state(f);
                 let mut made: fmi2FMUstate = std::ptr::null_mut();
                 let status = fmi2DeSerializeFMUstate(
                     f.c,
@@ -258,9 +262,9 @@ fn table() -> Vec<(&'static str, &'static str, &'static str, Call, fmi2Status)> 
                     &mut made,
                 );
                 if !made.is_null() {
-                    fmi2FreeFMUstate(donor.c, &mut made);
+                    fmi2FreeFMUstate(f.c, &mut made);
                 }
-                fmi2FreeFMUstate(donor.c, &mut s);
+                fmi2FreeFMUstate(f.c, &mut s);
                 status
             },
             fmi2OK,
