@@ -60,13 +60,19 @@ pub struct Logger {
     enabled: AtomicU8,
 }
 
+// SAFETY: the callback and its environment are the master's, which the standard lets it use
+// from whichever thread calls the FMU; the FMU calls the logger only from inside such a call,
+// and the rest of the logger is immutable or atomic.
+unsafe impl Send for Logger {}
+unsafe impl Sync for Logger {}
+
 /// Text as a C string, with any interior NUL replaced so that nothing is lost silently.
 pub fn c_text(text: &str) -> CString {
     CString::new(text.replace('\0', "\\0")).unwrap_or_default()
 }
 
 impl Logger {
-    /// Errors are logged from the start; the other categories follow `loggingOn`.
+    /// Errors and warnings are logged from the start; the other categories follow `loggingOn`.
     pub fn new(
         callback: fmi2CallbackLogger,
         environment: fmi2ComponentEnvironment,
@@ -77,7 +83,7 @@ impl Logger {
             callback,
             environment,
             instance_name: c_text(instance_name),
-            enabled: AtomicU8::new(Category::StatusError.bit()),
+            enabled: AtomicU8::new(Category::StatusError.bit() | Category::StatusWarning.bit()),
         };
         if logging_on {
             logger.set_all(true);
