@@ -436,7 +436,7 @@ fn defect8_a_logger_that_calls_back_is_refused_not_aliased() {
     // logger's call during that refusal is refused without a message: no recursion).
     assert_eq!(r.last_status.load(Ordering::SeqCst), fmi2Error as i32);
     let calls = r.calls.load(Ordering::SeqCst);
-    assert!(calls >= 8 && calls < 100, "{calls} logger calls");
+    assert!((8..100).contains(&calls), "{calls} logger calls");
     assert_eq!(
         r.refusals.load(Ordering::SeqCst) * 2,
         calls,
