@@ -315,16 +315,26 @@ impl<M: FmuModel> Simulation<M> {
 
 /// The bytes of a state.
 pub fn serialize<M: FmuModel>(sim: &Simulation<M>) -> Vec<u8> {
-    let payload = postcard::to_stdvec(&Snapshot::from(sim)).expect("plain data serializes");
+    seal::<M>(&postcard::to_stdvec(&Snapshot::from(sim)).expect("plain data serializes"))
+}
+
+/// `payload` with this model's header and checksum: serialized state bytes whose content is
+/// `payload` as it is (for tests and the fuzzer, which forge contents).
+pub fn seal<M: FmuModel>(payload: &[u8]) -> Vec<u8> {
     let mut bytes = Vec::with_capacity(HEADER_LEN + payload.len() + CHECKSUM_LEN);
     bytes.extend_from_slice(MAGIC);
     bytes.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
     bytes.extend_from_slice(guid::<M>().as_bytes());
     bytes.extend_from_slice(&(payload.len() as u32).to_le_bytes());
-    bytes.extend_from_slice(&payload);
+    bytes.extend_from_slice(payload);
     let checksum = fnv1a_128(&bytes);
     bytes.extend_from_slice(&checksum.to_le_bytes());
     bytes
+}
+
+/// The payload of serialized state bytes (no check beyond the header's length).
+pub fn payload(bytes: &[u8]) -> Option<&[u8]> {
+    bytes.get(HEADER_LEN..bytes.len().checked_sub(CHECKSUM_LEN)?)
 }
 
 /// A state from bytes for an instance of interface `kind`, or why the bytes are not one.

@@ -84,6 +84,11 @@ pub fn free<M: FmuModel>(component: fmi2Component) {
             return;
         }
         live.remove(&(component as usize));
+        if live.is_empty() {
+            // An emptied BTreeMap keeps its root node; a new one holds no memory, so that
+            // nothing is left behind when the master unloads the library (dlclose).
+            *live = BTreeMap::new();
+        }
         // SAFETY: it was live until now, and only this function frees it.
         let c = unsafe { &*(component as *const Component<M>) };
         // Nobody can enter any more; either nobody is inside, or the one inside frees it.

@@ -1,0 +1,172 @@
+//! What both fuzz targets share: the two models behind one dispatch, a logger that checks
+//! how the FMU calls it, and a reader of the fuzzer's bytes.
+//!
+//! Both FMUs' code runs in one process, as in every bogie co-simulation: the generic
+//! functions of `wheelset_hunting::fmi2::api` are what each library's exports forward to.
+#![allow(clippy::missing_safety_doc)]
+
+use std::ffi::{c_char, c_void, CStr, CString};
+use std::sync::atomic::{AtomicPtr, AtomicUsize, Ordering};
+
+use wheelset_hunting::fmi2::model_description::guid;
+use wheelset_hunting::fmi2::types::*;
+use wheelset_hunting::fmi2::{frame, wheelset};
+
+pub type Wheelset = wheelset::Values;
+pub type Frame = frame::Values;
+
+/// Calls `api::$function` for the model numbered `$model` (0: wheelset, else the frame).
+#[macro_export]
+macro_rules! dispatch {
+    ($model:expr, $function:ident($($arg:expr),* $(,)?)) => {
+        match $model {
+            0 => wheelset_hunting::fmi2::api::$function::<$crate::Wheelset>($($arg),*),
+            _ => wheelset_hunting::fmi2::api::$function::<$crate::Frame>($($arg),*),
+        }
+    };
+}
+
+/// The component a re-entrant logger calls back into (null: it does not).
+pub static CALL_BACK_INTO: AtomicPtr<c_void> = AtomicPtr::new(std::ptr::null_mut());
+pub static LOGGED: AtomicUsize = AtomicUsize::new(0);
+
+/// The logger: the format must be `"%s"` and no message may report a panic. It may call
+/// back into an instance (see [`CALL_BACK_INTO`]), which must be refused, not break.
+unsafe extern "C" fn checking_logger(
+    _env: fmi2ComponentEnvironment,
+    _instance: fmi2String,
+    status: fmi2Status,
+    category: fmi2String,
+    format: fmi2String,
+    text: *const c_char,
+) {
+    assert_eq!(CStr::from_ptr(format).to_bytes(), b"%s", "a format that is not %s");
+    let text = CStr::from_ptr(text).to_string_lossy();
+    assert!(!text.contains("panic"), "a panic reached the guard: {text}");
+    assert!(!CStr::from_ptr(category).to_bytes().is_empty());
+    assert!(!matches!(status, fmi2Status::fmi2Fatal | fmi2Status::fmi2Pending));
+    LOGGED.fetch_add(1, Ordering::Relaxed);
+    let c = CALL_BACK_INTO.swap(std::ptr::null_mut(), Ordering::SeqCst);
+    if !c.is_null() {
+        // Re-entry from the logger: both models' functions, on whatever this is.
+        let mut y = 0.0;
+        let vr = 0;
+        // (Refused when `c` is the instance that is logging; anything legal otherwise.)
+        check(dispatch!(0, fmi2GetReal(c, &vr, 1, &mut y)));
+        check(dispatch!(1, fmi2DoStep(c, 0.0, 1e-3, 1)));
+    }
+}
+
+pub fn callbacks() -> fmi2CallbackFunctions {
+    fmi2CallbackFunctions {
+        // SAFETY: on x86-64 (where the fuzzer runs) the six arguments of a call with the
+        // format "%s" travel in the same registers as for this fixed-arity function.
+        logger: Some(unsafe {
+            std::mem::transmute::<
+                unsafe extern "C" fn(_, _, _, _, _, *const c_char),
+                unsafe extern "C" fn(_, _, _, _, _, ...),
+            >(checking_logger)
+        }),
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: std::ptr::null_mut(),
+    }
+}
+
+/// A new instance of model `model` (0 or 1) and interface `kind`.
+pub fn instantiate(model: u8, kind: fmi2Type, logging: bool) -> fmi2Component {
+    let guid = CString::new(if model == 0 {
+        guid::<Wheelset>()
+    } else {
+        guid::<Frame>()
+    })
+    .unwrap();
+    let callbacks = callbacks();
+    let c = unsafe {
+        dispatch!(
+            model,
+            fmi2Instantiate(
+                c"fuzz".as_ptr(),
+                kind,
+                guid.as_ptr(),
+                std::ptr::null(),
+                &callbacks,
+                fmi2False,
+                logging as fmi2Boolean,
+            )
+        )
+    };
+    assert!(!c.is_null(), "a valid instantiation failed");
+    c
+}
+
+/// Asserts what every call may return.
+pub fn check(status: fmi2Status) -> fmi2Status {
+    assert!(
+        !matches!(status, fmi2Status::fmi2Fatal | fmi2Status::fmi2Pending),
+        "{status:?}"
+    );
+    status
+}
+
+/// The fuzzer's bytes, read as choices; zeros once they run out.
+pub struct Bytes<'a>(pub &'a [u8]);
+
+impl Bytes<'_> {
+    pub fn is_empty(&self) -> bool {
+        self.0.is_empty()
+    }
+
+    pub fn byte(&mut self) -> u8 {
+        match self.0.split_first() {
+            Some((&b, rest)) => {
+                self.0 = rest;
+                b
+            }
+            None => 0,
+        }
+    }
+
+    pub fn below(&mut self, n: usize) -> usize {
+        self.byte() as usize % n.max(1)
+    }
+
+    pub fn take(&mut self, n: usize) -> &[u8] {
+        let n = n.min(self.0.len());
+        let (head, rest) = self.0.split_at(n);
+        self.0 = rest;
+        head
+    }
+
+    /// A real: from a table of the values that break things, or raw bits.
+    pub fn real(&mut self) -> f64 {
+        const TABLE: [f64; 16] = [
+            0.0,
+            -0.0,
+            1.0,
+            -1.0,
+            1e-3,
+            5e-3,
+            0.3,
+            83.33,
+            1e4,
+            1e8,
+            1e300,
+            f64::NAN,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            1e-310,
+            f64::MAX,
+        ];
+        let k = self.byte();
+        if k < 240 {
+            TABLE[k as usize % TABLE.len()]
+        } else {
+            let mut raw = [0u8; 8];
+            let bits = self.take(8);
+            raw[..bits.len()].copy_from_slice(bits);
+            f64::from_le_bytes(raw)
+        }
+    }
+}
