@@ -127,6 +127,11 @@ fmi2Component fmi2Instantiate(fmi2String instanceName,
                               fmi2Boolean loggingOn);
 
 /**
+ * Frees the instance and every FMU state it handed out that the master has not freed. A
+ * pointer that is not a live instance of this FMU (NULL, freed already, another FMU's) is
+ * ignored. Called from inside a callback of the instance, it takes effect when the running
+ * call returns.
+ *
  * # Safety
  * The FMI 2.0 standard's contract for the caller; see `wheelset_hunting::fmi2::api`.
  */
@@ -249,18 +254,29 @@ enum fmi2Status fmi2SetString(fmi2Component c,
                               const fmi2String *value);
 
 /**
+ * FMU states belong to the instance that made them. `*FMUstate` must be NULL (a new state is
+ * made) or a live state of this instance (it is overwritten); anything else gets fmi2Error
+ * and is neither read nor written.
+ *
  * # Safety
  * The FMI 2.0 standard's contract for the caller; see `wheelset_hunting::fmi2::api`.
  */
 enum fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate *FMUstate);
 
 /**
+ * `FMUstate` must be a live state of this instance; any other pointer (freed, copied after a
+ * free, another instance's or FMU's) gets fmi2Error and nothing is read through it. States
+ * travel between instances and processes as bytes (fmi2SerializeFMUstate).
+ *
  * # Safety
  * The FMI 2.0 standard's contract for the caller; see `wheelset_hunting::fmi2::api`.
  */
 enum fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate FMUstate);
 
 /**
+ * Frees a live state of this instance and sets `*FMUstate` to NULL; NULL is a no-op; any
+ * other pointer gets fmi2Error and is left as it is.
+ *
  * # Safety
  * The FMI 2.0 standard's contract for the caller; see `wheelset_hunting::fmi2::api`.
  */
@@ -282,6 +298,11 @@ enum fmi2Status fmi2SerializeFMUstate(fmi2Component c,
                                       size_t size);
 
 /**
+ * Checks the bytes (header, GUID, checksum, and every field for consistency with this
+ * instance's interface) before anything is stored. `*FMUstate` must be NULL (a new state is
+ * made) or a live state of this instance (it is overwritten); anything else gets fmi2Error
+ * and is neither read nor written. A refusal changes nothing.
+ *
  * # Safety
  * The FMI 2.0 standard's contract for the caller; see `wheelset_hunting::fmi2::api`.
  */

@@ -1,14 +1,17 @@
 #!/usr/bin/env bash
 # Every test: formatting and lints, the Rust tests, both .fmu files with fmpy, fmu-
-# manipulation-toolbox, libcosimpy (the bogie's .ssp), and valgrind on 10,000
-# instantiate/step/free cycles.
+# manipulation-toolbox, libcosimpy (the bogie's .ssp), C masters under valgrind and
+# AddressSanitizer, and a 60 s smoke run of the coverage-guided fuzzers (30 s per target).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cargo fmt --all --check
 # The entry points are include!d by the FMU crates, so cargo fmt does not reach them.
 rustfmt --check --edition 2021 src/fmi2/exports.rs
+cargo fmt --manifest-path tests/fuzz/Cargo.toml --check
 cargo clippy --workspace --all-targets --quiet -- -D warnings
 cargo test --release --workspace
 scripts/build_fmu.sh
 scripts/setup_venv.sh
 .venv/bin/python -m pytest -q tests/python
+scripts/fuzz.sh deserialize_state 30
+scripts/fuzz.sh call_sequences 30

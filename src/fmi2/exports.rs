@@ -46,6 +46,11 @@ pub unsafe extern "C" fn fmi2Instantiate(
     )
 }
 
+/// Frees the instance and every FMU state it handed out that the master has not freed. A
+/// pointer that is not a live instance of this FMU (NULL, freed already, another FMU's) is
+/// ignored. Called from inside a callback of the instance, it takes effect when the running
+/// call returns.
+///
 /// # Safety
 /// The FMI 2.0 standard's contract for the caller; see `wheelset_hunting::fmi2::api`.
 #[no_mangle]
@@ -210,6 +215,10 @@ pub unsafe extern "C" fn fmi2SetString(
     api::fmi2SetString::<Model>(c, vr, nvr, value)
 }
 
+/// FMU states belong to the instance that made them. `*FMUstate` must be NULL (a new state is
+/// made) or a live state of this instance (it is overwritten); anything else gets fmi2Error
+/// and is neither read nor written.
+///
 /// # Safety
 /// The FMI 2.0 standard's contract for the caller; see `wheelset_hunting::fmi2::api`.
 #[no_mangle]
@@ -220,6 +229,10 @@ pub unsafe extern "C" fn fmi2GetFMUstate(
     api::fmi2GetFMUstate::<Model>(c, FMUstate)
 }
 
+/// `FMUstate` must be a live state of this instance; any other pointer (freed, copied after a
+/// free, another instance's or FMU's) gets fmi2Error and nothing is read through it. States
+/// travel between instances and processes as bytes (fmi2SerializeFMUstate).
+///
 /// # Safety
 /// The FMI 2.0 standard's contract for the caller; see `wheelset_hunting::fmi2::api`.
 #[no_mangle]
@@ -227,6 +240,9 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstat
     api::fmi2SetFMUstate::<Model>(c, FMUstate)
 }
 
+/// Frees a live state of this instance and sets `*FMUstate` to NULL; NULL is a no-op; any
+/// other pointer gets fmi2Error and is left as it is.
+///
 /// # Safety
 /// The FMI 2.0 standard's contract for the caller; see `wheelset_hunting::fmi2::api`.
 #[no_mangle]
@@ -260,6 +276,11 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     api::fmi2SerializeFMUstate::<Model>(c, FMUstate, serializedState, size)
 }
 
+/// Checks the bytes (header, GUID, checksum, and every field for consistency with this
+/// instance's interface) before anything is stored. `*FMUstate` must be NULL (a new state is
+/// made) or a live state of this instance (it is overwritten); anything else gets fmi2Error
+/// and is neither read nor written. A refusal changes nothing.
+///
 /// # Safety
 /// The FMI 2.0 standard's contract for the caller; see `wheelset_hunting::fmi2::api`.
 #[no_mangle]

@@ -33,7 +33,11 @@ impl Session {
         }
         let (model, c, _) = self.instances[input.below(self.instances.len())];
         // Mostly the instance's own model; sometimes the other one's function.
-        let model = if input.below(8) == 0 { 1 - model } else { model };
+        let model = if input.below(8) == 0 {
+            1 - model
+        } else {
+            model
+        };
         Some((model, c))
     }
 
@@ -88,7 +92,11 @@ impl Session {
         let reals: Vec<f64> = (0..6).map(|_| input.real()).collect();
         let mut out = [0.0f64; 6];
         let null = input.below(10) == 0;
-        let refs_ptr = if null { std::ptr::null() } else { refs.as_ptr() };
+        let refs_ptr = if null {
+            std::ptr::null()
+        } else {
+            refs.as_ptr()
+        };
         let out_ptr = if input.below(10) == 0 {
             std::ptr::null_mut()
         } else {
@@ -124,7 +132,11 @@ impl Session {
             7..=10 => {
                 const STEPS: [f64; 8] = [1e-3, 1e-2, 1e-3, 0.1, 0.0, -1e-3, f64::NAN, 1e-310];
                 let h = STEPS[input.below(STEPS.len())];
-                let t = if input.below(8) == 0 { input.real() } else { self.time };
+                let t = if input.below(8) == 0 {
+                    input.real()
+                } else {
+                    self.time
+                };
                 let status = dispatch!(model, fmi2DoStep(c, t, h, 1));
                 if status == fmi2OK {
                     self.time = t + h;
@@ -167,8 +179,10 @@ impl Session {
                 if status == fmi2OK {
                     let mut buffer = vec![0 as c_char; size];
                     let offer = if input.below(8) == 0 { size / 2 } else { size };
-                    let status =
-                        dispatch!(model, fmi2SerializeFMUstate(c, state, buffer.as_mut_ptr(), offer));
+                    let status = dispatch!(
+                        model,
+                        fmi2SerializeFMUstate(c, state, buffer.as_mut_ptr(), offer)
+                    );
                     if status == fmi2OK {
                         self.blobs.push(buffer.iter().map(|&b| b as u8).collect());
                     }
@@ -180,7 +194,12 @@ impl Session {
                 let mut slot = self.handle(input);
                 let status = dispatch!(
                     model,
-                    fmi2DeSerializeFMUstate(c, bytes.as_ptr() as *const c_char, bytes.len(), &mut slot)
+                    fmi2DeSerializeFMUstate(
+                        c,
+                        bytes.as_ptr() as *const c_char,
+                        bytes.len(),
+                        &mut slot
+                    )
                 );
                 if status == fmi2OK {
                     self.states.push(slot);
@@ -189,7 +208,15 @@ impl Session {
             }
             22 => dispatch!(
                 model,
-                fmi2GetDirectionalDerivative(c, refs_ptr, n, refs.as_ptr(), n, reals.as_ptr(), out_ptr)
+                fmi2GetDirectionalDerivative(
+                    c,
+                    refs_ptr,
+                    n,
+                    refs.as_ptr(),
+                    n,
+                    reals.as_ptr(),
+                    out_ptr
+                )
             ),
             23 => match input.below(3) {
                 0 => dispatch!(model, fmi2EnterEventMode(c)),
@@ -220,9 +247,16 @@ impl Session {
                 }
             }
             29 => {
-                let names = [c"logCalls".as_ptr(), c"logIntegrator".as_ptr(), c"%s%n".as_ptr()];
+                let names = [
+                    c"logCalls".as_ptr(),
+                    c"logIntegrator".as_ptr(),
+                    c"%s%n".as_ptr(),
+                ];
                 let k = input.below(4);
-                dispatch!(model, fmi2SetDebugLogging(c, input.byte() as i32 & 1, k, names.as_ptr()))
+                dispatch!(
+                    model,
+                    fmi2SetDebugLogging(c, input.byte() as i32 & 1, k, names.as_ptr())
+                )
             }
             _ => {
                 // The next message of any instance calls back into this one.

@@ -40,11 +40,18 @@ unsafe extern "C" fn checking_logger(
     format: fmi2String,
     text: *const c_char,
 ) {
-    assert_eq!(CStr::from_ptr(format).to_bytes(), b"%s", "a format that is not %s");
+    assert_eq!(
+        CStr::from_ptr(format).to_bytes(),
+        b"%s",
+        "a format that is not %s"
+    );
     let text = CStr::from_ptr(text).to_string_lossy();
     assert!(!text.contains("panic"), "a panic reached the guard: {text}");
     assert!(!CStr::from_ptr(category).to_bytes().is_empty());
-    assert!(!matches!(status, fmi2Status::fmi2Fatal | fmi2Status::fmi2Pending));
+    assert!(!matches!(
+        status,
+        fmi2Status::fmi2Fatal | fmi2Status::fmi2Pending
+    ));
     LOGGED.fetch_add(1, Ordering::Relaxed);
     let c = CALL_BACK_INTO.swap(std::ptr::null_mut(), Ordering::SeqCst);
     if !c.is_null() {
