@@ -32,13 +32,7 @@ fn median(mut v: Vec<f64>) -> f64 {
 fn run_fmu(step: f64, stop: f64) -> (f64, usize) {
     let name = c"bench";
     let guid = std::ffi::CString::new(guid()).unwrap();
-    let callbacks = fmi2CallbackFunctions {
-        logger: None,
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: std::ptr::null_mut(),
-    };
+    let callbacks = fmi2CallbackFunctions::SILENT;
     let n = (stop / step).round() as usize;
     let start = Instant::now();
     unsafe {

@@ -39,13 +39,7 @@ fn instantiate_rejects_bad_arguments() {
     let name = CString::new("w").unwrap();
     let good = CString::new(guid()).unwrap();
     let wrong = CString::new("{00000000-0000-0000-0000-000000000000}").unwrap();
-    let callbacks = fmi2CallbackFunctions {
-        logger: None,
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: std::ptr::null_mut(),
-    };
+    let callbacks = fmi2CallbackFunctions::SILENT;
     unsafe {
         let null = std::ptr::null();
         let inst = |n, t, g, f| fmi2Instantiate(n, t, g, null, f, 0, 0);

@@ -26,13 +26,7 @@ use wheelset_hunting::fmi2::types::*;
 fn frame_instance() -> fmi2Component {
     let name = c"frame";
     let guid = CString::new(guid::<frame::Values>()).unwrap();
-    let callbacks = fmi2CallbackFunctions {
-        logger: None,
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: std::ptr::null_mut(),
-    };
+    let callbacks = fmi2CallbackFunctions::SILENT;
     unsafe {
         let c = api::fmi2Instantiate::<frame::Values>(
             name.as_ptr(),
@@ -384,17 +378,9 @@ unsafe extern "C" fn reentrant_logger(
 
 fn reentrant_instance(r: &Reentry) -> fmi2Component {
     let callbacks = fmi2CallbackFunctions {
-        // SAFETY: as in common::log: six arguments travel the same way on x86-64.
-        logger: Some(unsafe {
-            std::mem::transmute::<
-                unsafe extern "C" fn(_, _, _, _, _, *const c_char),
-                unsafe extern "C" fn(_, _, _, _, _, ...),
-            >(reentrant_logger)
-        }),
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
+        logger: common::as_variadic(reentrant_logger),
         componentEnvironment: r as *const Reentry as *mut c_void,
+        ..fmi2CallbackFunctions::SILENT
     };
     let guid = CString::new(common::guid()).unwrap();
     let c = unsafe {

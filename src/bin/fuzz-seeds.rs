@@ -19,13 +19,7 @@ use wheelset_hunting::fmi2::{frame, wheelset};
 /// Exchange: initialized, no steps).
 fn states<M: FmuModel>(kind: fmi2Type, steps: Option<usize>) -> Vec<u8> {
     let guid = CString::new(guid::<M>()).unwrap();
-    let callbacks = fmi2CallbackFunctions {
-        logger: None,
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: std::ptr::null_mut(),
-    };
+    let callbacks = fmi2CallbackFunctions::SILENT;
     unsafe {
         let c = api::fmi2Instantiate::<M>(
             c"seed".as_ptr(),

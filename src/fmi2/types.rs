@@ -75,6 +75,17 @@ pub struct fmi2CallbackFunctions {
     pub componentEnvironment: fmi2ComponentEnvironment,
 }
 
+impl fmi2CallbackFunctions {
+    /// No logger and no other callback: for tools and tests that need no messages.
+    pub const SILENT: fmi2CallbackFunctions = fmi2CallbackFunctions {
+        logger: None,
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: std::ptr::null_mut(),
+    };
+}
+
 /// What `fmi2NewDiscreteStates` reports (Model Exchange).
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default)]

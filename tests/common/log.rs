@@ -32,16 +32,28 @@ unsafe extern "C" fn record(
     log.lock().unwrap().push((status, category, text));
 }
 
+/// A logger of the form of [`record`]: the five fixed arguments and the one `%s` argument.
+pub type FixedLogger = unsafe extern "C" fn(
+    fmi2ComponentEnvironment,
+    fmi2String,
+    fmi2Status,
+    fmi2String,
+    fmi2String,
+    *const c_char,
+);
+
+/// `logger` as the variadic callback of the standard (see `record` for why this holds).
+pub fn as_variadic(logger: FixedLogger) -> fmi2CallbackLogger {
+    // SAFETY: see `record`.
+    Some(unsafe {
+        std::mem::transmute::<FixedLogger, unsafe extern "C" fn(_, _, _, _, _, ...)>(logger)
+    })
+}
+
 /// Callbacks that log into `log` (which must outlive the instance).
 pub fn recording_callbacks(log: &Log) -> fmi2CallbackFunctions {
     fmi2CallbackFunctions {
-        // SAFETY: see `record`.
-        logger: Some(unsafe {
-            std::mem::transmute::<
-                unsafe extern "C" fn(_, _, _, _, _, *const c_char),
-                unsafe extern "C" fn(_, _, _, _, _, ...),
-            >(record)
-        }),
+        logger: as_variadic(record),
         allocateMemory: None,
         freeMemory: None,
         stepFinished: None,

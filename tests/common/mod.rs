@@ -8,7 +8,8 @@ use std::ffi::{c_char, CString};
 use std::sync::Mutex;
 
 mod log;
-pub use log::{recording_callbacks, Log};
+#[allow(unused_imports)]
+pub use log::{as_variadic, recording_callbacks, Log};
 
 use wheelset_hunting::fmi2::model::FmuModel;
 use wheelset_hunting::fmi2::types::*;

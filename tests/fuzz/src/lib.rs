@@ -74,10 +74,7 @@ pub fn callbacks() -> fmi2CallbackFunctions {
                 unsafe extern "C" fn(_, _, _, _, _, ...),
             >(checking_logger)
         }),
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: std::ptr::null_mut(),
+        ..fmi2CallbackFunctions::SILENT
     }
 }
 
