@@ -4,7 +4,6 @@
 #![allow(non_snake_case, non_upper_case_globals)]
 
 use std::ffi::{c_char, CStr};
-use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use super::fmu_state::{deserialize, serialize};
 use super::guard::{self, c_array, c_array_mut, guard, write_out};
@@ -96,7 +95,7 @@ pub unsafe extern "C" fn fmi2Instantiate<M: FmuModel>(
     loggingOn: fmi2Boolean,
 ) -> fmi2Component {
     let _ = (fmuResourceLocation, visible);
-    let result = catch_unwind(AssertUnwindSafe(|| {
+    guard::no_panic(|| {
         if functions.is_null() || !functions.is_aligned() {
             return std::ptr::null_mut();
         }
@@ -144,8 +143,8 @@ pub unsafe extern "C" fn fmi2Instantiate<M: FmuModel>(
             Err(f) => return fail(f.message),
         }
         guard::register(Instance::<M>::new(logger, kind))
-    }));
-    result.unwrap_or(std::ptr::null_mut())
+    })
+    .unwrap_or(std::ptr::null_mut())
 }
 
 /// Frees the instance and every FMU state it handed out. A pointer that is not a live

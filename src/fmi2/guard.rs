@@ -61,6 +61,12 @@ fn thread_token() -> usize {
     TOKEN.with(|t| t as *const u8 as usize)
 }
 
+/// The one panic boundary of the FMU: runs `f`, and if it panics (a bug) returns `None`, so
+/// that no panic crosses the C ABI. Every entry point goes through it.
+pub fn no_panic<R>(f: impl FnOnce() -> R) -> Option<R> {
+    catch_unwind(AssertUnwindSafe(f)).ok()
+}
+
 /// Registers a new instance and returns its component pointer.
 pub fn register<M: FmuModel>(instance: Instance<M>) -> fmi2Component {
     let logger = instance.logger.clone();
@@ -98,9 +104,7 @@ pub fn free<M: FmuModel>(component: fmi2Component) {
     };
     if free_now {
         // SAFETY: unregistered and idle: no other reference exists or can be made.
-        let _ = catch_unwind(AssertUnwindSafe(|| {
-            drop(unsafe { Box::from_raw(component as *mut Component<M>) })
-        }));
+        no_panic(|| drop(unsafe { Box::from_raw(component as *mut Component<M>) }));
     }
 }
 
@@ -150,9 +154,7 @@ unsafe fn leave<M: FmuModel>(component: *const Component<M>) {
         .is_ok();
     if !released {
         // FREE_WHEN_DONE: unregistered already; this is the last use.
-        let _ = catch_unwind(AssertUnwindSafe(|| {
-            drop(Box::from_raw(component as *mut Component<M>))
-        }));
+        no_panic(|| drop(Box::from_raw(component as *mut Component<M>)));
     }
 }
 
@@ -203,7 +205,7 @@ fn run<M: FmuModel>(
     allowed: Allowed,
     body: impl FnOnce(&mut Instance<M>) -> Outcome,
 ) -> fmi2Status {
-    let result = catch_unwind(AssertUnwindSafe(|| {
+    let result = no_panic(|| {
         let states = allowed.for_kind(instance.sim.kind);
         if !states.contains(instance.sim.state) {
             return Err(Failure::rejected(if states == States::NONE {
@@ -223,10 +225,10 @@ fn run<M: FmuModel>(
             instance.log(fmi2Status::fmi2OK, Category::Calls, function);
         }
         body(instance)
-    }));
+    });
     match result {
-        Ok(Ok(status)) => status,
-        Ok(Err(failure)) => {
+        Some(Ok(status)) => status,
+        Some(Err(failure)) => {
             if let Some(state) = failure.next_state {
                 instance.sim.state = state;
             }
@@ -237,7 +239,7 @@ fn run<M: FmuModel>(
             );
             failure.status
         }
-        Err(_) => {
+        None => {
             instance.sim.state = State::Error;
             instance.log(
                 fmi2Status::fmi2Error,
@@ -257,7 +259,7 @@ pub fn inspect<M: FmuModel, R>(
 ) -> Option<R> {
     let c = enter::<M>(component).ok()?;
     // SAFETY: as in `guard`.
-    let result = catch_unwind(AssertUnwindSafe(|| f(unsafe { &*(*c).instance.get() }))).ok();
+    let result = no_panic(|| f(unsafe { &*(*c).instance.get() }));
     unsafe { leave(c) };
     result
 }
