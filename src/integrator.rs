@@ -143,6 +143,15 @@ impl<const N: usize> Dopri5<N> {
         }
     }
 
+    /// The set-up of every integrator of the project: relative tolerance `rel_tol`, absolute
+    /// tolerance `rel_tol` times each state's nominal magnitude.
+    pub fn scaled(rel_tol: f64, nominals: &[f64; N]) -> Self {
+        Dopri5::new(Tolerances {
+            rel_tol,
+            abs_tol: nominals.map(|n| n * rel_tol),
+        })
+    }
+
     fn scale(&self, x: &[f64; N], x_new: &[f64; N]) -> [f64; N] {
         std::array::from_fn(|i| {
             self.tolerances.abs_tol[i] + self.tolerances.rel_tol * x[i].abs().max(x_new[i].abs())

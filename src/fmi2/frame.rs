@@ -5,7 +5,7 @@ use std::sync::OnceLock;
 
 use serde::{Deserialize, Serialize};
 
-use super::model::{dopri5, FmuModel, ModelInfo};
+use super::model::{FmuModel, ModelInfo};
 use super::variables::units::*;
 use super::variables::{self, Variability, Variable};
 use crate::integrator::{Dopri5, IntegrationError};
@@ -126,7 +126,7 @@ impl FmuModel for Values {
     }
 
     fn solver(tolerance: f64) -> Dopri5<FRAME_LEN> {
-        dopri5(tolerance, &FRAME_NOMINALS)
+        Dopri5::scaled(tolerance, &FRAME_NOMINALS)
     }
 
     fn integrate(

@@ -10,7 +10,7 @@ use serde::de::DeserializeOwned;
 use serde::Serialize;
 
 use super::variables::Variable;
-use crate::integrator::{Dopri5, IntegrationError, Statistics, Tolerances};
+use crate::integrator::{Dopri5, IntegrationError, Statistics};
 
 /// The texts and numbers of `modelDescription.xml` and of the documentation that are not in
 /// the variable table.
@@ -77,15 +77,6 @@ pub trait FmuModel: Clone + Debug + Default + Serialize + DeserializeOwned + 'st
         target: f64,
         rates: &[f64],
     ) -> Result<(), IntegrationError>;
-}
-
-/// The integrator of both models: relative tolerance `tolerance`, absolute `tolerance` times
-/// each state's nominal.
-pub fn dopri5<const N: usize>(tolerance: f64, nominals: &[f64; N]) -> Dopri5<N> {
-    Dopri5::new(Tolerances {
-        rel_tol: tolerance,
-        abs_tol: nominals.map(|n| n * tolerance),
-    })
 }
 
 /// What the FMI layer reads and restores of an integrator.

@@ -6,7 +6,7 @@ use std::sync::OnceLock;
 
 use serde::{Deserialize, Serialize};
 
-use super::model::{dopri5, FmuModel, ModelInfo};
+use super::model::{FmuModel, ModelInfo};
 use super::variables::units::*;
 use super::variables::{self, Variability, Variable};
 use crate::integrator::{Dopri5, IntegrationError};
@@ -155,7 +155,7 @@ impl FmuModel for Values {
     }
 
     fn solver(tolerance: f64) -> Dopri5<STATE_LEN> {
-        dopri5(tolerance, &NOMINALS)
+        Dopri5::scaled(tolerance, &NOMINALS)
     }
 
     fn integrate(

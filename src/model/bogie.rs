@@ -16,7 +16,7 @@ pub use super::frame::{
 };
 use super::wheelset::{self, Gradient, FRAME_PSI, FRAME_PSID, FRAME_Y, FRAME_YD, NOMINALS};
 use super::{FrameMotion, InitialState, TrackInput, Wheelset, WheelsetParams};
-use crate::integrator::{Dopri5, IntegrationError, OdeSystem, Tolerances};
+use crate::integrator::{Dopri5, IntegrationError, OdeSystem};
 
 /// Bogie states: front wheelset (5), rear wheelset (5), frame (5).
 pub const BOGIE_LEN: usize = 2 * wheelset::STATE_LEN + FRAME_LEN;
@@ -356,10 +356,7 @@ fn simulate<S: OdeSystem<BOGIE_LEN, BOGIE_SWITCH_LEN>>(
     rel_tol: f64,
     mut sample: impl FnMut(f64, &[f64; BOGIE_LEN]),
 ) -> Result<[f64; BOGIE_LEN], IntegrationError> {
-    let mut solver = Dopri5::new(Tolerances {
-        rel_tol,
-        abs_tol: BOGIE_NOMINALS.map(|n| n * rel_tol),
-    });
+    let mut solver = Dopri5::scaled(rel_tol, &BOGIE_NOMINALS);
     let mut x = x0;
     let mut t = 0.0;
     sample(t, &x);
@@ -454,10 +451,7 @@ mod tests {
             .unwrap();
         for (at, got) in [(Position::Front, &front), (Position::Rear, &rear)] {
             let alone = Wheelset::new(params, FrameMotion::default(), 83.33);
-            let mut solver = Dopri5::new(Tolerances {
-                rel_tol: TIGHT,
-                abs_tol: NOMINALS.map(|n| n * TIGHT),
-            });
+            let mut solver = Dopri5::scaled(TIGHT, &NOMINALS);
             let mut x = Bogie::wheelset_state(&x0, at);
             let mut t = 0.0;
             let mut worst: f64 = 0.0;
@@ -609,10 +603,7 @@ mod tests {
             .simulate(x0, t_end, 0.01, TIGHT, |_, _| {})
             .unwrap();
         let alone = |start: f64| {
-            let mut solver = Dopri5::new(Tolerances {
-                rel_tol: TIGHT,
-                abs_tol: NOMINALS.map(|n| n * TIGHT),
-            });
+            let mut solver = Dopri5::scaled(TIGHT, &NOMINALS);
             let still = Wheelset::new(params, FrameMotion::default(), v);
             let mut x = Wheelset::initial_state(&InitialState::default());
             let mut t = 0.0;
