@@ -333,15 +333,7 @@ fn fmu_states_repeat_the_run_and_states_of_the_wheelset_are_refused() {
 
     // The bytes of a wheelset state are refused by the frame, by GUID.
     let wheelset_bytes = serialize(&Simulation::<wheelset::Values>::new(Kind::CoSimulation));
-    let mut foreign: fmi2FMUstate = std::ptr::null_mut();
-    let status = unsafe {
-        fmi2DeSerializeFMUstate(
-            other.c,
-            wheelset_bytes.as_ptr() as *const c_char,
-            wheelset_bytes.len(),
-            &mut foreign,
-        )
-    };
+    let (status, foreign) = other.deserialize(&wheelset_bytes);
     assert_eq!(status, fmi2Error);
     assert!(foreign.is_null());
     assert!(

@@ -191,15 +191,11 @@ fn defect3_forged_states_with_a_valid_checksum_are_refused_and_change_nothing() 
         assert_eq!((status, made), (fmi2Error, std::ptr::null_mut()), "{what}");
         // Into an existing state: refused, and that state is unchanged.
         let kept = fmu.serialize(good_state);
-        let status = unsafe {
-            fmi2DeSerializeFMUstate(
-                fmu.c,
-                bytes.as_ptr() as *const c_char,
-                bytes.len(),
-                &mut good_state,
-            )
-        };
-        assert_eq!(status, fmi2Error, "{what}");
+        assert_eq!(
+            fmu.deserialize_into(&bytes, &mut good_state),
+            fmi2Error,
+            "{what}"
+        );
         assert_eq!(fmu.serialize(good_state), kept, "{what}");
         assert_eq!(snapshot(&fmu), before, "{what}: the instance changed");
     }
@@ -491,9 +487,8 @@ fn defect9_deserialize_writes_only_into_a_live_state_of_this_instance() {
     assert_eq!(fmu.step(0.0, 1e-3), fmi2OK);
     let mut late = fmu.get_state();
     let late_bytes = fmu.serialize(late);
-    let deserialize_into = |slot: &mut fmi2FMUstate, bytes: &[u8]| unsafe {
-        fmi2DeSerializeFMUstate(fmu.c, bytes.as_ptr() as *const c_char, bytes.len(), slot)
-    };
+    let deserialize_into =
+        |slot: &mut fmi2FMUstate, bytes: &[u8]| fmu.deserialize_into(bytes, slot);
     // A live state of this instance is overwritten in place.
     let handle = late;
     assert_eq!(deserialize_into(&mut late, &early_bytes), fmi2OK);

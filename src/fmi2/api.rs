@@ -21,10 +21,7 @@ use State::{
 // Where each function may be called: the state tables of the standard for Co-Simulation
 // (section 4.2.4) and Model Exchange (section 3.2.3), without stepInProgress and
 // stepCanceled, which this FMU never enters.
-const ANY: Allowed = Allowed {
-    co_simulation: States::of(&[I, Init, C, F, T, E]),
-    model_exchange: States::of(&[I, Init, Ev, Cont, T, E]),
-};
+const ANY: Allowed = Allowed::EVERY_STATE;
 const ONLY_INSTANTIATED: Allowed = Allowed::both(States::of(&[I]));
 const ONLY_INITIALIZATION: Allowed = Allowed::both(States::of(&[Init]));
 const TERMINABLE: Allowed = Allowed {

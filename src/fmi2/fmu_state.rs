@@ -10,7 +10,9 @@ use std::collections::BTreeMap;
 
 use serde::{Deserialize, Serialize};
 
-use super::instance::{Failure, Kind, Simulation, State, MAX_TOLERANCE, MIN_TOLERANCE};
+use super::instance::{
+    rounding_slack, Allowed, Failure, Kind, Simulation, State, MAX_TOLERANCE, MIN_TOLERANCE,
+};
 use super::model::{FmuModel, Solver};
 use super::model_description::{fnv1a_128, guid};
 use super::types::{fmi2FMUstate, fmi2Status};
@@ -221,25 +223,10 @@ impl<M: FmuModel> Simulation<M> {
     /// What the state machine and the integrator guarantee of every state they produce.
     fn check_consistent(&self) -> Result<(), String> {
         use State::*;
-        let interface: &[State] = match self.kind {
-            Kind::CoSimulation => &[
-                Instantiated,
-                InitializationMode,
-                StepComplete,
-                StepFailed,
-                Terminated,
-                Error,
-            ],
-            Kind::ModelExchange => &[
-                Instantiated,
-                InitializationMode,
-                EventMode,
-                ContinuousTimeMode,
-                Terminated,
-                Error,
-            ],
-        };
-        if !interface.contains(&self.state) {
+        if !Allowed::EVERY_STATE
+            .for_kind(self.kind)
+            .contains(self.state)
+        {
             return Err(format!(
                 "state {:?} does not exist in the {:?} interface",
                 self.state, self.kind
@@ -263,9 +250,12 @@ impl<M: FmuModel> Simulation<M> {
             ));
         }
         if let Some(stop) = self.stop_time.filter(|_| co_simulation) {
-            // fmi2DoStep accepts a step that ends past stopTime by its rounding slack.
-            let slack = 1e-6 * (self.time - self.start_time)
-                + 1e3 * f64::EPSILON * self.time.abs().max(self.start_time.abs()).max(1.0);
+            // fmi2DoStep accepts a step that ends past stopTime by its rounding slack, and no
+            // step is longer than the time run since the start.
+            let slack = rounding_slack(
+                self.time - self.start_time,
+                self.time.abs().max(self.start_time.abs()),
+            );
             if stop < self.start_time || self.time > stop + slack {
                 return Err(format!(
                     "stop time {stop} s outside [start time {} s, time {} s]",

@@ -90,6 +90,29 @@ pub struct Allowed {
 }
 
 impl Allowed {
+    /// Every state of each interface's state machine.
+    pub const EVERY_STATE: Allowed = {
+        use State::*;
+        Allowed {
+            co_simulation: States::of(&[
+                Instantiated,
+                InitializationMode,
+                StepComplete,
+                StepFailed,
+                Terminated,
+                Error,
+            ]),
+            model_exchange: States::of(&[
+                Instantiated,
+                InitializationMode,
+                EventMode,
+                ContinuousTimeMode,
+                Terminated,
+                Error,
+            ]),
+        }
+    };
+
     /// The same states for both interfaces.
     pub const fn both(states: States) -> Allowed {
         Allowed {
@@ -185,6 +208,13 @@ impl<M: FmuModel> Simulation<M> {
 /// to it.
 pub const MIN_TOLERANCE: f64 = 1e-14;
 pub const MAX_TOLERANCE: f64 = 0.1;
+
+/// How far a communication point may miss the FMU's time, or a step end pass the stop
+/// time: masters accumulate t += h and drift by a few ulps, which is accepted relative to
+/// the step and to the magnitude of the time.
+pub fn rounding_slack(step: f64, time_magnitude: f64) -> f64 {
+    1e-6 * step + 1e3 * f64::EPSILON * time_magnitude.max(1.0)
+}
 
 pub struct Instance<M: FmuModel> {
     /// Shared with the component that holds this instance (see [`super::guard`]).
@@ -378,8 +408,7 @@ impl<M: FmuModel> Instance<M> {
             )));
         }
         let sim = &self.sim;
-        // Masters accumulate t += h and drift by a few ulps: accept that, relative to the step.
-        let slack = 1e-6 * step + 1e3 * f64::EPSILON * sim.time.abs().max(1.0);
+        let slack = rounding_slack(step, sim.time.abs());
         if !current.is_finite() || (current - sim.time).abs() > slack {
             return Err(Failure::rejected(format!(
                 "currentCommunicationPoint = {current} s does not match the FMU's time {} s",

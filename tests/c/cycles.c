@@ -11,23 +11,10 @@
  *   calculated parameter read every 1000th, NX, NZ: numbers of states and event indicators. */
 #include <dlfcn.h>
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include "wheelset_hunting.h"
-
-static int messages;
-
-static void logger(void *env, const char *instance, fmi2Status status, const char *category,
-                   const char *format, ...) {
-    char text[1024];
-    va_list args;
-    va_start(args, format);
-    vsnprintf(text, sizeof text, format, args);
-    va_end(args);
-    (void)env, (void)instance, (void)status, (void)category;
-    messages++;
-}
+#include "counting_logger.h"
 
 #define LOAD(name) name##_t name = (name##_t)dlsym(lib, #name); \
     if (!name) { fprintf(stderr, "missing %s\n", #name); return 2; }

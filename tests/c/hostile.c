@@ -8,24 +8,11 @@
  *
  * usage: hostile WHEELSET_LIBRARY WHEELSET_GUID FRAME_LIBRARY FRAME_GUID ROUNDS */
 #include <dlfcn.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include "wheelset_hunting.h"
-
-static int messages;
-
-static void logger(void *env, const char *instance, fmi2Status status, const char *category,
-                   const char *format, ...) {
-    char text[1024];
-    va_list args;
-    va_start(args, format);
-    vsnprintf(text, sizeof text, format, args);
-    va_end(args);
-    (void)env, (void)instance, (void)status, (void)category;
-    messages++;
-}
+#include "counting_logger.h"
 
 /* The functions this master uses, from one library. */
 typedef struct {

@@ -156,15 +156,15 @@ impl Fmu {
     /// Deserializes bytes into a new FMU state (null on failure) and the status.
     pub fn deserialize(&self, bytes: &[u8]) -> (fmi2Status, fmi2FMUstate) {
         let mut state: fmi2FMUstate = std::ptr::null_mut();
-        let status = unsafe {
-            fmi2DeSerializeFMUstate(
-                self.c,
-                bytes.as_ptr() as *const c_char,
-                bytes.len(),
-                &mut state,
-            )
-        };
+        let status = self.deserialize_into(bytes, &mut state);
         (status, state)
+    }
+
+    /// Deserializes bytes into the slot `*state` (NULL: a new state).
+    pub fn deserialize_into(&self, bytes: &[u8], state: &mut fmi2FMUstate) -> fmi2Status {
+        unsafe {
+            fmi2DeSerializeFMUstate(self.c, bytes.as_ptr() as *const c_char, bytes.len(), state)
+        }
     }
 
     pub fn messages(&self) -> Vec<(fmi2Status, String, String)> {

@@ -15,7 +15,9 @@ use std::ffi::c_char;
 use libfuzzer_sys::fuzz_target;
 use wheelset_hunting::fmi2::types::fmi2Status::*;
 use wheelset_hunting::fmi2::types::*;
-use wheelset_hunting_fuzz::{check, dispatch, instantiate, Bytes, CALL_BACK_INTO};
+use wheelset_hunting_fuzz::{
+    check, deserialize_into, dispatch, instantiate, Bytes, CALL_BACK_INTO,
+};
 
 struct Session {
     /// (model, component, live).
@@ -71,7 +73,7 @@ impl Session {
 
     unsafe fn call(&mut self, input: &mut Bytes) {
         let op = input.byte();
-        if op % 32 == 0 || self.instances.is_empty() {
+        if op.is_multiple_of(32) || self.instances.is_empty() {
             if self.instances.len() < 4 {
                 let model = input.byte() & 1;
                 let kind = if input.byte() & 1 == 0 {
@@ -192,15 +194,7 @@ impl Session {
             21 => {
                 let bytes = self.blob(input);
                 let mut slot = self.handle(input);
-                let status = dispatch!(
-                    model,
-                    fmi2DeSerializeFMUstate(
-                        c,
-                        bytes.as_ptr() as *const c_char,
-                        bytes.len(),
-                        &mut slot
-                    )
-                );
+                let status = deserialize_into(model, c, &bytes, &mut slot);
                 if status == fmi2OK {
                     self.states.push(slot);
                 }

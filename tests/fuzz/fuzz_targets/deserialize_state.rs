@@ -12,20 +12,14 @@ use libfuzzer_sys::fuzz_target;
 use wheelset_hunting::fmi2::fmu_state::seal;
 use wheelset_hunting::fmi2::types::fmi2Status::*;
 use wheelset_hunting::fmi2::types::*;
-use wheelset_hunting_fuzz::{check, dispatch, instantiate, Bytes, Frame, Wheelset};
+use wheelset_hunting_fuzz::{
+    check, deserialize_into, dispatch, instantiate, Bytes, Frame, Wheelset,
+};
 
 unsafe fn deserialize(model: u8, c: fmi2Component, bytes: &[u8]) -> (fmi2Status, fmi2FMUstate) {
     let mut state: fmi2FMUstate = std::ptr::null_mut();
-    let status = dispatch!(
-        model,
-        fmi2DeSerializeFMUstate(
-            c,
-            bytes.as_ptr() as *const fmi2Byte,
-            bytes.len(),
-            &mut state
-        )
-    );
-    (check(status), state)
+    let status = deserialize_into(model, c, bytes, &mut state);
+    (status, state)
 }
 
 unsafe fn serialize(model: u8, c: fmi2Component, state: fmi2FMUstate) -> Vec<u8> {

@@ -6,7 +6,7 @@
 #![allow(clippy::missing_safety_doc)]
 
 use std::ffi::{c_char, c_void, CStr, CString};
-use std::sync::atomic::{AtomicPtr, AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicPtr, Ordering};
 
 use wheelset_hunting::fmi2::model_description::guid;
 use wheelset_hunting::fmi2::types::*;
@@ -28,7 +28,6 @@ macro_rules! dispatch {
 
 /// The component a re-entrant logger calls back into (null: it does not).
 pub static CALL_BACK_INTO: AtomicPtr<c_void> = AtomicPtr::new(std::ptr::null_mut());
-pub static LOGGED: AtomicUsize = AtomicUsize::new(0);
 
 /// The logger: the format must be `"%s"` and no message may report a panic. It may call
 /// back into an instance (see [`CALL_BACK_INTO`]), which must be refused, not break.
@@ -52,7 +51,6 @@ unsafe extern "C" fn checking_logger(
         status,
         fmi2Status::fmi2Fatal | fmi2Status::fmi2Pending
     ));
-    LOGGED.fetch_add(1, Ordering::Relaxed);
     let c = CALL_BACK_INTO.swap(std::ptr::null_mut(), Ordering::SeqCst);
     if !c.is_null() {
         // Re-entry from the logger: both models' functions, on whatever this is.
@@ -103,6 +101,23 @@ pub fn instantiate(model: u8, kind: fmi2Type, logging: bool) -> fmi2Component {
     };
     assert!(!c.is_null(), "a valid instantiation failed");
     c
+}
+
+/// `fmi2DeSerializeFMUstate` of model `model` into the slot `*slot` (NULL: a new state),
+/// checked as every call is.
+///
+/// # Safety
+/// `c` may be anything (it is looked up); `slot` is a valid slot.
+pub unsafe fn deserialize_into(
+    model: u8,
+    c: fmi2Component,
+    bytes: &[u8],
+    slot: &mut fmi2FMUstate,
+) -> fmi2Status {
+    check(dispatch!(
+        model,
+        fmi2DeSerializeFMUstate(c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), slot)
+    ))
 }
 
 /// Asserts what every call may return.
