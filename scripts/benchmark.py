@@ -16,7 +16,6 @@ import os
 import re
 import statistics
 import subprocess
-import sys
 import time
 from pathlib import Path
 
@@ -24,26 +23,35 @@ import fmpy
 import numpy as np
 from scipy.integrate import solve_ivp
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from hunting import DEFAULT_FMU, REPO, amplitude  # noqa: E402
+from wheelset_hunting.fmu import start_values
+from wheelset_hunting.paths import REPO, WHEELSET_FMU
+from wheelset_hunting.signals import amplitude
 
-# The paper's parameters and the displacement-dependent damper (both sides alike).
-M0, I0Z, B, E, R, LAM, Q, CHI, KX, KY, V = 1500.0, 874.0, 1.0, 0.75, 0.46, 0.13, 75e3, 100.0, 9e5, 5.43e5, 83.33
-C, A, ALPHA, BETA, EPS = 500.0, 6e8, 1.1, 2.0, 1.0
 NOMINALS = np.array([1e-3, 1e-2, 1e-3, 1e-2])
 
 
-def damper(x, xd):
-    return C * xd + A * abs(x) ** ALPHA * (1 + EPS * np.sign(x * xd)) * abs(xd) ** BETA * np.sign(xd)
+def right_hand_side(fmu):
+    """Eq. (3) with the FMU's default parameters (the paper's, both dampers of the default
+    law alike), written in Python."""
+    p = start_values(fmu)
+    m0, i0z, b, e, r, lam, q = (p[n] for n in ("m0", "I0z", "b", "e", "r", "lambda", "Q"))
+    chi, kx, ky, v = p["chi"], p["kx"], p["ky"], p["v"]
+    c, a, alpha, beta, eps = (p[f"damper_y.{n}"] for n in ("c", "a", "alpha", "beta", "eps"))
 
+    def damper(x, xd):
+        return c * xd + a * abs(x) ** alpha * (1 + eps * np.sign(x * xd)) * abs(xd) ** beta * np.sign(xd)
 
-def rhs(t, s):
-    y, yd, psi, psid = s
-    ty = CHI * Q * (yd / V - psi)
-    tx = CHI * Q * (LAM / R * y + E / V * psid)
-    fy = damper(y, yd)
-    fx = damper(B * psi, B * psid)
-    return [yd, -(2 * ty + 2 * KY * y + 2 * fy) / M0, psid, -(2 * E * tx + 2 * B * (KX * B * psi + fx)) / I0Z]
+    def rhs(t, s):
+        y, yd, psi, psid = s
+        ty = chi * q * (yd / v - psi)
+        tx = chi * q * (lam / r * y + e / v * psid)
+        fy = damper(y, yd)
+        fx = damper(b * psi, b * psid)
+        return [yd, -(2 * ty + 2 * ky * y + 2 * fy) / m0, psid,
+                -(2 * e * tx + 2 * b * (kx * b * psi + fx)) / i0z]
+
+    initial = [p["y0"], p["yd0"], p["psi0"], p["psid0"]]
+    return rhs, initial
 
 
 def timed(function, repeat):
@@ -58,7 +66,7 @@ def timed(function, repeat):
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--repeat", type=int, default=5, help="runs per measurement (default: %(default)s)")
-    parser.add_argument("--fmu", type=Path, default=DEFAULT_FMU)
+    parser.add_argument("--fmu", type=Path, default=WHEELSET_FMU)
     parser.add_argument("--fuzz-calls", type=int, default=1_000_000, help="0 skips the fuzzer (default: %(default)s)")
     args = parser.parse_args()
 
@@ -73,7 +81,8 @@ def main():
     fmpy_time, r = timed(lambda: fmpy.simulate_fmu(str(args.fmu), stop_time=20.0, output_interval=1e-3,
                                                     output=["y"]), args.repeat)
     scipy_repeat = max(1, args.repeat // 2)
-    scipy_time, sol = timed(lambda: solve_ivp(rhs, (0.0, 20.0), [0.005, 0.0, 0.0, 0.0], method="RK45",
+    rhs, initial = right_hand_side(args.fmu)
+    scipy_time, sol = timed(lambda: solve_ivp(rhs, (0.0, 20.0), initial, method="RK45",
                                               rtol=1e-8, atol=1e-8 * NOMINALS, t_eval=t_eval), scipy_repeat)
     amp_fmu = amplitude(r["y"][r["time"] >= 15.0])
     amp_scipy = amplitude(sol.y[0][t_eval >= 15.0])

@@ -7,7 +7,6 @@ amplitude and frequency over the last quarter of the run and writes a plot of y 
 """
 
 import argparse
-import sys
 from pathlib import Path
 
 import fmpy
@@ -16,20 +15,27 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from hunting import DEFAULT_FMU, LAWS, amplitude, frequency, steady_window  # noqa: E402
+from wheelset_hunting.fmu import start_values as fmu_defaults  # noqa: E402
+from wheelset_hunting.laws import LAWS  # noqa: E402
+from wheelset_hunting.paths import WHEELSET_FMU  # noqa: E402
+from wheelset_hunting.signals import amplitude, frequency, steady_window  # noqa: E402
 
 
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--fmu", type=Path, default=DEFAULT_FMU, help="the .fmu (default: %(default)s)")
+    parser.add_argument("--fmu", type=Path, default=WHEELSET_FMU, help="the .fmu (default: %(default)s)")
     parser.add_argument("--out", type=Path, default=Path("out"), help="folder for the plot (default: %(default)s)")
     parser.add_argument("--law", choices=sorted(LAWS), default="displacement", help="damper law (default: %(default)s)")
-    parser.add_argument("--v", type=float, default=83.33, help="speed in m/s (default: %(default)s)")
-    parser.add_argument("--chi", type=float, default=100.0, help="creep coefficient (default: %(default)s)")
+    parser.add_argument("--v", type=float, default=None,
+                        help="speed in m/s (default: the FMU's start value of v)")
+    parser.add_argument("--chi", type=float, default=None,
+                        help="creep coefficient (default: the FMU's start value of chi)")
     parser.add_argument("--stop-time", type=float, default=20.0, help="end of the run in s (default: %(default)s)")
     parser.add_argument("--step", type=float, default=1e-3, help="communication step in s (default: %(default)s)")
     args = parser.parse_args(argv)
+    defaults = fmu_defaults(args.fmu)
+    args.v = defaults["v"] if args.v is None else args.v
+    args.chi = defaults["chi"] if args.chi is None else args.chi
 
     start_values = {"v": args.v, "chi": args.chi, **LAWS[args.law]}
     result = fmpy.simulate_fmu(

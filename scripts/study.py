@@ -16,26 +16,13 @@ cached in DIR/cache: an interrupted run resumes where it stopped.
 from __future__ import annotations
 
 import argparse
-import math
 import sys
-import time
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-
-import numpy as np  # noqa: E402
-import pandas as pd  # noqa: E402
-
-from hunting import DEFAULT_FMU, LAWS, energy_per_cycle, energy_per_cycle_eq7, prudhomme_limit  # noqa: E402
-from hunting_study import analysis as an  # noqa: E402
-from hunting_study import figures as fg  # noqa: E402
-from hunting_study import paper  # noqa: E402
-from hunting_study import report as rp  # noqa: E402
-from hunting_study.fmu import TOLERANCE  # noqa: E402
-from hunting_study.runner import Runner  # noqa: E402
-
-DEFAULT_CHI = ",".join(f"{c:g}" for c in np.linspace(50, 400, 15))
-AXLE_LOAD = 75e3
+from wheelset_hunting.laws import LAWS
+from wheelset_hunting.paths import WHEELSET_FMU
+from wheelset_hunting.study import reproduction as study
+from wheelset_hunting.study.reproduction import DEFAULT_CHI
 
 
 def float_list(text):
@@ -46,12 +33,13 @@ def common_options(parser):
     """Options shared by the reproduction and the map."""
     parser.add_argument("--out", type=Path, required=True, help="output folder")
     parser.add_argument("--chi", type=float_list, default=None,
-                        help=f"creep coefficients, comma-separated (default: 15 values {DEFAULT_CHI})")
-    parser.add_argument("--fmu", type=Path, default=DEFAULT_FMU, help="the .fmu (default: %(default)s)")
+                        help="creep coefficients, comma-separated (default: 15 values "
+                             + ",".join(f"{c:g}" for c in DEFAULT_CHI) + ")")
+    parser.add_argument("--fmu", type=Path, default=WHEELSET_FMU, help="the .fmu (default: %(default)s)")
     parser.add_argument("--amplitude-limit", type=float, default=5.0,
                         help="limit of the steady amplitude of y in mm (default: %(default)s, flange clearance)")
-    parser.add_argument("--axle-load", type=float, default=AXLE_LOAD,
-                        help="axle load P in N for Prud'homme's limit 10 kN + P/3 (default: the FMU's Q = %(default)g N)")
+    parser.add_argument("--axle-load", type=float, default=None,
+                        help="axle load P in N for Prud'homme's limit 10 kN + P/3 (default: the FMU's Q)")
     parser.add_argument("--force-limit", type=float, default=None,
                         help="limit of |Y| in N (default: Prud'homme, 10 kN + P/3 = 35 kN for P = 75 kN)")
     parser.add_argument("--top-speed", type=float, default=150.0,
@@ -65,175 +53,6 @@ def common_options(parser):
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
 
 
-def settings_from(args) -> an.Settings:
-    force = args.force_limit if args.force_limit is not None else prudhomme_limit(args.axle_load)
-    return an.Settings(amplitude_limit=args.amplitude_limit * 1e-3, force_limit=force,
-                       sweep_high=args.top_speed, bisection_high=args.top_speed,
-                       sweep_step=args.sweep_step)
-
-
-def force_how(args):
-    if args.force_limit is not None:
-        return f"--force-limit {args.force_limit:g} N"
-    return (f"Prud'homme's criterion 10 kN + P/3 with P = {args.axle_load / 1e3:g} kN, the axle load, "
-            "taken as the FMU's Q = 75 kN (the load of the whole axle on the track, the Q of eq. 1)"
-            if args.axle_load == AXLE_LOAD else
-            f"Prud'homme's criterion 10 kN + P/3 with P = --axle-load {args.axle_load / 1e3:g} kN")
-
-
-def make_runner(args):
-    cache = args.cache or args.out / "cache"
-    return Runner(args.fmu, cache, args.scheduler, args.workers, not args.no_progress)
-
-
-# --- the reproduction ---------------------------------------------------------------------------
-
-def run_all(runner: Runner, chis, settings: an.Settings):
-    """Every task of the reproduction, in two stages; returns the raw results."""
-    fig_chi = sorted(set(chis) | set(paper.FIGURE_CHI) | {200.0})
-    keys, specs = paper.critical_specs(fig_chi, settings)
-    crit = dict(zip(keys, runner.map("critical", specs, "critical speeds")))
-    histories, cycles = paper.stage_two_specs(crit, chis, settings)
-    h_keys = list(histories)
-    h_res = dict(zip(h_keys, runner.map("history", [histories[k] for k in h_keys], "time histories")))
-    c_keys = list(cycles)
-    c_res = dict(zip(c_keys, runner.map("cycle", [cycles[k] for k in c_keys], "steady cycles")))
-    harmonic = paper.harmonic_specs()
-    m_res = dict(zip(harmonic, runner.map("harmonic", list(harmonic.values()), "harmonic strokes")))
-    return {"crit": crit, "histories": histories, "h_res": h_res, "cycles": c_res,
-            "harmonic": m_res, "fig_chi": fig_chi}
-
-
-def harmonic_table(results):
-    rows = []
-    for name, r in results.items():
-        d = paper.HARMONIC_CASES[name]
-        st = paper.HARMONIC_STROKE
-        closed = energy_per_cycle(**d, y0=st["y0"], omega=st["omega"])
-        eq7 = energy_per_cycle_eq7(**d, y0=st["y0"], omega=st["omega"])
-        rows.append({"damper": name, "measured_J": r["measured"], "closed_form_J": closed,
-                     "eq7_J": eq7, "rel_error_closed_form": abs(r["measured"] - closed) / closed,
-                     "eq7_over_closed_form": eq7 / closed})
-    return pd.DataFrame(rows)
-
-
-def write_tables(out, raw, chis):
-    crit = raw["crit"]
-    table = paper.critical_table(crit, chis)
-    paper.write_critical_csv(table, out / "critical_speed.csv")
-    full = paper.critical_table(crit, raw["fig_chi"])
-    full["v_python"] = [crit[(r.law, r.chi)]["v_python"] for r in full.itertuples()]
-    full.to_parquet(out / "critical_speeds.parquet")
-    bif = paper.bifurcation_table(crit)
-    bif.to_csv(out / "bifurcation.csv", index=False)
-    bif.to_parquet(out / "bifurcation.parquet")
-    margins = paper.margins_table(crit, raw["fig_chi"])
-    margins.to_csv(out / "margins_300kmh.csv", index=False)
-    cycles = paper.cycles_table(raw["cycles"], crit)
-    cycles.to_csv(out / "energy_per_cycle.csv", index=False)
-    return table, full, margins, cycles
-
-
-def make_figures(out, raw, settings, cycles, margins, table):
-    crit, hist, res = raw["crit"], raw["histories"], raw["h_res"]
-    figs = {"time": [], "spectra": [], "bifurcation": []}
-    for number, law in zip((4, 5, 6, "6b"), ("none", "linear", "power", "power_alpha0")):
-        names = ("below", "at", "above")
-        figs["time"].append(fg.time_histories(
-            out, number, law, {n: res[("time", law, n)] for n in names},
-            {n: hist[("time", law, n)] for n in names}))
-    figs["time"].append(fg.displacement_at_300(
-        out, {chi: res[("time", "displacement", chi)] for chi in paper.FIGURE_CHI}))
-    for number, law in zip((8, 9, 10, "10b", 11), ("none", "linear", "power", "power_alpha0", "displacement")):
-        figs["spectra"].append(fg.spectra(
-            out, number, law, {c: res[("spectrum", law, c)] for c in paper.FIGURE_CHI},
-            {c: hist[("spectrum", law, c)] for c in paper.FIGURE_CHI}))
-    figs["phase"] = fg.phase_planes(out, {law: res[("phase", law, paper.HISTORY_CHI)]
-                                          for law in ("linear", "power_alpha0", "displacement")})
-    figs["loops"] = fg.loops(out, raw["cycles"], ["linear", "power", "power_alpha0", "displacement"])
-    figs["energy"] = fg.energy(out, cycles)
-    figs["critical"] = fg.critical_speeds(out, table)
-    figs["force"] = fg.forces(out, cycles, margins)
-    for law in ("power", "power_alpha0", "displacement"):
-        figs["bifurcation"].append(fg.bifurcation(out, crit, law, settings))
-    return figs
-
-
-def reproduce(args):
-    """`study.py --out DIR`: the paper, one command."""
-    chis = args.chi or float_list(DEFAULT_CHI)
-    settings = settings_from(args)
-    args.out.mkdir(parents=True, exist_ok=True)
-    runner = make_runner(args)
-    start = time.perf_counter()
-    try:
-        raw = run_all(runner, chis, settings)
-    finally:
-        runner.close()
-    table, full, margins, cycles = write_tables(args.out, raw, chis)
-    spectra = paper.spectra_table(raw["histories"], raw["h_res"], runner_starts(args))
-    spectra.to_csv(args.out / "spectra.csv", index=False)
-    harmonic = harmonic_table(raw["harmonic"])
-    harmonic.to_csv(args.out / "harmonic_stroke.csv", index=False)
-    figs = make_figures(args.out, raw, settings, cycles, margins, full)
-    wall = time.perf_counter() - start
-    crit = raw["crit"]
-    lin = [r for r in full.itertuples() if r.law in ("none", "linear") and math.isfinite(r.v_sim)]
-    ctx = {
-        "settings": settings, "critical_table": full, "margins": margins, "cycles": cycles,
-        "spectra": spectra, "harmonic": harmonic, "figs": figs, "laws": LAWS,
-        "table_chi": [c for c in (50.0, 100.0, 200.0, 400.0)],
-        "out_name": args.out.name, "fmu_name": args.fmu.name, "digest": runner.digest,
-        "tolerance": TOLERANCE, "wall": wall, "n_runs": runner.computed + runner.from_cache,
-        "where": (f"{args.workers} dask workers (LocalCluster)" if args.scheduler == "local"
-                  else args.scheduler) + (f", {runner.from_cache} tasks from the cache" if runner.from_cache else ""),
-        "force_how": force_how(args),
-        "python_diff": max(abs(crit[k]["v_python"] - crit[k]["v_linear"]) / crit[k]["v_linear"] for k in crit),
-        "sim_vs_linear": max(abs(r.v_sim - r.v_linear) / r.v_linear for r in lin),
-        "ediss_diff": float(np.nanmax(np.abs(cycles.energy_fmu_all_J - cycles.energy_loops_all_J)
-                                      / cycles.energy_fmu_all_J)),
-        "alpha_text": rp.alpha_text(full, raw["fig_chi"]),
-        "hysteresis_text": rp.hysteresis_text(crit, chis),
-        "harmonic_y0": paper.HARMONIC_STROKE["y0"],
-    }
-    (args.out / "report.md").write_text(rp.report(ctx))
-    print(f"wrote {args.out / 'report.md'}, {args.out / 'critical_speed.csv'} and "
-          f"{len(list(args.out.glob('*.png')))} figures in {wall:.1f} s "
-          f"({runner.computed} tasks computed, {runner.from_cache} from the cache)")
-    return raw
-
-
-def runner_starts(args):
-    """The FMU's start values of its parameters, for the Python eigenvalue reference."""
-    import fmpy
-
-    md = fmpy.read_model_description(str(args.fmu))
-    return {v.name: float(v.start) for v in md.modelVariables
-            if v.start is not None and v.causality in ("parameter", "input")}
-
-
-# --- the map ------------------------------------------------------------------------------------
-
-def parse_param(text):
-    """NAME=LO:HI:N[:log] -> (NAME, values). NAME is any FMU parameter, or damper.K for both
-    damper_x.K and damper_y.K."""
-    name, _, grid = text.partition("=")
-    parts = grid.split(":")
-    if len(parts) not in (3, 4) or not name:
-        raise argparse.ArgumentTypeError(f"expected NAME=LO:HI:N[:log], got {text!r}")
-    lo, hi, n = float(parts[0]), float(parts[1]), int(parts[2])
-    log = len(parts) == 4 and parts[3] == "log"
-    values = np.geomspace(lo, hi, n) if log else np.linspace(lo, hi, n)
-    return name, [float(v) for v in values]
-
-
-def expand(name, value):
-    if name.startswith("damper."):
-        key = name.split(".", 1)[1]
-        return {f"damper_x.{key}": value, f"damper_y.{key}": value}
-    return {name: value}
-
-
 def map_main(argv):
     parser = argparse.ArgumentParser(
         prog="study.py map",
@@ -243,59 +62,14 @@ def map_main(argv):
     common_options(parser)
     parser.add_argument("--law", choices=sorted(LAWS), default="displacement",
                         help="the base law whose parameters --param overrides (default: %(default)s)")
-    parser.add_argument("--param", type=parse_param, action="append", required=True,
+    parser.add_argument("--param", type=study.parse_param, action="append", required=True,
                         help="NAME=LO:HI:N[:log]; NAME an FMU parameter (damper_y.a, damper_x.c, ky, ...) "
                              "or damper.K for both dampers; give it once or twice")
     parser.add_argument("--criterion", default="v_limit",
                         choices=["v_limit", "v_amplitude_limit", "v_force_limit", "v_linear", "v_sim"],
                         help="what the heat map shows; v_limit = min(amplitude, force) (default)")
     args = parser.parse_args(argv)
-    chis = args.chi or [100.0]
-    settings = settings_from(args)
-    args.out.mkdir(parents=True, exist_ok=True)
-    grids = [p[1] for p in args.param]
-    names = [p[0] for p in args.param]
-    points = [dict(zip(names, combo)) for combo in _product(grids)]
-    specs, rows = [], []
-    for chi in chis:
-        for point in points:
-            values = {**LAWS[args.law], "chi": chi}
-            for name, value in point.items():
-                values.update(expand(name, value))
-            specs.append({"values": values, "settings": settings.as_dict()})
-            rows.append({"chi": chi, **point})
-    runner = make_runner(args)
-    start = time.perf_counter()
-    try:
-        results = runner.map("critical", specs, "map")
-    finally:
-        runner.close()
-    for row, r in zip(rows, results):
-        row.update({k: r[k] for k in ("v_linear", "v_sim", "v_amplitude_limit", "v_force_limit")})
-        row["v_limit"] = min(r["v_amplitude_limit"], r["v_force_limit"])
-        row["amplitude_y_300_mm"] = r["at_300"]["amplitude_y"] * 1e3
-        row["max_Y_300_kN"] = r["at_300"]["max_Y"] / 1e3
-    table = pd.DataFrame(rows)
-    table.to_csv(args.out / "map.csv", index=False)
-    table.to_parquet(args.out / "map.parquet")
-    figures = []
-    if len(names) in (1, 2):
-        x = names[0]
-        y = names[1] if len(names) == 2 else "chi"
-        for chi in (chis if len(names) == 2 else [None]):
-            t = table if chi is None else table[table.chi == chi]
-            title = f"{args.criterion}, base law {args.law}" + (f", chi = {chi:g}" if chi is not None else "")
-            name = f"map_{args.criterion}" + (f"_chi{chi:g}" if chi is not None else "") + ".png"
-            figures.append(fg.heat_map(args.out, t, x, y, args.criterion, title, name))
-    print(f"{len(specs)} points in {time.perf_counter() - start:.1f} s; wrote {args.out / 'map.csv'}, "
-          f"map.parquet and {', '.join(figures)}")
-    return table
-
-
-def _product(grids):
-    import itertools
-
-    return itertools.product(*grids)
+    return study.parameter_map(study.Options(**vars(args)))
 
 
 def main(argv=None):
@@ -304,7 +78,7 @@ def main(argv=None):
         return map_main(argv[1:])
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     common_options(parser)
-    return reproduce(parser.parse_args(argv))
+    return study.reproduce(study.Options(**vars(parser.parse_args(argv))))
 
 
 if __name__ == "__main__":

@@ -11,36 +11,34 @@ from __future__ import annotations
 
 import argparse
 import shutil
-import sys
 import tempfile
 import time
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
+import numpy as np
 
-import numpy as np  # noqa: E402
-
-import hunting_study.fmu as fmu_module  # noqa: E402
-from hunting import DEFAULT_FMU  # noqa: E402
-from hunting_study import analysis as an  # noqa: E402
-from hunting_study import paper  # noqa: E402
-from hunting_study.runner import Runner  # noqa: E402
+import wheelset_hunting.fmu as fmu_module
+from wheelset_hunting.paths import WHEELSET_FMU
+from wheelset_hunting.study import analysis as an
+from wheelset_hunting.study import paper
+from wheelset_hunting.study import reproduction
+from wheelset_hunting.study.runner import Runner
 
 MAP_LAWS = ["linear", "power", "power_alpha0", "displacement"]
 
 
-class CountingModel(fmu_module.Model):
+class CountingModel(fmu_module.Fmu):
     """Counts the simulations (every start of the FMU instance is one run) of the serial
-    runs, which use this process's Model; the dask runs execute the same tasks."""
+    runs, which use this process's instance; the dask runs execute the same tasks."""
 
     runs = 0
 
-    def start(self, values):
+    def start(self, values, tolerance=fmu_module.TOLERANCE):
         CountingModel.runs += 1
-        super().start(values)
+        super().start(values, tolerance)
 
 
-fmu_module.Model = CountingModel
+fmu_module.Fmu = CountingModel
 
 
 def map_specs():
@@ -66,13 +64,11 @@ def time_map(scheduler, workers, fmu):
 
 def time_reproduction(scheduler, workers, fmu):
     """The whole of `study.py --out DIR` (cluster start-up included), empty cache."""
-    import study
-
     out = Path(tempfile.mkdtemp())
-    args = ["--out", str(out), "--scheduler", scheduler, "--workers", str(workers),
-            "--no-progress", "--fmu", str(fmu)]
+    options = reproduction.Options(out=out, scheduler=scheduler, workers=workers,
+                                   no_progress=True, fmu=fmu)
     start = time.perf_counter()
-    study.main(args)
+    reproduction.reproduce(options)
     wall = time.perf_counter() - start
     shutil.rmtree(out, ignore_errors=True)
     return wall
@@ -81,7 +77,7 @@ def time_reproduction(scheduler, workers, fmu):
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--workers", type=int, default=2)
-    parser.add_argument("--fmu", type=Path, default=DEFAULT_FMU)
+    parser.add_argument("--fmu", type=Path, default=WHEELSET_FMU)
     args = parser.parse_args()
     results = {}
     for scheduler, workers in (("serial", 1), ("local", args.workers)):

@@ -1,14 +1,12 @@
 """Shared fixtures: the built .fmu files (scripts/build_fmu.sh makes them before pytest runs)."""
 
 import os
-import sys
 import zipfile
 from pathlib import Path
 
 import pytest
 
-REPO = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(REPO / "scripts"))
+from wheelset_hunting.paths import REPO
 
 
 @pytest.fixture(scope="session")

@@ -1,17 +1,19 @@
-"""The bogie co-simulated by scripts/bogie_cosim.py (two wheelset FMU instances and the
+"""The bogie co-simulated by wheelset_hunting.bogie_cosim (two wheelset FMU instances and the
 bogie-frame FMU) against the monolithic Rust reference (target/release/bogie-reference, built by
 `cargo test --release` before pytest runs)."""
 
 import pytest
 
-import bogie_cosim as bc
+from wheelset_hunting import bogie_cosim as bc
+from wheelset_hunting import track as ti
+from wheelset_hunting.paths import REFERENCE_BINARY
 
 T_END = 2.0
 
 
 @pytest.fixture(scope="module")
 def reference():
-    assert bc.REFERENCE_BINARY.exists(), "build it: cargo build --release --bin bogie-reference"
+    assert REFERENCE_BINARY.exists(), "build it: cargo build --release --bin bogie-reference"
     return bc.reference(T_END, 1e-4, v=30.0)
 
 
@@ -52,8 +54,6 @@ def test_bogie_on_the_b176_track_agrees_with_the_reference(fmu_path, frame_fmu, 
     only by the track inputs of the two FMU instances (the rear one 2a/v later). README:
     extrapolated Jacobi at h = 1e-3 s: 1.7e-4; Gauss-Seidel at 1e-3 s: 3.4e-3."""
     import numpy as np
-
-    import track_irregularity as ti
 
     v = 30.0
     t, y, yd = ti.time_signal(v, T_END, 1e-4, level="high", seed=5)

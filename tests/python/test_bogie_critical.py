@@ -11,15 +11,17 @@ import math
 import numpy as np
 import pytest
 
-import bogie_critical as bc
-from hunting_study import analysis as an
+from wheelset_hunting import bogie_critical as bc
+from wheelset_hunting.bogie_cosim import frame_parameters
+from wheelset_hunting.fmu import start_values
+from wheelset_hunting.paths import WHEELSET_FMU
+from wheelset_hunting.study import analysis as an
 
-WHEELSET = {"m0": 1500.0, "I0z": 874.0, "b": 1.0, "e": 0.75, "r": 0.46, "lambda": 0.13,
-            "Q": 75e3, "kx": 9e5, "ky": 5.43e5}
-"""Section 3 of the paper (the reference's defaults)."""
-FRAME = {"mass": 2600.0, "yaw_inertia": 1400.0, "a": 1.25, "ky2": 1.5e5, "cy2": 2.0e4,
-         "kx2": 1.5e5, "cx2": 0.0, "b2": 1.0}
-"""The frame of the README's bogie section (passed explicitly to the reference below)."""
+WHEELSET = start_values(WHEELSET_FMU)
+"""Section 3 of the paper: the wheelset FMU's defaults, which are the reference's."""
+FRAME = frame_parameters()
+"""The frame of the README's bogie section: the frame FMU's defaults (passed explicitly to the
+reference below)."""
 FRAME_ARGS = {f"frame.{k}": v for k, v in FRAME.items()}
 
 
@@ -31,9 +33,9 @@ def binary():
 
 @pytest.fixture(scope="module")
 def quick(binary, tmp_path_factory):
-    """The script's --quick run (chi = 100, both laws, bogie and single wheelset)."""
+    """The --quick run of scripts/bogie_critical.py (chi = 100, both laws, bogie and single wheelset)."""
     out = tmp_path_factory.mktemp("bogie_critical")
-    rows = bc.main(["--quick", "--out", str(out)])
+    rows = bc.run(bc.QUICK, [100.0], bc.vehicles(), out)
     return {(r["law"], r["vehicle"]): r for r in rows}, out
 
 
@@ -223,7 +225,7 @@ def test_with_yaw_dampers_hunting_coexists_with_stable_running_below_v_linear(bi
     """README, bogie with secondary yaw dampers (frame.cx2 = 2e5), displacement law, chi =
     200: the bifurcation is subcritical. At 55 m/s, below the eigenvalue critical speed, a
     0.1 mm start decays while a 5 mm start settles on a cycle over 5 mm: two attractors."""
-    import bogie_cosim
+    from wheelset_hunting import bogie_cosim
 
     law = bc.law_values("displacement", 200.0)
     v_linear, _ = bc.linear_critical({**law, **FRAME_ARGS, "frame.cx2": 2e5})

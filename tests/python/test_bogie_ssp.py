@@ -1,4 +1,4 @@
-"""The bogie as an SSP (scripts/bogie_ssp.py): two wheelset FMU instances and the bogie-frame
+"""The bogie as an SSP (wheelset_hunting.bogie_ssp): two wheelset FMU instances and the bogie-frame
 FMU (build/BogieFrame.fmu) in one .ssp, checked against the SSP 1.0 schema and run by libcosim
 and fmpy, against the monolithic Rust reference (target/release/bogie-reference)."""
 
@@ -7,8 +7,9 @@ import zipfile
 import numpy as np
 import pytest
 
-import bogie_cosim as bc
-import bogie_ssp as bs
+from wheelset_hunting import bogie_cosim as bc
+from wheelset_hunting import bogie_ssp as bs
+from wheelset_hunting.paths import REFERENCE_BINARY
 
 T_END = 2.0
 V = 30.0
@@ -16,7 +17,7 @@ V = 30.0
 
 @pytest.fixture(scope="module")
 def reference():
-    assert bc.REFERENCE_BINARY.exists(), "build it: cargo build --release --bin bogie-reference"
+    assert REFERENCE_BINARY.exists(), "build it: cargo build --release --bin bogie-reference"
     return bc.reference(T_END, 1e-4, v=V)
 
 

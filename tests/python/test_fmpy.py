@@ -13,7 +13,8 @@ import pytest
 from fmpy.fmi2 import FMU2Slave
 from fmpy.fmi1 import FMICallException
 
-from hunting import LAWS, amplitude
+from wheelset_hunting.laws import LAWS
+from wheelset_hunting.signals import amplitude
 
 # Every function of the FMI 2.0 common, Co-Simulation and Model Exchange interfaces.
 FMI2_FUNCTIONS = """fmi2GetTypesPlatform fmi2GetVersion fmi2SetDebugLogging fmi2Instantiate

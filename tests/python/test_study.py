@@ -7,11 +7,12 @@ import numpy as np
 import pytest
 from scipy.integrate import quad
 
-from hunting import LAWS, energy_per_cycle, energy_per_cycle_eq7
-from hunting_study import analysis as an
-from hunting_study import tasks
-from hunting_study.fmu import model_from_path
-from hunting_study.runner import Runner
+from wheelset_hunting.fmu import model_from_path
+from wheelset_hunting.laws import LAWS
+from wheelset_hunting.signals import energy_per_cycle, energy_per_cycle_eq7
+from wheelset_hunting.study import analysis as an
+from wheelset_hunting.study import tasks
+from wheelset_hunting.study.runner import Runner
 
 SETTINGS = an.Settings()
 

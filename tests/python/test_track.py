@@ -6,7 +6,7 @@ import math
 import numpy as np
 from scipy.signal import welch
 
-import track_irregularity as ti
+from wheelset_hunting import track as ti
 
 
 def test_generated_alignment_has_the_b176_spectrum():

@@ -1,7 +1,7 @@
 """Measurements on simulated hunting motion: growth rates, the simulation-based critical
 speed, steady limit cycles, bifurcation sweeps, limit speeds, spectra and hysteresis loops.
 
-Everything here takes a `Model` (hunting_study.fmu) and plain dicts, and returns plain dicts
+Everything here takes a `Model` (a wheelset_hunting.fmu.Fmu) and plain dicts, and returns plain dicts
 and numpy arrays, so that the same code runs serially and on dask workers.
 """
 
@@ -12,10 +12,12 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 
-from hunting import frequency, peaks, peaks_hermite
-from hunting_study.fmu import Model, Segment
+from wheelset_hunting.fmu import Fmu as Model
+from wheelset_hunting.fmu import Segment
+from wheelset_hunting.laws import PAPER_Y0
+from wheelset_hunting.signals import frequency, peaks, peaks_hermite
 
-PAPER_IC = {"y0": 0.005, "yd0": 0.0, "psi0": 0.0, "psid0": 0.0}
+PAPER_IC = {"y0": PAPER_Y0, "yd0": 0.0, "psi0": 0.0, "psid0": 0.0}
 """Section 3: y(0) = 5 mm, everything else at rest."""
 SECOND_IC = {"y0": 0.005, "yd0": 0.05, "psi0": 0.005, "psid0": 0.05}
 """The initial conditions of Fig. 12."""

@@ -1,33 +1,10 @@
-"""Helpers shared by the scripts and tests that drive the wheelset FMU from fmpy.
-
-The damper laws of section 3 of the paper, as start values of the FMU's parameters, and the
-measurements made on a simulated time history (steady amplitude, frequency).
+"""Measurements on a simulated time history: steady amplitude, frequency, refined peaks, the
+energy one damper of eq. (4) dissipates per cycle, and Prud'homme's limit of the track force.
 """
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import numpy as np
-
-REPO = Path(__file__).resolve().parent.parent
-DEFAULT_FMU = REPO / "build" / "WheelsetHunting.fmu"
-
-
-def damper(c=0.0, a=0.0, alpha=0.0, beta=1.0, eps=0.0):
-    """Start values setting both dampers (x and y) to the law of eq. (4)."""
-    law = {"c": c, "a": a, "alpha": alpha, "beta": beta, "eps": eps}
-    return {f"damper_{side}.{k}": v for side in "xy" for k, v in law.items()}
-
-
-# The four laws of section 3 (the power law twice: alpha = 1 as listed, alpha = 0 as eq. 6).
-LAWS = {
-    "none": damper(),
-    "linear": damper(c=1e4),
-    "power": damper(a=1e5, alpha=1.0, beta=2.0),
-    "power_alpha0": damper(a=1e5, alpha=0.0, beta=2.0),
-    "displacement": damper(c=500.0, a=6e8, alpha=1.1, beta=2.0, eps=1.0),
-}
 
 
 def steady_window(time, t_from):

@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pandas as pd
 
-from hunting_study.paper import LABELS, LAW_ORDER
+from wheelset_hunting.study.paper import LABELS, LAW_ORDER
 
 
 def fmt(x, digits=2):

@@ -9,11 +9,10 @@ import math
 
 import numpy as np
 
-from hunting_study import analysis as an
-from hunting_study.fmu import Model, Segment, model_from_bytes
-
-V_300 = 300 / 3.6
-"""300 km/h in m/s: the paper's high speed (printed 83.3 m/s)."""
+from wheelset_hunting.fmu import Fmu as Model
+from wheelset_hunting.fmu import Segment, model_from_bytes
+from wheelset_hunting.laws import V_300
+from wheelset_hunting.study import analysis as an
 
 CALCULATED = ["v_crit_linear", "omega_c", "v_c_formula8", "v_c_formula8_approx"]
 
@@ -147,8 +146,8 @@ def harmonic_stroke(model: Model, spec: dict) -> dict:
     damper = spec["damper"]
     y0, omega = spec["y0"], spec["omega"]
     m0 = 1.5e12
-    values = {"chi": 0.0, "m0": m0, "ky": 0.5 * m0 * omega**2, "kx": 9e5,
-              "y0": y0, "yd0": 0.0, "psi0": 0.0, "psid0": 0.0, "v": 83.33}
+    values = {"chi": 0.0, "m0": m0, "ky": 0.5 * m0 * omega**2, "kx": model.starts["kx"],
+              "y0": y0, "yd0": 0.0, "psi0": 0.0, "psid0": 0.0, "v": model.starts["v"]}
     values.update({f"damper_{side}.{k}": float(x) for side in "xy" for k, x in damper.items()})
     period = 2 * math.pi / omega
     n = spec.get("cycles", 2)

@@ -1,9 +1,12 @@
-"""One extracted FMU per process and a lean stepping loop around fmpy's FMU2Slave.
+"""The one FMU wrapper: an instance of an FMU of this workspace (Co-Simulation, through fmpy's
+FMU2Slave) with calls by variable name for the masters, and a lean stepping loop for the
+study's sweeps; and the start values the FMUs declare.
 
 fmpy.simulate_fmu unzips and loads the FMU on every call; a sweep of thousands of runs would
-spend more time there than integrating. Here the FMU is extracted once per process (keyed by
-the hash of its bytes, so that dask workers on other machines can receive it as bytes), the
-shared library is loaded once, and each run only resets the instance.
+spend more time there than integrating. `model_from_bytes` extracts an FMU once per process
+(keyed by the hash of its bytes, so that dask workers on other machines can receive it as
+bytes) and keeps one instance, which each run only resets. The masters `instantiate` their
+own instances, each in its own extracted folder, removed again by `free`.
 """
 
 from __future__ import annotations
@@ -11,8 +14,10 @@ from __future__ import annotations
 import ctypes
 import hashlib
 import os
+import shutil
 import tempfile
 from dataclasses import dataclass
+from functools import lru_cache
 from pathlib import Path
 
 import fmpy
@@ -21,20 +26,38 @@ from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import FMU2Slave
 
 TOLERANCE = 1e-8
-"""Relative tolerance handed to fmi2SetupExperiment (the FMU's default experiment)."""
+"""Relative tolerance handed to fmi2SetupExperiment (the FMUs' default experiment)."""
 
-_MODELS: dict[str, "Model"] = {}
+_MODELS: dict[str, "Fmu"] = {}
 
 
+@lru_cache(maxsize=None)
+def _description(path: str):
+    return fmpy.read_model_description(path, validate=False)
 
+
+def start_values(fmu_path, causalities=("parameter", "input")) -> dict[str, float]:
+    """The start values the FMU's modelDescription declares, by name, for the variables of
+    these causalities: the FMU's own defaults, never restated in Python."""
+    return {v.name: float(v.start) for v in _description(str(fmu_path)).modelVariables
+            if v.start is not None and v.causality in causalities}
+
+
+def physical_parameters(fmu_path) -> dict[str, float]:
+    """The FMU's parameters with their start values, less the initial states (`y0` for the
+    state output `y`, ...), which a run sets as its case."""
+    md = _description(str(fmu_path))
+    states = {v.name for v in md.modelVariables if v.causality == "output"}
+    return {name: value for name, value in start_values(fmu_path, ("parameter",)).items()
+            if not (name.endswith("0") and name[:-1] in states)}
 
 
 def fmu_digest(data: bytes) -> str:
     return hashlib.sha256(data).hexdigest()[:16]
 
 
-def model_from_bytes(data: bytes) -> "Model":
-    """The process-wide Model for these FMU bytes: extracted and loaded on first use only."""
+def model_from_bytes(data: bytes) -> "Fmu":
+    """The process-wide instance for these FMU bytes: extracted and loaded on first use only."""
     key = fmu_digest(data)
     if key not in _MODELS:
         folder = Path(tempfile.gettempdir()) / f"wheelset-fmu-{key}-{os.getpid()}"
@@ -44,12 +67,22 @@ def model_from_bytes(data: bytes) -> "Model":
             archive.write_bytes(data)
             fmpy.extract(str(archive), unzipdir=str(folder))
             archive.unlink()
-        _MODELS[key] = Model(folder)
+        _MODELS[key] = Fmu(folder, "study", quiet=True)
     return _MODELS[key]
 
 
-def model_from_path(path) -> "Model":
+def model_from_path(path) -> "Fmu":
     return model_from_bytes(Path(path).read_bytes())
+
+
+def instantiate(fmu_path, name: str, values: dict | None = None, tolerance: float = TOLERANCE,
+                quiet: bool = False) -> "Fmu":
+    """A new instance of the FMU at `fmu_path`, in its own extracted folder, initialised with
+    `values` (parameters and inputs, by name); `free` it when done."""
+    folder = fmpy.extract(str(fmu_path))
+    fmu = Fmu(folder, name, quiet=quiet, owns_folder=True)
+    fmu.start(values or {}, tolerance)
+    return fmu
 
 
 @dataclass
@@ -61,30 +94,36 @@ class Segment:
     record: bool = True
 
 
-class Model:
-    """An extracted FMU with one reusable FMU2Slave instance."""
+class Fmu:
+    """One FMU2Slave instance of an extracted FMU.
 
-    def __init__(self, folder: Path):
+    `quiet`: keep the FMU's messages in `messages` instead of printing them (a sweep runs
+    into overflow above the critical speed on purpose). `owns_folder`: remove the extracted
+    folder in `free`.
+    """
+
+    def __init__(self, folder, name: str = "fmu", quiet: bool = True, owns_folder: bool = False):
         self.folder = Path(folder)
+        self.name = name
+        self.owns_folder = owns_folder
         self.description = fmpy.read_model_description(str(self.folder))
         self.refs = {v.name: v.valueReference for v in self.description.modelVariables}
         self.starts = {v.name: float(v.start) for v in self.description.modelVariables
                        if v.start is not None and v.causality in ("parameter", "input")}
-        self.slave = FMU2Slave(
-            guid=self.description.guid,
-            unzipDirectory=str(self.folder),
-            modelIdentifier=self.description.coSimulation.modelIdentifier,
-            instanceName="study",
-        )
+        cs = self.description.coSimulation
+        self.can_interpolate_inputs = bool(cs.canInterpolateInputs)
+        self.has_output_derivatives = (cs.maxOutputDerivativeOrder or 0) >= 1
+        self.slave = FMU2Slave(guid=self.description.guid, unzipDirectory=str(self.folder),
+                               modelIdentifier=cs.modelIdentifier, instanceName=name)
         self.messages: list[str] = []
-        self._callbacks = self._quiet_callbacks()
+        self._callbacks = self._quiet_callbacks() if quiet else None
         self.slave.instantiate(callbacks=self._callbacks, loggingOn=False)
         self._fresh = True
+        self._initialised = False
         self.time = 0.0
 
     def _quiet_callbacks(self):
-        """Callbacks that keep the FMU's messages in `messages` instead of printing them: a
-        sweep deliberately runs into overflow above the critical speed."""
+        """Callbacks that keep the FMU's messages in `messages` instead of printing them."""
         from fmpy.fmi2 import fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, \
             fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE, calloc, free
 
@@ -104,7 +143,8 @@ class Model:
             pass
         return callbacks
 
-    def start(self, values: dict[str, float]):
+    # -- set-up ---------------------------------------------------------------------------
+    def start(self, values: dict[str, float], tolerance: float = TOLERANCE):
         """Resets the instance to the FMU defaults, applies `values` and initialises.
 
         Every run starts from the FMU's own defaults, so a run never inherits a parameter
@@ -114,16 +154,45 @@ class Model:
         if not self._fresh:
             s.reset()
         self._fresh = False
-        s.setupExperiment(tolerance=TOLERANCE, startTime=0.0)
+        s.setupExperiment(tolerance=tolerance, startTime=0.0)
         names = list(values)
         s.setReal([self.refs[n] for n in names], [float(values[n]) for n in names])
         s.enterInitializationMode()
         s.exitInitializationMode()
+        self._initialised = True
         self.time = 0.0
 
-    def get(self, names):
-        return self.slave.getReal([self.refs[n] for n in names])
+    def free(self):
+        """Terminates and frees the instance (and its folder if it owns it)."""
+        if self._initialised:
+            self.slave.terminate()
+        self.slave.freeInstance()
+        if self.owns_folder:
+            shutil.rmtree(self.folder, ignore_errors=True)
 
+    # -- calls by name, for the masters ---------------------------------------------------
+    def get(self, names) -> np.ndarray:
+        return np.array(self.slave.getReal([self.refs[n] for n in names]))
+
+    def set(self, names, values, rates=None):
+        """Sets inputs, and with `rates` their slopes over the next step."""
+        refs = [self.refs[n] for n in names]
+        self.slave.setReal(refs, [float(x) for x in values])
+        if rates is not None:
+            self.slave.setRealInputDerivatives(refs, [1] * len(refs), [float(r) for r in rates])
+
+    def output_rates(self, names) -> np.ndarray:
+        """First time derivatives of outputs (fmi2GetRealOutputDerivatives)."""
+        return np.array(self.slave.getRealOutputDerivatives([self.refs[n] for n in names],
+                                                            [1] * len(names)))
+
+    def step(self, t: float, h: float):
+        """One communication step from t; fmpy raises an FMICallException on any status but
+        fmi2OK/fmi2Warning."""
+        self.slave.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+        self.time = t + h
+
+    # -- runs, for the study --------------------------------------------------------------
     def run(self, values: dict[str, float], segments: list[Segment], outputs: list[str],
             abort_above: float | None = None) -> dict[str, np.ndarray]:
         """Simulates from t = 0 through `segments`; returns the recorded outputs and `time`.
@@ -151,9 +220,10 @@ class Model:
 
     def advance(self, t_end: float, step: float, outputs: list[str], record: bool = True,
                 abort_above: float | None = None) -> dict:
-        """Steps from the current time to `t_end`; returns the outputs after each step (or only
-        at `t_end` if not `record`), and `aborted` if |y| passed `abort_above` or the state
-        stopped being finite (the FMU then refuses the step)."""
+        """Steps from the current time to `t_end` with direct ctypes calls (no per-call
+        checks of fmpy's wrappers); returns the outputs after each step (or only at `t_end`
+        if not `record`), and `aborted` if |y| passed `abort_above` or the state stopped
+        being finite (the FMU then refuses the step)."""
         s = self.slave
         n_out = len(outputs)
         vr = (ctypes.c_uint * n_out)(*[self.refs[n] for n in outputs])
@@ -188,4 +258,4 @@ class Model:
         """The calculated parameters (eigenvalue and eq. 8 critical speeds) for `values`."""
         self.start(values)
         names = ["v_crit_linear", "omega_c", "v_c_formula8", "v_c_formula8_approx"]
-        return dict(zip(names, self.get(names)))
+        return {n: float(x) for n, x in zip(names, self.get(names))}

@@ -10,9 +10,8 @@ import math
 import numpy as np
 import pandas as pd
 
-from hunting import LAWS
-from hunting_study import analysis as an
-from hunting_study.tasks import V_300
+from wheelset_hunting.laws import LAWS, V_300, law_values
+from wheelset_hunting.study import analysis as an
 
 LAW_ORDER = ["none", "linear", "power", "power_alpha0", "displacement"]
 LABELS = {
@@ -34,10 +33,6 @@ HARMONIC_CASES = {
     "asymmetric, eps = 0.5, beta = 1.5": dict(c=200.0, a=3e6, alpha=0.7, beta=1.5, eps=0.5),
 }
 HARMONIC_STROKE = {"y0": 0.002, "omega": 2 * math.pi * 6.0}
-
-
-def law_values(law: str, chi: float) -> dict:
-    return {"chi": float(chi), **LAWS[law]}
 
 
 def critical_specs(chis, settings: an.Settings):
@@ -169,7 +164,7 @@ def margins_table(crit: dict, chis) -> pd.DataFrame:
 def cycles_table(cycles: dict, crit: dict) -> pd.DataFrame:
     """Energy per cycle of one lateral damper: measured loop area, and the closed form and eq.
     (7) evaluated at the measured amplitude and frequency of y."""
-    from hunting import energy_per_cycle, energy_per_cycle_eq7
+    from wheelset_hunting.signals import energy_per_cycle, energy_per_cycle_eq7
 
     rows = []
     for (law, chi), c in cycles.items():
@@ -195,7 +190,7 @@ def cycles_table(cycles: dict, crit: dict) -> pd.DataFrame:
 def spectra_table(histories: dict, results: dict, starts: dict) -> pd.DataFrame:
     """Dominant frequency of y by FFT of the steady part (t >= 10 s), by zero crossings, and
     the frequency of the hunting eigenvalue of the linearisation at the same speed."""
-    from hunting import frequency
+    from wheelset_hunting.signals import frequency
 
     rows = []
     for key, spec in histories.items():

@@ -19,13 +19,14 @@ import time
 import zipfile
 from pathlib import Path
 
-from hunting_study.fmu import fmu_digest, model_from_bytes
-from hunting_study.tasks import TASKS, execute
+from wheelset_hunting.fmu import fmu_digest, model_from_bytes
+from wheelset_hunting.study.tasks import TASKS, execute
 
 CODE_VERSION = "9"
 """Bumped whenever a task's algorithm changes, so that old cache entries are not reused."""
 
-SCRIPTS = Path(__file__).resolve().parent.parent
+PACKAGE = Path(__file__).resolve().parent.parent
+"""The wheelset_hunting package (installed editable; a remote cluster gets it as a zip)."""
 
 
 def task_key(kind: str, spec: dict, digest: str) -> str:
@@ -87,9 +88,7 @@ class Runner:
         from dask.distributed import Client, LocalCluster
 
         if self.scheduler == "local":
-            # Workers are new processes: they find the study's modules through PYTHONPATH.
-            path = os.environ.get("PYTHONPATH", "")
-            os.environ["PYTHONPATH"] = os.pathsep.join(p for p in [str(SCRIPTS), path] if p)
+            # Workers are new processes of this Python, where the package is installed.
             self.cluster = LocalCluster(n_workers=self.workers, threads_per_worker=1,
                                         processes=True, dashboard_address=":0",
                                         silence_logs=logging.ERROR)
@@ -100,12 +99,11 @@ class Runner:
         self._fmu_future = self.client.scatter(self.fmu, broadcast=True, hash=False)
 
     def _code_zip(self) -> Path:
-        """The study's modules as a zip, for workers that do not share this file system."""
-        target = Path(tempfile.mkdtemp()) / "hunting_study_code.zip"
+        """The package as a zip, for workers that do not share this file system."""
+        target = Path(tempfile.mkdtemp()) / "wheelset_hunting_code.zip"
         with zipfile.ZipFile(target, "w") as z:
-            z.write(SCRIPTS / "hunting.py", "hunting.py")
-            for f in sorted((SCRIPTS / "hunting_study").glob("*.py")):
-                z.write(f, f"hunting_study/{f.name}")
+            for f in sorted(PACKAGE.rglob("*.py")):
+                z.write(f, f"{PACKAGE.name}/{f.relative_to(PACKAGE)}")
         return target
 
     def close(self):

@@ -11,8 +11,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from hunting_study import analysis as an  # noqa: E402
-from hunting_study.paper import FIGURE_CHI, LABELS, LAW_ORDER  # noqa: E402
+from wheelset_hunting.study import analysis as an  # noqa: E402
+from wheelset_hunting.study.paper import FIGURE_CHI, LABELS, LAW_ORDER  # noqa: E402
 
 COLORS = {"none": "tab:gray", "linear": "tab:blue", "power": "tab:orange",
           "power_alpha0": "tab:red", "displacement": "tab:green"}

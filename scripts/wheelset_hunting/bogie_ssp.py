@@ -1,0 +1,406 @@
+"""The bogie as an SSP 1.0 file (System Structure and Parameterization): two instances of the
+wheelset FMU (`front` at +a, `rear` at -a) and the bogie-frame FMU (`frame`), connected as in
+`topology`, with the start values bound in the SSD; and two masters that run it.
+
+The archive (default out/bogie/bogie.ssp):
+
+    SystemStructure.ssd            the system: components, connectors, 12 connections,
+                                   parameter bindings (inline ssv:ParameterSet, or
+                                   resources/<component>.ssv with --ssv files)
+    resources/WheelsetHunting.fmu  used by `front` and `rear`
+    resources/BogieFrame.fmu       used by `frame`
+
+Connections (frame motion at each wheelset in, reactions out):
+
+    frame.front_y, _yd, _psi, _psid -> front.frame_y, _yd, _psi, _psid   (and rear_* -> rear)
+    front.frame_force_y -> frame.front_force_y, front.frame_moment_z -> frame.front_moment_z
+    rear.frame_force_y  -> frame.rear_force_y,  rear.frame_moment_z  -> frame.rear_moment_z
+
+Bound values: the wheelsets' speed `v` (an *input*: both libcosim and fmpy set it like a
+parameter, before initialisation, and nothing overwrites it since it is not connected),
+`y0` of each wheelset (the FMU's default is 5 mm: the rear one is bound to 0 explicitly) and
+the frame's parameters (the frame FMU's start values, bogie_cosim.frame_parameters). The names in a parameter set are the FMU's
+variable names (no prefix), as libcosim reads them.
+
+Masters (both Jacobi with inputs held over the step, both unlike bogie_cosim's "jacobi" in
+one point: they read the outputs right after the steps, before the new inputs are set, so the
+reactions that the frame gets (direct feedthrough of frame_y, ...) carry the frame motion of
+the start of the step; bogie_cosim's "jacobi-outputs-first" is its master in that order):
+- run_libcosim: libcosim (libcosimpy) loads the .ssp itself (fixed-step algorithm).
+- run_fmpy_ssp: fmpy.ssp.simulation.simulate_ssp. It ignores the SSD's parameter bindings
+  (read here and passed as its `parameter_set`) and starts every connector at 0, so the frame
+  gets no reaction over the first step.
+
+"""
+
+from __future__ import annotations
+
+import tempfile
+import xml.etree.ElementTree as ET
+import zipfile
+from pathlib import Path
+
+import numpy as np
+
+from wheelset_hunting import bogie_cosim, topology
+from wheelset_hunting.coupling import BOGIE_SPEED
+from wheelset_hunting.laws import PAPER_Y0
+from wheelset_hunting.paths import FRAME_FMU as DEFAULT_FRAME
+from wheelset_hunting.paths import OUT
+from wheelset_hunting.paths import WHEELSET_FMU as DEFAULT_WHEELSET
+
+DEFAULT_SSP = OUT / "bogie" / "bogie.ssp"
+
+NS = {
+    "ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
+    "ssc": "http://ssp-standard.org/SSP1/SystemStructureCommon",
+    "ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues",
+    "osp": "http://opensimulationplatform.com/SSP/OSPAnnotations",
+}
+# libcosim (boost property_tree) matches the literal prefixes ssd:, ssc:, ssv:, osp:, so the
+# file must use exactly these.
+for _prefix, _uri in NS.items():
+    ET.register_namespace(_prefix, _uri)
+
+FMU_TYPE = "application/x-fmu-sharedlibrary"
+# Outputs observed by the masters (fmpy's simulate_ssp records connectors only).
+WHEELSET_OBSERVED = ["y", "psi"]
+FRAME_OUTPUTS = ([n for side in topology.SIDES for n in topology.frame_motion_at(side)]
+                 + list(topology.FRAME_STATES) + ["E_diss"])
+FRAME_INPUTS = [n for side in topology.SIDES for n in topology.frame_reactions_at(side)]
+NANOSECONDS = 1_000_000_000
+
+
+def _q(prefix, tag):
+    return f"{{{NS[prefix]}}}{tag}"
+
+
+def _sub(parent, prefix, tag, **attrib):
+    return ET.SubElement(parent, _q(prefix, tag), {k: str(v) for k, v in attrib.items()})
+
+
+def _fmt(value):
+    return repr(float(value))
+
+
+def connections(with_frame=True) -> list[topology.Connection]:
+    """The connections of the bogie (`topology`): 12, none without the frame."""
+    return topology.connections() if with_frame else []
+
+
+def parameter_sets(v=BOGIE_SPEED, front_y0=PAPER_Y0, rear_y0=0.0, wheelset=None, frame=None,
+                   frame_fmu=DEFAULT_FRAME):
+    """{component: {name: value}} of the values bound in the SSD."""
+    common = dict(wheelset or {}, v=v)
+    return {
+        "front": dict(common, y0=front_y0),
+        "rear": dict(common, y0=rear_y0),
+        topology.FRAME: bogie_cosim.frame_parameters(frame, frame_fmu),
+    }
+
+
+def _parameter_set_element(parent, name, values):
+    """<ssv:ParameterSet> under parent (an inline ssd:ParameterValues, or None for a .ssv)."""
+    attrib = {"version": "1.0", "name": name}
+    pset = (ET.Element(_q("ssv", "ParameterSet"), attrib) if parent is None
+            else _sub(parent, "ssv", "ParameterSet", **attrib))
+    params = _sub(pset, "ssv", "Parameters")
+    for pname, value in values.items():
+        p = _sub(params, "ssv", "Parameter", name=pname)
+        _sub(p, "ssv", "Real", value=_fmt(value))
+    return pset
+
+
+def _xml_bytes(root):
+    ET.indent(root)
+    return ET.tostring(root, encoding="UTF-8", xml_declaration=True)
+
+
+def system_structure(step=1e-3, t_end=2.0, with_frame=True, ssv="inline", **values):
+    """The SystemStructure.ssd (bytes) and the .ssv files {archive path: bytes} it refers to."""
+    sets = parameter_sets(**values)
+    root = ET.Element(_q("ssd", "SystemStructureDescription"),
+                      {"version": "1.0", "name": "Bogie",
+                       "generationTool": "wheelset_hunting scripts/bogie_ssp.py"})
+    system = _sub(root, "ssd", "System", name="bogie",
+                  description="Two wheelsets (front at +a, rear at -a) on a bogie frame")
+    elements = _sub(system, "ssd", "Elements")
+    ssv_files = {}
+    wheelset_connectors = ([(n, "input") for n in topology.wheelset_inputs()]
+                           + [(n, "output")
+                              for n in topology.wheelset_reactions() + WHEELSET_OBSERVED])
+    components = {side: ("resources/WheelsetHunting.fmu", wheelset_connectors)
+                  for side in topology.SIDES}
+    if with_frame:
+        components[topology.FRAME] = ("resources/BogieFrame.fmu",
+                               [(n, "input") for n in FRAME_INPUTS]
+                               + [(n, "output") for n in FRAME_OUTPUTS])
+    for name, (source, connectors) in components.items():
+        comp = _sub(elements, "ssd", "Component", name=name, type=FMU_TYPE, source=source)
+        conns = _sub(comp, "ssd", "Connectors")
+        for cname, kind in connectors:
+            if kind == "input" and not with_frame:
+                continue  # fmpy's simulate_ssp fails on an input connector left unconnected
+            c = _sub(conns, "ssd", "Connector", name=cname, kind=kind)
+            _sub(c, "ssc", "Real")
+        bindings = _sub(comp, "ssd", "ParameterBindings")
+        if ssv == "inline":
+            binding = _sub(bindings, "ssd", "ParameterBinding")
+            _parameter_set_element(_sub(binding, "ssd", "ParameterValues"), name, sets[name])
+        elif ssv == "files":
+            path = f"resources/{name}.ssv"
+            _sub(bindings, "ssd", "ParameterBinding", type="application/x-ssp-parameter-set",
+                 source=path)
+            ssv_files[path] = _xml_bytes(_parameter_set_element(None, name, sets[name]))
+        else:
+            raise ValueError(f"ssv must be 'inline' or 'files', not {ssv!r}")
+    if with_frame:
+        links = _sub(system, "ssd", "Connections")
+        for c in connections():
+            _sub(links, "ssd", "Connection", startElement=c.source, startConnector=c.output,
+                 endElement=c.target, endConnector=c.input)
+    experiment = _sub(root, "ssd", "DefaultExperiment", startTime="0.0", stopTime=_fmt(t_end))
+    # libcosim's fixed-step algorithm and its step; other tools skip the annotation.
+    annotation = _sub(_sub(experiment, "ssd", "Annotations"), "ssc", "Annotation",
+                      type="com.opensimulationplatform")
+    _sub(_sub(annotation, "osp", "Algorithm"), "osp", "FixedStepAlgorithm",
+         baseStepSize=_fmt(step))
+    return _xml_bytes(root), ssv_files
+
+
+def check_against_fmus(wheelset_fmu, frame_fmu, sets):
+    """Raises ValueError unless every connector and every bound name is a variable of its FMU
+    with a fitting causality: libcosim only logs a warning for a binding it cannot apply
+    ("SSP parameter set front: ... No such variable") and runs on."""
+    from fmpy import read_model_description
+
+    fmus = topology.fmu_files(wheelset_fmu, frame_fmu)
+    if frame_fmu is None:
+        del fmus[topology.FRAME]
+    causality = {}
+    for comp, fmu in fmus.items():
+        md = read_model_description(str(fmu), validate=False)
+        causality[comp] = {v.name: v.causality for v in md.modelVariables}
+    problems = []
+    for comp, values in sets.items():
+        for name in values if comp in fmus else ():
+            if causality[comp].get(name) not in ("parameter", "input"):
+                problems.append(f"{comp}.{name} bound but is {causality[comp].get(name)}")
+    for c in connections(frame_fmu is not None):
+        if causality[c.source].get(c.output) != "output":
+            problems.append(f"{c.source}.{c.output} starts a connection but is "
+                            f"{causality[c.source].get(c.output)}")
+        if causality[c.target].get(c.input) != "input":
+            problems.append(f"{c.target}.{c.input} ends a connection but is "
+                            f"{causality[c.target].get(c.input)}")
+    for comp in fmus:
+        for name in WHEELSET_OBSERVED if comp != topology.FRAME else FRAME_OUTPUTS:
+            if causality[comp].get(name) != "output":
+                problems.append(f"{comp}.{name} observed but is {causality[comp].get(name)}")
+    if problems:
+        raise ValueError("the SSD does not fit the FMUs: " + "; ".join(problems))
+
+
+def write_ssp(path=DEFAULT_SSP, wheelset_fmu=DEFAULT_WHEELSET, frame_fmu=DEFAULT_FRAME,
+              v=BOGIE_SPEED, front_y0=PAPER_Y0, step=1e-3, t_end=2.0, rear_y0=0.0,
+              wheelset=None, frame=None, ssv="inline"):
+    """Writes the bogie .ssp; returns its path. frame_fmu=None: the two wheelsets alone, no
+    connections (their frame inputs keep their start values 0)."""
+    path = Path(path)
+    values = dict(v=v, front_y0=front_y0, rear_y0=rear_y0, wheelset=wheelset, frame=frame,
+                  frame_fmu=frame_fmu or DEFAULT_FRAME)
+    check_against_fmus(wheelset_fmu, frame_fmu, parameter_sets(**values))
+    path.parent.mkdir(parents=True, exist_ok=True)
+    ssd, ssv_files = system_structure(step=step, t_end=t_end, with_frame=frame_fmu is not None,
+                                      ssv=ssv, **values)
+    with zipfile.ZipFile(path, "w", zipfile.ZIP_DEFLATED) as z:
+        z.writestr("SystemStructure.ssd", ssd)
+        z.write(wheelset_fmu, "resources/WheelsetHunting.fmu")
+        if frame_fmu is not None:
+            z.write(frame_fmu, "resources/BogieFrame.fmu")
+        for name, data in ssv_files.items():
+            z.writestr(name, data)
+    return path
+
+
+# ---------------------------------------------------------------------------------------------
+# Validation against the SSP 1.0 schema
+
+
+def validate(ssp_path):
+    """Validates the SystemStructure.ssd of an .ssp (and any .ssv in it) against the SSP 1.0
+    XSDs, twice: pyssp-standard (xmlschema, the XSD 1.1 variant of the SSD schema that the
+    standard also publishes) and fmpy's read_ssd (lxml, the XSD 1.0 schema). Raises on the
+    first violation; returns the list of files checked."""
+    from fmpy.ssp.ssd import read_ssd, read_ssv
+    from pyssp_standard.ssd import SSD
+    from pyssp_standard.ssv import SSV
+
+    checked = []
+    read_ssd(str(ssp_path), validate=True)  # lxml + fmpy/ssp/schema/SystemStructureDescription.xsd
+    with tempfile.TemporaryDirectory() as tmp, zipfile.ZipFile(ssp_path) as z:
+        z.extractall(tmp)
+        with SSD(Path(tmp) / "SystemStructure.ssd") as ssd:
+            ssd.__check_compliance__()
+        checked.append("SystemStructure.ssd")
+        for name in z.namelist():
+            if name.endswith(".ssv"):
+                read_ssv(str(ssp_path), resource=name, validate=True)
+                with SSV(Path(tmp) / name) as f:
+                    f.__check_compliance__()
+                checked.append(name)
+    return checked
+
+
+# ---------------------------------------------------------------------------------------------
+# Masters
+
+
+def _value_references(ssp_path):
+    """{component: {variable name: value reference}} from the FMUs inside the .ssp."""
+    from fmpy import read_model_description
+
+    refs = {}
+    with tempfile.TemporaryDirectory() as tmp, zipfile.ZipFile(ssp_path) as z:
+        z.extractall(tmp)
+        root = ET.fromstring(z.read("SystemStructure.ssd"))
+        for comp in root.iter(_q("ssd", "Component")):
+            md = read_model_description(str(Path(tmp) / comp.get("source")), validate=False)
+            refs[comp.get("name")] = {v.name: v.valueReference for v in md.modelVariables}
+    return refs
+
+
+SIGNALS = {"front.y": ("front", "y"), "rear.y": ("rear", "y"),
+           "frame.y": ("frame", "y"), "frame.psi": ("frame", "psi")}
+
+
+def run_libcosim(ssp_path, t_end=2.0, step=1e-3, signals=SIGNALS, log_level="WARNING"):
+    """Runs the .ssp with libcosim's fixed-step (Jacobi) algorithm at `step` (overriding the
+    SSD's annotation); returns {"time": ..., "front.y": ..., ...} at every communication
+    point from 0 to t_end, like bogie_cosim.cosimulate. libcosim logs a parameter binding it
+    cannot apply as a warning ("SSP parameter set ...") and goes on: keep WARNING or lower."""
+    from libcosimpy.CosimEnums import CosimVariableType
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+    from libcosimpy.CosimObserver import CosimObserver
+
+    log_output_level(CosimLogLevel[log_level])
+
+    refs = _value_references(ssp_path)
+    h = int(round(step * NANOSECONDS))
+    steps = int(round(t_end / step))
+    execution = CosimExecution.from_ssp_file(str(ssp_path), step_size=h)
+    index = {info.name.decode(): info.index for info in execution.slave_infos()}
+    observer = CosimObserver.create_time_series(buffer_size=steps + 2)
+    execution.add_observer(observer=observer)
+    wanted = {key: (index[comp], refs[comp][var]) for key, (comp, var) in signals.items()
+              if comp in index}
+    for slave, vr in wanted.values():
+        assert observer.start_time_series(slave, vr, CosimVariableType.REAL)
+    assert execution.step(step_count=steps), "libcosim failed to step (see its log)"
+    assert execution.status().current_time == steps * h
+    out = {}
+    for key, (slave, vr) in wanted.items():
+        # libcosimpy trims the sample arrays by counting zero step numbers, which also drops
+        # the sample of step 0: read step 0 (with step 1 as a sacrificial neighbour) apart.
+        t0, n0, x0 = observer.time_series_real_samples(slave, vr, from_step=0, sample_count=2)
+        t1, n1, x1 = observer.time_series_real_samples(slave, vr, from_step=1,
+                                                       sample_count=steps)
+        numbers = np.array(n0[:1] + n1)
+        assert np.array_equal(numbers, np.arange(steps + 1)), "libcosim missed samples"
+        out.setdefault("time", np.array(t0[:1] + t1, dtype=float) / NANOSECONDS)
+        out[key] = np.array(x0[:1] + x1)
+    return out
+
+
+def _bound_parameter_set(ssp_path):
+    """The SSD's parameter bindings as one fmpy ParameterSet with 'component.name' names."""
+    from fmpy.ssp.ssd import Parameter, ParameterSet, read_ssd
+
+    ssd = read_ssd(str(ssp_path))
+    merged = ParameterSet(name="bindings")
+    for comp in ssd.system.elements:
+        for binding in comp.parameterBindings:
+            for pset in binding.parameterValues:
+                for p in pset.parameters:
+                    merged.parameters.append(Parameter(name=f"{comp.name}.{p.name}",
+                                                       type=p.type, value=p.value))
+    return merged
+
+
+def run_fmpy_ssp(ssp_path, t_end=2.0, step=1e-3, signals=SIGNALS):
+    """Runs the .ssp with fmpy's simulate_ssp (fmpy 0.3.32): Jacobi, inputs held, every
+    connector starting at 0. It applies no parameter binding of the SSD itself (they are
+    passed as its parameter_set here) and labels each row with the time at the *start* of the
+    step that produced it: relabelled here with the end of the step, and the start values
+    (t = 0) are not in its result. Returns {"time", "front.y", ...} at h, 2h, ..., t_end."""
+    from fmpy.ssp.simulation import simulate_ssp
+
+    steps = int(round(t_end / step))
+    # Its loop runs while time < stop_time with time += step: stop half a step early so that
+    # rounding cannot add a step.
+    result = simulate_ssp(str(ssp_path), stop_time=(steps - 0.5) * step, step_size=step,
+                          parameter_set=_bound_parameter_set(ssp_path))
+    assert len(result) == steps, (len(result), steps)
+    out = {"time": np.arange(1, steps + 1) * step}
+    for key, (comp, var) in signals.items():
+        out[key] = np.asarray(result[f"{comp}.{var}"], dtype=float)
+    return out
+
+
+def relative_difference(a, b, names=tuple(SIGNALS)):
+    """Largest |a - b| over the peak of |b|, over the signals (each its own scale), at the
+    common time points."""
+    n = min(len(a["time"]), len(b["time"]))
+    assert np.allclose(a["time"][-n:], b["time"][-n:], atol=1e-12)
+    return max(np.abs(a[k][-n:] - b[k][-n:]).max() / np.abs(b[k]).max() for k in names)
+
+
+def compare(ssp_path, t_end=2.0, steps=None, v=BOGIE_SPEED, wheelset_fmu=DEFAULT_WHEELSET,
+            frame_fmu=DEFAULT_FRAME):
+    """Coupling errors (bogie_cosim.coupling_error) against the monolithic reference of
+    libcosim and fmpy.ssp running the .ssp and of every fmpy master of bogie_cosim.py with the
+    same FMUs, and the difference between libcosim and the fmpy master in libcosim's order:
+    {h: {column: error or difference}}. All at the FMUs' default tolerance 1e-8, the one
+    libcosim runs them at. A run that fails (diverges) counts as inf."""
+    bc = bogie_cosim
+    steps = bc.STEPS if steps is None else steps
+    ref = bc.reference(t_end, min(1e-4, *steps), v=v)
+
+    def error(run):
+        try:
+            return bc.coupling_error(run(), ref)
+        except Exception:  # noqa: BLE001 - a diverging master is a result too
+            return float("inf")
+
+    table = {}
+    for h in steps:
+        write_ssp(ssp_path, wheelset_fmu, frame_fmu, step=h, t_end=t_end, v=v)
+        row = table.setdefault(h, {})
+        runs = {"libcosim": lambda: run_libcosim(ssp_path, t_end, h),
+                "fmpy.ssp": lambda: run_fmpy_ssp(ssp_path, t_end, h)}
+        for method in bc.METHODS:
+            runs[f"fmpy {method}"] = (lambda m=method: bc.cosimulate(
+                str(wheelset_fmu), m, h, t_end, v=v, frame_fmu=frame_fmu, tolerance=1e-8))
+        results = {}
+        for name, run in runs.items():
+            def keep(run=run, name=name):
+                results[name] = run()
+                return results[name]
+            row[name] = error(keep)
+        if "libcosim" in results and "fmpy jacobi-outputs-first" in results:
+            row["libcosim vs fmpy jacobi-outputs-first"] = relative_difference(
+                results["libcosim"], results["fmpy jacobi-outputs-first"])
+        else:
+            row["libcosim vs fmpy jacobi-outputs-first"] = float("nan")
+    return table
+
+
+def largest_step_under(table, column, limit=0.01):
+    """The largest step such that it and every smaller tested step stay under `limit`."""
+    best = None
+    for h in sorted(table):
+        if not table[h][column] < limit:
+            break
+        best = h
+    return best
