@@ -12,7 +12,40 @@ fn repo() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
+/// `(name, valueReference)` of every `ScalarVariable` of a model description.
+fn references(xml: &str) -> Vec<(String, u32)> {
+    xml.split("<ScalarVariable name=\"")
+        .skip(1)
+        .map(|rest| {
+            let name = rest.split('"').next().unwrap().to_string();
+            let vr = rest.split("valueReference=\"").nth(1).unwrap();
+            (name, vr.split('"').next().unwrap().parse().unwrap())
+        })
+        .collect()
+}
+
+/// The value references are the FMU's interface: a master's saved connections name them.
+/// A variable that stays keeps its reference, and no reference passes to another variable;
+/// this holds even when `UPDATE_GENERATED` rewrites the committed description.
+fn assert_references_kept(committed: &str, generated: &str) {
+    let (old, new) = (references(committed), references(generated));
+    assert!(!old.is_empty() && !new.is_empty());
+    for (name, vr) in &old {
+        for (new_name, new_vr) in &new {
+            assert!(
+                (name == new_name) == (vr == new_vr),
+                "{name} had value reference {vr}; now {new_name} has {new_vr}"
+            );
+        }
+    }
+}
+
 fn check_current(path: &Path, generated: &str) {
+    if path.extension().is_some_and(|e| e == "xml") {
+        if let Ok(committed) = std::fs::read_to_string(path) {
+            assert_references_kept(&committed, generated);
+        }
+    }
     if std::env::var_os("UPDATE_GENERATED").is_some() {
         std::fs::create_dir_all(path.parent().unwrap()).unwrap();
         std::fs::write(path, generated).unwrap();
@@ -23,6 +56,15 @@ fn check_current(path: &Path, generated: &str) {
         "{} is out of date: run UPDATE_GENERATED=1 cargo test --test generated_files",
         path.display()
     );
+}
+
+#[test]
+fn a_changed_value_reference_is_caught() {
+    let committed =
+        std::fs::read_to_string(repo().join("modelDescription/modelDescription.xml")).unwrap();
+    assert_references_kept(&committed, &committed);
+    let moved = committed.replace("valueReference=\"7\"", "valueReference=\"99\"");
+    assert!(std::panic::catch_unwind(|| assert_references_kept(&committed, &moved)).is_err());
 }
 
 #[test]

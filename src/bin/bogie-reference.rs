@@ -9,9 +9,9 @@
 //! `front_yd0`, `front_psi0`, `front_psid0` (same for `rear_`) and `frame_y0`, `frame_yd0`,
 //! `frame_psi0`, `frame_psid0` (all 0; SI units: to continue a run from its last CSV row),
 //! any wheelset parameter of the
-//! FMU's variable table (`chi`, `damper_y.c`, ...: the same for both wheelsets) and the frame
-//! parameters `frame.mass`, `frame.yaw_inertia`, `frame.a`, `frame.ky2`, `frame.cy2`,
-//! `frame.kx2`, `frame.cx2`, `frame.b2`. With the first argument `critical`, prints the linear
+//! FMU's variable table (`chi`, `damper_y.c`, ...: the same for both wheelsets) and any
+//! parameter of the frame FMU's table as `frame.NAME` (`frame.mass`, `frame.a`, `frame.cx2`,
+//! ...). With the first argument `critical`, prints the linear
 //! critical speeds of the bogie and of the single wheelset instead. `track=FILE` runs the
 //! bogie over the alignment of a CSV `time,track_y,track_yd` (`scripts/track_irregularity.py`)
 //! under the front wheelset, linearly interpolated; the rear wheelset meets it `2a/v` later.
@@ -19,10 +19,10 @@
 //! Columns: `time`, then `front.` and `rear.` `y,yd,psi,psid,E_diss,frame_force_y,
 //! frame_moment_z`, then `frame.y,frame.yd,frame.psi,frame.psid`.
 
-use wheelset_hunting::fmi2::wheelset::{by_name, Values};
-use wheelset_hunting::model::bogie::{
-    self, Bogie, BogieOnTrack, FrameParams, Position, SampledTrack, FRAME,
-};
+use wheelset_hunting::fmi2::model::FmuModel;
+use wheelset_hunting::fmi2::variables::Causality;
+use wheelset_hunting::fmi2::{frame, wheelset};
+use wheelset_hunting::model::bogie::{self, Bogie, BogieOnTrack, Position, SampledTrack, FRAME};
 use wheelset_hunting::model::{linear, InitialState};
 
 fn fail(message: &str) -> ! {
@@ -59,8 +59,10 @@ fn main() {
     if critical {
         args.remove(0);
     }
-    let mut values = Values::default();
-    let mut frame = FrameParams::default();
+    // Both wheelsets take the wheelset FMU's parameters, the frame the frame FMU's: each
+    // name is looked up, and each value validated, in that FMU's table.
+    let mut values = wheelset::Values::default();
+    let mut frame = frame::Values::default();
     let (mut t_end, mut dt, mut tol) = (2.0, 1e-3, 1e-10);
     let (mut front_y0, mut rear_y0) = (0.005, 0.0);
     // yd0, psi0, psid0 of the front and rear wheelsets; y, yd, psi, psid of the frame.
@@ -93,24 +95,32 @@ fn main() {
             "frame_yd0" => frame_x0[1] = value,
             "frame_psi0" => frame_x0[2] = value,
             "frame_psid0" => frame_x0[3] = value,
-            "frame.mass" => frame.mass = value,
-            "frame.yaw_inertia" => frame.yaw_inertia = value,
-            "frame.a" => frame.semi_wheelbase = value,
-            "frame.ky2" => frame.ky2 = value,
-            "frame.cy2" => frame.cy2 = value,
-            "frame.kx2" => frame.kx2 = value,
-            "frame.cx2" => frame.cx2 = value,
-            "frame.b2" => frame.b2 = value,
-            _ => match by_name(name).and_then(|var| var.set) {
-                Some(set) => set(&mut values, value),
-                None => fail(&format!("unknown name {name:?}")),
-            },
+            _ => {
+                let setter = match name.strip_prefix("frame.") {
+                    Some(name) => frame::by_name(name)
+                        .filter(|var| {
+                            var.causality == Causality::Parameter && var.start_of.is_none()
+                        })
+                        .and_then(|var| var.set)
+                        .map(|set| set(&mut frame, value)),
+                    None => wheelset::by_name(name)
+                        .and_then(|var| var.set)
+                        .map(|set| set(&mut values, value)),
+                };
+                if setter.is_none() {
+                    fail(&format!("unknown name {name:?}"));
+                }
+            }
         }
     }
-    let model = Bogie::new(values.params, frame, values.v);
-    if let Err(message) = model.validate() {
+    if let Err(message) = values.validate() {
         fail(&message);
     }
+    if let Err(message) = frame.validate() {
+        fail(&format!("frame.{message}"));
+    }
+    let frame = frame.params;
+    let model = Bogie::new(values.params, frame, values.v);
     if critical {
         println!("bogie_v_crit_linear,wheelset_v_crit_linear");
         println!(

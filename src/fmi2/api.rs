@@ -6,7 +6,7 @@
 use std::ffi::{c_char, CStr};
 
 use super::fmu_state::{deserialize, serialize};
-use super::guard::{self, c_array, c_array_mut, guard, write_out};
+use super::guard::{self, c_array, c_array_mut, entry_point, guard, write_out};
 use super::instance::{Allowed, Failure, Instance, Kind, State, States};
 use super::logging::{Category, Logger};
 use super::model::FmuModel;
@@ -112,7 +112,7 @@ pub unsafe extern "C" fn fmi2Instantiate<M: FmuModel>(
             logger.log(
                 fmi2Status::fmi2Error,
                 Category::StatusError,
-                &format!("fmi2Instantiate: {message}"),
+                &format!("{}: {message}", entry_point!()),
             );
             std::ptr::null_mut()
         };
@@ -161,7 +161,7 @@ pub unsafe extern "C" fn fmi2SetDebugLogging<M: FmuModel>(
     nCategories: usize,
     categories: *const fmi2String,
 ) -> fmi2Status {
-    guard::<M>(c, "fmi2SetDebugLogging", ANY, |inst| {
+    guard::<M>(c, entry_point!(), ANY, |inst| {
         let names = c_array(categories, nCategories, "categories")?
             .iter()
             .map(|&s| c_str(s, "a category").map(str::to_owned))
@@ -180,7 +180,7 @@ pub unsafe extern "C" fn fmi2SetupExperiment<M: FmuModel>(
     stopTimeDefined: fmi2Boolean,
     stopTime: fmi2Real,
 ) -> fmi2Status {
-    guard::<M>(c, "fmi2SetupExperiment", ONLY_INSTANTIATED, |inst| {
+    guard::<M>(c, entry_point!(), ONLY_INSTANTIATED, |inst| {
         inst.setup_experiment(
             to_bool(toleranceDefined).then_some(tolerance),
             startTime,
@@ -192,35 +192,29 @@ pub unsafe extern "C" fn fmi2SetupExperiment<M: FmuModel>(
 /// # Safety
 /// As for every function taking an instance.
 pub unsafe extern "C" fn fmi2EnterInitializationMode<M: FmuModel>(c: fmi2Component) -> fmi2Status {
-    guard::<M>(
-        c,
-        "fmi2EnterInitializationMode",
-        ONLY_INSTANTIATED,
-        |inst| inst.enter_initialization_mode(),
-    )
+    guard::<M>(c, entry_point!(), ONLY_INSTANTIATED, |inst| {
+        inst.enter_initialization_mode()
+    })
 }
 
 /// # Safety
 /// As for every function taking an instance.
 pub unsafe extern "C" fn fmi2ExitInitializationMode<M: FmuModel>(c: fmi2Component) -> fmi2Status {
-    guard::<M>(
-        c,
-        "fmi2ExitInitializationMode",
-        ONLY_INITIALIZATION,
-        |inst| inst.exit_initialization_mode(),
-    )
+    guard::<M>(c, entry_point!(), ONLY_INITIALIZATION, |inst| {
+        inst.exit_initialization_mode()
+    })
 }
 
 /// # Safety
 /// As for every function taking an instance.
 pub unsafe extern "C" fn fmi2Terminate<M: FmuModel>(c: fmi2Component) -> fmi2Status {
-    guard::<M>(c, "fmi2Terminate", TERMINABLE, |inst| inst.terminate())
+    guard::<M>(c, entry_point!(), TERMINABLE, |inst| inst.terminate())
 }
 
 /// # Safety
 /// As for every function taking an instance.
 pub unsafe extern "C" fn fmi2Reset<M: FmuModel>(c: fmi2Component) -> fmi2Status {
-    guard::<M>(c, "fmi2Reset", ANY, |inst| inst.reset())
+    guard::<M>(c, entry_point!(), ANY, |inst| inst.reset())
 }
 
 /// # Safety
@@ -231,7 +225,7 @@ pub unsafe extern "C" fn fmi2GetReal<M: FmuModel>(
     nvr: usize,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    guard::<M>(c, "fmi2GetReal", READABLE, |inst| {
+    guard::<M>(c, entry_point!(), READABLE, |inst| {
         let refs = c_array(vr, nvr, "vr")?;
         let out = c_array_mut(value, nvr, "value")?;
         inst.get_real(refs, out)
@@ -246,7 +240,7 @@ pub unsafe extern "C" fn fmi2SetReal<M: FmuModel>(
     nvr: usize,
     value: *const fmi2Real,
 ) -> fmi2Status {
-    guard::<M>(c, "fmi2SetReal", WRITABLE, |inst| {
+    guard::<M>(c, entry_point!(), WRITABLE, |inst| {
         let refs = c_array(vr, nvr, "vr")?;
         let values = c_array(value, nvr, "value")?;
         inst.set_real(refs, values)
@@ -301,7 +295,7 @@ pub unsafe extern "C" fn fmi2GetInteger<M: FmuModel>(
     nvr: usize,
     value: *mut fmi2Integer,
 ) -> fmi2Status {
-    get_none::<M, _>(c, "fmi2GetInteger", vr, nvr, value, "Integer")
+    get_none::<M, _>(c, entry_point!(), vr, nvr, value, "Integer")
 }
 
 /// # Safety
@@ -312,7 +306,7 @@ pub unsafe extern "C" fn fmi2GetBoolean<M: FmuModel>(
     nvr: usize,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    get_none::<M, _>(c, "fmi2GetBoolean", vr, nvr, value, "Boolean")
+    get_none::<M, _>(c, entry_point!(), vr, nvr, value, "Boolean")
 }
 
 /// # Safety
@@ -323,7 +317,7 @@ pub unsafe extern "C" fn fmi2GetString<M: FmuModel>(
     nvr: usize,
     value: *mut fmi2String,
 ) -> fmi2Status {
-    get_none::<M, _>(c, "fmi2GetString", vr, nvr, value, "String")
+    get_none::<M, _>(c, entry_point!(), vr, nvr, value, "String")
 }
 
 /// # Safety
@@ -334,7 +328,7 @@ pub unsafe extern "C" fn fmi2SetInteger<M: FmuModel>(
     nvr: usize,
     value: *const fmi2Integer,
 ) -> fmi2Status {
-    set_none::<M, _>(c, "fmi2SetInteger", vr, nvr, value, "Integer")
+    set_none::<M, _>(c, entry_point!(), vr, nvr, value, "Integer")
 }
 
 /// # Safety
@@ -345,7 +339,7 @@ pub unsafe extern "C" fn fmi2SetBoolean<M: FmuModel>(
     nvr: usize,
     value: *const fmi2Boolean,
 ) -> fmi2Status {
-    set_none::<M, _>(c, "fmi2SetBoolean", vr, nvr, value, "Boolean")
+    set_none::<M, _>(c, entry_point!(), vr, nvr, value, "Boolean")
 }
 
 /// # Safety
@@ -356,7 +350,7 @@ pub unsafe extern "C" fn fmi2SetString<M: FmuModel>(
     nvr: usize,
     value: *const fmi2String,
 ) -> fmi2Status {
-    set_none::<M, _>(c, "fmi2SetString", vr, nvr, value, "String")
+    set_none::<M, _>(c, entry_point!(), vr, nvr, value, "String")
 }
 
 /// The handle slot `*FMUstate` of the master, read (never the state behind it).
@@ -379,7 +373,7 @@ pub unsafe extern "C" fn fmi2GetFMUstate<M: FmuModel>(
     c: fmi2Component,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    guard::<M>(c, "fmi2GetFMUstate", ANY, |inst| {
+    guard::<M>(c, entry_point!(), ANY, |inst| {
         let slot = handle_slot(FMUstate)?;
         let sim = inst.sim.clone();
         inst.saved.store(slot, sim)?;
@@ -393,7 +387,7 @@ pub unsafe extern "C" fn fmi2SetFMUstate<M: FmuModel>(
     c: fmi2Component,
     FMUstate: fmi2FMUstate,
 ) -> fmi2Status {
-    guard::<M>(c, "fmi2SetFMUstate", ANY, |inst| {
+    guard::<M>(c, entry_point!(), ANY, |inst| {
         // Every live state was taken from this instance, or checked on deserialization
         // against its interface: it can be set as it is.
         inst.sim = inst.saved.get(FMUstate)?.clone();
@@ -407,7 +401,7 @@ pub unsafe extern "C" fn fmi2FreeFMUstate<M: FmuModel>(
     c: fmi2Component,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    guard::<M>(c, "fmi2FreeFMUstate", ANY, |inst| {
+    guard::<M>(c, entry_point!(), ANY, |inst| {
         inst.saved.free(handle_slot(FMUstate)?)?;
         Ok(fmi2Status::fmi2OK)
     })
@@ -420,7 +414,7 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize<M: FmuModel>(
     FMUstate: fmi2FMUstate,
     size: *mut usize,
 ) -> fmi2Status {
-    guard::<M>(c, "fmi2SerializedFMUstateSize", ANY, |inst| {
+    guard::<M>(c, entry_point!(), ANY, |inst| {
         let bytes = serialize(inst.saved.get(FMUstate)?);
         write_out(size, bytes.len(), "size")?;
         Ok(fmi2Status::fmi2OK)
@@ -435,7 +429,7 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate<M: FmuModel>(
     serializedState: *mut fmi2Byte,
     size: usize,
 ) -> fmi2Status {
-    guard::<M>(c, "fmi2SerializeFMUstate", ANY, |inst| {
+    guard::<M>(c, entry_point!(), ANY, |inst| {
         let bytes = serialize(inst.saved.get(FMUstate)?);
         if size < bytes.len() {
             return Err(Failure::rejected(format!(
@@ -461,7 +455,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate<M: FmuModel>(
     size: usize,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    guard::<M>(c, "fmi2DeSerializeFMUstate", ANY, |inst| {
+    guard::<M>(c, entry_point!(), ANY, |inst| {
         let slot = handle_slot(FMUstate)?;
         let bytes = c_array(serializedState as *const u8, size, "serializedState")?;
         let sim = deserialize::<M>(bytes, inst.sim.kind).map_err(Failure::rejected)?;
@@ -481,7 +475,7 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative<M: FmuModel>(
     dvKnown: *const fmi2Real,
     dvUnknown: *mut fmi2Real,
 ) -> fmi2Status {
-    guard::<M>(c, "fmi2GetDirectionalDerivative", READABLE, |inst| {
+    guard::<M>(c, entry_point!(), READABLE, |inst| {
         let unknowns = c_array(vUnknown_ref, nUnknown, "vUnknown_ref")?;
         let knowns = c_array(vKnown_ref, nKnown, "vKnown_ref")?;
         let seed = c_array(dvKnown, nKnown, "dvKnown")?;
@@ -499,17 +493,12 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives<M: FmuModel>(
     order: *const fmi2Integer,
     value: *const fmi2Real,
 ) -> fmi2Status {
-    guard::<M>(
-        c,
-        "fmi2SetRealInputDerivatives",
-        INPUT_DERIVATIVES,
-        |inst| {
-            let refs = c_array(vr, nvr, "vr")?;
-            let orders = c_array(order, nvr, "order")?;
-            let values = c_array(value, nvr, "value")?;
-            inst.set_input_derivatives(refs, orders, values)
-        },
-    )
+    guard::<M>(c, entry_point!(), INPUT_DERIVATIVES, |inst| {
+        let refs = c_array(vr, nvr, "vr")?;
+        let orders = c_array(order, nvr, "order")?;
+        let values = c_array(value, nvr, "value")?;
+        inst.set_input_derivatives(refs, orders, values)
+    })
 }
 
 /// # Safety
@@ -521,17 +510,12 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives<M: FmuModel>(
     order: *const fmi2Integer,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    guard::<M>(
-        c,
-        "fmi2GetRealOutputDerivatives",
-        OUTPUT_DERIVATIVES,
-        |inst| {
-            let refs = c_array(vr, nvr, "vr")?;
-            let orders = c_array(order, nvr, "order")?;
-            let out = c_array_mut(value, nvr, "value")?;
-            inst.get_output_derivatives(refs, orders, out)
-        },
-    )
+    guard::<M>(c, entry_point!(), OUTPUT_DERIVATIVES, |inst| {
+        let refs = c_array(vr, nvr, "vr")?;
+        let orders = c_array(order, nvr, "order")?;
+        let out = c_array_mut(value, nvr, "value")?;
+        inst.get_output_derivatives(refs, orders, out)
+    })
 }
 
 /// # Safety
@@ -543,7 +527,7 @@ pub unsafe extern "C" fn fmi2DoStep<M: FmuModel>(
     noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
 ) -> fmi2Status {
     let _ = noSetFMUStatePriorToCurrentPoint;
-    guard::<M>(c, "fmi2DoStep", STEPPING, |inst| {
+    guard::<M>(c, entry_point!(), STEPPING, |inst| {
         inst.do_step(currentCommunicationPoint, communicationStepSize)
     })
 }
@@ -552,9 +536,7 @@ pub unsafe extern "C" fn fmi2DoStep<M: FmuModel>(
 /// As for every function taking an instance.
 pub unsafe extern "C" fn fmi2CancelStep<M: FmuModel>(c: fmi2Component) -> fmi2Status {
     // Allowed only in stepInProgress, which this synchronous FMU never enters.
-    guard::<M>(c, "fmi2CancelStep", NEVER, |_| {
-        unsupported("fmi2CancelStep")
-    })
+    guard::<M>(c, entry_point!(), NEVER, |_| unsupported(entry_point!()))
 }
 
 fn status_not_available(kind: fmi2StatusKind) -> Result<fmi2Status, Failure> {
@@ -572,7 +554,7 @@ pub unsafe extern "C" fn fmi2GetStatus<M: FmuModel>(
     s: fmi2StatusKind,
     value: *mut fmi2Status,
 ) -> fmi2Status {
-    guard::<M>(c, "fmi2GetStatus", STATUS, |inst| match s {
+    guard::<M>(c, entry_point!(), STATUS, |inst| match s {
         fmi2DoStepStatus => {
             write_out(value, inst.sim.last_step_status, "value")?;
             Ok(fmi2Status::fmi2OK)
@@ -588,7 +570,7 @@ pub unsafe extern "C" fn fmi2GetRealStatus<M: FmuModel>(
     s: fmi2StatusKind,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    guard::<M>(c, "fmi2GetRealStatus", STATUS, |inst| match s {
+    guard::<M>(c, entry_point!(), STATUS, |inst| match s {
         fmi2LastSuccessfulTime => {
             write_out(value, inst.sim.time, "value")?;
             Ok(fmi2Status::fmi2OK)
@@ -605,9 +587,7 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus<M: FmuModel>(
     value: *mut fmi2Integer,
 ) -> fmi2Status {
     let _ = value;
-    guard::<M>(c, "fmi2GetIntegerStatus", STATUS, |_| {
-        status_not_available(s)
-    })
+    guard::<M>(c, entry_point!(), STATUS, |_| status_not_available(s))
 }
 
 /// # Safety
@@ -617,7 +597,7 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus<M: FmuModel>(
     s: fmi2StatusKind,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    guard::<M>(c, "fmi2GetBooleanStatus", STATUS, |inst| match s {
+    guard::<M>(c, entry_point!(), STATUS, |inst| match s {
         fmi2Terminated => {
             let terminated = if inst.sim.wants_to_terminate {
                 fmi2True
@@ -639,9 +619,7 @@ pub unsafe extern "C" fn fmi2GetStringStatus<M: FmuModel>(
     value: *mut fmi2String,
 ) -> fmi2Status {
     let _ = value;
-    guard::<M>(c, "fmi2GetStringStatus", STATUS, |_| {
-        status_not_available(s)
-    })
+    guard::<M>(c, entry_point!(), STATUS, |_| status_not_available(s))
 }
 
 // Model Exchange.
@@ -649,7 +627,7 @@ pub unsafe extern "C" fn fmi2GetStringStatus<M: FmuModel>(
 /// # Safety
 /// As for every function taking an instance.
 pub unsafe extern "C" fn fmi2EnterEventMode<M: FmuModel>(c: fmi2Component) -> fmi2Status {
-    guard::<M>(c, "fmi2EnterEventMode", EVENT_OR_CONTINUOUS, |inst| {
+    guard::<M>(c, entry_point!(), EVENT_OR_CONTINUOUS, |inst| {
         inst.enter_mode(State::EventMode)
     })
 }
@@ -661,7 +639,7 @@ pub unsafe extern "C" fn fmi2NewDiscreteStates<M: FmuModel>(
     eventInfo: *mut fmi2EventInfo,
 ) -> fmi2Status {
     // No discrete states and no time events: nothing changes at an event.
-    guard::<M>(c, "fmi2NewDiscreteStates", EVENT, |_| {
+    guard::<M>(c, entry_point!(), EVENT, |_| {
         write_out(eventInfo, fmi2EventInfo::default(), "eventInfo")?;
         Ok(fmi2Status::fmi2OK)
     })
@@ -670,7 +648,7 @@ pub unsafe extern "C" fn fmi2NewDiscreteStates<M: FmuModel>(
 /// # Safety
 /// As for every function taking an instance.
 pub unsafe extern "C" fn fmi2EnterContinuousTimeMode<M: FmuModel>(c: fmi2Component) -> fmi2Status {
-    guard::<M>(c, "fmi2EnterContinuousTimeMode", EVENT, |inst| {
+    guard::<M>(c, entry_point!(), EVENT, |inst| {
         inst.enter_mode(State::ContinuousTimeMode)
     })
 }
@@ -684,7 +662,7 @@ pub unsafe extern "C" fn fmi2CompletedIntegratorStep<M: FmuModel>(
     terminateSimulation: *mut fmi2Boolean,
 ) -> fmi2Status {
     let _ = noSetFMUStatePriorToCurrentPoint;
-    guard::<M>(c, "fmi2CompletedIntegratorStep", CONTINUOUS, |_| {
+    guard::<M>(c, entry_point!(), CONTINUOUS, |_| {
         write_out(enterEventMode, fmi2False, "enterEventMode")?;
         write_out(terminateSimulation, fmi2False, "terminateSimulation")?;
         Ok(fmi2Status::fmi2OK)
@@ -694,7 +672,7 @@ pub unsafe extern "C" fn fmi2CompletedIntegratorStep<M: FmuModel>(
 /// # Safety
 /// As for every function taking an instance.
 pub unsafe extern "C" fn fmi2SetTime<M: FmuModel>(c: fmi2Component, time: fmi2Real) -> fmi2Status {
-    guard::<M>(c, "fmi2SetTime", EVENT_OR_CONTINUOUS, |inst| {
+    guard::<M>(c, entry_point!(), EVENT_OR_CONTINUOUS, |inst| {
         inst.set_time(time)
     })
 }
@@ -706,7 +684,7 @@ pub unsafe extern "C" fn fmi2SetContinuousStates<M: FmuModel>(
     x: *const fmi2Real,
     nx: usize,
 ) -> fmi2Status {
-    guard::<M>(c, "fmi2SetContinuousStates", CONTINUOUS, |inst| {
+    guard::<M>(c, entry_point!(), CONTINUOUS, |inst| {
         inst.set_continuous_states(c_array(x, nx, "x")?)
     })
 }
@@ -718,7 +696,7 @@ pub unsafe extern "C" fn fmi2GetDerivatives<M: FmuModel>(
     derivatives: *mut fmi2Real,
     nx: usize,
 ) -> fmi2Status {
-    guard::<M>(c, "fmi2GetDerivatives", ME_READABLE, |inst| {
+    guard::<M>(c, entry_point!(), ME_READABLE, |inst| {
         inst.get_derivatives(c_array_mut(derivatives, nx, "derivatives")?)
     })
 }
@@ -730,7 +708,7 @@ pub unsafe extern "C" fn fmi2GetEventIndicators<M: FmuModel>(
     eventIndicators: *mut fmi2Real,
     ni: usize,
 ) -> fmi2Status {
-    guard::<M>(c, "fmi2GetEventIndicators", ME_READABLE, |inst| {
+    guard::<M>(c, entry_point!(), ME_READABLE, |inst| {
         inst.get_event_indicators(c_array_mut(eventIndicators, ni, "eventIndicators")?)
     })
 }
@@ -742,7 +720,7 @@ pub unsafe extern "C" fn fmi2GetContinuousStates<M: FmuModel>(
     x: *mut fmi2Real,
     nx: usize,
 ) -> fmi2Status {
-    guard::<M>(c, "fmi2GetContinuousStates", ME_READABLE, |inst| {
+    guard::<M>(c, entry_point!(), ME_READABLE, |inst| {
         inst.get_continuous_states(c_array_mut(x, nx, "x")?)
     })
 }
@@ -754,7 +732,7 @@ pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates<M: FmuModel>(
     x_nominal: *mut fmi2Real,
     nx: usize,
 ) -> fmi2Status {
-    guard::<M>(c, "fmi2GetNominalsOfContinuousStates", NOMINALS, |inst| {
+    guard::<M>(c, entry_point!(), NOMINALS, |inst| {
         inst.get_nominals(c_array_mut(x_nominal, nx, "x_nominal")?)
     })
 }

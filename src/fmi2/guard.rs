@@ -61,24 +61,68 @@ fn thread_token() -> usize {
     TOKEN.with(|t| t as *const u8 as usize)
 }
 
+/// The name of the entry point it is written in (`fmi2DoStep`), for its messages: no entry
+/// point spells its own name.
+macro_rules! entry_point {
+    () => {{
+        fn here() {}
+        $crate::fmi2::guard::function_name(std::any::type_name_of_val(&here))
+    }};
+}
+pub(crate) use entry_point;
+
+/// The function's own name in a path such as `crate::api::fmi2DoStep::{{closure}}::here`.
+pub fn function_name(path: &'static str) -> &'static str {
+    path.rsplit("::")
+        .find(|part| !matches!(*part, "here" | "{{closure}}"))
+        .unwrap_or(path)
+}
+
 /// The one panic boundary of the FMU: runs `f`, and if it panics (a bug) returns `None`, so
 /// that no panic crosses the C ABI. Every entry point goes through it.
 pub fn no_panic<R>(f: impl FnOnce() -> R) -> Option<R> {
     catch_unwind(AssertUnwindSafe(f)).ok()
 }
 
+// The only casts between `fmi2Component` and `Component`: the address a component is
+// registered under, and the way back from it.
+
+/// The pointer a new component is handed out as.
+fn handle<M: FmuModel>(component: Box<Component<M>>) -> fmi2Component {
+    Box::into_raw(component) as fmi2Component
+}
+
+/// The key of a component pointer in [`LIVE`].
+fn address(component: fmi2Component) -> usize {
+    component as usize
+}
+
+/// The component behind a pointer, to be dereferenced only while it is registered in
+/// [`LIVE`] for model `M` (the registry is checked before every call).
+fn component<M: FmuModel>(component: fmi2Component) -> *const Component<M> {
+    component as *const Component<M>
+}
+
+/// Frees a component.
+///
+/// # Safety
+/// `component` came from [`register`], is no longer registered, and nothing refers to it.
+unsafe fn destroy<M: FmuModel>(component: *const Component<M>) {
+    no_panic(|| drop(Box::from_raw(component as *mut Component<M>)));
+}
+
 /// Registers a new instance and returns its component pointer.
 pub fn register<M: FmuModel>(instance: Instance<M>) -> fmi2Component {
     let logger = instance.logger.clone();
-    let component = Box::into_raw(Box::new(Component {
+    let component = handle(Box::new(Component {
         gate: AtomicU8::new(IDLE),
         holder: AtomicUsize::new(0),
         refusing: AtomicBool::new(false),
         logger,
         instance: UnsafeCell::new(instance),
     }));
-    live().insert(component as usize, TypeId::of::<M>());
-    component as fmi2Component
+    live().insert(address(component), TypeId::of::<M>());
+    component
 }
 
 /// `fmi2FreeInstance`: unregisters the component and frees it with all it holds, now or, if
@@ -86,17 +130,17 @@ pub fn register<M: FmuModel>(instance: Instance<M>) -> fmi2Component {
 pub fn free<M: FmuModel>(component: fmi2Component) {
     let free_now = {
         let mut live = live();
-        if live.get(&(component as usize)) != Some(&TypeId::of::<M>()) {
+        if live.get(&address(component)) != Some(&TypeId::of::<M>()) {
             return;
         }
-        live.remove(&(component as usize));
+        live.remove(&address(component));
         if live.is_empty() {
             // An emptied BTreeMap keeps its root node; a new one holds no memory, so that
             // nothing is left behind when the master unloads the library (dlclose).
             *live = BTreeMap::new();
         }
         // SAFETY: it was live until now, and only this function frees it.
-        let c = unsafe { &*(component as *const Component<M>) };
+        let c = unsafe { &*self::component::<M>(component) };
         // Nobody can enter any more; either nobody is inside, or the one inside frees it.
         c.gate
             .compare_exchange(BUSY, FREE_WHEN_DONE, Ordering::AcqRel, Ordering::Acquire)
@@ -104,7 +148,7 @@ pub fn free<M: FmuModel>(component: fmi2Component) {
     };
     if free_now {
         // SAFETY: unregistered and idle: no other reference exists or can be made.
-        no_panic(|| drop(unsafe { Box::from_raw(component as *mut Component<M>) }));
+        unsafe { destroy(self::component::<M>(component)) };
     }
 }
 
@@ -121,12 +165,12 @@ enum Refusal<'a, M: FmuModel> {
 /// Takes the gate of a live component.
 fn enter<'a, M: FmuModel>(component: fmi2Component) -> Result<*const Component<M>, Refusal<'a, M>> {
     let live = live();
-    if live.get(&(component as usize)) != Some(&TypeId::of::<M>()) {
+    if live.get(&address(component)) != Some(&TypeId::of::<M>()) {
         return Err(Refusal::NotLive);
     }
     // SAFETY: registered, hence a live `Component<M>` that only `free` (which takes the same
     // lock) can free; only shared references to it are ever formed.
-    let c = unsafe { &*(component as *const Component<M>) };
+    let c = unsafe { &*self::component::<M>(component) };
     let me = thread_token();
     if c.gate
         .compare_exchange(IDLE, BUSY, Ordering::AcqRel, Ordering::Acquire)
@@ -154,7 +198,7 @@ unsafe fn leave<M: FmuModel>(component: *const Component<M>) {
         .is_ok();
     if !released {
         // FREE_WHEN_DONE: unregistered already; this is the last use.
-        no_panic(|| drop(Box::from_raw(component as *mut Component<M>)));
+        destroy(component);
     }
 }
 
@@ -317,4 +361,17 @@ pub unsafe fn write_out<T>(ptr: *mut T, value: T, what: &str) -> Result<(), Fail
     }
     ptr.write(value);
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    #[allow(non_snake_case)]
+    fn an_entry_point_knows_its_name_inside_closures_too() {
+        fn fmi2DoStep() -> [&'static str; 2] {
+            let inside = || entry_point!();
+            [entry_point!(), inside()]
+        }
+        assert_eq!(fmi2DoStep(), ["fmi2DoStep", "fmi2DoStep"]);
+    }
 }

@@ -9,8 +9,8 @@ use std::sync::OnceLock;
 use serde::de::DeserializeOwned;
 use serde::Serialize;
 
-use super::variables::Variable;
-use crate::integrator::{Dopri5, IntegrationError, Statistics};
+use super::variables::{inputs, Variable};
+use crate::integrator::{Dopri5, IntegrationError, OdeSystem, Statistics};
 
 /// The texts and numbers of `modelDescription.xml` and of the documentation that are not in
 /// the variable table.
@@ -37,7 +37,9 @@ pub trait FmuModel: Clone + Debug + Default + Serialize + DeserializeOwned + 'st
     const EVENT_INDICATORS: usize;
 
     /// The integrator with its step size and statistics, kept between steps.
-    type Solver: Solver;
+    type Solver: Solver<Self>;
+    /// The equations with the inputs held at their current values.
+    type System;
     /// The analytical Jacobian at the current point.
     type Jacobian;
     /// One row of it: partial derivatives by the states, then by the inputs.
@@ -51,6 +53,10 @@ pub trait FmuModel: Clone + Debug + Default + Serialize + DeserializeOwned + 'st
     /// Typical magnitudes of the continuous states (`fmi2GetNominalsOfContinuousStates`, and
     /// the absolute tolerances).
     fn nominals() -> &'static [f64];
+    /// Values where every term of the equations acts, with the states at their start values:
+    /// the non-zeros of the Jacobian there are its structural ones, from which the
+    /// dependencies of `modelDescription.xml` are derived.
+    fn generic_point() -> Self;
 
     fn state(&self) -> &[f64];
     fn state_mut(&mut self) -> &mut [f64];
@@ -59,14 +65,30 @@ pub trait FmuModel: Clone + Debug + Default + Serialize + DeserializeOwned + 'st
     fn restart_state(&mut self);
     /// Forgets anything cached from the parameters after one changed.
     fn parameters_changed(&mut self) {}
-    /// Checks what a single variable's range cannot: combinations and strict bounds.
-    fn validate(&self) -> Result<(), String>;
 
+    /// Every parameter, start value and input in the range its row declares, then
+    /// [`FmuModel::rules`].
+    fn validate(&self) -> Result<(), String> {
+        for var in Self::variables().iter().filter(|v| v.set.is_some()) {
+            var.check_range((var.get)(self))?;
+        }
+        self.rules()
+    }
+    /// What a single variable's range cannot say: rules that span several values.
+    fn rules(&self) -> Result<(), String> {
+        Ok(())
+    }
+
+    fn system(&self) -> Self::System;
     fn derivatives(&self, out: &mut [f64]);
     fn event_indicators(&self, out: &mut [f64]);
     fn jacobian(&self) -> Self::Jacobian;
 
-    fn solver(tolerance: f64) -> Self::Solver;
+    /// The integrator for relative tolerance `tolerance`, absolute ones scaled by the
+    /// nominals.
+    fn solver(tolerance: f64) -> Self::Solver {
+        Self::Solver::scaled(tolerance, Self::nominals())
+    }
     /// Integrates the states from `*t` to `target` with the inputs ramped from their current
     /// values at `rates` (one per input, all 0 for inputs held constant), and leaves the
     /// inputs at their value at the end. On failure `*t` is where the integration stopped.
@@ -76,29 +98,133 @@ pub trait FmuModel: Clone + Debug + Default + Serialize + DeserializeOwned + 'st
         t: &mut f64,
         target: f64,
         rates: &[f64],
-    ) -> Result<(), IntegrationError>;
+    ) -> Result<(), IntegrationError> {
+        solver.advance(self, t, target, rates)
+    }
 }
 
-/// What the FMI layer reads and restores of an integrator.
-pub trait Solver: Clone + Debug {
+/// What the FMI layer reads and restores of an integrator, and how it advances a model.
+pub trait Solver<M>: Clone + Debug {
+    /// Relative tolerance `rel_tol`; absolute tolerances `rel_tol` times the nominals.
+    fn scaled(rel_tol: f64, nominals: &[f64]) -> Self;
     fn statistics(&self) -> Statistics;
     /// The step size the next call starts with.
     fn next_step(&self) -> f64;
     /// Continues with a step size and statistics from an FMU state.
     fn resume(&mut self, next_step: f64, statistics: Statistics);
+    /// [`FmuModel::integrate`].
+    fn advance(
+        &mut self,
+        values: &mut M,
+        t: &mut f64,
+        target: f64,
+        rates: &[f64],
+    ) -> Result<(), IntegrationError>;
 }
 
-impl<const N: usize> Solver for Dopri5<N> {
+/// Dormand-Prince 5(4) for a model of `N` states and `S` switching functions (the switching
+/// count is part of the type so that one implementation serves every model).
+#[derive(Clone, Debug)]
+pub struct Integrator<const N: usize, const S: usize>(pub Dopri5<N>);
+
+impl<const N: usize, const S: usize> std::ops::Deref for Integrator<N, S> {
+    type Target = Dopri5<N>;
+
+    fn deref(&self) -> &Dopri5<N> {
+        &self.0
+    }
+}
+
+impl<const N: usize, const S: usize> std::ops::DerefMut for Integrator<N, S> {
+    fn deref_mut(&mut self) -> &mut Dopri5<N> {
+        &mut self.0
+    }
+}
+
+/// A model whose inputs change linearly in time from `t0`: `u(t) = u(t0) + rate*(t - t0)`,
+/// each input through its row of the table. A master that knows the slope of its signals
+/// gets a smoother coupling this way than with inputs held over a step.
+struct Ramp<'a, M> {
+    start: &'a M,
+    t0: f64,
+    rates: &'a [f64],
+}
+
+impl<M: FmuModel> Ramp<'_, M> {
+    /// Sets the inputs of `values` to their value at time `t`.
+    fn apply(&self, values: &mut M, t: f64) {
+        let dt = t - self.t0;
+        for (input, rate) in inputs::<M>().zip(self.rates) {
+            (input.set.expect("inputs are writable"))(values, (input.get)(self.start) + rate * dt);
+        }
+    }
+
+    fn at(&self, t: f64) -> M::System {
+        let mut values = self.start.clone();
+        self.apply(&mut values, t);
+        values.system()
+    }
+}
+
+impl<M: FmuModel, const N: usize, const S: usize> OdeSystem<N, S> for Ramp<'_, M>
+where
+    M::System: OdeSystem<N, S>,
+{
+    fn derivatives(&self, t: f64, x: &[f64; N]) -> [f64; N] {
+        self.at(t).derivatives(t, x)
+    }
+
+    fn switching(&self, t: f64, x: &[f64; N]) -> [f64; S] {
+        self.at(t).switching(t, x)
+    }
+}
+
+impl<M: FmuModel, const N: usize, const S: usize> Solver<M> for Integrator<N, S>
+where
+    M::System: OdeSystem<N, S>,
+{
+    fn scaled(rel_tol: f64, nominals: &[f64]) -> Self {
+        Integrator(Dopri5::scaled(
+            rel_tol,
+            nominals.try_into().expect("one nominal per state"),
+        ))
+    }
+
     fn statistics(&self) -> Statistics {
-        self.stats
+        self.0.stats
     }
 
     fn next_step(&self) -> f64 {
-        self.next_step
+        self.0.next_step
     }
 
     fn resume(&mut self, next_step: f64, statistics: Statistics) {
-        self.next_step = next_step;
-        self.stats = statistics;
+        self.0.next_step = next_step;
+        self.0.stats = statistics;
+    }
+
+    fn advance(
+        &mut self,
+        values: &mut M,
+        t: &mut f64,
+        target: f64,
+        rates: &[f64],
+    ) -> Result<(), IntegrationError> {
+        let mut x: [f64; N] = values.state().try_into().expect("N states");
+        let result = if rates.iter().all(|&r| r == 0.0) {
+            self.0.integrate(&values.system(), t, &mut x, target)
+        } else {
+            let start = values.clone();
+            let ramp = Ramp {
+                start: &start,
+                t0: *t,
+                rates,
+            };
+            let result = self.0.integrate(&ramp, t, &mut x, target);
+            ramp.apply(values, *t);
+            result
+        };
+        values.state_mut().copy_from_slice(&x);
+        result
     }
 }

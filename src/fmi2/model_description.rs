@@ -7,7 +7,7 @@ use quick_xml::Writer;
 
 use super::logging::Category;
 use super::model::FmuModel;
-use super::variables::{Causality, Variable};
+use super::variables::{initial_dependencies, run_time_dependencies, Causality, Variable};
 
 /// `DefaultExperiment` of every model: the start time and the tolerance (the stop time and
 /// the step are the model's, [`super::model::ModelInfo`]).
@@ -328,15 +328,6 @@ fn write_variable<M: FmuModel>(w: &mut Writer<Vec<u8>>, var: &Variable<M>) -> io
     Ok(())
 }
 
-/// 1-based position of the variable called `name` in `ModelVariables`.
-fn index_of<M: FmuModel>(name: &str) -> usize {
-    M::variables()
-        .iter()
-        .position(|v| v.name == name)
-        .unwrap_or_else(|| panic!("dependency on unknown variable {name}"))
-        + 1
-}
-
 /// 1-based position in `ModelVariables` of continuous state `k`.
 fn state_variable_index<M: FmuModel>(k: usize) -> usize {
     M::variables()
@@ -346,13 +337,10 @@ fn state_variable_index<M: FmuModel>(k: usize) -> usize {
         + 1
 }
 
-fn write_unknown<M: FmuModel>(
-    w: &mut Writer<Vec<u8>>,
-    index: usize,
-    deps: &[&str],
-) -> io::Result<()> {
-    let mut indices: Vec<usize> = deps.iter().map(|d| index_of::<M>(d)).collect();
-    indices.sort_unstable();
+/// One `Unknown` at 1-based `index`, with the table positions `deps` of its dependencies
+/// (in table order).
+fn write_unknown(w: &mut Writer<Vec<u8>>, index: usize, deps: &[usize]) -> io::Result<()> {
+    let indices: Vec<usize> = deps.iter().map(|d| d + 1).collect();
     let list = |item: &dyn Fn(usize) -> String| {
         indices
             .iter()
@@ -379,13 +367,13 @@ fn write_structure<M: FmuModel>(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
         .write_inner_content(|w| {
             w.create_element("Outputs").write_inner_content(|w| {
                 for (index, var) in indexed().filter(|(_, v)| v.causality == Causality::Output) {
-                    write_unknown::<M>(w, index, var.output_dependencies)?;
+                    write_unknown(w, index, &run_time_dependencies(var))?;
                 }
                 Ok(())
             })?;
             w.create_element("Derivatives").write_inner_content(|w| {
                 for (index, var) in indexed().filter(|(_, v)| v.derivative_of.is_some()) {
-                    write_unknown::<M>(w, index, var.output_dependencies)?;
+                    write_unknown(w, index, &run_time_dependencies(var))?;
                 }
                 Ok(())
             })?;
@@ -399,7 +387,7 @@ fn write_structure<M: FmuModel>(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
                             Causality::Output | Causality::CalculatedParameter
                         ) || v.derivative_of.is_some()
                     }) {
-                        write_unknown::<M>(w, index, var.initial_dependencies)?;
+                        write_unknown(w, index, &initial_dependencies(var))?;
                     }
                     Ok(())
                 })?;

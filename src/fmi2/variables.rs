@@ -1,6 +1,7 @@
-//! The variables of an FMU: one `static` table per model ([`FmuModel::variables`]), from which
-//! `modelDescription.xml`, the value-reference lookup, the start values and the access rules
-//! of `fmi2SetReal` all come. This module holds what the tables of both models share.
+//! The variables of an FMU: one `static` table per model ([`FmuModel::variables`]), declared
+//! with [`table!`], from which `modelDescription.xml`, the value-reference lookup, the start
+//! values, the ranges that `validate` checks, the order of the inputs and the access rules of
+//! `fmi2SetReal` all come. This module holds what the tables of both models share.
 
 use super::model::FmuModel;
 
@@ -46,9 +47,12 @@ pub type Getter<M> = fn(&M) -> f64;
 /// The row of the model's Jacobian that belongs to an output or a state derivative.
 pub type JacobianRow<M> = fn(&<M as FmuModel>::Jacobian) -> <M as FmuModel>::Gradient;
 pub type Setter<M> = fn(&mut M, f64);
+/// `(unit, display unit)`, both as declared in `UnitDefinitions`; `None`: dimensionless.
+pub type Unit = Option<(&'static str, &'static str)>;
 
-/// One `fmi2Real` variable.
+/// One `fmi2Real` variable: one row of a [`table!`].
 pub struct Variable<M: FmuModel> {
+    /// Derived from the row's position in its section of the table.
     pub vr: u32,
     pub name: &'static str,
     pub causality: Causality,
@@ -67,164 +71,103 @@ pub struct Variable<M: FmuModel> {
     pub state: Option<usize>,
     /// For a state derivative: the position of its state in the state vector.
     pub derivative_of: Option<usize>,
-    /// Outputs and state derivatives: their partial derivatives.
+    /// For a start-value parameter (`y0`, ...): the position of its state.
+    pub start_of: Option<usize>,
+    /// Outputs and state derivatives: their partial derivatives, from which their run-time
+    /// dependencies (`ModelStructure/Outputs` and `/Derivatives`) are derived.
     pub jacobian: Option<JacobianRow<M>>,
-    /// Outputs and state derivatives: the inputs and states they depend on at run time
-    /// (`ModelStructure/Outputs` and `/Derivatives`); checked against the Jacobian.
-    pub output_dependencies: &'static [&'static str],
-    /// Outputs and calculated parameters: the parameters and inputs that determine the value
-    /// in initialization mode (`ModelStructure/InitialUnknowns`).
-    pub initial_dependencies: &'static [&'static str],
+    /// Outputs, state derivatives and calculated parameters: the parameters their value is a
+    /// function of, space-separated; `name.*` stands for every variable under `name.`.
+    /// With the Jacobian's states (through their start values) and inputs, they make the
+    /// `InitialUnknowns` dependencies; the tests check them by perturbation.
+    pub uses: &'static str,
 }
 
 impl<M: FmuModel> Variable<M> {
-    pub const fn new(
-        vr: u32,
+    const fn new(
         name: &'static str,
         causality: Causality,
         variability: Variability,
-        unit: Option<(&'static str, &'static str)>,
         description: &'static str,
-        get: Getter<M>,
     ) -> Variable<M> {
-        let (unit, display_unit) = match unit {
-            Some((u, d)) => (Some(u), if d.is_empty() { None } else { Some(d) }),
-            None => (None, None),
-        };
         Variable {
-            vr,
+            vr: 0,
             name,
             causality,
             variability,
-            unit,
-            display_unit,
+            unit: None,
+            display_unit: None,
             description,
             min: None,
             max: None,
             min_exclusive: false,
-            get,
+            get: |_| f64::NAN,
             set: None,
             state: None,
             derivative_of: None,
+            start_of: None,
             jacobian: None,
-            output_dependencies: &[],
-            initial_dependencies: &[],
+            uses: "",
         }
     }
 
-    pub const fn parameter(
-        vr: u32,
-        name: &'static str,
-        variability: Variability,
-        unit: Option<(&'static str, &'static str)>,
-        description: &'static str,
-        get: Getter<M>,
-        set: Setter<M>,
-    ) -> Variable<M> {
-        let mut v = Variable::new(
-            vr,
-            name,
-            Causality::Parameter,
-            variability,
-            unit,
-            description,
-            get,
-        );
-        v.set = Some(set);
-        v
+    /// A fixed parameter (`.tunable()` makes it tunable).
+    pub const fn parameter(name: &'static str, description: &'static str) -> Variable<M> {
+        Variable::new(name, Causality::Parameter, Variability::Fixed, description)
     }
 
-    pub const fn input(
-        vr: u32,
-        name: &'static str,
-        unit: (&'static str, &'static str),
-        description: &'static str,
-        get: Getter<M>,
-        set: Setter<M>,
-    ) -> Variable<M> {
-        let mut v = Variable::new(
-            vr,
-            name,
-            Causality::Input,
-            Variability::Continuous,
-            Some(unit),
-            description,
-            get,
-        );
-        v.set = Some(set);
-        v
+    pub const fn input(name: &'static str, description: &'static str) -> Variable<M> {
+        Variable::new(name, Causality::Input, Variability::Continuous, description)
     }
 
-    pub const fn output(
-        vr: u32,
-        name: &'static str,
-        unit: (&'static str, &'static str),
-        description: &'static str,
-        get: Getter<M>,
-        feedthrough: &'static [&'static str],
-        initial: &'static [&'static str],
-    ) -> Variable<M> {
-        let mut v = Variable::new(
-            vr,
+    pub const fn output(name: &'static str, description: &'static str) -> Variable<M> {
+        Variable::new(
             name,
             Causality::Output,
             Variability::Continuous,
-            Some(unit),
             description,
-            get,
-        );
-        v.output_dependencies = feedthrough;
-        v.initial_dependencies = initial;
-        v
+        )
     }
 
-    pub const fn calculated(
-        vr: u32,
-        name: &'static str,
-        variability: Variability,
-        unit: (&'static str, &'static str),
-        description: &'static str,
-        get: Getter<M>,
-        initial: &'static [&'static str],
-    ) -> Variable<M> {
-        let mut v = Variable::new(
-            vr,
+    /// A fixed calculated parameter (`.tunable()` makes it tunable).
+    pub const fn calculated(name: &'static str, description: &'static str) -> Variable<M> {
+        Variable::new(
             name,
             Causality::CalculatedParameter,
-            variability,
-            Some(unit),
+            Variability::Fixed,
             description,
-            get,
-        );
-        v.initial_dependencies = initial;
-        v
+        )
     }
 
-    /// A state derivative `der(...)` of state `index`.
-    #[allow(clippy::too_many_arguments)]
-    pub const fn derivative(
-        vr: u32,
-        name: &'static str,
-        index: usize,
-        unit: (&'static str, &'static str),
-        description: &'static str,
-        get: Getter<M>,
-        dependencies: &'static [&'static str],
-        initial: &'static [&'static str],
-    ) -> Variable<M> {
-        let mut v = Variable::new(
-            vr,
-            name,
-            Causality::Local,
-            Variability::Continuous,
-            Some(unit),
-            description,
-            get,
-        );
-        v.derivative_of = Some(index);
-        v.output_dependencies = dependencies;
-        v.initial_dependencies = initial;
-        v
+    /// A state derivative `der(...)`; `.of(k)` names its state.
+    pub const fn derivative(name: &'static str, description: &'static str) -> Variable<M> {
+        Variable::new(name, Causality::Local, Variability::Continuous, description)
+    }
+
+    /// Reads and writes one field of the values (a row's `[field.path]`).
+    pub const fn access(mut self, get: Getter<M>, set: Setter<M>) -> Variable<M> {
+        self.get = get;
+        self.set = Some(set);
+        self
+    }
+
+    /// Read-only: outputs, derivatives and calculated parameters.
+    pub const fn get(mut self, get: Getter<M>) -> Variable<M> {
+        self.get = get;
+        self
+    }
+
+    pub const fn unit(mut self, unit: Unit) -> Variable<M> {
+        if let Some((u, d)) = unit {
+            self.unit = Some(u);
+            self.display_unit = if d.is_empty() { None } else { Some(d) };
+        }
+        self
+    }
+
+    pub const fn tunable(mut self) -> Variable<M> {
+        self.variability = Variability::Tunable;
+        self
     }
 
     /// Marks an output as continuous state `index`.
@@ -233,8 +176,43 @@ impl<M: FmuModel> Variable<M> {
         self
     }
 
+    /// A derivative of continuous state `index`.
+    pub const fn of(mut self, index: usize) -> Variable<M> {
+        self.derivative_of = Some(index);
+        self
+    }
+
+    /// A start-value parameter of continuous state `index`.
+    pub const fn start_of(mut self, index: usize) -> Variable<M> {
+        self.start_of = Some(index);
+        self
+    }
+
     pub const fn jacobian(mut self, row: JacobianRow<M>) -> Variable<M> {
         self.jacobian = Some(row);
+        self
+    }
+
+    pub const fn uses(mut self, parameters: &'static str) -> Variable<M> {
+        self.uses = parameters;
+        self
+    }
+
+    pub const fn range(mut self, min: f64, max: f64) -> Variable<M> {
+        self.min = Some(min);
+        self.max = Some(max);
+        self
+    }
+
+    pub const fn min(mut self, min: f64) -> Variable<M> {
+        self.min = Some(min);
+        self
+    }
+
+    /// Must be > 0: a mass, a length the equations divide by, the speed.
+    pub const fn positive(mut self) -> Variable<M> {
+        self.min = Some(0.0);
+        self.min_exclusive = true;
         self
     }
 
@@ -243,23 +221,6 @@ impl<M: FmuModel> Variable<M> {
     pub fn jacobian_column(&self) -> Option<usize> {
         self.state
             .or_else(|| input_index(self).map(|i| M::nominals().len() + i))
-    }
-
-    pub const fn range(mut self, min: Option<f64>, max: Option<f64>) -> Variable<M> {
-        self.min = min;
-        self.max = max;
-        self
-    }
-
-    pub const fn min(self, min: f64) -> Variable<M> {
-        self.range(Some(min), None)
-    }
-
-    /// Must be > 0: a mass, a length the equations divide by, the speed.
-    pub const fn positive(mut self) -> Variable<M> {
-        self.min = Some(0.0);
-        self.min_exclusive = true;
-        self
     }
 
     /// Parameters and inputs have a start value: their default.
@@ -299,76 +260,102 @@ impl<M: FmuModel> Clone for Variable<M> {
 
 impl<M: FmuModel> Copy for Variable<M> {}
 
-/// Units `(unit, display unit)` of the tables; every one is declared in `UnitDefinitions`.
+/// Units of the tables; every one is declared in `UnitDefinitions`.
 pub mod units {
-    pub const KG: Option<(&str, &str)> = Some(("kg", ""));
-    pub const KG_M2: Option<(&str, &str)> = Some(("kg.m2", ""));
-    pub const LENGTH: Option<(&str, &str)> = Some(("m", "mm"));
-    pub const FORCE: Option<(&str, &str)> = Some(("N", "kN"));
-    pub const STIFFNESS: Option<(&str, &str)> = Some(("N/m", "kN/mm"));
-    pub const DAMPING: Option<(&str, &str)> = Some(("N.s/m", ""));
-    pub const DIMENSIONLESS: Option<(&str, &str)> = None;
-    pub const M: (&str, &str) = ("m", "mm");
-    pub const M_S: (&str, &str) = ("m/s", "mm/s");
-    pub const SPEED: (&str, &str) = ("m/s", "km/h");
-    pub const RAD: (&str, &str) = ("rad", "mrad");
-    pub const RAD_S: (&str, &str) = ("rad/s", "mrad/s");
-    pub const N: (&str, &str) = ("N", "kN");
-    pub const NM: (&str, &str) = ("N.m", "kN.m");
-    pub const J: (&str, &str) = ("J", "");
-    pub const ACCELERATION: (&str, &str) = ("m/s2", "");
-    pub const ANGULAR_ACCELERATION: (&str, &str) = ("rad/s2", "");
-    pub const POWER: (&str, &str) = ("W", "");
-    pub const PULSATION: (&str, &str) = ("rad/s", "");
-    pub const FREQUENCY: (&str, &str) = ("Hz", "");
+    use super::Unit;
+    pub const KG: Unit = Some(("kg", ""));
+    pub const KG_M2: Unit = Some(("kg.m2", ""));
+    pub const M: Unit = Some(("m", "mm"));
+    pub const FORCE: Unit = Some(("N", "kN"));
+    pub const STIFFNESS: Unit = Some(("N/m", "kN/mm"));
+    pub const DAMPING: Unit = Some(("N.s/m", ""));
+    pub const DIMENSIONLESS: Unit = None;
+    pub const M_S: Unit = Some(("m/s", "mm/s"));
+    pub const SPEED: Unit = Some(("m/s", "km/h"));
+    pub const RAD: Unit = Some(("rad", "mrad"));
+    pub const RAD_S: Unit = Some(("rad/s", "mrad/s"));
+    pub const NM: Unit = Some(("N.m", "kN.m"));
+    pub const J: Unit = Some(("J", ""));
+    pub const ACCELERATION: Unit = Some(("m/s2", ""));
+    pub const ANGULAR_ACCELERATION: Unit = Some(("rad/s2", ""));
+    pub const POWER: Unit = Some(("W", ""));
+    pub const PULSATION: Unit = Some(("rad/s", ""));
+    pub const FREQUENCY: Unit = Some(("Hz", ""));
 }
 
-/// The four start values `y0`, `yd0`, `psi0`, `psid0` of a model whose values keep them in a
-/// field `init: InitialState`, at value references `$first_vr` to `$first_vr + 3`: a table
-/// type `$var` (`Variable<Values>`) and the reference of the first.
-macro_rules! start_values {
-    ($var:ty, $first_vr:expr) => {
-        [
-            <$var>::parameter(
-                $first_vr,
-                "y0",
-                $crate::fmi2::variables::Variability::Fixed,
-                Some($crate::fmi2::variables::units::M),
-                "Start value of the lateral displacement y",
-                |v| v.init.y0,
-                |v, x| v.init.y0 = x,
-            ),
-            <$var>::parameter(
-                $first_vr + 1,
-                "yd0",
-                $crate::fmi2::variables::Variability::Fixed,
-                Some($crate::fmi2::variables::units::M_S),
-                "Start value of the lateral velocity yd",
-                |v| v.init.yd0,
-                |v, x| v.init.yd0 = x,
-            ),
-            <$var>::parameter(
-                $first_vr + 2,
-                "psi0",
-                $crate::fmi2::variables::Variability::Fixed,
-                Some($crate::fmi2::variables::units::RAD),
-                "Start value of the yaw angle psi",
-                |v| v.init.psi0,
-                |v, x| v.init.psi0 = x,
-            ),
-            <$var>::parameter(
-                $first_vr + 3,
-                "psid0",
-                $crate::fmi2::variables::Variability::Fixed,
-                Some($crate::fmi2::variables::units::RAD_S),
-                "Start value of the yaw rate psid",
-                |v| v.init.psid0,
-                |v, x| v.init.psid0 = x,
-            ),
-        ]
+/// Declares a model's variable table: one row per variable, in sections that each start at a
+/// value reference; within a section the references count up by one. A row is
+/// `kind "name" [field.path] key(args)..., "description";` where `kind` is a constructor of
+/// [`Variable`] (`parameter`, `input`, `output`, `derivative`, `calculated`), the optional
+/// `[field.path]` of the values gives the getter and the setter, and each `key(args)` is a
+/// builder method (`unit(M)`, `positive()`, `get(|v| ...)`, `jacobian(|j| ...)`, ...).
+/// The section `{ start_values }` is the four start values `y0 .. psid0` of a model whose
+/// values keep them in a field `init: InitialState`.
+///
+/// A `macro_rules!` table rather than a derive: a derive would need a proc-macro crate, and
+/// outputs, whose getters are expressions, do not map onto struct fields.
+macro_rules! table {
+    ($(#[$doc:meta])* static $table:ident: [$model:ty];
+     $(from $base:literal { $($body:tt)* })*) => {
+        $(#[$doc])*
+        static $table: [$crate::fmi2::variables::Variable<$model>;
+            0 $(+ $crate::fmi2::variables::table!(@count $($body)*))*] =
+            $crate::fmi2::variables::numbered(&[$(
+                ($base, &$crate::fmi2::variables::table!(@rows $model; $($body)*))
+            ),*]);
+    };
+    (@count start_values) => { 4 };
+    (@count $($kind:ident $name:literal $([$($path:tt)+])? $($key:ident($($arg:tt)*))*,
+              $desc:expr;)*) => {
+        <[&str]>::len(&[$($name),*])
+    };
+    (@rows $model:ty; start_values) => {{
+        use $crate::fmi2::variables::units::{M, M_S, RAD, RAD_S};
+        $crate::fmi2::variables::table!(@rows $model;
+            parameter "y0" [init.y0] unit(M) start_of(0),
+                "Start value of the lateral displacement y";
+            parameter "yd0" [init.yd0] unit(M_S) start_of(1),
+                "Start value of the lateral velocity yd";
+            parameter "psi0" [init.psi0] unit(RAD) start_of(2),
+                "Start value of the yaw angle psi";
+            parameter "psid0" [init.psid0] unit(RAD_S) start_of(3),
+                "Start value of the yaw rate psid";
+        )
+    }};
+    (@rows $model:ty; $($kind:ident $name:literal $([$($path:tt)+])? $($key:ident($($arg:tt)*))*,
+                        $desc:expr;)*) => {
+        [$(
+            $crate::fmi2::variables::Variable::<$model>::$kind($name, $desc)
+                $(.access(|v| v.$($path)+, |v, x| v.$($path)+ = x))?
+                $(.$key($($arg)*))*
+        ),*]
     };
 }
-pub(crate) use start_values;
+pub(crate) use table;
+
+/// The table from its sections `(first value reference, rows)`: each row gets its value
+/// reference from its place. Sections must not overlap.
+pub const fn numbered<M: FmuModel, const N: usize>(
+    sections: &[(u32, &[Variable<M>])],
+) -> [Variable<M>; N] {
+    let mut table = [Variable::new("", Causality::Local, Variability::Fixed, ""); N];
+    let (mut s, mut k, mut next) = (0, 0, 0);
+    while s < sections.len() {
+        let (base, rows) = sections[s];
+        assert!(base >= next, "sections of value references overlap");
+        let mut i = 0;
+        while i < rows.len() {
+            table[k] = rows[i];
+            table[k].vr = base + i as u32;
+            k += 1;
+            i += 1;
+        }
+        next = base + rows.len() as u32;
+        s += 1;
+    }
+    assert!(k == N, "the table's length is the number of its rows");
+    table
+}
 
 /// The variable with value reference `vr`.
 pub fn by_reference<M: FmuModel>(vr: u32) -> Option<&'static Variable<M>> {
@@ -383,7 +370,7 @@ pub fn by_name<M: FmuModel>(name: &str) -> Option<&'static Variable<M>> {
 }
 
 /// The inputs, in the order of the table: the order of the input rates of
-/// `fmi2SetRealInputDerivatives` and of the input columns of the Jacobian.
+/// `fmi2SetRealInputDerivatives`, of the input ramp and of the input columns of the Jacobian.
 pub fn inputs<M: FmuModel>() -> impl Iterator<Item = &'static Variable<M>> {
     M::variables()
         .iter()
@@ -398,17 +385,77 @@ pub fn input_index<M: FmuModel>(var: &Variable<M>) -> Option<usize> {
     inputs::<M>().position(|v| v.vr == var.vr)
 }
 
+/// Table positions of the states and inputs `var` depends on at run time
+/// (`ModelStructure/Outputs` and `/Derivatives`): the non-zero entries of its Jacobian row at
+/// [`FmuModel::generic_point`], where every term of the equations acts.
+pub fn run_time_dependencies<M: FmuModel>(var: &Variable<M>) -> Vec<usize> {
+    let Some(row) = var.jacobian else {
+        return Vec::new();
+    };
+    let gradient = row(&M::generic_point().jacobian());
+    M::variables()
+        .iter()
+        .enumerate()
+        .filter(|(_, known)| {
+            known
+                .jacobian_column()
+                .is_some_and(|c| gradient.as_ref()[c] != 0.0)
+        })
+        .map(|(i, _)| i)
+        .collect()
+}
+
+/// Table positions of the parameters named in `var.uses`; `None` for a name that is not in
+/// the table.
+pub fn parameters_used<M: FmuModel>(var: &Variable<M>) -> Result<Vec<usize>, String> {
+    let vars = M::variables();
+    let mut used = Vec::new();
+    for word in var.uses.split_whitespace() {
+        let before = used.len();
+        used.extend(vars.iter().enumerate().filter_map(|(i, v)| {
+            let hit = match word.strip_suffix('*') {
+                Some(prefix) => v.name.starts_with(prefix),
+                None => v.name == word,
+            };
+            hit.then_some(i)
+        }));
+        if used.len() == before {
+            return Err(format!(
+                "{}: uses {word}, which is not in the table",
+                var.name
+            ));
+        }
+    }
+    Ok(used)
+}
+
+/// Table positions of what `var` depends on in initialization mode
+/// (`ModelStructure/InitialUnknowns`): its run-time inputs, the start values of its run-time
+/// states, and the parameters it uses.
+pub fn initial_dependencies<M: FmuModel>(var: &Variable<M>) -> Vec<usize> {
+    let vars = M::variables();
+    let mut deps: Vec<usize> = run_time_dependencies(var)
+        .into_iter()
+        .filter_map(|i| match vars[i].state {
+            // A state without a start value (the dissipated energy) starts at zero.
+            Some(k) => vars.iter().position(|v| v.start_of == Some(k)),
+            None => Some(i),
+        })
+        .collect();
+    deps.extend(parameters_used(var).unwrap_or_default());
+    deps.sort_unstable();
+    deps.dedup();
+    deps
+}
+
 /// Checks of a variable table that hold for every model; each model's tests call them.
 #[cfg(test)]
 pub(crate) mod checks {
     use super::*;
 
-    /// Unique references and names; dependencies that name knowns; setters that write what
-    /// the getters read and nothing else; and declared dependencies (`ModelStructure/Outputs`
-    /// and `/Derivatives`) that are exactly the non-zero pattern of the analytical Jacobian
-    /// at `generic_point`, a point where every term acts (the Jacobian itself is checked
-    /// against finite differences in `tests/derivatives.rs`).
-    pub fn table_is_consistent<M: FmuModel>(generic_point: &M) {
+    /// Unique references and names; setters that write what the getters read and nothing
+    /// else; names in `uses` that exist; one variable per state and per derivative.
+    pub fn table_is_consistent<M: FmuModel>() {
         let vars = M::variables();
         for (i, a) in vars.iter().enumerate() {
             for b in &vars[i + 1..] {
@@ -416,23 +463,9 @@ pub(crate) mod checks {
                 assert_ne!(a.name, b.name);
             }
             assert_eq!(by_reference::<M>(a.vr).map(|v| v.name), Some(a.name));
+            parameters_used(a).unwrap();
         }
         assert!(by_reference::<M>(9999).is_none());
-
-        for v in vars {
-            for d in v.output_dependencies {
-                let known = by_name::<M>(d).unwrap_or_else(|| panic!("{}: no {d}", v.name));
-                assert!(
-                    known.causality == Causality::Input || known.state.is_some(),
-                    "{}: {d} is neither an input nor a state",
-                    v.name
-                );
-            }
-            for d in v.initial_dependencies {
-                let known = by_name::<M>(d).unwrap_or_else(|| panic!("{}: no {d}", v.name));
-                assert!(known.set.is_some(), "{}: {d} is not a known", v.name);
-            }
-        }
 
         for var in vars.iter().filter(|v| v.set.is_some()) {
             let mut values = M::default();
@@ -446,13 +479,9 @@ pub(crate) mod checks {
             assert_eq!(changed, 1, "{} writes more than itself", var.name);
         }
 
-        let jacobian = generic_point.jacobian();
-        let knowns: Vec<&Variable<M>> = vars
-            .iter()
-            .filter(|v| v.jacobian_column().is_some())
-            .collect();
+        let knowns = vars.iter().filter(|v| v.jacobian_column().is_some());
         assert_eq!(
-            knowns.len(),
+            knowns.count(),
             M::nominals().len() + inputs::<M>().count(),
             "every state and every input is a known"
         );
@@ -461,18 +490,69 @@ pub(crate) mod checks {
             .filter(|v| v.causality == Causality::Output || v.derivative_of.is_some())
             .all(|v| v.jacobian.is_some());
         assert!(every_output_has_a_row);
-        for unknown in vars.iter().filter(|v| v.jacobian.is_some()) {
-            let row = (unknown.jacobian.unwrap())(&jacobian);
-            assert_eq!(row.as_ref().len(), knowns.len(), "{}", unknown.name);
-            for known in &knowns {
-                let nonzero = row.as_ref()[known.jacobian_column().unwrap()] != 0.0;
-                let declared = unknown.output_dependencies.contains(&known.name);
-                assert_eq!(nonzero, declared, "{} on {}", unknown.name, known.name);
+        let count = |f: fn(&Variable<M>) -> Option<usize>| vars.iter().filter_map(f).count();
+        assert_eq!(count(|v| v.state), M::nominals().len(), "one per state");
+        assert_eq!(
+            count(|v| v.derivative_of),
+            M::nominals().len(),
+            "one der(...)"
+        );
+    }
+
+    /// The values in initialization mode: states at their start values.
+    fn at_start<M: FmuModel>(mut values: M) -> M {
+        values.parameters_changed();
+        values.restart_state();
+        values
+    }
+
+    /// The `InitialUnknowns` dependencies, checked by perturbation: at each of `points`, every
+    /// parameter, start value and input is moved by a small step, and the initial unknowns
+    /// whose value changes must be exactly those that declare a dependency on it (at one
+    /// point at least: some dependencies act only for some parameters).
+    pub fn initial_dependencies_hold<M: FmuModel>(points: &[M]) {
+        let vars = M::variables();
+        let same = |a: f64, b: f64| a == b || (a.is_nan() && b.is_nan());
+        for (u, unknown) in vars.iter().enumerate().filter(|(_, v)| {
+            matches!(
+                v.causality,
+                Causality::Output | Causality::CalculatedParameter
+            ) || v.derivative_of.is_some()
+        }) {
+            let mut sensitive = vec![false; vars.len()];
+            for point in points {
+                // No point depends on a known the generic point does not show.
+                if let Some(row) = unknown.jacobian {
+                    let gradient = row(&at_start(point.clone()).jacobian());
+                    let derived = run_time_dependencies(unknown);
+                    for (k, known) in vars.iter().enumerate() {
+                        let column = known.jacobian_column();
+                        if column.is_some_and(|c| gradient.as_ref()[c] != 0.0) {
+                            assert!(derived.contains(&k), "{} on {}", unknown.name, known.name);
+                        }
+                    }
+                }
+                let base = (unknown.get)(&at_start(point.clone()));
+                for (k, known) in vars.iter().enumerate() {
+                    let Some(set) = known.set else { continue };
+                    let mut moved = point.clone();
+                    let x = (known.get)(&moved);
+                    let step = 1e-6 * (x.abs() + 1e-3);
+                    let up = known.max.is_none_or(|max| x + step <= max);
+                    set(&mut moved, if up { x + step } else { x - step });
+                    if !same((unknown.get)(&at_start(moved)), base) {
+                        sensitive[k] = true;
+                    }
+                }
             }
+            let found: Vec<usize> = (0..vars.len()).filter(|&k| sensitive[k]).collect();
+            let name = |list: &[usize]| list.iter().map(|&k| vars[k].name).collect::<Vec<_>>();
+            assert_eq!(
+                name(&found),
+                name(&initial_dependencies(unknown)),
+                "initial dependencies of {} (index {u})",
+                unknown.name
+            );
         }
-        let states = vars.iter().filter(|v| v.state.is_some()).count();
-        let derivatives = vars.iter().filter(|v| v.derivative_of.is_some()).count();
-        assert_eq!(states, M::nominals().len(), "one variable per state");
-        assert_eq!(derivatives, M::nominals().len(), "one der(...) per state");
     }
 }

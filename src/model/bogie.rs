@@ -67,15 +67,6 @@ impl Bogie {
         Bogie { wheelset, frame, v }
     }
 
-    pub fn validate(&self) -> Result<(), String> {
-        self.wheelset.validate()?;
-        self.frame.validate()?;
-        if !(self.v.is_finite() && self.v > 0.0) {
-            return Err(format!("v must be finite and > 0, got {}", self.v));
-        }
-        Ok(())
-    }
-
     /// Both wheelsets starting from `init`, the frame centred and at rest.
     pub fn initial_state(front: &InitialState, rear: &InitialState) -> [f64; BOGIE_LEN] {
         let mut x = [0.0; BOGIE_LEN];
@@ -582,8 +573,8 @@ mod tests {
     }
 
     /// On an immovable frame, over a track whose alignment grows linearly from t = 0, the
-    /// front wheelset is the single wheelset with the input ramp `track_y = s*t`
-    /// ([`wheelset::InputRamp`], another code path), and the rear one the same ramp started
+    /// front wheelset is the single wheelset FMU's values with the input ramp `track_y = s*t`
+    /// (the FMU's generic input ramp, another code path), and the rear one the same ramp started
     /// `2a/v` later.
     #[test]
     fn the_rear_wheelset_meets_the_track_two_semi_wheelbases_later() {
@@ -603,20 +594,22 @@ mod tests {
             .simulate(x0, t_end, 0.01, TIGHT, |_, _| {})
             .unwrap();
         let alone = |start: f64| {
-            let mut solver = Dopri5::scaled(TIGHT, &NOMINALS);
-            let still = Wheelset::new(params, FrameMotion::default(), v);
-            let mut x = Wheelset::initial_state(&InitialState::default());
+            // The wheelset FMU's values, ramped by its generic input ramp.
+            use crate::fmi2::model::FmuModel;
+            use crate::fmi2::variables::{input_index, inputs};
+            use crate::fmi2::wheelset::{by_name, Values};
+            let mut values = Values::default();
+            values.v = v;
+            let mut solver = Values::solver(TIGHT);
             let mut t = 0.0;
-            solver.integrate(&still, &mut t, &mut x, start).unwrap();
-            let mut rates = [0.0; wheelset::INPUT_LEN];
-            rates[wheelset::TRACK_Y - wheelset::STATE_LEN] = slope;
-            let ramp = wheelset::InputRamp {
-                start: still,
-                t0: start,
-                rates,
-            };
-            solver.integrate(&ramp, &mut t, &mut x, t_end).unwrap();
-            x
+            let held = vec![0.0; inputs::<Values>().count()];
+            values.integrate(&mut solver, &mut t, start, &held).unwrap();
+            let mut rates = held.clone();
+            rates[input_index(by_name("track_y").unwrap()).unwrap()] = slope;
+            values
+                .integrate(&mut solver, &mut t, t_end, &rates)
+                .unwrap();
+            values.x
         };
         let delay = on_track.delay();
         assert!((delay - 2.0 * 1.25 / v).abs() < 1e-15);

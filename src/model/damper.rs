@@ -108,22 +108,4 @@ impl DamperLaw {
             self.c
         }
     }
-
-    /// Checks that the law is dissipative and well defined.
-    pub fn validate(&self) -> Result<(), String> {
-        let all = [self.c, self.a, self.alpha, self.beta, self.eps];
-        if all.iter().any(|v| !v.is_finite()) {
-            return Err("damper coefficients must be finite".into());
-        }
-        if self.c < 0.0 || self.a < 0.0 {
-            return Err("damper coefficients c and a must be >= 0 (a damper dissipates)".into());
-        }
-        if self.alpha < 0.0 || self.beta < 0.0 {
-            return Err("damper exponents alpha and beta must be >= 0".into());
-        }
-        if self.eps.abs() > 1.0 {
-            return Err("damper asymmetry eps must lie in [-1, 1] (a damper dissipates)".into());
-        }
-        Ok(())
-    }
 }

@@ -65,33 +65,6 @@ impl Default for FrameParams {
     }
 }
 
-impl FrameParams {
-    pub fn validate(&self) -> Result<(), String> {
-        let positive = [
-            ("frame mass", self.mass),
-            ("frame yaw inertia", self.yaw_inertia),
-            ("semi-wheelbase", self.semi_wheelbase),
-            ("b2", self.b2),
-        ];
-        for (name, value) in positive {
-            if !(value.is_finite() && value > 0.0) {
-                return Err(format!("{name} must be finite and > 0, got {value}"));
-            }
-        }
-        for (name, value) in [
-            ("ky2", self.ky2),
-            ("cy2", self.cy2),
-            ("kx2", self.kx2),
-            ("cx2", self.cx2),
-        ] {
-            if !(value.is_finite() && value >= 0.0) {
-                return Err(format!("{name} must be finite and >= 0, got {value}"));
-            }
-        }
-        Ok(())
-    }
-}
-
 /// Frame states `[y_f, yd_f, psi_f, psid_f, e_diss_secondary]`.
 pub const FRAME_LEN: usize = 5;
 pub const YF: usize = 0;
@@ -238,44 +211,6 @@ impl Frame {
 impl OdeSystem<FRAME_LEN, 0> for Frame {
     fn derivatives(&self, _t: f64, x: &[f64; FRAME_LEN]) -> [f64; FRAME_LEN] {
         Frame::derivatives(self, x)
-    }
-
-    fn switching(&self, _t: f64, _x: &[f64; FRAME_LEN]) -> [f64; 0] {
-        []
-    }
-}
-
-/// The frame with reactions that change linearly in time from `t0`, rates in the order
-/// `[front force, front moment, rear force, rear moment]`.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct FrameRamp {
-    pub start: Frame,
-    pub t0: f64,
-    pub rates: [f64; FRAME_INPUT_LEN],
-}
-
-impl FrameRamp {
-    /// The frame with its reactions at time `t`.
-    pub fn at(&self, t: f64) -> Frame {
-        let dt = t - self.t0;
-        let (f, r, s) = (&self.start.front, &self.start.rear, &self.rates);
-        Frame {
-            params: self.start.params,
-            front: Reaction {
-                force_y: f.force_y + s[0] * dt,
-                moment_z: f.moment_z + s[1] * dt,
-            },
-            rear: Reaction {
-                force_y: r.force_y + s[2] * dt,
-                moment_z: r.moment_z + s[3] * dt,
-            },
-        }
-    }
-}
-
-impl OdeSystem<FRAME_LEN, 0> for FrameRamp {
-    fn derivatives(&self, t: f64, x: &[f64; FRAME_LEN]) -> [f64; FRAME_LEN] {
-        self.at(t).derivatives(x)
     }
 
     fn switching(&self, _t: f64, _x: &[f64; FRAME_LEN]) -> [f64; 0] {

@@ -60,40 +60,6 @@ impl WheelsetParams {
         self.damper_y = law;
         self
     }
-
-    /// Checks that the equations of motion are well defined for these parameters.
-    pub fn validate(&self) -> Result<(), String> {
-        let positive = [
-            ("m0", self.m0),
-            ("I0z", self.i0z),
-            ("b", self.b),
-            ("e", self.e),
-            ("r", self.r),
-            ("Q", self.q),
-        ];
-        for (name, value) in positive {
-            if !(value.is_finite() && value > 0.0) {
-                return Err(format!("{name} must be finite and > 0, got {value}"));
-            }
-        }
-        let non_negative = [
-            ("chi", self.chi),
-            ("kx", self.kx),
-            ("ky", self.ky),
-            ("lambda", self.lambda),
-        ];
-        for (name, value) in non_negative {
-            if !(value.is_finite() && value >= 0.0) {
-                return Err(format!("{name} must be finite and >= 0, got {value}"));
-            }
-        }
-        self.damper_x
-            .validate()
-            .map_err(|m| format!("damper_x: {m}"))?;
-        self.damper_y
-            .validate()
-            .map_err(|m| format!("damper_y: {m}"))
-    }
 }
 
 /// Start values of the wheelset states (section 3: y = 5 mm, all else zero).

@@ -157,7 +157,7 @@ impl Wheelset {
     }
 }
 
-/// Number of inputs, in the order of the variable table and of [`InputRamp::rates`].
+/// Number of inputs, in the order of the variable table.
 pub const INPUT_LEN: usize = 7;
 /// What the Jacobian is taken with respect to: the five states, then the seven inputs.
 pub const KNOWNS: usize = STATE_LEN + INPUT_LEN;
@@ -242,50 +242,6 @@ impl Wheelset {
             frame_force_y,
             frame_moment_z,
         }
-    }
-}
-
-/// The wheelset with inputs that change linearly in time from `t0`: `u(t) = u(t0) + rate*(t - t0)`
-/// for `[frame_y, frame_yd, frame_psi, frame_psid, v, track_y, track_yd]`. A master that knows the slope of its
-/// signals gets a smoother coupling this way than with inputs held over a step.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct InputRamp {
-    pub start: Wheelset,
-    pub t0: f64,
-    pub rates: [f64; INPUT_LEN],
-}
-
-impl InputRamp {
-    /// The wheelset with its inputs at time `t`.
-    pub fn at(&self, t: f64) -> Wheelset {
-        let dt = t - self.t0;
-        let f = &self.start.frame;
-        let r = &self.rates;
-        let track = &self.start.track;
-        Wheelset {
-            params: self.start.params,
-            frame: FrameMotion {
-                y: f.y + r[0] * dt,
-                yd: f.yd + r[1] * dt,
-                psi: f.psi + r[2] * dt,
-                psid: f.psid + r[3] * dt,
-            },
-            v: self.start.v + r[4] * dt,
-            track: TrackInput {
-                y: track.y + r[5] * dt,
-                yd: track.yd + r[6] * dt,
-            },
-        }
-    }
-}
-
-impl OdeSystem<STATE_LEN, SWITCH_LEN> for InputRamp {
-    fn derivatives(&self, t: f64, x: &[f64; STATE_LEN]) -> [f64; STATE_LEN] {
-        self.at(t).derivatives(x)
-    }
-
-    fn switching(&self, t: f64, x: &[f64; STATE_LEN]) -> [f64; SWITCH_LEN] {
-        self.at(t).switching(x)
     }
 }
 
