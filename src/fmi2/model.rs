@@ -228,3 +228,59 @@ where
         result
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fmi2::{frame, wheelset};
+
+    /// A ramp of one input moves that input alone, by its rate times the interval, and
+    /// leaves the model's inputs at their end values; all rates zero is the held path.
+    fn one_input_ramps_alone<M: FmuModel>() {
+        let count = inputs::<M>().count();
+        for (k, ramped) in inputs::<M>().enumerate() {
+            let start = M::generic_point();
+            let mut values = start.clone();
+            let mut rates = vec![0.0; count];
+            rates[k] = 2.0;
+            let mut solver = M::solver(1e-8);
+            let mut t = 1.0;
+            values.integrate(&mut solver, &mut t, 1.5, &rates).unwrap();
+            assert_eq!(t, 1.5);
+            for (j, input) in inputs::<M>().enumerate() {
+                let moved = if j == k { 1.0 } else { 0.0 };
+                let expected = (input.get)(&start) + moved;
+                assert_eq!((input.get)(&values), expected, "ramp of {}", ramped.name);
+            }
+            assert_ne!(values.state(), start.state(), "the states moved");
+        }
+    }
+
+    #[test]
+    fn the_input_ramp_moves_each_input_alone_in_both_models() {
+        one_input_ramps_alone::<wheelset::Values>();
+        one_input_ramps_alone::<frame::Values>();
+    }
+
+    /// The ramp with zero slopes is the system with its inputs held, to the bit.
+    #[test]
+    fn a_flat_ramp_is_the_held_system() {
+        let values = wheelset::Values::generic_point();
+        let zero = [0.0; 7];
+        let flat = Ramp {
+            start: &values,
+            t0: 0.25,
+            rates: &zero,
+        };
+        let run = |system: &dyn Fn(&mut Dopri5<5>, &mut f64, &mut [f64; 5])| {
+            let mut solver = Dopri5::scaled(1e-8, &crate::model::wheelset::NOMINALS);
+            let (mut t, mut x) = (0.25, values.x);
+            system(&mut solver, &mut t, &mut x);
+            x
+        };
+        let held = run(&|s, t, x| s.integrate(&values.system(), t, x, 2.0).unwrap());
+        let ramped = run(&|s, t, x| s.integrate(&flat, t, x, 2.0).unwrap());
+        assert_eq!(held, ramped);
+        assert_ne!(held, values.x);
+    }
+}
