@@ -1,11 +1,9 @@
 //! The bogie-frame FMU (`BogieFrame`): its values, its one variable table [`VARIABLES`] and
 //! the glue from [`FmuModel`] to the model of [`crate::model::frame`].
 
-use std::sync::OnceLock;
-
 use serde::{Deserialize, Serialize};
 
-use super::model::{FmuModel, Integrator, ModelInfo};
+use super::model::{self, FmuModel, Integrator, ModelInfo};
 use super::variables::{self, units::*, Variable};
 use crate::model::frame::{
     Frame, FrameGradient, FrameJacobian, FrameParams, Position, Reaction, E_SECONDARY, FRAME_LEN,
@@ -85,14 +83,7 @@ impl FmuModel for Values {
     type Jacobian = FrameJacobian;
     type Gradient = FrameGradient;
 
-    fn variables() -> &'static [Variable<Values>] {
-        &VARIABLES
-    }
-
-    fn guid_cell() -> &'static OnceLock<[u8; 38]> {
-        static GUID: OnceLock<[u8; 38]> = OnceLock::new();
-        &GUID
-    }
+    model::table_and_state!(VARIABLES, x);
 
     fn nominals() -> &'static [f64] {
         &FRAME_NOMINALS
@@ -101,12 +92,7 @@ impl FmuModel for Values {
     /// Moving, loaded by both wheelsets, with yaw dampers (none by default), so that every
     /// term acts.
     fn generic_point() -> Values {
-        let init = InitialState {
-            y0: 0.002,
-            yd0: 0.03,
-            psi0: 0.001,
-            psid0: 0.02,
-        };
+        let init = model::GENERIC_START;
         let mut point = Values {
             init,
             x: start_state(&init),
@@ -122,14 +108,6 @@ impl FmuModel for Values {
         };
         point.params.cx2 = 1e4;
         point
-    }
-
-    fn state(&self) -> &[f64] {
-        &self.x
-    }
-
-    fn state_mut(&mut self) -> &mut [f64] {
-        &mut self.x
     }
 
     fn restart_state(&mut self) {
@@ -161,9 +139,8 @@ pub fn by_name(name: &str) -> Option<&'static Variable<Values>> {
     variables::by_name::<Values>(name)
 }
 
-#[rustfmt::skip]
 variables::table! {
-    /// The table itself: a `static`, so that it is built by the compiler and never allocated.
+    /// The bogie frame's variables, a `static` that the compiler builds, never allocated.
     static VARIABLES: [Values];
     from 0 {
         parameter "mass" [params.mass] unit(KG) positive(), "Frame mass m_f (must be > 0)";
@@ -254,21 +231,5 @@ variables::table! {
             unit(FREQUENCY) uses("yaw_inertia kx2 b2"),
             "Natural frequency of the frame's yaw mode on the secondary springs alone, \
              sqrt(2*b2^2*kx2/yaw_inertia)/(2*pi)";
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::fmi2::variables::checks;
-
-    #[test]
-    fn the_table_is_consistent() {
-        checks::table_is_consistent::<Values>();
-    }
-
-    #[test]
-    fn initial_dependencies_hold_by_perturbation() {
-        checks::initial_dependencies_hold(&[Values::generic_point()]);
     }
 }

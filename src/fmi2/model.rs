@@ -11,6 +11,7 @@ use serde::Serialize;
 
 use super::variables::{inputs, Variable};
 use crate::integrator::{Dopri5, IntegrationError, OdeSystem, Statistics};
+use crate::model::InitialState;
 
 /// The texts and numbers of `modelDescription.xml` and of the documentation that are not in
 /// the variable table.
@@ -102,6 +103,38 @@ pub trait FmuModel: Clone + Debug + Default + Serialize + DeserializeOwned + 'st
         solver.advance(self, t, target, rates)
     }
 }
+
+/// The items of an [`FmuModel`] impl that every model writes the same way: its table
+/// `$table`, the cell of its GUID, and its state vector, the field `$state`.
+macro_rules! table_and_state {
+    ($table:ident, $state:ident) => {
+        fn variables() -> &'static [$crate::fmi2::variables::Variable<Self>] {
+            &$table
+        }
+
+        fn guid_cell() -> &'static std::sync::OnceLock<[u8; 38]> {
+            static GUID: std::sync::OnceLock<[u8; 38]> = std::sync::OnceLock::new();
+            &GUID
+        }
+
+        fn state(&self) -> &[f64] {
+            &self.$state
+        }
+
+        fn state_mut(&mut self) -> &mut [f64] {
+            &mut self.$state
+        }
+    };
+}
+pub(crate) use table_and_state;
+
+/// Start values of a generic point ([`FmuModel::generic_point`]): every state away from zero.
+pub const GENERIC_START: InitialState = InitialState {
+    y0: 0.002,
+    yd0: 0.03,
+    psi0: 0.001,
+    psid0: 0.02,
+};
 
 /// What the FMI layer reads and restores of an integrator, and how it advances a model.
 pub trait Solver<M>: Clone + Debug {

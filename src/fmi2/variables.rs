@@ -556,3 +556,40 @@ pub(crate) mod checks {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::checks::*;
+    use crate::fmi2::model::FmuModel;
+    use crate::fmi2::{frame, wheelset};
+    use crate::model::DamperLaw;
+
+    #[test]
+    fn both_tables_are_consistent() {
+        table_is_consistent::<wheelset::Values>();
+        table_is_consistent::<frame::Values>();
+    }
+
+    /// The wheelset at its generic point, and with dampers whose nonlinear term enters the
+    /// linearisation (alpha = 0, beta = 1), so that the linear critical speed sees every
+    /// damper coefficient it depends on.
+    #[test]
+    fn initial_dependencies_of_the_wheelset_hold_by_perturbation() {
+        let generic = wheelset::Values::generic_point();
+        let linear_limit = DamperLaw {
+            c: 300.0,
+            a: 2e3,
+            alpha: 0.0,
+            beta: 1.0,
+            eps: 0.4,
+        };
+        let mut linear_dampers = generic.clone();
+        linear_dampers.params = linear_dampers.params.with_dampers(linear_limit);
+        initial_dependencies_hold(&[generic, linear_dampers]);
+    }
+
+    #[test]
+    fn initial_dependencies_of_the_frame_hold_by_perturbation() {
+        initial_dependencies_hold(&[frame::Values::generic_point()]);
+    }
+}

@@ -1,12 +1,10 @@
 //! The wheelset FMU (`WheelsetHunting`): its values, its one variable table [`VARIABLES`]
 //! and the glue from [`FmuModel`] to the model of [`crate::model::wheelset`].
 
-use std::cell::OnceCell;
-use std::sync::OnceLock;
-
 use serde::{Deserialize, Serialize};
+use std::cell::OnceCell;
 
-use super::model::{FmuModel, Integrator, ModelInfo};
+use super::model::{self, FmuModel, Integrator, ModelInfo};
 use super::variables::{self, units::*, Variable};
 use crate::model::wheelset::{Gradient, Jacobian, E_DISS, NOMINALS, PSI, PSID, SWITCH_LEN, Y, YD};
 use crate::model::{linear, unit};
@@ -100,14 +98,7 @@ impl FmuModel for Values {
     type Jacobian = Jacobian;
     type Gradient = Gradient;
 
-    fn variables() -> &'static [Variable<Values>] {
-        &VARIABLES
-    }
-
-    fn guid_cell() -> &'static OnceLock<[u8; 38]> {
-        static GUID: OnceLock<[u8; 38]> = OnceLock::new();
-        &GUID
-    }
+    model::table_and_state!(VARIABLES, x);
 
     fn nominals() -> &'static [f64] {
         &NOMINALS
@@ -116,12 +107,7 @@ impl FmuModel for Values {
     /// Both dampers on a stroke away from the centre, where every term of eq. (4) acts, on a
     /// moving frame and an irregular track.
     fn generic_point() -> Values {
-        let init = InitialState {
-            y0: 0.002,
-            yd0: 0.03,
-            psi0: 0.001,
-            psid0: 0.02,
-        };
+        let init = model::GENERIC_START;
         Values {
             init,
             x: Wheelset::initial_state(&init),
@@ -137,14 +123,6 @@ impl FmuModel for Values {
             },
             ..Values::default()
         }
-    }
-
-    fn state(&self) -> &[f64] {
-        &self.x
-    }
-
-    fn state_mut(&mut self) -> &mut [f64] {
-        &mut self.x
     }
 
     /// The start values `y0 .. psid0`, with no energy dissipated.
@@ -229,9 +207,8 @@ macro_rules! damper_text {
     };
 }
 
-#[rustfmt::skip]
 variables::table! {
-    /// The table itself: a `static`, so that it is built by the compiler and never allocated.
+    /// The wheelset's variables, a `static` that the compiler builds, never allocated.
     static VARIABLES: [Values];
     from 0 {
         parameter "m0" [params.m0] unit(KG) positive(), "Wheelset mass (must be > 0)";
@@ -343,35 +320,5 @@ variables::table! {
             uses("m0 b e r lambda kx ky"),
             "Critical speed of the undamped wheelset by eq. (8), approximate form \
              omega_c*sqrt(e*r/lambda)";
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::fmi2::variables::checks;
-    use crate::model::DamperLaw;
-
-    #[test]
-    fn the_table_is_consistent() {
-        checks::table_is_consistent::<Values>();
-    }
-
-    /// At the generic point, and with dampers whose nonlinear term enters the linearisation
-    /// (alpha = 0, beta = 1), so that the linear critical speed sees every damper coefficient
-    /// it depends on.
-    #[test]
-    fn initial_dependencies_hold_by_perturbation() {
-        let generic = Values::generic_point();
-        let linear_limit = DamperLaw {
-            c: 300.0,
-            a: 2e3,
-            alpha: 0.0,
-            beta: 1.0,
-            eps: 0.4,
-        };
-        let mut linear_dampers = generic.clone();
-        linear_dampers.params = linear_dampers.params.with_dampers(linear_limit);
-        checks::initial_dependencies_hold(&[generic, linear_dampers]);
     }
 }
