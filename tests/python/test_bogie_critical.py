@@ -36,7 +36,7 @@ def quick(binary, tmp_path_factory):
     """The --quick run of scripts/bogie_critical.py (chi = 100, both laws, bogie and single wheelset)."""
     out = tmp_path_factory.mktemp("bogie_critical")
     rows = bc.run(bc.QUICK, [100.0], bc.vehicles(), out)
-    return {(r["law"], r["vehicle"]): r for r in rows}, out
+    return {(r.law, r.vehicle): r for r in rows}, out
 
 
 def bogie_matrix(chi, c, v, p=WHEELSET, f=FRAME):
@@ -158,15 +158,15 @@ def test_the_linear_law_simulated_critical_speed_is_the_eigenvalue_one(quick):
     rows, _ = quick
     for vehicle in ("bogie", "wheelset"):
         r = rows[("linear", vehicle)]
-        assert r["v_sim"] == pytest.approx(r["v_linear"], rel=5e-3), vehicle
-        assert r["v_nonlinear"] == r["v_sim"]
+        assert r.v_sim == pytest.approx(r.v_linear, rel=5e-3), vehicle
+        assert r.v_nonlinear == r.v_sim
 
 
 def test_the_amplitude_limit_speed_brackets_a_5_mm_cycle(quick):
     """Plain runs from the paper's 5 mm start, 0.4 m/s on either side of the reported
     v_amplitude_limit: the steady largest |y| (last 5 s of 45 s) is under 5 mm below it and
     over 5 mm above it."""
-    v = quick[0][("displacement", "bogie")]["v_amplitude_limit"]
+    v = quick[0][("displacement", "bogie")].v_amplitude_limit
     values = bc.law_values("displacement", 100.0)
     for dv, above in ((-0.4, False), (0.4, True)):
         t, y, _, _ = plain_run(values, v + dv, 45.0, front_y0=0.005)
@@ -176,7 +176,7 @@ def test_the_amplitude_limit_speed_brackets_a_5_mm_cycle(quick):
 
 
 def test_the_force_limit_speed_brackets_a_35_kn_cycle(quick):
-    v = quick[0][("displacement", "bogie")]["v_force_limit"]
+    v = quick[0][("displacement", "bogie")].v_force_limit
     assert math.isfinite(v)
     values = bc.law_values("displacement", 100.0)
     for dv, above in ((-0.5, False), (0.5, True)):
@@ -191,11 +191,11 @@ def test_no_hunting_cycle_below_v_cycle_and_one_above(quick):
     rows, _ = quick
     r = rows[("displacement", "bogie")]
     values = bc.law_values("displacement", 100.0)
-    t, y, _, _ = plain_run(values, r["v_cycle"] - 0.5, 40.0, front_y0=0.005)
+    t, y, _, _ = plain_run(values, r.v_cycle - 0.5, 40.0, front_y0=0.005)
     assert window_max(t, y, 35.0, 40.0) < 0.5 * window_max(t, y, 15.0, 20.0)
-    t, y, _, _ = plain_run(values, r["v_cycle"] + 1.0, 100.0, front_y0=1e-4)
+    t, y, _, _ = plain_run(values, r.v_cycle + 1.0, 100.0, front_y0=1e-4)
     late = window_max(t, y, 95.0, 100.0)
-    assert 5 * bc.A_MIN < late < bc.AMPLITUDE_LIMIT
+    assert 5 * bc.QUICK.cycle_amplitude < late < bc.QUICK.amplitude_limit
     assert late == pytest.approx(window_max(t, y, 90.0, 95.0), rel=0.02), "bounded, settled"
 
 
@@ -207,15 +207,15 @@ def test_bogie_against_the_single_wheelset(quick):
     rows, out = quick
     for law in bc.STUDY_LAWS:
         bogie, wheelset = rows[(law, "bogie")], rows[(law, "wheelset")]
-        assert bogie["v_linear"] < 0.6 * wheelset["v_linear"], law
-        assert bogie["v_nonlinear"] < wheelset["v_nonlinear"], law
+        assert bogie.v_linear < 0.6 * wheelset.v_linear, law
+        assert bogie.v_nonlinear < wheelset.v_nonlinear, law
     disp = rows[("displacement", "wheelset")]
-    assert disp["status_300kmh"] == "steady" and disp["amplitude_300kmh_mm"] < 5.0
-    assert math.isinf(disp["v_amplitude_limit"])
-    assert rows[("linear", "wheelset")]["status_300kmh"] == "unbounded"
+    assert disp.status_300kmh == "steady" and disp.amplitude_300kmh_mm < 5.0
+    assert math.isinf(disp.v_amplitude_limit)
+    assert rows[("linear", "wheelset")].status_300kmh == "unbounded"
     # The displacement law's nonlinear margin over its Hopf point exists on the bogie too.
     disp_bogie = rows[("displacement", "bogie")]
-    assert disp_bogie["v_amplitude_limit"] > disp_bogie["v_linear"]
+    assert disp_bogie.v_amplitude_limit > disp_bogie.v_linear
     csv = (out / "bogie_critical.csv").read_text().splitlines()
     assert csv[0].split(",")[:4] == ["law", "chi", "vehicle", "v_linear"]
     assert len(csv) == 1 + 4 and (out / "bogie_critical.png").stat().st_size > 10_000

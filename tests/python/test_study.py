@@ -30,11 +30,11 @@ def test_linear_law_critical_speed_by_simulation_matches_eigenvalues(model, law,
     brackets a change of sign of the growth rate."""
     values = {"chi": chi, **LAWS[law]}
     v_linear = model.calculated(values)["v_crit_linear"]
-    result = an.critical_speed_bisection(model, values, SETTINGS)
-    assert abs(result["v_sim"] - v_linear) / v_linear < 1e-3, (result, v_linear)
-    lo, hi = result["bracket"]
+    result = an.critical_speed_bisection(an.WheelsetFmu(model), values, SETTINGS)
+    assert abs(result.v_sim - v_linear) / v_linear < 1e-3, (result, v_linear)
+    lo, hi = result.bracket
     assert hi - lo <= SETTINGS.bisection_tol
-    assert result["sigma_lo"] < 0 < result["sigma_hi"]
+    assert result.sigma_lo < 0 < result.sigma_hi
     # The eigenvalue reference solved a second time, in numpy from eq. (3).
     assert an.python_critical_speed({**model.starts, **values}) == pytest.approx(v_linear, rel=1e-9)
 
@@ -43,7 +43,8 @@ CHIS = np.linspace(50, 400, 15)
 
 
 def steady_amplitude(model, law, chi):
-    return an.steady_state(model, {"chi": float(chi), **LAWS[law]}, 83.3, an.PAPER_IC, SETTINGS)
+    return an.steady_state(an.WheelsetFmu(model), {"chi": float(chi), **LAWS[law]}, 83.3,
+                           an.PAPER_IC, SETTINGS)
 
 
 @pytest.mark.parametrize("chi", CHIS)
@@ -51,10 +52,10 @@ def test_displacement_law_bounded_at_83_3_and_linear_law_not(model, chi):
     """At 300 km/h the displacement-dependent dampers hold the hunting under the 5 mm flange
     clearance for every chi in 50..400; the linear dampers do not (their motion grows)."""
     disp = steady_amplitude(model, "displacement", chi)
-    assert disp["status"] == "steady", disp
-    assert disp["amplitude_y"] < 0.005, disp
+    assert disp.status == "steady", disp
+    assert disp.amplitude_y < 0.005, disp
     linear = steady_amplitude(model, "linear", chi)
-    assert linear["status"] == "unbounded" or linear["amplitude_y"] > 0.005, linear
+    assert linear.status == "unbounded" or linear.amplitude_y > 0.005, linear
 
 
 CASES = [

@@ -1,14 +1,18 @@
 """Measurements on simulated hunting motion: growth rates, the simulation-based critical
 speed, steady limit cycles, bifurcation sweeps, limit speeds, spectra and hysteresis loops.
 
-Everything here takes a `Model` (a wheelset_hunting.fmu.Fmu) and plain dicts, and returns plain dicts
-and numpy arrays, so that the same code runs serially and on dask workers.
+Every measurement takes a `Simulator`: the wheelset FMU (`WheelsetFmu`, the paper study) or
+the monolithic bogie (`wheelset_hunting.bogie_critical.BogieReference`), with one `Settings`
+and plain dicts of start values, and returns dataclasses (the study's tasks store them as
+dicts, so that the same code runs serially and on dask workers).
 """
 
 from __future__ import annotations
 
 import math
+from contextlib import closing
 from dataclasses import asdict, dataclass
+from typing import Iterator, Protocol
 
 import numpy as np
 
@@ -27,7 +31,8 @@ STEADY_OUTPUTS = ["y", "yd", "psi", "psid", "Y"]
 
 @dataclass(frozen=True)
 class Settings:
-    """Numerical settings of every measurement. They are part of each cache key, so that a
+    """Numerical settings of every measurement, for the wheelset study by default (the bogie's
+    are `bogie_critical.SETTINGS`). They are part of each cache key of the study, so that a
     changed setting never returns a stale result."""
 
     sample_step: float = 0.01
@@ -58,10 +63,25 @@ class Settings:
     sweep_high: float = 150.0
     """Top speed of every sweep [m/s]: `inf` in the results means 'not reached up to here'."""
     sweep_step: float = 2.0
+    sweep_directions: tuple = ("up", "down")
+    """Branches swept by bogie_critical (`--quick`: down only); the study sweeps both."""
     limit_tol: float = 0.02
     """Width of the bracket to which each limit-speed crossing is refined [m/s]."""
     amplitude_limit: float = 0.005
     force_limit: float = 35e3
+    cycle_amplitude: float = 1e-4
+    """Smallest amplitude [m] that counts as a hunting limit cycle (v_cycle of the bogie)."""
+    trend: float = 1e-4
+    """Relative change between chunks taken as a trend (peaks are measured to ~5e-5)."""
+    trend_chunks: int = 1
+    """Consecutive changes of one sign over `trend` that decide a trend."""
+    transient_chunks: int = 0
+    """Chunks at the start of a run held to be transient, beyond those a decision needs."""
+    aitken_spacing: int = 1
+    """Chunks between the three amplitudes of the Aitken extrapolation (and of `settled`)."""
+    envelope: bool = False
+    """A chunk's amplitude of y: its largest peak, or (True) the geometric mean of its peaks,
+    the envelope at the peaks' mean time."""
 
     def as_dict(self):
         return asdict(self)
@@ -69,24 +89,94 @@ class Settings:
     @classmethod
     def from_dict(cls, data):
         data = dict(data)
-        for key in ("window_a", "window_b"):
+        for key in ("window_a", "window_b", "sweep_directions"):
             if key in data:
                 data[key] = tuple(data[key])
         return cls(**data)
 
 
-def is_linear_law(values: dict) -> bool:
-    """Both dampers without a nonlinear term: then the motion is that of a linear system."""
-    return all(float(values.get(f"damper_{s}.a", 1.0)) == 0.0 for s in "xy")
+# --- the simulators ----------------------------------------------------------------------------
+
+@dataclass
+class Chunk:
+    """One stretch of a run: the time, each wheelset's y, yd, psi, psid and Y sampled over it,
+    and the start values that continue from its end."""
+
+    t: float
+    """Simulated time at the end [s]."""
+    time: np.ndarray
+    wheelsets: list
+    """Per wheelset, a dict of arrays y, yd, psi, psid, Y (the first is the front one)."""
+    state: dict | None
+    aborted: bool = False
+    """|y| passed `Settings.cap` (or the state stopped being finite): the run stopped."""
+
+
+@dataclass
+class Record:
+    """The (front) wheelset's y and yd over the growth-rate windows."""
+
+    time: np.ndarray
+    y: np.ndarray
+    yd: np.ndarray
+
+
+class Simulator(Protocol):
+    """A vehicle run at constant speed v from given start values."""
+
+    def lateral_start(self, y0: float) -> dict:
+        """Start values: the (front) wheelset displaced by y0, everything else at rest."""
+
+    def chunks(self, values: dict, v: float, start: dict, t_end: float,
+               s: Settings) -> Iterator[Chunk]:
+        """The run to t_end in chunks of `s.chunk`; it ends after an aborted chunk, and
+        stops (freeing its resources) when the iterator is closed."""
+
+    def windows(self, values: dict, v: float, start: dict, s: Settings) -> Record | None:
+        """y and yd recorded over `s.window_a` and `s.window_b` (None if |y| passed `s.cap`)."""
 
 
 def state_ic(state) -> dict:
-    """Start values that continue from a recorded state [y, yd, psi, psid]."""
+    """Start values of the wheelset FMU that continue from a state [y, yd, psi, psid]."""
     return dict(zip(["y0", "yd0", "psi0", "psid0"], map(float, state)))
 
 
 def seed_ic(seed: float) -> dict:
     return {"y0": seed, "yd0": 0.0, "psi0": 0.0, "psid0": 0.0}
+
+
+class WheelsetFmu:
+    """The single wheelset of the paper: the wheelset FMU, as a `Simulator`."""
+
+    def __init__(self, model: Model):
+        self.model = model
+
+    def lateral_start(self, y0: float) -> dict:
+        return seed_ic(y0)
+
+    def chunks(self, values, v, start, t_end, s):
+        model = self.model
+        model.start({**values, **start, "v": v})
+        while model.time < t_end - 1e-9:
+            part = model.advance(model.time + s.chunk, s.sample_step, STEADY_OUTPUTS, True, s.cap)
+            if part["aborted"]:
+                yield Chunk(model.time, part["time"], [part], None, aborted=True)
+                return
+            yield Chunk(model.time, part["time"], [part], state_ic([part[n][-1] for n in STATE]))
+
+    def windows(self, values, v, start, s):
+        (a0, a1), (b0, b1) = s.window_a, s.window_b
+        h = s.sample_step
+        segments = [Segment(a0, a0, False), Segment(a1, h), Segment(b0, b0 - a1, False),
+                    Segment(b1, h)]
+        run = self.model.run({**values, **start, "v": v}, segments, ["y", "yd"],
+                             abort_above=s.cap)
+        return None if run["aborted"] else Record(run["time"], run["y"], run["yd"])
+
+
+def is_linear_law(values: dict) -> bool:
+    """Both dampers without a nonlinear term: then the motion is that of a linear system."""
+    return all(float(values.get(f"damper_{s}.a", 1.0)) == 0.0 for s in "xy")
 
 
 # --- the simulation-based critical speed of linear laws -------------------------------------
@@ -102,23 +192,33 @@ def window_amplitude(time, y, yd, window):
         return float(np.mean(np.log(a_peak))), float(np.mean(t_peak))
 
 
-def growth_rate(model: Model, values: dict, v: float, s: Settings) -> float:
+def growth_rate(sim: Simulator, values: dict, v: float, s: Settings) -> float:
     """Growth rate [1/s] of the y amplitude between two windows of a run from the paper's
     initial condition; +inf if y passed `cap` first (far above the critical speed)."""
-    (a0, a1), (b0, b1) = s.window_a, s.window_b
-    h = s.sample_step
-    segments = [Segment(a0, a0, False), Segment(a1, h), Segment(b0, b0 - a1, False), Segment(b1, h)]
-    run = model.run({**values, **PAPER_IC, "v": v}, segments, ["y", "yd"], abort_above=s.cap)
-    if run["aborted"]:
+    run = sim.windows(values, v, sim.lateral_start(PAPER_Y0), s)
+    if run is None:
         return math.inf
-    log_a, t_a = window_amplitude(run["time"], run["y"], run["yd"], s.window_a)
-    log_b, t_b = window_amplitude(run["time"], run["y"], run["yd"], s.window_b)
+    log_a, t_a = window_amplitude(run.time, run.y, run.yd, s.window_a)
+    log_b, t_b = window_amplitude(run.time, run.y, run.yd, s.window_b)
     if np.isneginf(log_b):
         return -math.inf
     return (log_b - log_a) / (t_b - t_a)
 
 
-def critical_speed_bisection(model: Model, values: dict, s: Settings) -> dict:
+@dataclass
+class Bisection:
+    """The simulated critical speed and how it was bracketed."""
+
+    v_sim: float
+    bracket: list
+    runs: int
+    sigma_lo: float | None = None
+    sigma_hi: float | None = None
+    v_sim_interpolated: float | None = None
+    """The zero of sigma interpolated in the final bracket (finer than the bisection)."""
+
+
+def critical_speed_bisection(sim: Simulator, values: dict, s: Settings) -> Bisection:
     """The paper's critical speed: the speed at which the amplitude of y neither grows nor
     decays, by bisection on the sign of the growth rate to a bracket of `bisection_tol`.
 
@@ -126,56 +226,79 @@ def critical_speed_bisection(model: Model, values: dict, s: Settings) -> dict:
     already at `bisection_low`.
     """
     lo, hi = s.bisection_low, s.bisection_high
-    sigma_lo, sigma_hi = growth_rate(model, values, lo, s), growth_rate(model, values, hi, s)
+    sigma_lo, sigma_hi = growth_rate(sim, values, lo, s), growth_rate(sim, values, hi, s)
     runs = 2
     if sigma_hi < 0:
-        return {"v_sim": math.inf, "bracket": [lo, hi], "runs": runs, "sigma_hi": sigma_hi}
+        return Bisection(math.inf, [lo, hi], runs, sigma_hi=sigma_hi)
     if sigma_lo > 0:
-        return {"v_sim": math.nan, "bracket": [lo, hi], "runs": runs, "sigma_lo": sigma_lo}
+        return Bisection(math.nan, [lo, hi], runs, sigma_lo=sigma_lo)
     while hi - lo > s.bisection_tol:
         mid = 0.5 * (lo + hi)
-        sigma = growth_rate(model, values, mid, s)
+        sigma = growth_rate(sim, values, mid, s)
         runs += 1
         if sigma > 0:
             hi, sigma_hi = mid, sigma
         else:
             lo, sigma_lo = mid, sigma
-    # Also the zero of sigma interpolated in the final bracket (finer than the bisection).
     interpolated = lo - sigma_lo * (hi - lo) / (sigma_hi - sigma_lo)
-    return {"v_sim": 0.5 * (lo + hi), "bracket": [lo, hi], "runs": runs,
-            "sigma_lo": sigma_lo, "sigma_hi": sigma_hi, "v_sim_interpolated": interpolated}
+    return Bisection(0.5 * (lo + hi), [lo, hi], runs, sigma_lo, sigma_hi, interpolated)
 
 
 # --- steady limit cycles ---------------------------------------------------------------------
 
-def chunk_amplitudes(part):
-    """Largest |peak| of y, psi (Hermite, with their rates) and Y (parabola) in one recorded
-    chunk (the extreme sample if there is no peak, as in a monotonic decay)."""
-    result = {}
-    for name, rate in (("y", "yd"), ("psi", "psid"), ("Y", None)):
-        if rate:
-            _, a = peaks_hermite(part["time"], part[name], part[rate])
-        else:
-            _, a = peaks(part["time"], part[name])
-        result[name] = float(a.max()) if len(a) else float(np.abs(part[name]).max())
-    return result
+@dataclass
+class Amplitudes:
+    """A chunk's amplitudes, each the largest over the wheelsets."""
+
+    y: float
+    psi: float
+    Y: float
+
+
+def _amplitude(time, signal, rate, mean_of_peaks: bool) -> float:
+    if rate is not None:
+        _, a = peaks_hermite(time, signal, rate)
+    else:
+        _, a = peaks(time, signal)
+    if mean_of_peaks:
+        a = a[a > 0]
+    if len(a) == 0:
+        return float(np.abs(signal).max())
+    return float(np.exp(np.mean(np.log(a)))) if mean_of_peaks else float(a.max())
+
+
+def chunk_amplitudes(chunk: Chunk, s: Settings) -> Amplitudes:
+    """|peak| of y, psi (Hermite, with their rates) and Y (parabola) in one chunk, the largest
+    over the wheelsets (the extreme sample if there is no peak, as in a monotonic decay). Of
+    psi and Y the largest peak; of y the largest or, with `s.envelope`, the geometric mean."""
+    found = [Amplitudes(_amplitude(chunk.time, w["y"], w["yd"], s.envelope),
+                        _amplitude(chunk.time, w["psi"], w["psid"], False),
+                        _amplitude(chunk.time, w["Y"], None, False)) for w in chunk.wheelsets]
+    return Amplitudes(*(max(getattr(a, n) for a in found) for n in ("y", "psi", "Y")))
+
+
+def _changes(history, spacing):
+    """The last two changes of the chunk amplitudes `spacing` chunks apart."""
+    k = spacing
+    return history[-1 - k] - history[-1 - 2 * k], history[-1] - history[-1 - k]
 
 
 def classify(history, linear_law: bool, s: Settings):
     """Decides from the chunk amplitudes of y so far whether the run can stop, and why.
 
-    With three chunks the changes d0, d1 give a ratio q = d1/d0; for a geometric approach
-    the remaining change is d1*q/(1-q) (Aitken). Returns None to go on, or a status:
-    `steady`, `equilibrium` (decays to the centred position), `unbounded`.
+    With three amplitudes `aitken_spacing` chunks apart the changes d0, d1 give a ratio
+    q = d1/d0; for a geometric approach the remaining change is d1*q/(1-q) (Aitken). Returns
+    None to go on, or a status: `steady`, `equilibrium` (decays to the centred position),
+    `unbounded`.
     """
     a = history[-1]
     if a > s.cap:
         return "unbounded"
     if a < s.floor:
         return "equilibrium"
-    if len(history) < 3:
+    if len(history) < s.transient_chunks + 2 * s.aitken_spacing + 1:
         return None
-    d0, d1 = history[-2] - history[-3], history[-1] - history[-2]
+    d0, d1 = _changes(history, s.aitken_spacing)
     q = d1 / d0 if d0 != 0 else 0.0
     if d1 < 0 and d0 < 0 and 0 < q < 1:
         limit = a + d1 * q / (1 - q)
@@ -183,78 +306,109 @@ def classify(history, linear_law: bool, s: Settings):
             return "equilibrium"
     if linear_law and d1 > 0 and d0 > 0 and q >= 1 - s.rtol:
         return "unbounded"  # a linear system that grows, grows without end
-    if settled(history, s.rtol):
+    if settled(history, s):
         return "steady"
     # q >= 1 with small changes: a slow drift that has not started to settle; go on.
     return None
 
 
-def settled(history, rtol):
-    """The last change is below rtol (relative) and so is the remaining change extrapolated
-    from the last three (Aitken), or the changes alternate in sign (noise about a level)."""
-    if len(history) < 3:
+def settled(history, s: Settings):
+    """The last change (over `aitken_spacing` chunks) is below rtol per chunk (relative) and
+    so is the remaining change extrapolated from the last three (Aitken), or the changes
+    alternate in sign (noise about a level)."""
+    k = s.aitken_spacing
+    if len(history) < 2 * k + 1:
         return False
     a = history[-1]
-    d0, d1 = history[-2] - history[-3], history[-1] - history[-2]
-    if abs(d1) > rtol * a:
+    d0, d1 = _changes(history, k)
+    if abs(d1) > k * s.rtol * a:
         return False
     q = d1 / d0 if d0 != 0 else 0.0
     if 0 < q < 1:
-        return abs(d1) * q / (1 - q) <= rtol * a
+        return abs(d1) * q / (1 - q) <= k * s.rtol * a
     return q <= 0
 
 
-def steady_state(model: Model, values: dict, v: float, ic: dict, s: Settings,
-                 linear_law: bool | None = None) -> dict:
-    """Runs at speed v from `ic` in chunks until the amplitude of y settles, decays or
-    diverges. Returns the steady amplitudes of y and psi, the largest |Y|, the frequency,
-    the status and the final state (to continue a sweep from)."""
-    if linear_law is None:
-        linear_law = is_linear_law(values)
-    model.start({**values, **ic, "v": v})
-    history, last = [], None
-    status = "unconverged"
-    while model.time < s.t_max - 1e-9:
-        part = model.advance(model.time + s.chunk, s.sample_step, STEADY_OUTPUTS, True, s.cap)
-        if part["aborted"]:
-            status = "unbounded"
-            break
-        amps = chunk_amplitudes(part)
-        history.append(amps["y"])
-        last = (part, amps)
-        verdict = classify(history, linear_law, s)
-        if verdict:
-            status = verdict
-            break
-    result = {"v": v, "status": status, "t": model.time, "chunks": len(history)}
-    if status == "unbounded":
-        result.update(amplitude_y=math.inf, amplitude_psi=math.inf, max_Y=math.inf,
-                      frequency=math.nan, state=None)
-    elif status == "equilibrium":
-        result.update(amplitude_y=0.0, amplitude_psi=0.0, max_Y=0.0, frequency=math.nan,
-                      state=None)
-    else:
-        part, amps = last
-        result.update(amplitude_y=amps["y"], amplitude_psi=amps["psi"], max_Y=amps["Y"],
-                      frequency=frequency(part["time"], part["y"]),
-                      state=[float(part[n][-1]) for n in STATE])
-        if status == "unconverged":
-            # Still drifting at t_max: where the chunk amplitudes are heading (Aitken).
-            ratio = aitken_ratio(history)
-            result["heading"] = ratio * amps["y"] if ratio is not None else amps["y"]
-    return result
-
-
-def aitken_ratio(history):
+def aitken_ratio(history, spacing: int = 1):
     """Extrapolated limit of a geometric sequence over its last value (None if the last three
-    values are not geometric-convergent); for a slow algebraic decay it lands below."""
-    if len(history) < 3:
+    values, `spacing` apart, are not geometric-convergent); for a slow algebraic decay it
+    lands below."""
+    if len(history) < 2 * spacing + 1:
         return None
-    d0, d1 = history[-2] - history[-3], history[-1] - history[-2]
+    d0, d1 = _changes(history, spacing)
     q = d1 / d0 if d0 else 0.0
     if not 0 < q < 1:
         return None
     return max(history[-1] + d1 * q / (1 - q), 0.0) / history[-1]
+
+
+@dataclass
+class Point:
+    """The motion at one speed: settled (`steady`), decayed to the centre (`equilibrium`),
+    diverged (`unbounded`) or still drifting at t_max (`unconverged`)."""
+
+    v: float
+    status: str
+    t: float
+    """Simulated time when it was decided [s]."""
+    chunks: int
+    amplitude_y: float
+    amplitude_psi: float
+    max_Y: float
+    frequency: float
+    state: dict | None
+    """Start values that continue from the end (None after a decay or a divergence)."""
+    heading: float | None = None
+    """Unconverged: where the amplitude of y is heading (Aitken)."""
+    start: dict | None = None
+    """In a sweep: the start values it ran from."""
+
+    def value(self, key: str) -> float:
+        """`amplitude_y` or `max_Y`; an unconverged point judged by where it is heading."""
+        value = getattr(self, key)
+        if self.status == "unconverged" and self.heading is not None and self.amplitude_y > 0:
+            value *= self.heading / self.amplitude_y
+        return value
+
+    def settled_cycle(self, level: float) -> bool:
+        """Settled on a cycle over `level` within t_max, or diverged: a slow decay still going
+        at t_max does not count."""
+        return self.status == "unbounded" or (self.status == "steady" and self.amplitude_y > level)
+
+
+def steady_state(sim: Simulator, values: dict, v: float, ic: dict, s: Settings,
+                 linear_law: bool | None = None) -> Point:
+    """Runs at speed v from `ic` in chunks until the amplitude of y settles, decays or
+    diverges: the steady amplitudes of y and psi, the largest |Y|, the frequency, the status
+    and the final state (to continue a sweep from)."""
+    if linear_law is None:
+        linear_law = is_linear_law(values)
+    history, last = [], None
+    status, t = "unconverged", 0.0
+    with closing(sim.chunks(values, v, ic, s.t_max, s)) as chunks:
+        for chunk in chunks:
+            t = chunk.t
+            if chunk.aborted:
+                status = "unbounded"
+                break
+            amps = chunk_amplitudes(chunk, s)
+            history.append(amps.y)
+            last = (chunk, amps)
+            verdict = classify(history, linear_law, s)
+            if verdict:
+                status = verdict
+                break
+    if status == "unbounded":
+        return Point(v, status, t, len(history), math.inf, math.inf, math.inf, math.nan, None)
+    if status == "equilibrium" or last is None:
+        return Point(v, status, t, len(history), 0.0, 0.0, 0.0, math.nan, None)
+    chunk, amps = last
+    point = Point(v, status, t, len(history), amps.y, amps.psi, amps.Y,
+                  frequency(chunk.time, chunk.wheelsets[0]["y"]), chunk.state)
+    if status == "unconverged":
+        ratio = aitken_ratio(history, s.aitken_spacing)
+        point.heading = ratio * amps.y if ratio is not None else amps.y
+    return point
 
 
 # --- bifurcation diagram and limit speeds ----------------------------------------------------
@@ -264,7 +418,7 @@ def sweep_speeds(s: Settings):
     return [s.sweep_low + i * s.sweep_step for i in range(n + 1)]
 
 
-def sweep(model: Model, values: dict, s: Settings, direction: str) -> list[dict]:
+def sweep(sim: Simulator, values: dict, s: Settings, direction: str) -> list[Point]:
     """Quasi-static sweep of the speed, each point starting from the previous point's final
     state (continuation), to follow one branch of limit cycles.
 
@@ -274,102 +428,114 @@ def sweep(model: Model, values: dict, s: Settings, direction: str) -> list[dict]
     disturbances reach. Where the two differ there is hysteresis.
     """
     speeds = sweep_speeds(s)
-    restart = seed_ic(s.seed) if direction == "up" else dict(PAPER_IC)
+    restart = sim.lateral_start(s.seed if direction == "up" else PAPER_Y0)
     if direction == "down":
         speeds = speeds[::-1]
     ic, points = restart, []
     linear_law = is_linear_law(values)
     for v in speeds:
-        point = steady_state(model, values, v, ic, s, linear_law)
-        point["start"] = ic
+        point = steady_state(sim, values, v, ic, s, linear_law)
+        point.start = ic
         points.append(point)
-        ic = state_ic(point["state"]) if point["state"] else restart
+        ic = point.state if point.state else restart
     return points
 
 
-def _exceeds(point, key, limit):
-    """A sweep point over the limit; an unconverged one is judged by where it is heading."""
-    value = point[key]
-    if point["status"] == "unconverged" and point.get("heading") is not None:
-        value *= point["heading"] / point["amplitude_y"]
-    return value > limit
-
-
-CHUNK_KEY = {"amplitude_y": "y", "max_Y": "Y"}
-
-
-def exceeds(model: Model, values: dict, v: float, ic: dict, key: str, limit: float,
+def exceeds(sim: Simulator, values: dict, v: float, ic: dict, key: str, limit: float,
             s: Settings) -> tuple[bool, bool]:
-    """Whether the steady value of `key` at speed v exceeds `limit`, from a start on the
-    limit: the slow amplitude dynamics is one-dimensional, so the steady value lies above the
-    limit if and only if the amplitude grows there. Decided as soon as the trend between
-    chunks is clear (or the motion has settled). Returns (exceeds, decided); undecided at
-    `t_max`: the side of the last value."""
-    model.start({**values, **ic, "v": v})
+    """Whether the steady value of `key` (amplitude_y or max_Y) at speed v exceeds `limit`,
+    from a start on the limit: the slow amplitude dynamics is one-dimensional, so the steady
+    value lies above the limit if and only if the amplitude grows there. Decided as soon as
+    the trend between chunks is clear (or the motion has settled). Returns (exceeds,
+    decided); undecided at `t_max`: the side of the last value."""
     history, values_of_key = [], []
-    while model.time < s.t_max - 1e-9:
-        part = model.advance(model.time + s.chunk, s.sample_step, STEADY_OUTPUTS, True, s.cap)
-        if part["aborted"]:
-            return True, True
-        amps = chunk_amplitudes(part)
-        # The trend is read on y (Hermite peaks, ~5e-5 accurate) also for the force limit:
-        # along the slow dynamics |Y| grows and decays with the amplitude of y.
-        history.append(amps["y"])
-        values_of_key.append(amps[CHUNK_KEY[key]])
-        if len(history) < 3:
-            continue  # the first chunk holds the transient from the initial state
-        a, d = history[-1], history[-1] - history[-2]
-        if abs(d) > TREND * a:
-            return d > 0, True
-        if settled(history, s.rtol):
-            return values_of_key[-1] > limit, True
+    need = s.transient_chunks + 2 + s.trend_chunks  # the first chunk holds the transient
+    with closing(sim.chunks(values, v, ic, s.t_max, s)) as chunks:
+        for chunk in chunks:
+            if chunk.aborted:
+                return True, True
+            amps = chunk_amplitudes(chunk, s)
+            # The trend is read on y (Hermite peaks, ~5e-5 accurate) also for the force
+            # limit: along the slow dynamics |Y| grows and decays with the amplitude of y.
+            history.append(amps.y)
+            values_of_key.append(amps.Y if key == "max_Y" else amps.y)
+            if len(history) < need:
+                continue
+            a = history[-1]
+            d = np.diff(history[-1 - s.trend_chunks:])
+            if np.all(np.abs(d) > s.trend * a) and (np.all(d > 0) or np.all(d < 0)):
+                return bool(d[-1] > 0), True
+            if settled(history, s):
+                return values_of_key[-1] > limit, True
     return values_of_key[-1] > limit, False
 
 
-def start_on_limit(ordered, i, key, limit, s: Settings) -> dict:
+def start_on_limit(sim: Simulator, ordered, i, key, limit, s: Settings) -> dict:
     """A start state on the limit: the state of the grid point below the limit (or, if it has
     none, the one over it) scaled so that its `key` equals the limit, the nearest cycle shape;
-    the paper's 5 mm start scaled to the amplitude limit if neither has a state."""
+    the paper's start scaled to the limit (an amplitude) or to the amplitude limit if neither
+    has a state."""
     for point in (ordered[i - 1], ordered[i]):
-        if point["state"] and point[key] > 0 and math.isfinite(point[key]):
-            return state_ic(np.asarray(point["state"]) * (limit / point[key]))
-    return seed_ic(s.amplitude_limit)
+        value = getattr(point, key)
+        if point.state and value > 0 and math.isfinite(value):
+            return {name: x * (limit / value) for name, x in point.state.items()}
+    return sim.lateral_start(limit if key == "amplitude_y" else s.amplitude_limit)
 
 
-TREND = 1e-4
-"""Relative change between chunks taken as a trend (peaks are measured to ~5e-5)."""
+@dataclass
+class LimitSpeed:
+    """The lowest speed of a branch over a limit, and how it was found."""
+
+    v: float
+    how: str
+    runs: int = 0
+    undecided: int = 0
 
 
-def limit_speed(model: Model, values: dict, branch: list[dict], direction: str, key: str,
-                limit: float, s: Settings) -> dict:
+def limit_speed(sim: Simulator, values: dict, branch: list[Point], key: str, limit: float,
+                s: Settings, hopf_speed: float | None = None) -> LimitSpeed:
     """Lowest speed of a branch where `key` (amplitude_y or max_Y) exceeds `limit`: the first
     grid point over the limit, then a bisection between it and the grid point below, each run
     starting on the limit (`start_on_limit`), decided by `exceeds` for the amplitude and by a
-    full settling for the force. inf if never exceeded."""
-    ordered = sorted(branch, key=lambda p: p["v"])
-    over = [i for i, p in enumerate(ordered) if _exceeds(p, key, limit)]
+    full settling for the force. inf if never exceeded.
+
+    `hopf_speed` (for the existence of a cycle, `limit` = `cycle_amplitude`): below it, where
+    the centre is stable and only a subcritical branch could hold a cycle, a speed counts
+    only if a run settles on a cycle over the limit (`Point.settled_cycle`): from the start on
+    the limit, or continued from the branch's cycle over the limit.
+    """
+    ordered = sorted(branch, key=lambda p: p.v)
+
+    def below_hopf(v):
+        return hopf_speed is not None and v < hopf_speed
+
+    over = [i for i, p in enumerate(ordered)
+            if (p.settled_cycle(limit) if below_hopf(p.v) else p.value(key) > limit)]
     if not over:
-        return {"v": math.inf, "how": f"not exceeded up to {s.sweep_high:g} m/s", "runs": 0}
+        return LimitSpeed(math.inf, f"not exceeded up to {s.sweep_high:g} m/s")
     i = over[0]
     if i == 0:
-        return {"v": ordered[0]["v"], "runs": 0,
-                "how": f"exceeded already at the lowest speed {ordered[0]['v']:g} m/s"}
+        return LimitSpeed(ordered[0].v, f"exceeded already at the lowest speed {ordered[0].v:g} m/s")
     # Below: the highest grid point reliably under the limit (settled or at the centre); an
     # unconverged point just below may still be on its way up.
-    below = max(j for j in range(i) if ordered[j]["status"] != "unconverged") if any(
-        ordered[j]["status"] != "unconverged" for j in range(i)) else i - 1
-    lo, hi = ordered[below]["v"], ordered[i]["v"]
-    start = start_on_limit(ordered, i, key, limit, s)
+    below = max(j for j in range(i) if ordered[j].status != "unconverged") if any(
+        ordered[j].status != "unconverged" for j in range(i)) else i - 1
+    lo, hi = ordered[below].v, ordered[i].v
+    start = start_on_limit(sim, ordered, i, key, limit, s)
+    branch_start = ordered[i].state
     runs = undecided = 0
     while hi - lo > s.limit_tol:
         mid = 0.5 * (lo + hi)
         if key == "amplitude_y":
-            over_mid, decided = exceeds(model, values, mid, start, key, limit, s)
+            over_mid, decided = exceeds(sim, values, mid, start, key, limit, s)
+            if not over_mid and below_hopf(mid) and branch_start:
+                point = steady_state(sim, values, mid, branch_start, s)
+                over_mid, decided = point.settled_cycle(limit), True
         else:
             # |Y| does not follow the amplitude of y closely enough from a scaled start for
             # the trend test: settle fully (quick, the start is near the final cycle).
-            point = steady_state(model, values, mid, start, s)
-            over_mid, decided = _exceeds(point, key, limit), point["status"] != "unconverged"
+            point = steady_state(sim, values, mid, start, s)
+            over_mid, decided = point.value(key) > limit, point.status != "unconverged"
         runs += 1
         undecided += not decided
         if over_mid:
@@ -378,7 +544,7 @@ def limit_speed(model: Model, values: dict, branch: list[dict], direction: str, 
             lo = mid
     how = f"grid {s.sweep_step:g} m/s, bisection to {s.limit_tol:g} m/s ({runs} runs"
     how += f", {undecided} decided by extrapolation at {s.t_max:g} s)" if undecided else ")"
-    return {"v": 0.5 * (lo + hi), "how": how, "runs": runs, "undecided": undecided}
+    return LimitSpeed(0.5 * (lo + hi), how, runs, undecided)
 
 
 # --- linearised model in Python: an independent reference -----------------------------------

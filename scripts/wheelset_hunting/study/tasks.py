@@ -6,6 +6,7 @@ computed anywhere: in this process or on any dask worker.
 from __future__ import annotations
 
 import math
+from dataclasses import asdict
 
 import numpy as np
 
@@ -45,6 +46,7 @@ def critical(model: Model, spec: dict) -> dict:
     """
     s = an.Settings.from_dict(spec["settings"])
     values = spec["values"]
+    sim = an.WheelsetFmu(model)
     calc = model.calculated(values)
     params = {**model.starts, **values}
     out = {
@@ -57,28 +59,30 @@ def critical(model: Model, spec: dict) -> dict:
         "linear_law": an.is_linear_law(values),
     }
     if out["linear_law"]:
-        bisection = an.critical_speed_bisection(model, values, s)
-        out.update(v_sim=bisection["v_sim"], bisection=bisection,
-                   v_amplitude_limit=bisection["v_sim"], v_force_limit=bisection["v_sim"],
+        bisection = an.critical_speed_bisection(sim, values, s)
+        v_sim = bisection.v_sim
+        out.update(v_sim=v_sim, bisection=asdict(bisection),
+                   v_amplitude_limit=v_sim, v_force_limit=v_sim,
                    limit_how="= v_sim (linear law: steady amplitude 0 below, unbounded above)")
-        if math.isfinite(bisection["v_sim"]):
-            out["frequency_linear_hz"] = an.hunting_mode(params, bisection["v_sim"])[1]
+        if math.isfinite(v_sim):
+            out["frequency_linear_hz"] = an.hunting_mode(params, v_sim)[1]
     else:
-        up = an.sweep(model, values, s, "up")
-        down = an.sweep(model, values, s, "down")
+        up = an.sweep(sim, values, s, "up")
+        down = an.sweep(sim, values, s, "down")
         limits = {}
         for key, limit, name in (("amplitude_y", s.amplitude_limit, "amplitude"),
                                  ("max_Y", s.force_limit, "force")):
             for direction, branch in (("up", up), ("down", down)):
-                limits[f"{name}_{direction}"] = an.limit_speed(model, values, branch, direction,
-                                                               key, limit, s)
+                limits[f"{name}_{direction}"] = asdict(an.limit_speed(sim, values, branch, key,
+                                                                      limit, s))
         out.update(
-            v_sim=None, up=up, down=down, limits=limits,
+            v_sim=None, up=[asdict(p) for p in up], down=[asdict(p) for p in down],
+            limits=limits,
             v_amplitude_limit=min(limits["amplitude_up"]["v"], limits["amplitude_down"]["v"]),
             v_force_limit=min(limits["force_up"]["v"], limits["force_down"]["v"]),
             limit_how="lowest speed over the limit on the up or down branch",
         )
-    out["at_300"] = an.steady_state(model, values, V_300, an.PAPER_IC, s)
+    out["at_300"] = asdict(an.steady_state(sim, values, V_300, an.PAPER_IC, s))
     return out
 
 
@@ -98,15 +102,16 @@ def cycle(model: Model, spec: dict) -> dict:
     amplitude and frequency that eq. (7) and the closed form take."""
     s = an.Settings.from_dict(spec["settings"])
     values = spec["values"]
-    settled = an.steady_state(model, values, spec["v"], spec.get("ic", an.PAPER_IC), s)
-    out = {"settled": settled}
-    if settled["state"] is None:
+    settled = an.steady_state(an.WheelsetFmu(model), values, spec["v"],
+                              spec.get("ic", an.PAPER_IC), s)
+    out = {"settled": asdict(settled)}
+    if settled.state is None:
         return out
     fine = spec.get("fine_step", 2e-4)
     n_cycles = spec.get("cycles", 3)
-    span = (n_cycles + 1.2) / settled["frequency"]
+    span = (n_cycles + 1.2) / settled.frequency
     names = ["y", "yd", "psi", "psid", "Y", "Fy", "Fx", "E_diss"]
-    run = model.run({**values, **an.state_ic(settled["state"]), "v": spec["v"]},
+    run = model.run({**values, **settled.state, "v": spec["v"]},
                     [Segment(round(span / fine) * fine, fine)], names)
     t = run["time"]
     starts = an.whole_cycles(t, run["y"])
