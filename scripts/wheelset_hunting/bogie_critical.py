@@ -35,10 +35,10 @@ here from the CSV columns yd and psi since the reference does not print Y):
   make them differ):
   - v_cycle: the lowest speed at which a hunting limit cycle of amplitude at least
     `cycle_amplitude` = 0.1 mm exists (an unbounded motion counts as over every level).
-    Above v_linear (centre unstable) decided by the amplitude trend from a start on that
-    level; below v_linear (where only a subcritical branch could hold a cycle) only by a run
-    that settles on a cycle within t_max, from that start or continued from the branch's
-    cycle (a slow exponential decay still going at t_max does not count). For a supercritical
+    Decided by the amplitude trend from a start on that level; below v_linear (where only a
+    subcritical branch could hold a cycle) also by continuation from the cycle of the lowest
+    sustained grid speed, counted only if it settles on a cycle within t_max (a slow
+    exponential decay still going at t_max does not count). For a supercritical
     Hopf bifurcation v_cycle is v_linear plus the small speed step over which the cycle grows
     to 0.1 mm; below v_linear it reveals hysteresis.
   - v_amplitude_limit: the lowest speed at which the steady hunting amplitude exceeds the 5 mm
@@ -91,10 +91,10 @@ SETTINGS = an.Settings(
     cap=0.1,  # stops a diverging bogie run sooner: each row of its CSV is parsed in Python
     sweep_high=150.0, sweep_step=2.0, limit_tol=0.05,
     force_limit=prudhomme_limit(Q),
-    # The same beat modulates the bogie's chunk amplitudes: the envelope (geometric mean of
-    # the peaks), two chunks more of transient, Aitken over every other chunk, and a trend
-    # twice as large on two changes of one sign read through it.
-    envelope=True, transient_chunks=2, aitken_spacing=2, trend=2e-4, trend_chunks=2,
+    # The same beat modulates the bogie's chunk amplitudes: read through it by the envelope
+    # (geometric mean of the peaks), two chunks more of transient and Aitken over every other
+    # chunk (with the study's: v_cycle up to 0.09 m/s and |Y| at 300 km/h 2% off).
+    envelope=True, transient_chunks=2, aitken_spacing=2,
 )
 QUICK = replace(SETTINGS, sweep_step=5.0, limit_tol=0.1, bisection_tol=0.05, t_max=30.0,
                 sweep_directions=("down",))

@@ -73,8 +73,6 @@ class Settings:
     """Smallest amplitude [m] that counts as a hunting limit cycle (v_cycle of the bogie)."""
     trend: float = 1e-4
     """Relative change between chunks taken as a trend (peaks are measured to ~5e-5)."""
-    trend_chunks: int = 1
-    """Consecutive changes of one sign over `trend` that decide a trend."""
     transient_chunks: int = 0
     """Chunks at the start of a run held to be transient, beyond those a decision needs."""
     aitken_spacing: int = 1
@@ -449,7 +447,6 @@ def exceeds(sim: Simulator, values: dict, v: float, ic: dict, key: str, limit: f
     the trend between chunks is clear (or the motion has settled). Returns (exceeds,
     decided); undecided at `t_max`: the side of the last value."""
     history, values_of_key = [], []
-    need = s.transient_chunks + 2 + s.trend_chunks  # the first chunk holds the transient
     with closing(sim.chunks(values, v, ic, s.t_max, s)) as chunks:
         for chunk in chunks:
             if chunk.aborted:
@@ -459,12 +456,11 @@ def exceeds(sim: Simulator, values: dict, v: float, ic: dict, key: str, limit: f
             # limit: along the slow dynamics |Y| grows and decays with the amplitude of y.
             history.append(amps.y)
             values_of_key.append(amps.Y if key == "max_Y" else amps.y)
-            if len(history) < need:
-                continue
-            a = history[-1]
-            d = np.diff(history[-1 - s.trend_chunks:])
-            if np.all(np.abs(d) > s.trend * a) and (np.all(d > 0) or np.all(d < 0)):
-                return bool(d[-1] > 0), True
+            if len(history) < s.transient_chunks + 3:
+                continue  # the first chunk holds the transient from the start
+            a, d = history[-1], history[-1] - history[-2]
+            if abs(d) > s.trend * a:
+                return d > 0, True
             if settled(history, s):
                 return values_of_key[-1] > limit, True
     return values_of_key[-1] > limit, False
@@ -500,9 +496,10 @@ def limit_speed(sim: Simulator, values: dict, branch: list[Point], key: str, lim
     full settling for the force. inf if never exceeded.
 
     `hopf_speed` (for the existence of a cycle, `limit` = `cycle_amplitude`): below it, where
-    the centre is stable and only a subcritical branch could hold a cycle, a speed counts
-    only if a run settles on a cycle over the limit (`Point.settled_cycle`): from the start on
-    the limit, or continued from the branch's cycle over the limit.
+    the centre is stable and only a subcritical branch could hold a cycle, a grid point counts
+    only if it settled on a cycle over the limit (`Point.settled_cycle`), and a bisection
+    speed the trend says is under the limit is tried once more, continued from the branch's
+    cycle over the limit.
     """
     ordered = sorted(branch, key=lambda p: p.v)
 
