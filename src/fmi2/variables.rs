@@ -228,25 +228,26 @@ impl<M: FmuModel> Variable<M> {
         self.set.map(|_| (self.get)(&M::default()))
     }
 
-    /// Whether `value` lies in the declared range.
+    /// Whether `value` lies in the declared range. A zero where the start value is not zero
+    /// is what a master sends that ignores start values: the message says what to do.
     pub fn check_range(&self, value: f64) -> Result<(), String> {
-        if !value.is_finite() {
-            return Err(format!("{} must be finite, got {value}", self.name));
-        }
-        if let Some(min) = self.min {
-            if self.min_exclusive && value <= min {
-                return Err(format!("{} must be > {min}, got {value}", self.name));
+        let below = |min: f64| value < min || (self.min_exclusive && value <= min);
+        let bound = if !value.is_finite() {
+            "finite".to_string()
+        } else if let Some(min) = self.min.filter(|&min| below(min)) {
+            format!("{} {min}", if self.min_exclusive { ">" } else { ">=" })
+        } else if let Some(max) = self.max.filter(|&max| value > max) {
+            format!("<= {max}")
+        } else {
+            return Ok(());
+        };
+        let hint = match self.start() {
+            Some(start) if value == 0.0 && start != 0.0 => {
+                format!(": give {} a start value (this FMU's is {start})", self.name)
             }
-            if value < min {
-                return Err(format!("{} must be >= {min}, got {value}", self.name));
-            }
-        }
-        if let Some(max) = self.max {
-            if value > max {
-                return Err(format!("{} must be <= {max}, got {value}", self.name));
-            }
-        }
-        Ok(())
+            _ => String::new(),
+        };
+        Err(format!("{} must be {bound} (got {value}){hint}", self.name))
     }
 }
 
@@ -563,6 +564,33 @@ mod tests {
     use crate::fmi2::model::FmuModel;
     use crate::fmi2::{frame, wheelset};
     use crate::model::DamperLaw;
+
+    #[test]
+    fn a_value_out_of_range_is_named_with_its_bound_and_a_zero_gets_a_hint() {
+        let check = |name: &str, value: f64| {
+            crate::fmi2::variables::by_name::<wheelset::Values>(name)
+                .unwrap()
+                .check_range(value)
+                .unwrap_err()
+        };
+        assert_eq!(
+            check("v", 0.0),
+            "v must be > 0 (got 0): give v a start value (this FMU's is 83.33)"
+        );
+        assert_eq!(check("v", -10.0), "v must be > 0 (got -10)");
+        assert_eq!(check("v", f64::NAN), "v must be finite (got NaN)");
+        assert_eq!(check("chi", -1.0), "chi must be >= 0 (got -1)");
+        assert_eq!(
+            check("damper_x.eps", 1.5),
+            "damper_x.eps must be <= 1 (got 1.5)"
+        );
+        assert!(
+            crate::fmi2::variables::by_name::<wheelset::Values>("frame_y")
+                .unwrap()
+                .check_range(0.0)
+                .is_ok()
+        );
+    }
 
     #[test]
     fn both_tables_are_consistent() {

@@ -142,6 +142,8 @@ def test_illegal_calls_raise_and_leave_the_instance_usable(unpacked, description
     with pytest.raises(FMICallException):
         slave.setReal([refs["v"]], [-10.0])
     with pytest.raises(FMICallException):
+        slave.setReal([refs["v"]], [0.0])
+    with pytest.raises(FMICallException):
         slave.setReal([refs["m0"]], [0.0])
     with pytest.raises(FMICallException):
         slave.setReal([123456], [1.0])
@@ -161,9 +163,11 @@ def test_illegal_calls_raise_and_leave_the_instance_usable(unpacked, description
     # fmpy's logger printed our messages, formatted through "%s".
     printed = capsys.readouterr().out
     assert "illegal call sequence" in printed
-    assert "v must be finite, got NaN" in printed
-    assert "v must be > 0, got -10" in printed
-    assert "m0 must be > 0, got 0" in printed
+    assert "v must be finite (got NaN)" in printed
+    assert "v must be > 0 (got -10)" in printed
+    # A master that ignores start values and sends zeros is told what to do.
+    assert "v must be > 0 (got 0): give v a start value" in printed
+    assert "m0 must be > 0 (got 0): give m0 a start value" in printed
     assert "unknown value reference 123456" in printed
     assert "fixed parameter" in printed
 
