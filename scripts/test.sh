@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Every test: formatting and lints, the Rust tests, both .fmu files with fmpy, fmu-
+# Every test: formatting and lints, the Rust tests, the cross toolchains (scripts/setup_cross.sh)
+# and the win64 and aarch64-linux binaries under wine and qemu, both .fmu files with fmpy, fmu-
 # manipulation-toolbox, libcosimpy (the bogie's .ssp), C masters under valgrind and
 # AddressSanitizer, and a 60 s smoke run of the coverage-guided fuzzers (30 s per target).
 set -euo pipefail
@@ -10,6 +11,7 @@ rustfmt --check --edition 2021 src/fmi2/exports.rs
 cargo fmt --manifest-path tests/fuzz/Cargo.toml --check
 cargo clippy --workspace --all-targets --quiet -- -D warnings
 cargo test --release --workspace
+scripts/setup_cross.sh
 scripts/build_fmu.sh
 scripts/setup_venv.sh
 .venv/bin/python -m pytest -q tests/python
