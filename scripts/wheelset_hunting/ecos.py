@@ -1,0 +1,78 @@
+"""A third master: the Ecos co-simulation engine (PyPI `ecospy`), on one FMU or on the bogie
+built from the same connections as every other master (`topology`).
+
+ecospy's library needs `libtbb.so.12`; the `tbb` wheel installs it into the venv's `lib/`,
+where the dynamic loader does not look, so it is loaded here first.
+
+Ecos 0.7.2 mixes up two instances of one `.fmu` file: a value set on the second instance
+is not what it reads back (the rear wheelset's `v` reads as the front's `y0`). Run from the
+`.ssp` of `bogie_ssp`, it binds the parameter values to the wrong variables the same way.
+So the bogie is assembled through Ecos's structure API, from `topology.connections()` and
+the same bound values, with each instance given its own copy of the file
+([`separate_files`]).
+"""
+
+from __future__ import annotations
+
+import ctypes
+import shutil
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from wheelset_hunting import topology
+
+
+def load():
+    """The ecospy module, with the tbb wheel's libtbb.so.12 loaded first."""
+    library = Path(sys.prefix) / "lib" / "libtbb.so.12"
+    if not library.exists():
+        raise RuntimeError(f"{library} is missing: install the tbb wheel (requirements.txt)")
+    ctypes.CDLL(str(library), mode=ctypes.RTLD_GLOBAL)
+    import ecospy
+
+    return ecospy
+
+
+def separate_files(models: dict[str, Path], folder: Path) -> dict[str, Path]:
+    """{instance: .fmu} with a copy of the file per instance (see the module's note)."""
+    copies = {}
+    for instance, fmu in models.items():
+        copies[instance] = Path(folder) / f"{instance}-{Path(fmu).name}"
+        shutil.copyfile(fmu, copies[instance])
+    return copies
+
+
+def simulate(models: dict[str, Path], connections: list[topology.Connection],
+             values: dict[str, dict[str, float]], signals: dict[str, tuple[str, str]],
+             t_end: float, step: float) -> dict[str, np.ndarray]:
+    """Runs `models` ({instance: .fmu}) joined by `connections`, with `values` ({instance:
+    {name: value}}) set before initialization, with Ecos's fixed step `step`. Returns
+    {"time", key: ...} for each of `signals` ({key: (instance, variable)}) at every
+    communication point from 0 to t_end."""
+    ecospy = load()
+    steps = int(round(t_end / step))
+    with ecospy.EcosSimulationStructure() as structure:
+        for instance, fmu in models.items():
+            structure.add_model(instance, str(fmu))
+        for c in connections:
+            structure.make_real_connection(f"{c.source}::{c.output}", f"{c.target}::{c.input}")
+        structure.add_parameter_set("start", {f"{instance}::{name}": value
+                                              for instance, named in values.items()
+                                              for name, value in named.items()})
+        with ecospy.EcosSimulation(structure=structure, step_size=step) as simulation:
+            simulation.init(parameter_set="start")
+
+            def sample():
+                return [simulation.get_real(f"{i}::{v}") for i, v in signals.values()]
+
+            rows = [sample()]
+            for _ in range(steps):
+                simulation.step()
+                rows.append(sample())
+            simulation.terminate()
+    out = {"time": np.arange(steps + 1) * step}
+    for k, key in enumerate(signals):
+        out[key] = np.array([row[k] for row in rows])
+    return out
