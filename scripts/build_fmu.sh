@@ -2,7 +2,7 @@
 # Builds the release libraries and assembles the two FMUs of the workspace:
 #   build/WheelsetHunting.fmu  (fmus/wheelset)      the wheelset of the paper
 #   build/BogieFrame.fmu       (fmus/bogie_frame)   the bogie frame for two wheelsets
-# each with modelDescription.xml, documentation/index.html and the binaries
+# each with modelDescription.xml, model.png (its icon), documentation/index.html and the binaries
 #   binaries/linux64/<modelIdentifier>.so
 #   binaries/win64/<modelIdentifier>.dll          (MinGW, statically linked: imports system DLLs only)
 #   binaries/aarch64-linux/<modelIdentifier>.so   (the FMI 3.0 platform name, which FMI 2.0.4 adopts)
@@ -41,6 +41,7 @@ package() {
     # The description and the documentation come from the binary's own variable table.
     ./target/release/model-description "$model_identifier" > "$stage/modelDescription.xml"
     ./target/release/model-description "$model_identifier" html > "$stage/documentation/index.html"
+    ./target/release/model-description "$model_identifier" png > "$stage/model.png"
     cp "target/release/$library" "$stage/binaries/linux64/$model_identifier.so"
     strip --strip-debug "$stage/binaries/linux64/$model_identifier.so" 2>/dev/null || true
     local crate=${library#lib}
@@ -56,7 +57,7 @@ package() {
     done
     # A zip with '/' separators and modelDescription.xml at the root (Python's zipfile: no
     # dependency on the zip program).
-    (cd "$stage" && python3 -m zipfile -c "../$model_identifier.fmu" modelDescription.xml binaries documentation)
+    (cd "$stage" && python3 -m zipfile -c "../$model_identifier.fmu" modelDescription.xml model.png binaries documentation)
     echo "built build/$model_identifier.fmu"
 }
 

@@ -1,33 +1,42 @@
-//! Prints the `modelDescription.xml` of one of the FMUs of this build, or with `html` its
-//! `documentation/index.html` (both used by `scripts/build_fmu.sh`).
+//! Prints the `modelDescription.xml` of one of the FMUs of this build, with `html` its
+//! `documentation/index.html`, with `png` its `model.png` (all used by `scripts/build_fmu.sh`).
 //!
 //! ```text
-//! model-description [WheelsetHunting|BogieFrame] [html]
+//! model-description [WheelsetHunting|BogieFrame] [html|png]
 //! ```
 
-use wheelset_hunting::fmi2::model::FmuModel;
-use wheelset_hunting::fmi2::{documentation, frame, model_description, wheelset};
+use std::io::Write;
 
-fn print<M: FmuModel>(html: bool) {
-    if html {
-        print!("{}", documentation::documentation_html::<M>());
-    } else {
-        print!("{}", model_description::model_description::<M>());
-    }
+use wheelset_hunting::fmi2::model::FmuModel;
+use wheelset_hunting::fmi2::{documentation, frame, icon, model_description, wheelset};
+
+fn print<M: FmuModel>(what: Option<&str>) {
+    let bytes = match what {
+        Some("html") => documentation::documentation_html::<M>().into_bytes(),
+        Some("png") => icon::png(M::INFO.icon),
+        _ => model_description::model_description::<M>().into_bytes(),
+    };
+    std::io::stdout()
+        .write_all(&bytes)
+        .expect("stdout is writable");
 }
 
 fn main() {
     let mut args: Vec<String> = std::env::args().skip(1).collect();
-    let html = args.last().is_some_and(|a| a == "html");
-    if html {
-        args.pop();
-    }
+    let what = match args.last().map(String::as_str) {
+        Some(kind @ ("html" | "png")) => {
+            let kind = kind.to_string();
+            args.pop();
+            Some(kind)
+        }
+        _ => None,
+    };
     match args.first().map(String::as_str) {
-        None | Some("WheelsetHunting") => print::<wheelset::Values>(html),
-        Some("BogieFrame") => print::<frame::Values>(html),
+        None | Some("WheelsetHunting") => print::<wheelset::Values>(what.as_deref()),
+        Some("BogieFrame") => print::<frame::Values>(what.as_deref()),
         Some(other) => {
             eprintln!(
-                "usage: model-description [WheelsetHunting|BogieFrame] [html]  (unknown model {other:?})"
+                "usage: model-description [WheelsetHunting|BogieFrame] [html|png]  (unknown model {other:?})"
             );
             std::process::exit(2);
         }

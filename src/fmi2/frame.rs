@@ -74,6 +74,7 @@ impl FmuModel for Values {
         default_stop_time: 20.0,
         default_step_size: 1e-3,
         documentation: super::documentation::FRAME,
+        icon: super::icon::FRAME_ICON,
     };
     /// The secondary dampers are linear: nothing to switch.
     const EVENT_INDICATORS: usize = 0;

@@ -7,6 +7,7 @@ pub mod documentation;
 pub mod fmu_state;
 pub mod frame;
 pub mod guard;
+pub mod icon;
 pub mod instance;
 pub mod logging;
 pub mod model;

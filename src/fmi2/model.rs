@@ -24,6 +24,8 @@ pub struct ModelInfo {
     pub default_step_size: f64,
     /// Body of `documentation/index.html` before the variable table (HTML).
     pub documentation: &'static str,
+    /// The drawing of `model.png`.
+    pub icon: &'static [super::icon::Shape],
 }
 
 /// The values of one model (parameters, inputs, continuous states), with its variable table

@@ -88,6 +88,7 @@ impl FmuModel for Values {
         default_stop_time: 20.0,
         default_step_size: 1e-3,
         documentation: super::documentation::WHEELSET,
+        icon: super::icon::WHEELSET,
     };
     /// One per switching function of the damper law (zero stroke and zero stroke rate of
     /// each damper), so that a Model Exchange solver restarts at each kink.
