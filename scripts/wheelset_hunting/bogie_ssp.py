@@ -301,16 +301,19 @@ def run_libcosim(ssp_path, t_end=2.0, step=1e-3, signals=SIGNALS, log_level="WAR
     assert execution.status().current_time == steps * h
     out = {}
     for key, (slave, vr) in wanted.items():
-        # libcosimpy trims the sample arrays by counting zero step numbers, which also drops
-        # the sample of step 0: read step 0 (with step 1 as a sacrificial neighbour) apart.
-        t0, n0, x0 = observer.time_series_real_samples(slave, vr, from_step=0, sample_count=2)
-        t1, n1, x1 = observer.time_series_real_samples(slave, vr, from_step=1,
-                                                       sample_count=steps)
-        numbers = np.array(n0[:1] + n1)
-        assert np.array_equal(numbers, np.arange(steps + 1)), "libcosim missed samples"
-        out.setdefault("time", np.array(t0[:1] + t1, dtype=float) / NANOSECONDS)
-        out[key] = np.array(x0[:1] + x1)
+        out["time"], out[key] = libcosim_samples(observer, slave, vr, steps)
     return out
+
+
+def libcosim_samples(observer, slave, vr, steps):
+    """(time [s], values) of a time-series observer's samples of `vr` at steps 0 .. steps."""
+    # libcosimpy trims the sample arrays by counting zero step numbers, which also drops
+    # the sample of step 0: read step 0 (with step 1 as a sacrificial neighbour) apart.
+    t0, n0, x0 = observer.time_series_real_samples(slave, vr, from_step=0, sample_count=2)
+    t1, n1, x1 = observer.time_series_real_samples(slave, vr, from_step=1, sample_count=steps)
+    numbers = np.array(n0[:1] + n1)
+    assert np.array_equal(numbers, np.arange(steps + 1)), "libcosim missed samples"
+    return np.array(t0[:1] + t1, dtype=float) / NANOSECONDS, np.array(x0[:1] + x1)
 
 
 def _bound_parameter_set(ssp_path):

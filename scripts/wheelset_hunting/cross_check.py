@@ -1,0 +1,188 @@
+"""The FMI cross-check layout ("compatibility information", github.com/modelica/fmi-cross-check)
+for both FMUs: the test FMUs with reference results and inputs under
+`fmus/2.0/<cs|me>/<platform>/wheelset_hunting/<version>/<Model>/`, and the results of three
+importers (fmpy, libcosim, Ecos) under `results/2.0/<cs|me>/linux64/<importer>/<version>/
+wheelset_hunting/<version>/<Model>/`, each marked `passed` only where it meets the
+cross-check's rule (fmpy.cross_check.validate_result).
+
+The reference is fmpy's Co-Simulation run at 1 ms steps (the FMU's own integrator at
+tolerance 1e-8), sampled every 10 ms; the importers run at 10 ms communication steps with the
+same inputs (the track alignment under the wheelset, a lateral force on the frame).
+`python -m fmpy.cross_check.validate_vendor_repo DIR` checks the folder. Its platforms are
+FMI 2.0's: linux64 and win64 (the aarch64-linux binary is in the same .fmu).
+"""
+
+from __future__ import annotations
+
+import shutil
+from dataclasses import dataclass
+from importlib.metadata import version
+from pathlib import Path
+
+import numpy as np
+from fmpy import read_model_description, simulate_fmu
+from fmpy.cross_check import validate_result
+
+from wheelset_hunting import ecos, track
+from wheelset_hunting.fmu import start_values
+from wheelset_hunting.paths import FRAME_FMU, WHEELSET_FMU
+
+TOOL = "wheelset_hunting"
+START, STOP, STEP, REFERENCE_STEP = 0.0, 10.0, 0.01, 0.001
+TOLERANCE = 1e-8
+NANOSECONDS = 1_000_000_000
+
+
+@dataclass(frozen=True)
+class TestModel:
+    """A test FMU of the cross-check: its file, the inputs it is driven with, and the
+    outputs compared."""
+
+    fmu: Path
+    outputs: tuple[str, ...]
+
+    @property
+    def name(self) -> str:
+        return self.fmu.stem
+
+    def inputs(self) -> np.ndarray:
+        """Time and input values at every 10 ms, as fmpy's `input=` takes them."""
+        t = np.arange(START, STOP + 0.5 * STEP, STEP)
+        inputs = start_values(self.fmu, causalities=("input",))
+        # Every input, at its start value unless driven (a master may treat a missing one as
+        # zero: fmpy's Model Exchange does).
+        columns = {name: np.full_like(t, value) for name, value in inputs.items()}
+        if self.name == "WheelsetHunting":
+            _, columns["track_y"], columns["track_yd"] = track.time_signal(inputs["v"], STOP, STEP)
+        else:
+            # A lateral push of the front wheelset near the frame's lateral mode (1.7 Hz).
+            columns["front_force_y"] = 2000.0 * np.sin(2 * np.pi * 1.5 * t)
+        dtype = [("time", float)] + [(name, float) for name in columns]
+        return np.array(list(zip(t, *columns.values())), dtype=dtype)
+
+
+def models(wheelset_fmu=WHEELSET_FMU, frame_fmu=FRAME_FMU) -> list[TestModel]:
+    return [TestModel(Path(wheelset_fmu), ("y", "psi", "Y")),
+            TestModel(Path(frame_fmu), ("y", "psi", "front_y"))]
+
+
+def write_csv(path: Path, data: np.ndarray):
+    names = data.dtype.names
+    rows = np.column_stack([data[n] for n in names])
+    np.savetxt(path, rows, delimiter=",", header=",".join(names), comments="", fmt="%.12g")
+
+
+def run_fmpy(model: TestModel, interface: str, step: float) -> np.ndarray:
+    return simulate_fmu(str(model.fmu), start_time=START, stop_time=STOP, step_size=step,
+                        output_interval=STEP, relative_tolerance=TOLERANCE,
+                        fmi_type="CoSimulation" if interface == "cs" else "ModelExchange",
+                        input=model.inputs(), output=list(model.outputs))
+
+
+def held_inputs(model: TestModel) -> tuple[list[str], np.ndarray]:
+    """Input names, and their values at each communication point (held over the step)."""
+    data = model.inputs()
+    names = list(data.dtype.names[1:])
+    return names, np.column_stack([data[n] for n in names])
+
+
+def as_result(time, rows, outputs) -> np.ndarray:
+    dtype = [("time", float)] + [(name, float) for name in outputs]
+    return np.array([(t, *row) for t, row in zip(time, rows)], dtype=dtype)
+
+
+def run_libcosim(model: TestModel) -> np.ndarray:
+    """libcosim at 10 ms, the inputs set before each step by an override manipulator."""
+    from libcosimpy.CosimEnums import CosimVariableType
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimManipulator import CosimManipulator
+    from libcosimpy.CosimObserver import CosimObserver
+    from libcosimpy.CosimSlave import CosimLocalSlave
+
+    from wheelset_hunting.bogie_ssp import libcosim_samples
+
+    refs = {v.name: v.valueReference
+            for v in read_model_description(str(model.fmu)).modelVariables}
+    names, values = held_inputs(model)
+    steps = len(values) - 1
+    execution = CosimExecution.from_step_size(step_size=int(round(STEP * NANOSECONDS)))
+    slave = CosimLocalSlave(fmu_path=str(model.fmu), instance_name="model")
+    assert bool(slave.ptr()), "libcosim could not load the FMU"
+    index = execution.add_local_slave(local_slave=slave)
+    observer = CosimObserver.create_time_series(buffer_size=steps + 2)
+    execution.add_observer(observer=observer)
+    for name in model.outputs:
+        assert observer.start_time_series(index, refs[name], CosimVariableType.REAL)
+    manipulator = CosimManipulator.create_override()
+    execution.add_manipulator(manipulator=manipulator)
+    for k in range(steps):
+        manipulator.slave_real_values(index, [refs[n] for n in names], list(values[k]))
+        assert execution.step(step_count=1), "libcosim failed to step"
+    columns = [libcosim_samples(observer, index, refs[name], steps) for name in model.outputs]
+    return as_result(columns[0][0], np.column_stack([c[1] for c in columns]), model.outputs)
+
+
+def run_ecos(model: TestModel) -> np.ndarray:
+    names, values = held_inputs(model)
+    ecospy = ecos.load()
+    rows = []
+    with ecospy.EcosSimulationStructure() as structure:
+        structure.add_model("model", str(model.fmu))
+        with ecospy.EcosSimulation(structure=structure, step_size=STEP) as simulation:
+            simulation.init()
+            for k in range(len(values)):
+                for name, value in zip(names, values[k]):
+                    simulation.set_real(f"model::{name}", float(value))
+                rows.append([simulation.get_real(f"model::{o}") for o in model.outputs])
+                if k < len(values) - 1:
+                    simulation.step()
+            simulation.terminate()
+    return as_result(np.arange(len(values)) * STEP, rows, model.outputs)
+
+
+IMPORTERS = {
+    "fmpy": (("cs", "me"), lambda model, interface: run_fmpy(model, interface, STEP)),
+    "libcosim": (("cs",), lambda model, interface: run_libcosim(model)),
+    "Ecos": (("cs",), lambda model, interface: run_ecos(model)),
+}
+IMPORTER_VERSIONS = {"fmpy": "fmpy", "libcosim": "libcosimpy", "Ecos": "ecospy"}
+
+
+def write(out: Path, test_models: list[TestModel]) -> dict[tuple, bool]:
+    """Writes the folder; returns {(interface, importer, model): passed}."""
+    out = Path(out)
+    shutil.rmtree(out, ignore_errors=True)
+    tool_version = read_model_description(str(test_models[0].fmu)).version
+    verdicts = {}
+    for model in test_models:
+        reference = run_fmpy(model, "cs", REFERENCE_STEP)
+        for interface in ("cs", "me"):
+            for platform in ("linux64", "win64"):
+                folder = out / "fmus" / "2.0" / interface / platform / TOOL / tool_version / model.name
+                folder.mkdir(parents=True)
+                shutil.copyfile(model.fmu, folder / f"{model.name}.fmu")
+                write_csv(folder / f"{model.name}_ref.csv", reference)
+                write_csv(folder / f"{model.name}_in.csv", model.inputs())
+                (folder / f"{model.name}_ref.opt").write_text(
+                    f"StartTime,{START}\nStopTime,{STOP}\nStepSize,{STEP}\nRelTol,{TOLERANCE}\n")
+                (folder / "ReadMe.md").write_text(
+                    f"# {model.name}\n\nExported by {TOOL} {tool_version}. The reference is "
+                    f"the FMU's Co-Simulation run in fmpy at {REFERENCE_STEP} s steps, sampled "
+                    f"every {STEP} s, with the inputs of `{model.name}_in.csv`.\n")
+        for importer, (interfaces, run) in IMPORTERS.items():
+            for interface in interfaces:
+                folder = (out / "results" / "2.0" / interface / "linux64" / importer
+                          / version(IMPORTER_VERSIONS[importer]) / TOOL / tool_version
+                          / model.name)
+                folder.mkdir(parents=True)
+                try:
+                    result = run(model, interface)
+                except Exception as error:  # the importer's failure is the result
+                    problem = f"{importer} failed: {error}"
+                else:
+                    write_csv(folder / f"{model.name}_out.csv", result)
+                    problem = validate_result(result, reference, START, STOP)
+                passed = problem is None
+                (folder / ("passed" if passed else "failed")).write_text(problem or "")
+                verdicts[(interface, importer, model.name)] = passed
+    return verdicts
