@@ -123,21 +123,13 @@ def run_libcosim(model: TestModel) -> np.ndarray:
 
 
 def run_ecos(model: TestModel) -> np.ndarray:
+    """Ecos at 10 ms, the inputs set at each communication point."""
     names, values = held_inputs(model)
-    ecospy = ecos.load()
-    rows = []
-    with ecospy.EcosSimulationStructure() as structure:
-        structure.add_model("model", str(model.fmu))
-        with ecospy.EcosSimulation(structure=structure, step_size=STEP) as simulation:
-            simulation.init()
-            for k in range(len(values)):
-                for name, value in zip(names, values[k]):
-                    simulation.set_real(f"model::{name}", float(value))
-                rows.append([simulation.get_real(f"model::{o}") for o in model.outputs])
-                if k < len(values) - 1:
-                    simulation.step()
-            simulation.terminate()
-    return as_result(np.arange(len(values)) * STEP, rows, model.outputs)
+    signals = {name: ("model", name) for name in model.outputs}
+    run = ecos.simulate({"model": model.fmu}, [], {}, signals, STOP - START, STEP,
+                        inputs=lambda k: {f"model::{n}": v for n, v in zip(names, values[k])})
+    return as_result(run["time"], np.column_stack([run[o] for o in model.outputs]),
+                     model.outputs)
 
 
 IMPORTERS = {

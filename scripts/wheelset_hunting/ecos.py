@@ -18,6 +18,7 @@ import ctypes
 import shutil
 import sys
 from pathlib import Path
+from typing import Callable
 
 import numpy as np
 
@@ -46,11 +47,13 @@ def separate_files(models: dict[str, Path], folder: Path) -> dict[str, Path]:
 
 def simulate(models: dict[str, Path], connections: list[topology.Connection],
              values: dict[str, dict[str, float]], signals: dict[str, tuple[str, str]],
-             t_end: float, step: float) -> dict[str, np.ndarray]:
+             t_end: float, step: float,
+             inputs: Callable[[int], dict[str, float]] | None = None) -> dict[str, np.ndarray]:
     """Runs `models` ({instance: .fmu}) joined by `connections`, with `values` ({instance:
-    {name: value}}) set before initialization, with Ecos's fixed step `step`. Returns
-    {"time", key: ...} for each of `signals` ({key: (instance, variable)}) at every
-    communication point from 0 to t_end."""
+    {name: value}}) set before initialization, with Ecos's fixed step `step`. `inputs(k)`,
+    if given, is {"instance::name": value} set at communication point k, held over the step
+    after it. Returns {"time", key: ...} for each of `signals` ({key: (instance, variable)})
+    at every communication point from 0 to t_end."""
     ecospy = load()
     steps = int(round(t_end / step))
     with ecospy.EcosSimulationStructure() as structure:
@@ -64,13 +67,15 @@ def simulate(models: dict[str, Path], connections: list[topology.Connection],
         with ecospy.EcosSimulation(structure=structure, step_size=step) as simulation:
             simulation.init(parameter_set="start")
 
-            def sample():
+            def sample(k):
+                for name, value in (inputs(k) if inputs else {}).items():
+                    simulation.set_real(name, float(value))
                 return [simulation.get_real(f"{i}::{v}") for i, v in signals.values()]
 
-            rows = [sample()]
-            for _ in range(steps):
+            rows = [sample(0)]
+            for k in range(1, steps + 1):
                 simulation.step()
-                rows.append(sample())
+                rows.append(sample(k))
             simulation.terminate()
     out = {"time": np.arange(steps + 1) * step}
     for k, key in enumerate(signals):
