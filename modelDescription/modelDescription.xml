@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="WheelsetHunting" guid="{d573a0e0-5442-cfc6-f32e-a78fd0a962ab}" description="Railway wheelset with elastic joints and linear or nonlinear (displacement-dependent) anti-hunting dampers, linear creep forces" version="0.1.0" generationTool="wheelset_hunting 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="4">
+<fmiModelDescription fmiVersion="2.0" modelName="WheelsetHunting" guid="{ce2546c9-3e59-5209-aa22-b808871455c0}" description="Railway wheelset with elastic joints and linear or nonlinear (displacement-dependent) anti-hunting dampers, linear creep forces" version="0.1.0" generationTool="wheelset_hunting 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="4">
   <ModelExchange modelIdentifier="WheelsetHunting" completedIntegratorStepNotNeeded="true" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="WheelsetHunting" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -62,10 +62,10 @@
     </Unit>
   </UnitDefinitions>
   <LogCategories>
-    <Category name="logStatusError" description="Why a call returned fmi2Error or fmi2Discard"/>
-    <Category name="logStatusWarning" description="Why a call returned fmi2Warning"/>
+    <Category name="logStatusError" description="Why a call returned Error or Discard"/>
+    <Category name="logStatusWarning" description="Why a call returned Warning"/>
     <Category name="logCalls" description="Every FMI function call, with its arguments"/>
-    <Category name="logIntegrator" description="Steps, rejections and switching points of each fmi2DoStep"/>
+    <Category name="logIntegrator" description="Steps, rejections and switching points of each DoStep"/>
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="20.0" tolerance="1e-8" stepSize="0.001"/>
   <ModelVariables>
@@ -276,6 +276,22 @@
     <!-- index 52 -->
     <ScalarVariable name="v_c_formula8_approx" valueReference="63" description="Critical speed of the undamped wheelset by eq. (8), approximate form omega_c*sqrt(e*r/lambda)" causality="calculatedParameter" variability="fixed">
       <Real unit="m/s" displayUnit="km/h"/>
+    </ScalarVariable>
+    <!-- index 53 -->
+    <ScalarVariable name="switching.damper_y_stroke" valueReference="70" description="Event indicator: the stroke y - frame_y of the lateral dampers, where eq. (4) switches (1 if their nonlinear term a is 0)" causality="local" variability="continuous">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 54 -->
+    <ScalarVariable name="switching.damper_y_rate" valueReference="71" description="Event indicator: the stroke rate of the lateral dampers (1 if a is 0)" causality="local" variability="continuous">
+      <Real unit="m/s" displayUnit="mm/s"/>
+    </ScalarVariable>
+    <!-- index 55 -->
+    <ScalarVariable name="switching.damper_x_stroke" valueReference="72" description="Event indicator: the stroke b*(psi - frame_psi) of the longitudinal dampers, where eq. (4) switches (1 if their nonlinear term a is 0)" causality="local" variability="continuous">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 56 -->
+    <ScalarVariable name="switching.damper_x_rate" valueReference="73" description="Event indicator: the stroke rate of the longitudinal dampers (1 if a is 0)" causality="local" variability="continuous">
+      <Real unit="m/s" displayUnit="mm/s"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

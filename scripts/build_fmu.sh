@@ -1,11 +1,14 @@
 #!/usr/bin/env bash
-# Builds the release libraries and assembles the two FMUs of the workspace:
-#   build/WheelsetHunting.fmu  (fmus/wheelset)      the wheelset of the paper
+# Builds the release libraries and assembles the two FMUs of the workspace, in two editions:
+#   build/WheelsetHunting.fmu  (fmus/wheelset)      the wheelset of the paper       FMI 2.0
 #   build/BogieFrame.fmu       (fmus/bogie_frame)   the bogie frame for two wheelsets
-# each with modelDescription.xml, model.png (its icon), documentation/index.html and the binaries
+#   build/fmi3/WheelsetHunting.fmu, build/fmi3/BogieFrame.fmu                       FMI 3.0
+# FMI 2.0: modelDescription.xml, model.png (its icon), documentation/index.html and the binaries
 #   binaries/linux64/<modelIdentifier>.so
 #   binaries/win64/<modelIdentifier>.dll          (MinGW, statically linked: imports system DLLs only)
 #   binaries/aarch64-linux/<modelIdentifier>.so   (the FMI 3.0 platform name, which FMI 2.0.4 adopts)
+# FMI 3.0: the same binaries under x86_64-linux, x86_64-windows and aarch64-linux, the FMI 3.0
+# modelDescription.xml, and terminalsAndIcons/ (terminalsAndIcons.xml, icon.png).
 # The two cross builds need scripts/setup_cross.sh (scripts/test.sh runs it); without their
 # linkers the .fmu files carry linux64 alone, and the script says so.
 set -euo pipefail
@@ -33,33 +36,69 @@ for platform in "${PLATFORMS[@]}"; do
     fi
 done
 
+# The platform folder of each binary in each edition: FMI 2.0 names x86-64 linux64 and win64,
+# FMI 3.0 names every platform by its tuple.
+folder_in() {
+    local edition=$1 folder=$2
+    if [ "$edition" = 3 ]; then
+        case $folder in
+            linux64) echo x86_64-linux ;;
+            win64) echo x86_64-windows ;;
+            *) echo "$folder" ;;
+        esac
+    else
+        echo "$folder"
+    fi
+}
+
+# package EDITION MODEL LIBRARY: build/MODEL.fmu (FMI 2.0) or build/fmi3/MODEL.fmu (FMI 3.0),
+# both with the same binaries (each library exports the functions of both standards).
 package() {
-    local model_identifier=$1 library=$2
-    local stage=build/fmu-$model_identifier
-    rm -rf "$stage" "build/$model_identifier.fmu"
-    mkdir -p "$stage/binaries/linux64" "$stage/documentation"
-    # The description and the documentation come from the binary's own variable table.
-    ./target/release/model-description "$model_identifier" > "$stage/modelDescription.xml"
+    local edition=$1 model_identifier=$2 library=$3
+    local stage=build/fmu$edition-$model_identifier out=build/$model_identifier.fmu
+    [ "$edition" = 3 ] && out=build/fmi3/$model_identifier.fmu
+    rm -rf "$stage" "$out"
+    mkdir -p "$stage/documentation" "$(dirname "$out")"
+    # The descriptions and the documentation come from the binary's own variable table.
+    local files=(modelDescription.xml binaries documentation)
+    if [ "$edition" = 3 ]; then
+        mkdir -p "$stage/terminalsAndIcons"
+        ./target/release/model-description "$model_identifier" fmi3 > "$stage/modelDescription.xml"
+        ./target/release/model-description "$model_identifier" terminals > "$stage/terminalsAndIcons/terminalsAndIcons.xml"
+        ./target/release/model-description "$model_identifier" png > "$stage/terminalsAndIcons/icon.png"
+        files+=(terminalsAndIcons)
+    else
+        ./target/release/model-description "$model_identifier" > "$stage/modelDescription.xml"
+        ./target/release/model-description "$model_identifier" png > "$stage/model.png"
+        files+=(model.png)
+    fi
     ./target/release/model-description "$model_identifier" html > "$stage/documentation/index.html"
-    ./target/release/model-description "$model_identifier" png > "$stage/model.png"
-    cp "target/release/$library" "$stage/binaries/linux64/$model_identifier.so"
-    strip --strip-debug "$stage/binaries/linux64/$model_identifier.so" 2>/dev/null || true
+    local native
+    native=$stage/binaries/$(folder_in "$edition" linux64)
+    mkdir -p "$native"
+    cp "target/release/$library" "$native/$model_identifier.so"
+    strip --strip-debug "$native/$model_identifier.so" 2>/dev/null || true
     local crate=${library#lib}
     crate=${crate%.so}
     for platform in "${cross[@]}"; do
         read -r folder target pattern strip <<<"$platform"
-        local file
+        local file dir
         # shellcheck disable=SC2059
         file=$(printf "$pattern" "$crate")
-        mkdir -p "$stage/binaries/$folder"
-        cp "target/$target/release/$file" "$stage/binaries/$folder/$model_identifier.${file##*.}"
-        "$strip" --strip-debug "$stage/binaries/$folder/$model_identifier.${file##*.}"
+        dir=$stage/binaries/$(folder_in "$edition" "$folder")
+        mkdir -p "$dir"
+        cp "target/$target/release/$file" "$dir/$model_identifier.${file##*.}"
+        "$strip" --strip-debug "$dir/$model_identifier.${file##*.}"
     done
     # A zip with '/' separators and modelDescription.xml at the root (Python's zipfile: no
     # dependency on the zip program).
-    (cd "$stage" && python3 -m zipfile -c "../$model_identifier.fmu" modelDescription.xml model.png binaries documentation)
-    echo "built build/$model_identifier.fmu"
+    local archive
+    archive=$(realpath -m "$out")
+    (cd "$stage" && python3 -m zipfile -c "$archive" "${files[@]}")
+    echo "built $out"
 }
 
-package WheelsetHunting libwheelset_hunting_fmu.so
-package BogieFrame libbogie_frame_fmu.so
+for edition in 2 3; do
+    package "$edition" WheelsetHunting libwheelset_hunting_fmu.so
+    package "$edition" BogieFrame libbogie_frame_fmu.so
+done

@@ -7,7 +7,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 cargo fmt --all --check
 # The entry points are include!d by the FMU crates, so cargo fmt does not reach them.
-rustfmt --check --edition 2021 src/fmi2/exports.rs
+rustfmt --check --edition 2021 src/fmi2/exports.rs src/fmi3/exports.rs
 cargo fmt --manifest-path tests/fuzz/Cargo.toml --check
 cargo clippy --workspace --all-targets --quiet -- -D warnings
 cargo test --release --workspace

@@ -10,5 +10,6 @@
 //!   the `extern "C"` entry points.
 
 pub mod fmi2;
+pub mod fmi3;
 pub mod integrator;
 pub mod model;

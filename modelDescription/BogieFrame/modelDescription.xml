@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="BogieFrame" guid="{ee500420-8e01-3919-4502-e400eec22cff}" description="Bogie frame, lateral and yaw, on a secondary suspension to a fixed carbody, loaded by the suspension reactions of two wheelsets" version="0.1.0" generationTool="wheelset_hunting 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="BogieFrame" guid="{dcdc58f4-2417-aade-4adf-51cdce85e6c7}" description="Bogie frame, lateral and yaw, on a secondary suspension to a fixed carbody, loaded by the suspension reactions of two wheelsets" version="0.1.0" generationTool="wheelset_hunting 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="BogieFrame" completedIntegratorStepNotNeeded="true" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="BogieFrame" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -62,10 +62,10 @@
     </Unit>
   </UnitDefinitions>
   <LogCategories>
-    <Category name="logStatusError" description="Why a call returned fmi2Error or fmi2Discard"/>
-    <Category name="logStatusWarning" description="Why a call returned fmi2Warning"/>
+    <Category name="logStatusError" description="Why a call returned Error or Discard"/>
+    <Category name="logStatusWarning" description="Why a call returned Warning"/>
     <Category name="logCalls" description="Every FMI function call, with its arguments"/>
-    <Category name="logIntegrator" description="Steps, rejections and switching points of each fmi2DoStep"/>
+    <Category name="logIntegrator" description="Steps, rejections and switching points of each DoStep"/>
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="20.0" tolerance="1e-8" stepSize="0.001"/>
   <ModelVariables>

@@ -1,19 +1,24 @@
 //! Prints the `modelDescription.xml` of one of the FMUs of this build, with `html` its
-//! `documentation/index.html`, with `png` its `model.png` (all used by `scripts/build_fmu.sh`).
+//! `documentation/index.html`, with `png` its `model.png`, with `fmi3` its FMI 3.0
+//! `modelDescription.xml`, with `terminals` its FMI 3.0 `terminalsAndIcons.xml` (all used by
+//! `scripts/build_fmu.sh`).
 //!
 //! ```text
-//! model-description [WheelsetHunting|BogieFrame] [html|png]
+//! model-description [WheelsetHunting|BogieFrame] [html|png|fmi3|terminals]
 //! ```
 
 use std::io::Write;
 
 use wheelset_hunting::fmi2::model::FmuModel;
 use wheelset_hunting::fmi2::{documentation, frame, icon, model_description, wheelset};
+use wheelset_hunting::fmi3;
 
 fn print<M: FmuModel>(what: Option<&str>) {
     let bytes = match what {
         Some("html") => documentation::documentation_html::<M>().into_bytes(),
         Some("png") => icon::png(M::INFO.icon),
+        Some("fmi3") => fmi3::model_description::model_description::<M>().into_bytes(),
+        Some("terminals") => fmi3::model_description::terminals_and_icons::<M>().into_bytes(),
         _ => model_description::model_description::<M>().into_bytes(),
     };
     std::io::stdout()
@@ -24,7 +29,7 @@ fn print<M: FmuModel>(what: Option<&str>) {
 fn main() {
     let mut args: Vec<String> = std::env::args().skip(1).collect();
     let what = match args.last().map(String::as_str) {
-        Some(kind @ ("html" | "png")) => {
+        Some(kind @ ("html" | "png" | "fmi3" | "terminals")) => {
             let kind = kind.to_string();
             args.pop();
             Some(kind)
@@ -36,7 +41,7 @@ fn main() {
         Some("BogieFrame") => print::<frame::Values>(what.as_deref()),
         Some(other) => {
             eprintln!(
-                "usage: model-description [WheelsetHunting|BogieFrame] [html|png]  (unknown model {other:?})"
+                "usage: model-description [WheelsetHunting|BogieFrame] [html|png|fmi3|terminals]  (unknown model {other:?})"
             );
             std::process::exit(2);
         }

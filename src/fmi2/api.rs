@@ -7,8 +7,8 @@ use std::ffi::{c_char, CStr};
 
 use super::fmu_state::{deserialize, serialize};
 use super::guard::{self, c_array, c_array_mut, entry_point, guard, write_out};
-use super::instance::{Allowed, Failure, Instance, Kind, State, States};
-use super::logging::{Category, Logger};
+use super::instance::{Allowed, Failure, Instance, Kind, Outcome, State, States, Version};
+use super::logging::{Callback, Category, Logger};
 use super::model::FmuModel;
 use super::model_description::guid;
 use super::types::*;
@@ -24,18 +24,12 @@ use State::{
 const ANY: Allowed = Allowed::EVERY_STATE;
 const ONLY_INSTANTIATED: Allowed = Allowed::both(States::of(&[I]));
 const ONLY_INITIALIZATION: Allowed = Allowed::both(States::of(&[Init]));
-const TERMINABLE: Allowed = Allowed {
-    co_simulation: States::of(&[C, F]),
-    model_exchange: States::of(&[Ev, Cont]),
-};
-const READABLE: Allowed = Allowed {
-    co_simulation: States::of(&[Init, C, F, T, E]),
-    model_exchange: States::of(&[Init, Ev, Cont, T, E]),
-};
-const WRITABLE: Allowed = Allowed {
-    co_simulation: States::of(&[I, Init, C]),
-    model_exchange: States::of(&[I, Init, Ev, Cont]),
-};
+const TERMINABLE: Allowed = Allowed::new(States::of(&[C, F]), States::of(&[Ev, Cont]));
+const READABLE: Allowed = Allowed::new(
+    States::of(&[Init, C, F, T, E]),
+    States::of(&[Init, Ev, Cont, T, E]),
+);
+const WRITABLE: Allowed = Allowed::new(States::of(&[I, Init, C]), States::of(&[I, Init, Ev, Cont]));
 // Co-Simulation only.
 const STEPPING: Allowed = Allowed::co_simulation(States::of(&[C]));
 const INPUT_DERIVATIVES: Allowed = Allowed::co_simulation(States::of(&[I, Init, C]));
@@ -49,7 +43,7 @@ const EVENT_OR_CONTINUOUS: Allowed = Allowed::model_exchange(States::of(&[Ev, Co
 const NOMINALS: Allowed = Allowed::model_exchange(States::of(&[I, Ev, Cont, T, E]));
 const ME_READABLE: Allowed = Allowed::model_exchange(States::of(&[Init, Ev, Cont, T, E]));
 
-fn to_bool(b: fmi2Boolean) -> bool {
+pub(crate) fn to_bool(b: fmi2Boolean) -> bool {
     b != fmi2False
 }
 
@@ -57,7 +51,7 @@ fn to_bool(b: fmi2Boolean) -> bool {
 ///
 /// # Safety
 /// If non-null, `s` must point to a NUL-terminated string.
-unsafe fn c_str<'a>(s: fmi2String, what: &str) -> Result<&'a str, Failure> {
+pub(crate) unsafe fn c_str<'a>(s: fmi2String, what: &str) -> Result<&'a str, Failure> {
     if s.is_null() {
         return Err(Failure::rejected(format!("{what} is NULL")));
     }
@@ -66,7 +60,7 @@ unsafe fn c_str<'a>(s: fmi2String, what: &str) -> Result<&'a str, Failure> {
         .map_err(|_| Failure::rejected(format!("{what} is not valid UTF-8")))
 }
 
-fn unsupported(what: &str) -> Result<fmi2Status, Failure> {
+pub(crate) fn unsupported(what: &str) -> Result<fmi2Status, Failure> {
     Err(Failure::rejected(format!(
         "{what} is not supported by this FMU (see the capability flags in modelDescription.xml)"
     )))
@@ -92,54 +86,84 @@ pub unsafe extern "C" fn fmi2Instantiate<M: FmuModel>(
     loggingOn: fmi2Boolean,
 ) -> fmi2Component {
     let _ = (fmuResourceLocation, visible);
-    guard::no_panic(|| {
-        if functions.is_null() || !functions.is_aligned() {
-            return std::ptr::null_mut();
-        }
-        let callbacks = *functions;
-        let name = if instanceName.is_null() {
-            String::new()
-        } else {
-            CStr::from_ptr(instanceName).to_string_lossy().into_owned()
-        };
-        let logger = Logger::new(
-            callbacks.logger,
+    if functions.is_null() || !functions.is_aligned() {
+        return std::ptr::null_mut();
+    }
+    let callbacks = *functions;
+    let kind = match fmuType {
+        fmi2ModelExchange => Ok(Kind::ModelExchange),
+        fmi2CoSimulation => Ok(Kind::CoSimulation),
+        other => Err(format!(
+            "fmuType {other} is neither fmi2ModelExchange (0) nor fmi2CoSimulation (1)"
+        )),
+    };
+    instantiate::<M>(
+        (entry_point!(), Version::Fmi2),
+        instanceName,
+        ("fmuGUID", fmuGUID),
+        Logger::new(
+            Callback::Fmi2(callbacks.logger),
             callbacks.componentEnvironment,
-            &name,
+            &instance_name(instanceName),
             to_bool(loggingOn),
-        );
+        ),
+        kind,
+    )
+}
+
+/// The instance name as given, or empty if it is NULL.
+///
+/// # Safety
+/// If non-null, `name` points to a NUL-terminated string.
+pub(crate) unsafe fn instance_name(name: fmi2String) -> String {
+    if name.is_null() {
+        String::new()
+    } else {
+        CStr::from_ptr(name).to_string_lossy().into_owned()
+    }
+}
+
+/// The body of the instantiation functions of both standards: checks the name and the
+/// GUID or instantiation token (`token`: its argument's name and value) and registers a new
+/// instance of `kind`, or logs why not through `logger` and returns NULL.
+///
+/// # Safety
+/// The strings are NULL or NUL-terminated.
+pub(crate) unsafe fn instantiate<M: FmuModel>(
+    (function, version): (&'static str, Version),
+    instanceName: fmi2String,
+    (token_name, token): (&str, fmi2String),
+    logger: Logger,
+    kind: Result<Kind, String>,
+) -> fmi2Component {
+    guard::no_panic(|| {
         let fail = |message: String| {
             logger.log(
                 fmi2Status::fmi2Error,
                 Category::StatusError,
-                &format!("{}: {message}", entry_point!()),
+                &format!("{function}: {message}"),
             );
             std::ptr::null_mut()
         };
-        if instanceName.is_null() || name.is_empty() {
+        if instanceName.is_null() || logger.instance_name().is_empty() {
             return fail("instanceName must be a non-empty string".into());
         }
-        let kind = match fmuType {
-            fmi2ModelExchange => Kind::ModelExchange,
-            fmi2CoSimulation => Kind::CoSimulation,
-            other => {
-                return fail(format!(
-                    "fmuType {other} is neither fmi2ModelExchange (0) nor fmi2CoSimulation (1)"
-                ))
-            }
+        let kind = match kind {
+            Ok(kind) => kind,
+            Err(why) => return fail(why),
         };
-        match c_str(fmuGUID, "fmuGUID") {
+        match c_str(token, token_name) {
             Ok(g) if g == guid::<M>() => {}
             Ok(g) => {
                 return fail(format!(
-                    "fmuGUID {g} does not match this binary's {}: the modelDescription.xml \
+                    "{token_name} {g} does not match this binary's {}: the modelDescription.xml \
                      belongs to another build",
                     guid::<M>()
                 ))
             }
             Err(f) => return fail(f.message),
         }
-        guard::register(Instance::<M>::new(logger, kind))
+        guard::register(Instance::<M>::new(logger, kind, version))
     })
     .unwrap_or(std::ptr::null_mut())
 }
@@ -150,7 +174,7 @@ pub unsafe extern "C" fn fmi2Instantiate<M: FmuModel>(
 /// # Safety
 /// None beyond the standard's: the pointer is looked up, not trusted.
 pub unsafe extern "C" fn fmi2FreeInstance<M: FmuModel>(c: fmi2Component) {
-    guard::free::<M>(c)
+    guard::free::<M>(c, Version::Fmi2)
 }
 
 /// # Safety
@@ -161,12 +185,34 @@ pub unsafe extern "C" fn fmi2SetDebugLogging<M: FmuModel>(
     nCategories: usize,
     categories: *const fmi2String,
 ) -> fmi2Status {
-    guard::<M>(c, entry_point!(), ANY, |inst| {
-        let names = c_array(categories, nCategories, "categories")?
+    set_debug_logging::<M>(
+        c,
+        entry_point!(),
+        ANY,
+        to_bool(loggingOn),
+        nCategories,
+        categories,
+    )
+}
+
+/// The body of `fmi2SetDebugLogging` and `fmi3SetDebugLogging`.
+///
+/// # Safety
+/// `categories` holds `n` strings.
+pub(crate) unsafe fn set_debug_logging<M: FmuModel>(
+    c: fmi2Component,
+    function: &'static str,
+    allowed: Allowed,
+    on: bool,
+    n: usize,
+    categories: *const fmi2String,
+) -> fmi2Status {
+    guard::<M>(c, function, allowed, |inst| {
+        let names = c_array(categories, n, "categories")?
             .iter()
             .map(|&s| c_str(s, "a category").map(str::to_owned))
             .collect::<Result<Vec<_>, _>>()?;
-        inst.set_debug_logging(to_bool(loggingOn), &names)
+        inst.set_debug_logging(on, &names)
     })
 }
 
@@ -248,7 +294,10 @@ pub unsafe extern "C" fn fmi2SetReal<M: FmuModel>(
 }
 
 /// The model has only Real variables: any value reference of another type is unknown.
-fn no_variables_of_type(kind: &str, refs: &[fmi2ValueReference]) -> Result<fmi2Status, Failure> {
+pub(crate) fn no_variables_of_type(
+    kind: &str,
+    refs: &[fmi2ValueReference],
+) -> Result<fmi2Status, Failure> {
     match refs.first() {
         None => Ok(fmi2Status::fmi2OK),
         Some(vr) => Err(Failure::rejected(format!(
@@ -258,30 +307,36 @@ fn no_variables_of_type(kind: &str, refs: &[fmi2ValueReference]) -> Result<fmi2S
 }
 
 /// Body of the getters of the types this FMU has no variables of.
-unsafe fn get_none<M: FmuModel, T>(
+///
+/// # Safety
+/// `vr` and `value` hold `nvr` elements.
+pub(crate) unsafe fn get_none<M: FmuModel, T>(
     c: fmi2Component,
-    function: &'static str,
+    (function, allowed): (&'static str, Allowed),
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *mut T,
     kind: &str,
 ) -> fmi2Status {
-    guard::<M>(c, function, READABLE, |_| {
+    guard::<M>(c, function, allowed, |_| {
         c_array_mut(value, nvr, "value")?;
         no_variables_of_type(kind, c_array(vr, nvr, "vr")?)
     })
 }
 
 /// Body of the setters of the types this FMU has no variables of.
-unsafe fn set_none<M: FmuModel, T>(
+///
+/// # Safety
+/// `vr` and `value` hold `nvr` elements.
+pub(crate) unsafe fn set_none<M: FmuModel, T>(
     c: fmi2Component,
-    function: &'static str,
+    (function, allowed): (&'static str, Allowed),
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *const T,
     kind: &str,
 ) -> fmi2Status {
-    guard::<M>(c, function, WRITABLE, |_| {
+    guard::<M>(c, function, allowed, |_| {
         c_array(value, nvr, "value")?;
         no_variables_of_type(kind, c_array(vr, nvr, "vr")?)
     })
@@ -295,7 +350,7 @@ pub unsafe extern "C" fn fmi2GetInteger<M: FmuModel>(
     nvr: usize,
     value: *mut fmi2Integer,
 ) -> fmi2Status {
-    get_none::<M, _>(c, entry_point!(), vr, nvr, value, "Integer")
+    get_none::<M, _>(c, (entry_point!(), READABLE), vr, nvr, value, "Integer")
 }
 
 /// # Safety
@@ -306,7 +361,7 @@ pub unsafe extern "C" fn fmi2GetBoolean<M: FmuModel>(
     nvr: usize,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    get_none::<M, _>(c, entry_point!(), vr, nvr, value, "Boolean")
+    get_none::<M, _>(c, (entry_point!(), READABLE), vr, nvr, value, "Boolean")
 }
 
 /// # Safety
@@ -317,7 +372,7 @@ pub unsafe extern "C" fn fmi2GetString<M: FmuModel>(
     nvr: usize,
     value: *mut fmi2String,
 ) -> fmi2Status {
-    get_none::<M, _>(c, entry_point!(), vr, nvr, value, "String")
+    get_none::<M, _>(c, (entry_point!(), READABLE), vr, nvr, value, "String")
 }
 
 /// # Safety
@@ -328,7 +383,7 @@ pub unsafe extern "C" fn fmi2SetInteger<M: FmuModel>(
     nvr: usize,
     value: *const fmi2Integer,
 ) -> fmi2Status {
-    set_none::<M, _>(c, entry_point!(), vr, nvr, value, "Integer")
+    set_none::<M, _>(c, (entry_point!(), WRITABLE), vr, nvr, value, "Integer")
 }
 
 /// # Safety
@@ -339,7 +394,7 @@ pub unsafe extern "C" fn fmi2SetBoolean<M: FmuModel>(
     nvr: usize,
     value: *const fmi2Boolean,
 ) -> fmi2Status {
-    set_none::<M, _>(c, entry_point!(), vr, nvr, value, "Boolean")
+    set_none::<M, _>(c, (entry_point!(), WRITABLE), vr, nvr, value, "Boolean")
 }
 
 /// # Safety
@@ -350,14 +405,16 @@ pub unsafe extern "C" fn fmi2SetString<M: FmuModel>(
     nvr: usize,
     value: *const fmi2String,
 ) -> fmi2Status {
-    set_none::<M, _>(c, entry_point!(), vr, nvr, value, "String")
+    set_none::<M, _>(c, (entry_point!(), WRITABLE), vr, nvr, value, "String")
 }
 
 /// The handle slot `*FMUstate` of the master, read (never the state behind it).
 ///
 /// # Safety
 /// `FMUstate` must be null or valid for reads and writes.
-unsafe fn handle_slot<'a>(FMUstate: *mut fmi2FMUstate) -> Result<&'a mut fmi2FMUstate, Failure> {
+pub(crate) unsafe fn handle_slot<'a>(
+    FMUstate: *mut fmi2FMUstate,
+) -> Result<&'a mut fmi2FMUstate, Failure> {
     if FMUstate.is_null() || !FMUstate.is_aligned() {
         return Err(Failure::rejected("FMUstate is NULL or misaligned"));
     }
@@ -373,12 +430,7 @@ pub unsafe extern "C" fn fmi2GetFMUstate<M: FmuModel>(
     c: fmi2Component,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    guard::<M>(c, entry_point!(), ANY, |inst| {
-        let slot = handle_slot(FMUstate)?;
-        let sim = inst.sim.clone();
-        inst.saved.store(slot, sim)?;
-        Ok(fmi2Status::fmi2OK)
-    })
+    get_fmu_state::<M>(c, (entry_point!(), ANY), FMUstate)
 }
 
 /// # Safety
@@ -387,12 +439,7 @@ pub unsafe extern "C" fn fmi2SetFMUstate<M: FmuModel>(
     c: fmi2Component,
     FMUstate: fmi2FMUstate,
 ) -> fmi2Status {
-    guard::<M>(c, entry_point!(), ANY, |inst| {
-        // Every live state was taken from this instance, or checked on deserialization
-        // against its interface: it can be set as it is.
-        inst.sim = inst.saved.get(FMUstate)?.clone();
-        Ok(fmi2Status::fmi2OK)
-    })
+    set_fmu_state::<M>(c, (entry_point!(), ANY), FMUstate)
 }
 
 /// # Safety
@@ -401,10 +448,7 @@ pub unsafe extern "C" fn fmi2FreeFMUstate<M: FmuModel>(
     c: fmi2Component,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    guard::<M>(c, entry_point!(), ANY, |inst| {
-        inst.saved.free(handle_slot(FMUstate)?)?;
-        Ok(fmi2Status::fmi2OK)
-    })
+    free_fmu_state::<M>(c, (entry_point!(), ANY), FMUstate)
 }
 
 /// # Safety
@@ -414,11 +458,7 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize<M: FmuModel>(
     FMUstate: fmi2FMUstate,
     size: *mut usize,
 ) -> fmi2Status {
-    guard::<M>(c, entry_point!(), ANY, |inst| {
-        let bytes = serialize(inst.saved.get(FMUstate)?);
-        write_out(size, bytes.len(), "size")?;
-        Ok(fmi2Status::fmi2OK)
-    })
+    serialized_size::<M>(c, (entry_point!(), ANY), FMUstate, size)
 }
 
 /// # Safety
@@ -429,18 +469,13 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate<M: FmuModel>(
     serializedState: *mut fmi2Byte,
     size: usize,
 ) -> fmi2Status {
-    guard::<M>(c, entry_point!(), ANY, |inst| {
-        let bytes = serialize(inst.saved.get(FMUstate)?);
-        if size < bytes.len() {
-            return Err(Failure::rejected(format!(
-                "the buffer holds {size} bytes, the state needs {} (fmi2SerializedFMUstateSize)",
-                bytes.len()
-            )));
-        }
-        let out = c_array_mut(serializedState as *mut u8, bytes.len(), "serializedState")?;
-        out.copy_from_slice(&bytes);
-        Ok(fmi2Status::fmi2OK)
-    })
+    serialize_state::<M>(
+        c,
+        (entry_point!(), ANY),
+        FMUstate,
+        serializedState as *mut u8,
+        size,
+    )
 }
 
 /// Decodes and checks the bytes, then stores the state in `*FMUstate`: a new state if it is
@@ -455,9 +490,111 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate<M: FmuModel>(
     size: usize,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    guard::<M>(c, entry_point!(), ANY, |inst| {
+    deserialize_state::<M>(
+        c,
+        (entry_point!(), ANY),
+        serializedState as *const u8,
+        size,
+        FMUstate,
+    )
+}
+
+// The bodies of the FMU-state functions of both standards, which differ only in names.
+// `call` is the entry point's name and where it may be called.
+
+/// # Safety
+/// `FMUstate` is valid for reads and writes.
+pub(crate) unsafe fn get_fmu_state<M: FmuModel>(
+    c: fmi2Component,
+    (function, allowed): (&'static str, Allowed),
+    FMUstate: *mut fmi2FMUstate,
+) -> fmi2Status {
+    guard::<M>(c, function, allowed, |inst| {
         let slot = handle_slot(FMUstate)?;
-        let bytes = c_array(serializedState as *const u8, size, "serializedState")?;
+        let sim = inst.sim.clone();
+        inst.saved.store(slot, sim)?;
+        Ok(fmi2Status::fmi2OK)
+    })
+}
+
+/// # Safety
+/// None: `FMUstate` is a handle, looked up, not trusted.
+pub(crate) unsafe fn set_fmu_state<M: FmuModel>(
+    c: fmi2Component,
+    (function, allowed): (&'static str, Allowed),
+    FMUstate: fmi2FMUstate,
+) -> fmi2Status {
+    guard::<M>(c, function, allowed, |inst| {
+        // Every live state was taken from this instance, or checked on deserialization
+        // against its interface: it can be set as it is.
+        inst.sim = inst.saved.get(FMUstate)?.clone();
+        Ok(fmi2Status::fmi2OK)
+    })
+}
+
+/// # Safety
+/// `FMUstate` is valid for reads and writes.
+pub(crate) unsafe fn free_fmu_state<M: FmuModel>(
+    c: fmi2Component,
+    (function, allowed): (&'static str, Allowed),
+    FMUstate: *mut fmi2FMUstate,
+) -> fmi2Status {
+    guard::<M>(c, function, allowed, |inst| {
+        inst.saved.free(handle_slot(FMUstate)?)?;
+        Ok(fmi2Status::fmi2OK)
+    })
+}
+
+/// # Safety
+/// `size` is valid for writes.
+pub(crate) unsafe fn serialized_size<M: FmuModel>(
+    c: fmi2Component,
+    (function, allowed): (&'static str, Allowed),
+    FMUstate: fmi2FMUstate,
+    size: *mut usize,
+) -> fmi2Status {
+    guard::<M>(c, function, allowed, |inst| {
+        let bytes = serialize(inst.saved.get(FMUstate)?);
+        write_out(size, bytes.len(), "size")?;
+        Ok(fmi2Status::fmi2OK)
+    })
+}
+
+/// # Safety
+/// `serializedState` holds `size` bytes.
+pub(crate) unsafe fn serialize_state<M: FmuModel>(
+    c: fmi2Component,
+    (function, allowed): (&'static str, Allowed),
+    FMUstate: fmi2FMUstate,
+    serializedState: *mut u8,
+    size: usize,
+) -> fmi2Status {
+    guard::<M>(c, function, allowed, |inst| {
+        let bytes = serialize(inst.saved.get(FMUstate)?);
+        if size < bytes.len() {
+            return Err(Failure::rejected(format!(
+                "the buffer holds {size} bytes, the state needs {} (SerializedFMUstateSize)",
+                bytes.len()
+            )));
+        }
+        let out = c_array_mut(serializedState, bytes.len(), "serializedState")?;
+        out.copy_from_slice(&bytes);
+        Ok(fmi2Status::fmi2OK)
+    })
+}
+
+/// # Safety
+/// `serializedState` holds `size` bytes; `FMUstate` is valid for reads and writes.
+pub(crate) unsafe fn deserialize_state<M: FmuModel>(
+    c: fmi2Component,
+    (function, allowed): (&'static str, Allowed),
+    serializedState: *const u8,
+    size: usize,
+    FMUstate: *mut fmi2FMUstate,
+) -> fmi2Status {
+    guard::<M>(c, function, allowed, |inst| {
+        let slot = handle_slot(FMUstate)?;
+        let bytes = c_array(serializedState, size, "serializedState")?;
         let sim = deserialize::<M>(bytes, inst.sim.kind).map_err(Failure::rejected)?;
         inst.saved.store(slot, sim)?;
         Ok(fmi2Status::fmi2OK)
@@ -510,7 +647,29 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives<M: FmuModel>(
     order: *const fmi2Integer,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    guard::<M>(c, entry_point!(), OUTPUT_DERIVATIVES, |inst| {
+    output_derivatives::<M>(
+        c,
+        (entry_point!(), OUTPUT_DERIVATIVES),
+        vr,
+        nvr,
+        order,
+        value,
+    )
+}
+
+/// The body of `fmi2GetRealOutputDerivatives` and `fmi3GetOutputDerivatives`.
+///
+/// # Safety
+/// The arrays hold `nvr` elements.
+pub(crate) unsafe fn output_derivatives<M: FmuModel>(
+    c: fmi2Component,
+    (function, allowed): (&'static str, Allowed),
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    order: *const fmi2Integer,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    guard::<M>(c, function, allowed, |inst| {
         let refs = c_array(vr, nvr, "vr")?;
         let orders = c_array(order, nvr, "order")?;
         let out = c_array_mut(value, nvr, "value")?;
@@ -684,9 +843,13 @@ pub unsafe extern "C" fn fmi2SetContinuousStates<M: FmuModel>(
     x: *const fmi2Real,
     nx: usize,
 ) -> fmi2Status {
-    guard::<M>(c, entry_point!(), CONTINUOUS, |inst| {
-        inst.set_continuous_states(c_array(x, nx, "x")?)
-    })
+    write_array::<M>(
+        c,
+        (entry_point!(), CONTINUOUS),
+        x,
+        nx,
+        Instance::set_continuous_states,
+    )
 }
 
 /// # Safety
@@ -696,9 +859,13 @@ pub unsafe extern "C" fn fmi2GetDerivatives<M: FmuModel>(
     derivatives: *mut fmi2Real,
     nx: usize,
 ) -> fmi2Status {
-    guard::<M>(c, entry_point!(), ME_READABLE, |inst| {
-        inst.get_derivatives(c_array_mut(derivatives, nx, "derivatives")?)
-    })
+    read_array::<M>(
+        c,
+        (entry_point!(), ME_READABLE),
+        derivatives,
+        nx,
+        Instance::get_derivatives,
+    )
 }
 
 /// # Safety
@@ -708,9 +875,13 @@ pub unsafe extern "C" fn fmi2GetEventIndicators<M: FmuModel>(
     eventIndicators: *mut fmi2Real,
     ni: usize,
 ) -> fmi2Status {
-    guard::<M>(c, entry_point!(), ME_READABLE, |inst| {
-        inst.get_event_indicators(c_array_mut(eventIndicators, ni, "eventIndicators")?)
-    })
+    read_array::<M>(
+        c,
+        (entry_point!(), ME_READABLE),
+        eventIndicators,
+        ni,
+        Instance::get_event_indicators,
+    )
 }
 
 /// # Safety
@@ -720,9 +891,13 @@ pub unsafe extern "C" fn fmi2GetContinuousStates<M: FmuModel>(
     x: *mut fmi2Real,
     nx: usize,
 ) -> fmi2Status {
-    guard::<M>(c, entry_point!(), ME_READABLE, |inst| {
-        inst.get_continuous_states(c_array_mut(x, nx, "x")?)
-    })
+    read_array::<M>(
+        c,
+        (entry_point!(), ME_READABLE),
+        x,
+        nx,
+        Instance::get_continuous_states,
+    )
 }
 
 /// # Safety
@@ -732,7 +907,44 @@ pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates<M: FmuModel>(
     x_nominal: *mut fmi2Real,
     nx: usize,
 ) -> fmi2Status {
-    guard::<M>(c, entry_point!(), NOMINALS, |inst| {
-        inst.get_nominals(c_array_mut(x_nominal, nx, "x_nominal")?)
+    read_array::<M>(
+        c,
+        (entry_point!(), NOMINALS),
+        x_nominal,
+        nx,
+        Instance::get_nominals,
+    )
+}
+
+/// The body of the Model Exchange functions that fill an array of the master's: the
+/// derivatives, event indicators, states and nominals, in both standards.
+///
+/// # Safety
+/// `out` holds `n` values.
+pub(crate) unsafe fn read_array<M: FmuModel>(
+    c: fmi2Component,
+    (function, allowed): (&'static str, Allowed),
+    out: *mut fmi2Real,
+    n: usize,
+    read: fn(&Instance<M>, &mut [f64]) -> Outcome,
+) -> fmi2Status {
+    guard::<M>(c, function, allowed, |inst| {
+        read(inst, c_array_mut(out, n, "the array")?)
+    })
+}
+
+/// The body of `fmi2SetContinuousStates` and `fmi3SetContinuousStates`.
+///
+/// # Safety
+/// `values` holds `n` values.
+pub(crate) unsafe fn write_array<M: FmuModel>(
+    c: fmi2Component,
+    (function, allowed): (&'static str, Allowed),
+    values: *const fmi2Real,
+    n: usize,
+    write: fn(&mut Instance<M>, &[f64]) -> Outcome,
+) -> fmi2Status {
+    guard::<M>(c, function, allowed, |inst| {
+        write(inst, c_array(values, n, "the array")?)
     })
 }

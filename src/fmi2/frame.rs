@@ -66,6 +66,26 @@ impl Values {
     }
 }
 
+/// The connection to the wheelset on one `side`: the frame's motion there out, the
+/// wheelset's reactions in.
+macro_rules! side_terminal {
+    ($side:literal) => {
+        model::Terminal {
+            name: $side,
+            kind: model::FRAME_CONNECTION,
+            description: concat!("To the ", $side, " wheelset"),
+            members: &[
+                (concat!($side, "_y"), "y"),
+                (concat!($side, "_yd"), "yd"),
+                (concat!($side, "_psi"), "psi"),
+                (concat!($side, "_psid"), "psid"),
+                (concat!($side, "_force_y"), "force_y"),
+                (concat!($side, "_moment_z"), "moment_z"),
+            ],
+        }
+    };
+}
+
 impl FmuModel for Values {
     const INFO: ModelInfo = ModelInfo {
         identifier: "BogieFrame",
@@ -75,6 +95,7 @@ impl FmuModel for Values {
         default_step_size: 1e-3,
         documentation: super::documentation::FRAME,
         icon: super::icon::FRAME_ICON,
+        terminals: &[side_terminal!("front"), side_terminal!("rear")],
     };
     /// The secondary dampers are linear: nothing to switch.
     const EVENT_INDICATORS: usize = 0;

@@ -20,7 +20,7 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::sync::atomic::{AtomicBool, AtomicU8, AtomicUsize, Ordering};
 use std::sync::{Arc, Mutex, MutexGuard};
 
-use super::instance::{Allowed, Failure, Instance, Outcome, State, States};
+use super::instance::{Allowed, Failure, Instance, Outcome, State, States, Version};
 use super::logging::{Category, Logger};
 use super::model::FmuModel;
 use super::types::{fmi2Component, fmi2Status};
@@ -47,10 +47,11 @@ const BUSY: u8 = 1;
 const FREE_WHEN_DONE: u8 = 2;
 
 /// Addresses of the live components, with their model types (both FMUs' code may share one
-/// process, and the Rust tests put both models into one binary).
-static LIVE: Mutex<BTreeMap<usize, TypeId>> = Mutex::new(BTreeMap::new());
+/// process, and the Rust tests put both models into one binary) and the version of the
+/// standard that made them.
+static LIVE: Mutex<BTreeMap<usize, (TypeId, Version)>> = Mutex::new(BTreeMap::new());
 
-fn live() -> MutexGuard<'static, BTreeMap<usize, TypeId>> {
+fn live() -> MutexGuard<'static, BTreeMap<usize, (TypeId, Version)>> {
     // A panic never happens while the lock is held (only map operations run under it).
     LIVE.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
 }
@@ -114,6 +115,7 @@ unsafe fn destroy<M: FmuModel>(component: *const Component<M>) {
 /// Registers a new instance and returns its component pointer.
 pub fn register<M: FmuModel>(instance: Instance<M>) -> fmi2Component {
     let logger = instance.logger.clone();
+    let version = instance.version;
     let component = handle(Box::new(Component {
         gate: AtomicU8::new(IDLE),
         holder: AtomicUsize::new(0),
@@ -121,16 +123,17 @@ pub fn register<M: FmuModel>(instance: Instance<M>) -> fmi2Component {
         logger,
         instance: UnsafeCell::new(instance),
     }));
-    live().insert(address(component), TypeId::of::<M>());
+    live().insert(address(component), (TypeId::of::<M>(), version));
     component
 }
 
-/// `fmi2FreeInstance`: unregisters the component and frees it with all it holds, now or, if
-/// a call is running on it, when that call returns. Anything not live is ignored.
-pub fn free<M: FmuModel>(component: fmi2Component) {
+/// `fmi2FreeInstance`, `fmi3FreeInstance`: unregisters the component and frees it with all
+/// it holds, now or, if a call is running on it, when that call returns. Anything not live,
+/// or made by the other version's functions, is ignored.
+pub fn free<M: FmuModel>(component: fmi2Component, version: Version) {
     let free_now = {
         let mut live = live();
-        if live.get(&address(component)) != Some(&TypeId::of::<M>()) {
+        if live.get(&address(component)) != Some(&(TypeId::of::<M>(), version)) {
             return;
         }
         live.remove(&address(component));
@@ -165,7 +168,7 @@ enum Refusal<'a, M: FmuModel> {
 /// Takes the gate of a live component.
 fn enter<'a, M: FmuModel>(component: fmi2Component) -> Result<*const Component<M>, Refusal<'a, M>> {
     let live = live();
-    if live.get(&address(component)) != Some(&TypeId::of::<M>()) {
+    if live.get(&address(component)).map(|(model, _)| model) != Some(&TypeId::of::<M>()) {
         return Err(Refusal::NotLive);
     }
     // SAFETY: registered, hence a live `Component<M>` that only `free` (which takes the same
@@ -250,6 +253,12 @@ fn run<M: FmuModel>(
     body: impl FnOnce(&mut Instance<M>) -> Outcome,
 ) -> fmi2Status {
     let result = no_panic(|| {
+        if allowed.version != instance.version {
+            return Err(Failure::rejected(format!(
+                "the instance was created by the {:?} API: call its functions, not {:?}'s",
+                instance.version, allowed.version
+            )));
+        }
         let states = allowed.for_kind(instance.sim.kind);
         if !states.contains(instance.sim.state) {
             return Err(Failure::rejected(if states == States::NONE {

@@ -11,6 +11,14 @@ use super::types::fmi2Status;
 use super::variables::{by_reference, input_index, inputs, Causality, Variability, Variable};
 use crate::integrator::IntegrationError;
 
+/// The version of the standard whose functions created an instance: the other version's
+/// functions refuse it (one library exports both, and each has its own state machine).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Version {
+    Fmi2,
+    Fmi3,
+}
+
 /// The interface an instance was created for.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Kind {
@@ -21,6 +29,9 @@ pub enum Kind {
 /// States of the FMI 2.0 state machines this FMU can be in. `stepInProgress` and
 /// `stepCanceled` never occur: `fmi2DoStep` runs to completion before it returns. A panic
 /// (a bug) leads to `Error`, not `Fatal`, so that the instance can still be reset and freed.
+/// The FMI 3.0 state machine (without clocks, configuration and event mode in
+/// Co-Simulation) has the same states under other names: Step Mode is `StepComplete`, and
+/// the step-discarded state of the Reference FMUs is `StepFailed`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum State {
     Instantiated,
@@ -87,6 +98,8 @@ impl States {
 pub struct Allowed {
     pub co_simulation: States,
     pub model_exchange: States,
+    /// The functions of this version of the standard.
+    pub version: Version,
 }
 
 impl Allowed {
@@ -110,29 +123,38 @@ impl Allowed {
                 Terminated,
                 Error,
             ]),
+            version: Version::Fmi2,
         }
     };
 
+    /// The same states, for a function of the FMI 3.0 API.
+    pub const fn fmi3(self) -> Allowed {
+        Allowed {
+            version: Version::Fmi3,
+            ..self
+        }
+    }
+
+    /// `co_simulation` in Co-Simulation, `model_exchange` in Model Exchange.
+    pub const fn new(co_simulation: States, model_exchange: States) -> Allowed {
+        Allowed {
+            co_simulation,
+            model_exchange,
+            version: Version::Fmi2,
+        }
+    }
+
     /// The same states for both interfaces.
     pub const fn both(states: States) -> Allowed {
-        Allowed {
-            co_simulation: states,
-            model_exchange: states,
-        }
+        Allowed::new(states, states)
     }
 
     pub const fn co_simulation(states: States) -> Allowed {
-        Allowed {
-            co_simulation: states,
-            model_exchange: States::NONE,
-        }
+        Allowed::new(states, States::NONE)
     }
 
     pub const fn model_exchange(states: States) -> Allowed {
-        Allowed {
-            co_simulation: States::NONE,
-            model_exchange: states,
-        }
+        Allowed::new(States::NONE, states)
     }
 
     pub fn for_kind(self, kind: Kind) -> States {
@@ -217,6 +239,8 @@ pub fn rounding_slack(step: f64, time_magnitude: f64) -> f64 {
 }
 
 pub struct Instance<M: FmuModel> {
+    /// The standard whose functions created it, and whose functions alone it accepts.
+    pub version: Version,
     /// Shared with the component that holds this instance (see [`super::guard`]).
     pub logger: Arc<Logger>,
     pub sim: Simulation<M>,
@@ -239,8 +263,9 @@ fn variable<M: FmuModel>(vr: u32) -> Result<&'static Variable<M>, Failure> {
 }
 
 impl<M: FmuModel> Instance<M> {
-    pub fn new(logger: Logger, kind: Kind) -> Instance<M> {
+    pub fn new(logger: Logger, kind: Kind, version: Version) -> Instance<M> {
         Instance {
+            version,
             logger: Arc::new(logger),
             sim: Simulation::new(kind),
             saved: SavedStates::default(),
@@ -313,7 +338,7 @@ impl<M: FmuModel> Instance<M> {
             fmi2Status::fmi2Warning,
             Category::StatusWarning,
             &format!(
-                "fmi2SetupExperiment: tolerance {asked:e} is outside the supported range \
+                "tolerance {asked:e} is outside the supported range \
                  [{MIN_TOLERANCE:e}, {MAX_TOLERANCE:e}]; using {used:e}"
             ),
         );
@@ -578,15 +603,9 @@ impl<M: FmuModel> Instance<M> {
         Ok(fmi2Status::fmi2OK)
     }
 
-    /// `fmi2GetDirectionalDerivative`: `J * dv` for unknowns (outputs, state derivatives)
-    /// and knowns (states, inputs), from the analytical Jacobian.
-    pub fn directional_derivative(
-        &self,
-        unknowns: &[u32],
-        knowns: &[u32],
-        seed: &[f64],
-        out: &mut [f64],
-    ) -> Outcome {
+    /// The block of the analytical Jacobian with a row per unknown (outputs, state
+    /// derivatives) and a column per known (states, inputs).
+    fn jacobian_block(&self, unknowns: &[u32], knowns: &[u32]) -> Result<Vec<Vec<f64>>, Failure> {
         let jacobian = self.sim.values.jacobian();
         let mut columns = Vec::with_capacity(knowns.len());
         for vr in knowns {
@@ -595,7 +614,8 @@ impl<M: FmuModel> Instance<M> {
                 Failure::rejected(format!("{} is neither a state nor an input", var.name))
             })?);
         }
-        for (vr, value) in unknowns.iter().zip(out.iter_mut()) {
+        let mut block = Vec::with_capacity(unknowns.len());
+        for vr in unknowns {
             let var = variable::<M>(*vr)?;
             let row = var.jacobian.ok_or_else(|| {
                 Failure::rejected(format!(
@@ -603,11 +623,40 @@ impl<M: FmuModel> Instance<M> {
                     var.name
                 ))
             })?(&jacobian);
-            *value = columns
-                .iter()
-                .zip(seed)
-                .map(|(&k, dv)| row.as_ref()[k] * dv)
-                .sum();
+            block.push(columns.iter().map(|&k| row.as_ref()[k]).collect());
+        }
+        Ok(block)
+    }
+
+    /// `fmi2GetDirectionalDerivative`, `fmi3GetDirectionalDerivative`: `J * seed` for
+    /// unknowns (outputs, state derivatives) and knowns (states, inputs), from the
+    /// analytical Jacobian.
+    pub fn directional_derivative(
+        &self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        out: &mut [f64],
+    ) -> Outcome {
+        let block = self.jacobian_block(unknowns, knowns)?;
+        for (row, value) in block.iter().zip(out.iter_mut()) {
+            *value = row.iter().zip(seed).map(|(a, s)| a * s).sum();
+        }
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// `fmi3GetAdjointDerivative`: `seed^T * J`, one value per known, from the same block
+    /// of the Jacobian as [`Instance::directional_derivative`].
+    pub fn adjoint_derivative(
+        &self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        out: &mut [f64],
+    ) -> Outcome {
+        let block = self.jacobian_block(unknowns, knowns)?;
+        for (k, value) in out.iter_mut().enumerate() {
+            *value = block.iter().zip(seed).map(|(row, s)| row[k] * s).sum();
         }
         Ok(fmi2Status::fmi2OK)
     }

@@ -4,6 +4,7 @@ use std::ffi::CString;
 use std::sync::atomic::{AtomicU8, Ordering};
 
 use super::types::{fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Status};
+use crate::fmi3::types::{fmi3LogMessageCallback, fmi3Status};
 
 /// The log categories declared in `modelDescription.xml`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -33,10 +34,10 @@ impl Category {
 
     pub fn description(self) -> &'static str {
         match self {
-            Category::StatusError => "Why a call returned fmi2Error or fmi2Discard",
-            Category::StatusWarning => "Why a call returned fmi2Warning",
+            Category::StatusError => "Why a call returned Error or Discard",
+            Category::StatusWarning => "Why a call returned Warning",
             Category::Calls => "Every FMI function call, with its arguments",
-            Category::Integrator => "Steps, rejections and switching points of each fmi2DoStep",
+            Category::Integrator => "Steps, rejections and switching points of each DoStep",
         }
     }
 
@@ -54,7 +55,7 @@ impl Category {
 /// the instance runs logs through it too (see [`super::guard`]).
 #[derive(Debug)]
 pub struct Logger {
-    callback: fmi2CallbackLogger,
+    callback: Callback,
     environment: fmi2ComponentEnvironment,
     instance_name: CString,
     enabled: AtomicU8,
@@ -66,6 +67,15 @@ pub struct Logger {
 unsafe impl Send for Logger {}
 unsafe impl Sync for Logger {}
 
+/// The master's logging function, of either standard.
+#[derive(Clone, Copy, Debug)]
+pub enum Callback {
+    /// C-variadic: always called with the format `"%s"`.
+    Fmi2(fmi2CallbackLogger),
+    /// Takes the message as it is (FMI 3.0 has no format strings).
+    Fmi3(fmi3LogMessageCallback),
+}
+
 /// Text as a C string, with any interior NUL replaced so that nothing is lost silently.
 pub fn c_text(text: &str) -> CString {
     CString::new(text.replace('\0', "\\0")).unwrap_or_default()
@@ -74,7 +84,7 @@ pub fn c_text(text: &str) -> CString {
 impl Logger {
     /// Errors and warnings are logged from the start; the other categories follow `loggingOn`.
     pub fn new(
-        callback: fmi2CallbackLogger,
+        callback: Callback,
         environment: fmi2ComponentEnvironment,
         instance_name: &str,
         logging_on: bool,
@@ -118,12 +128,12 @@ impl Logger {
         if !self.enabled(category) {
             return;
         }
-        if let Some(callback) = self.callback {
-            let category = c_text(category.name());
-            let message = c_text(message);
-            // SAFETY: the master gave this callback for this instance; all strings are
-            // NUL-terminated and outlive the call.
-            unsafe {
+        let category = c_text(category.name());
+        let message = c_text(message);
+        // SAFETY: the master gave this callback for this instance; all strings are
+        // NUL-terminated and outlive the call.
+        match self.callback {
+            Callback::Fmi2(Some(callback)) => unsafe {
                 callback(
                     self.environment,
                     self.instance_name.as_ptr(),
@@ -132,7 +142,16 @@ impl Logger {
                     c"%s".as_ptr(),
                     message.as_ptr(),
                 )
-            }
+            },
+            Callback::Fmi3(Some(callback)) => unsafe {
+                callback(
+                    self.environment,
+                    fmi3Status::from(status),
+                    category.as_ptr(),
+                    message.as_ptr(),
+                )
+            },
+            Callback::Fmi2(None) | Callback::Fmi3(None) => {}
         }
     }
 }

@@ -26,7 +26,24 @@ pub struct ModelInfo {
     pub documentation: &'static str,
     /// The drawing of `model.png`.
     pub icon: &'static [super::icon::Shape],
+    /// The connectors of FMI 3.0's `terminalsAndIcons.xml`.
+    pub terminals: &'static [Terminal],
 }
+
+/// A connector of the model: the signals that go together to one other model, each a
+/// variable of the table with its name inside the connector (`memberName`), which is the
+/// same on both sides of a connection.
+pub struct Terminal {
+    pub name: &'static str,
+    /// What it connects to: a terminal of the same kind on the other FMU.
+    pub kind: &'static str,
+    pub description: &'static str,
+    /// `(variable, member name)`.
+    pub members: &'static [(&'static str, &'static str)],
+}
+
+/// The `terminalKind` of the connection of a wheelset to the bogie frame.
+pub const FRAME_CONNECTION: &str = "wheelset_hunting.FrameConnection";
 
 /// The values of one model (parameters, inputs, continuous states), with its variable table
 /// and its equations.

@@ -144,7 +144,7 @@ pub(crate) fn fnv1a_128(bytes: &[u8]) -> u128 {
         .fold(OFFSET, |h, &b| (h ^ b as u128).wrapping_mul(PRIME))
 }
 
-fn number(x: f64) -> String {
+pub(crate) fn number(x: f64) -> String {
     format!("{x:?}")
 }
 
@@ -194,7 +194,7 @@ fn write_document<M: FmuModel>(w: &mut Writer<Vec<u8>>, guid: &str) -> io::Resul
 }
 
 /// Capabilities common to both interfaces; each is implemented and tested.
-const COMMON_CAPABILITIES: [(&str, &str); 6] = [
+pub(crate) const COMMON_CAPABILITIES: [(&str, &str); 6] = [
     ("needsExecutionTool", "false"),
     ("canBeInstantiatedOnlyOncePerProcess", "false"),
     ("canNotUseMemoryManagementFunctions", "true"),
@@ -227,7 +227,7 @@ fn write_co_simulation(w: &mut Writer<Vec<u8>>, identifier: &str) -> io::Result<
     Ok(())
 }
 
-fn write_units(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
+pub(crate) fn write_units(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
     const BASE: [&str; 4] = ["kg", "m", "s", "rad"];
     w.create_element("UnitDefinitions")
         .write_inner_content(|w| {
@@ -260,7 +260,7 @@ fn write_units(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
     Ok(())
 }
 
-fn write_log_categories(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
+pub(crate) fn write_log_categories(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
     w.create_element("LogCategories").write_inner_content(|w| {
         for category in Category::ALL {
             w.create_element("Category")
@@ -329,7 +329,7 @@ fn write_variable<M: FmuModel>(w: &mut Writer<Vec<u8>>, var: &Variable<M>) -> io
 }
 
 /// 1-based position in `ModelVariables` of continuous state `k`.
-fn state_variable_index<M: FmuModel>(k: usize) -> usize {
+pub(crate) fn state_variable_index<M: FmuModel>(k: usize) -> usize {
     M::variables()
         .iter()
         .position(|v| v.state == Some(k))

@@ -73,6 +73,9 @@ pub struct Variable<M: FmuModel> {
     pub derivative_of: Option<usize>,
     /// For a start-value parameter (`y0`, ...): the position of its state.
     pub start_of: Option<usize>,
+    /// For an event indicator (Model Exchange): its position among the indicators. FMI 3.0
+    /// names each indicator's variable in `ModelStructure/EventIndicator`.
+    pub event_indicator: Option<usize>,
     /// Outputs and state derivatives: their partial derivatives, from which their run-time
     /// dependencies (`ModelStructure/Outputs` and `/Derivatives`) are derived.
     pub jacobian: Option<JacobianRow<M>>,
@@ -106,6 +109,7 @@ impl<M: FmuModel> Variable<M> {
             state: None,
             derivative_of: None,
             start_of: None,
+            event_indicator: None,
             jacobian: None,
             uses: "",
         }
@@ -137,6 +141,18 @@ impl<M: FmuModel> Variable<M> {
             Variability::Fixed,
             description,
         )
+    }
+
+    /// A calculated variable that is neither an output nor a derivative; `.indicator(k)`
+    /// makes it event indicator `k`.
+    pub const fn local(name: &'static str, description: &'static str) -> Variable<M> {
+        Variable::new(name, Causality::Local, Variability::Continuous, description)
+    }
+
+    /// Event indicator `index` of [`FmuModel::event_indicators`].
+    pub const fn indicator(mut self, index: usize) -> Variable<M> {
+        self.event_indicator = Some(index);
+        self
     }
 
     /// A state derivative `der(...)`; `.of(k)` names its state.
@@ -467,6 +483,7 @@ pub(crate) mod checks {
             parameters_used(a).unwrap();
         }
         assert!(by_reference::<M>(9999).is_none());
+        assert!(by_reference::<M>(crate::fmi3::model_description::TIME_REFERENCE).is_none());
 
         for var in vars.iter().filter(|v| v.set.is_some()) {
             let mut values = M::default();
@@ -498,6 +515,23 @@ pub(crate) mod checks {
             M::nominals().len(),
             "one der(...)"
         );
+        assert_eq!(
+            count(|v| v.event_indicator),
+            M::EVENT_INDICATORS,
+            "one variable per event indicator"
+        );
+        let point = M::generic_point();
+        let mut indicators = vec![0.0; M::EVENT_INDICATORS];
+        point.event_indicators(&mut indicators);
+        for var in vars.iter().filter(|v| v.event_indicator.is_some()) {
+            let k = var.event_indicator.unwrap();
+            assert_eq!((var.get)(&point), indicators[k], "{}", var.name);
+            assert!(
+                indicators[k] != 1.0,
+                "{} acts at the generic point",
+                var.name
+            );
+        }
     }
 
     /// The values in initialization mode: states at their start values.

@@ -70,6 +70,11 @@ impl Values {
         self.wheelset().derivatives(&self.x)
     }
 
+    /// The switching functions of the dampers (the event indicators).
+    pub fn switching(&self) -> [f64; SWITCH_LEN] {
+        self.wheelset().switching(&self.x)
+    }
+
     fn derived(&self) -> Derived {
         *self.derived.get_or_init(|| Derived {
             v_crit_linear: linear::critical_speed(&self.params),
@@ -89,6 +94,28 @@ impl FmuModel for Values {
         default_step_size: 1e-3,
         documentation: super::documentation::WHEELSET,
         icon: super::icon::WHEELSET,
+        terminals: &[
+            model::Terminal {
+                name: "frame",
+                kind: model::FRAME_CONNECTION,
+                description: "To the bogie frame: its motion at the wheelset in, the \
+                              suspension's reactions out",
+                members: &[
+                    ("frame_y", "y"),
+                    ("frame_yd", "yd"),
+                    ("frame_psi", "psi"),
+                    ("frame_psid", "psid"),
+                    ("frame_force_y", "force_y"),
+                    ("frame_moment_z", "moment_z"),
+                ],
+            },
+            model::Terminal {
+                name: "track",
+                kind: "wheelset_hunting.TrackAlignment",
+                description: "The lateral alignment of the track under the wheelset",
+                members: &[("track_y", "y"), ("track_yd", "yd")],
+            },
+        ],
     };
     /// One per switching function of the damper law (zero stroke and zero stroke rate of
     /// each damper), so that a Model Exchange solver restarts at each kink.
@@ -145,7 +172,7 @@ impl FmuModel for Values {
     }
 
     fn event_indicators(&self, out: &mut [f64]) {
-        out.copy_from_slice(&self.wheelset().switching(&self.x));
+        out.copy_from_slice(&self.switching());
     }
 
     fn jacobian(&self) -> Jacobian {
@@ -321,5 +348,17 @@ variables::table! {
             uses("m0 b e r lambda kx ky"),
             "Critical speed of the undamped wheelset by eq. (8), approximate form \
              omega_c*sqrt(e*r/lambda)";
+    }
+    from 70 {
+        local "switching.damper_y_stroke" get(|v| v.switching()[0]) unit(M) indicator(0),
+            "Event indicator: the stroke y - frame_y of the lateral dampers, where eq. (4) \
+             switches (1 if their nonlinear term a is 0)";
+        local "switching.damper_y_rate" get(|v| v.switching()[1]) unit(M_S) indicator(1),
+            "Event indicator: the stroke rate of the lateral dampers (1 if a is 0)";
+        local "switching.damper_x_stroke" get(|v| v.switching()[2]) unit(M) indicator(2),
+            "Event indicator: the stroke b*(psi - frame_psi) of the longitudinal dampers, \
+             where eq. (4) switches (1 if their nonlinear term a is 0)";
+        local "switching.damper_x_rate" get(|v| v.switching()[3]) unit(M_S) indicator(3),
+            "Event indicator: the stroke rate of the longitudinal dampers (1 if a is 0)";
     }
 }

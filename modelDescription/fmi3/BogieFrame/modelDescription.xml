@@ -1,0 +1,150 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="3.0" modelName="BogieFrame" instantiationToken="{dcdc58f4-2417-aade-4adf-51cdce85e6c7}" description="Bogie frame, lateral and yaw, on a secondary suspension to a fixed carbody, loaded by the suspension reactions of two wheelsets" version="0.1.0" generationTool="wheelset_hunting 0.1.0" variableNamingConvention="structured">
+  <ModelExchange modelIdentifier="BogieFrame" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" needsCompletedIntegratorStep="false"/>
+  <CoSimulation modelIdentifier="BogieFrame" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" hasEventMode="false"/>
+  <UnitDefinitions>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+      <DisplayUnit name="mm" factor="1000.0"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+      <DisplayUnit name="km/h" factor="3.6"/>
+      <DisplayUnit name="mm/s" factor="1000.0"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="mrad" factor="1000.0"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="mrad/s" factor="1000.0"/>
+      <DisplayUnit name="deg/s" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+      <DisplayUnit name="kN" factor="0.001"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+      <DisplayUnit name="kN.m" factor="0.001"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+      <DisplayUnit name="kN/mm" factor="1e-6"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="J">
+      <BaseUnit kg="1" m="2" s="-2"/>
+      <DisplayUnit name="kJ" factor="0.001"/>
+    </Unit>
+    <Unit name="W">
+      <BaseUnit kg="1" m="2" s="-3"/>
+      <DisplayUnit name="kW" factor="0.001"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+    </Unit>
+    <Unit name="Hz">
+      <BaseUnit s="-1"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusError" description="Why a call returned Error or Discard"/>
+    <Category name="logStatusWarning" description="Why a call returned Warning"/>
+    <Category name="logCalls" description="Every FMI function call, with its arguments"/>
+    <Category name="logIntegrator" description="Steps, rejections and switching points of each DoStep"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="20.0" tolerance="1e-8" stepSize="0.001"/>
+  <ModelVariables>
+    <Float64 name="time" valueReference="999" causality="independent" variability="continuous" description="Simulation time [s]"/>
+    <Float64 name="mass" valueReference="0" description="Frame mass m_f (must be &gt; 0)" causality="parameter" variability="fixed" unit="kg" min="0.0" start="2600.0"/>
+    <Float64 name="yaw_inertia" valueReference="1" description="Yaw moment of inertia I_fz of the frame (must be &gt; 0)" causality="parameter" variability="fixed" unit="kg.m2" min="0.0" start="1400.0"/>
+    <Float64 name="a" valueReference="2" description="Semi-wheelbase: the front wheelset sits at +a, the rear one at -a (must be &gt; 0)" causality="parameter" variability="fixed" unit="m" displayUnit="mm" min="0.0" start="1.25"/>
+    <Float64 name="ky2" valueReference="3" description="Lateral stiffness of each of the two secondary springs" causality="parameter" variability="fixed" unit="N/m" displayUnit="kN/mm" min="0.0" start="150000.0"/>
+    <Float64 name="cy2" valueReference="4" description="Lateral coefficient of each of the two secondary dampers" causality="parameter" variability="tunable" unit="N.s/m" min="0.0" start="20000.0"/>
+    <Float64 name="kx2" valueReference="5" description="Longitudinal stiffness of each of the two secondary springs, at +/-b2: yaw stiffness 2*b2^2*kx2" causality="parameter" variability="fixed" unit="N/m" displayUnit="kN/mm" min="0.0" start="150000.0"/>
+    <Float64 name="cx2" valueReference="6" description="Longitudinal coefficient of each of the two secondary (yaw) dampers, at +/-b2" causality="parameter" variability="tunable" unit="N.s/m" min="0.0" start="0.0"/>
+    <Float64 name="b2" valueReference="7" description="Lateral semi-spacing of the secondary springs and dampers (must be &gt; 0)" causality="parameter" variability="fixed" unit="m" displayUnit="mm" min="0.0" start="1.0"/>
+    <Float64 name="y0" valueReference="8" description="Start value of the lateral displacement y" causality="parameter" variability="fixed" unit="m" displayUnit="mm" start="0.0"/>
+    <Float64 name="yd0" valueReference="9" description="Start value of the lateral velocity yd" causality="parameter" variability="fixed" unit="m/s" displayUnit="mm/s" start="0.0"/>
+    <Float64 name="psi0" valueReference="10" description="Start value of the yaw angle psi" causality="parameter" variability="fixed" unit="rad" displayUnit="mrad" start="0.0"/>
+    <Float64 name="psid0" valueReference="11" description="Start value of the yaw rate psid" causality="parameter" variability="fixed" unit="rad/s" displayUnit="mrad/s" start="0.0"/>
+    <Float64 name="front_force_y" valueReference="12" description="Lateral force of the front wheelset&apos;s primary suspension on the frame, at +a (the wheelset FMU&apos;s frame_force_y)" causality="input" variability="continuous" unit="N" displayUnit="kN" start="0.0"/>
+    <Float64 name="front_moment_z" valueReference="13" description="Yaw moment of the front wheelset&apos;s primary suspension on the frame (the wheelset FMU&apos;s frame_moment_z)" causality="input" variability="continuous" unit="N.m" displayUnit="kN.m" start="0.0"/>
+    <Float64 name="rear_force_y" valueReference="14" description="Lateral force of the rear wheelset&apos;s primary suspension on the frame, at -a" causality="input" variability="continuous" unit="N" displayUnit="kN" start="0.0"/>
+    <Float64 name="rear_moment_z" valueReference="15" description="Yaw moment of the rear wheelset&apos;s primary suspension on the frame" causality="input" variability="continuous" unit="N.m" displayUnit="kN.m" start="0.0"/>
+    <Float64 name="y" valueReference="16" description="Lateral displacement y_f of the frame centre" causality="output" variability="continuous" unit="m" displayUnit="mm"/>
+    <Float64 name="yd" valueReference="17" description="Lateral velocity of the frame centre" causality="output" variability="continuous" unit="m/s" displayUnit="mm/s"/>
+    <Float64 name="psi" valueReference="18" description="Yaw angle psi_f of the frame" causality="output" variability="continuous" unit="rad" displayUnit="mrad"/>
+    <Float64 name="psid" valueReference="19" description="Yaw rate of the frame" causality="output" variability="continuous" unit="rad/s" displayUnit="mrad/s"/>
+    <Float64 name="E_diss" valueReference="20" description="Energy dissipated in the secondary dampers since the start" causality="output" variability="continuous" unit="J"/>
+    <Float64 name="front_y" valueReference="21" description="Lateral displacement of the frame at the front wheelset, y + a*psi (to its frame_y)" causality="output" variability="continuous" unit="m" displayUnit="mm"/>
+    <Float64 name="front_yd" valueReference="22" description="Lateral velocity of the frame at the front wheelset, yd + a*psid (to its frame_yd)" causality="output" variability="continuous" unit="m/s" displayUnit="mm/s"/>
+    <Float64 name="front_psi" valueReference="23" description="Yaw angle of the frame, for the front wheelset (to its frame_psi)" causality="output" variability="continuous" unit="rad" displayUnit="mrad"/>
+    <Float64 name="front_psid" valueReference="24" description="Yaw rate of the frame, for the front wheelset (to its frame_psid)" causality="output" variability="continuous" unit="rad/s" displayUnit="mrad/s"/>
+    <Float64 name="rear_y" valueReference="25" description="Lateral displacement of the frame at the rear wheelset, y - a*psi (to its frame_y)" causality="output" variability="continuous" unit="m" displayUnit="mm"/>
+    <Float64 name="rear_yd" valueReference="26" description="Lateral velocity of the frame at the rear wheelset, yd - a*psid (to its frame_yd)" causality="output" variability="continuous" unit="m/s" displayUnit="mm/s"/>
+    <Float64 name="rear_psi" valueReference="27" description="Yaw angle of the frame, for the rear wheelset (to its frame_psi)" causality="output" variability="continuous" unit="rad" displayUnit="mrad"/>
+    <Float64 name="rear_psid" valueReference="28" description="Yaw rate of the frame, for the rear wheelset (to its frame_psid)" causality="output" variability="continuous" unit="rad/s" displayUnit="mrad/s"/>
+    <Float64 name="der(y)" valueReference="29" description="Time derivative of y" causality="local" variability="continuous" unit="m/s" displayUnit="mm/s" derivative="16"/>
+    <Float64 name="der(yd)" valueReference="30" description="Lateral acceleration of the frame" causality="local" variability="continuous" unit="m/s2" derivative="17"/>
+    <Float64 name="der(psi)" valueReference="31" description="Time derivative of psi" causality="local" variability="continuous" unit="rad/s" displayUnit="mrad/s" derivative="18"/>
+    <Float64 name="der(psid)" valueReference="32" description="Yaw acceleration of the frame" causality="local" variability="continuous" unit="rad/s2" derivative="19"/>
+    <Float64 name="der(E_diss)" valueReference="33" description="Power dissipated in the secondary dampers" causality="local" variability="continuous" unit="W" derivative="20"/>
+    <Float64 name="lateral_frequency" valueReference="34" description="Natural frequency of the frame&apos;s lateral mode on the secondary springs alone, sqrt(2*ky2/mass)/(2*pi)" causality="calculatedParameter" variability="fixed" unit="Hz"/>
+    <Float64 name="yaw_frequency" valueReference="35" description="Natural frequency of the frame&apos;s yaw mode on the secondary springs alone, sqrt(2*b2^2*kx2/yaw_inertia)/(2*pi)" causality="calculatedParameter" variability="fixed" unit="Hz"/>
+  </ModelVariables>
+  <ModelStructure>
+    <Output valueReference="16" dependencies="16" dependenciesKind="dependent"/>
+    <Output valueReference="17" dependencies="17" dependenciesKind="dependent"/>
+    <Output valueReference="18" dependencies="18" dependenciesKind="dependent"/>
+    <Output valueReference="19" dependencies="19" dependenciesKind="dependent"/>
+    <Output valueReference="20" dependencies="20" dependenciesKind="dependent"/>
+    <Output valueReference="21" dependencies="16 18" dependenciesKind="dependent dependent"/>
+    <Output valueReference="22" dependencies="17 19" dependenciesKind="dependent dependent"/>
+    <Output valueReference="23" dependencies="18" dependenciesKind="dependent"/>
+    <Output valueReference="24" dependencies="19" dependenciesKind="dependent"/>
+    <Output valueReference="25" dependencies="16 18" dependenciesKind="dependent dependent"/>
+    <Output valueReference="26" dependencies="17 19" dependenciesKind="dependent dependent"/>
+    <Output valueReference="27" dependencies="18" dependenciesKind="dependent"/>
+    <Output valueReference="28" dependencies="19" dependenciesKind="dependent"/>
+    <ContinuousStateDerivative valueReference="29" dependencies="17" dependenciesKind="dependent"/>
+    <ContinuousStateDerivative valueReference="30" dependencies="12 14 16 17" dependenciesKind="dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="31" dependencies="19" dependenciesKind="dependent"/>
+    <ContinuousStateDerivative valueReference="32" dependencies="12 13 14 15 18 19" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="33" dependencies="17 19" dependenciesKind="dependent dependent"/>
+    <InitialUnknown valueReference="16" dependencies="8" dependenciesKind="dependent"/>
+    <InitialUnknown valueReference="17" dependencies="9" dependenciesKind="dependent"/>
+    <InitialUnknown valueReference="18" dependencies="10" dependenciesKind="dependent"/>
+    <InitialUnknown valueReference="19" dependencies="11" dependenciesKind="dependent"/>
+    <InitialUnknown valueReference="20" dependencies="" dependenciesKind=""/>
+    <InitialUnknown valueReference="21" dependencies="2 8 10" dependenciesKind="dependent dependent dependent"/>
+    <InitialUnknown valueReference="22" dependencies="2 9 11" dependenciesKind="dependent dependent dependent"/>
+    <InitialUnknown valueReference="23" dependencies="10" dependenciesKind="dependent"/>
+    <InitialUnknown valueReference="24" dependencies="11" dependenciesKind="dependent"/>
+    <InitialUnknown valueReference="25" dependencies="2 8 10" dependenciesKind="dependent dependent dependent"/>
+    <InitialUnknown valueReference="26" dependencies="2 9 11" dependenciesKind="dependent dependent dependent"/>
+    <InitialUnknown valueReference="27" dependencies="10" dependenciesKind="dependent"/>
+    <InitialUnknown valueReference="28" dependencies="11" dependenciesKind="dependent"/>
+    <InitialUnknown valueReference="29" dependencies="9" dependenciesKind="dependent"/>
+    <InitialUnknown valueReference="30" dependencies="0 3 4 8 9 12 14" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="31" dependencies="11" dependenciesKind="dependent"/>
+    <InitialUnknown valueReference="32" dependencies="1 2 5 6 7 10 11 12 13 14 15" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="33" dependencies="4 6 7 9 11" dependenciesKind="dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="34" dependencies="0 3" dependenciesKind="dependent dependent"/>
+    <InitialUnknown valueReference="35" dependencies="1 5 7" dependenciesKind="dependent dependent dependent"/>
+  </ModelStructure>
+</fmiModelDescription>

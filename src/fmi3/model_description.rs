@@ -1,0 +1,274 @@
+//! The FMI 3.0 `modelDescription.xml` and `terminalsAndIcons/terminalsAndIcons.xml`, written
+//! with quick-xml from the same variable table as the FMI 2.0 description: FMI 3.0 only
+//! spells it differently (`Float64` elements, dependencies by value reference, the
+//! independent variable `time`, event indicators named by their variables).
+
+use std::io;
+
+use quick_xml::events::{BytesDecl, Event};
+use quick_xml::Writer;
+
+use crate::fmi2::model::{FmuModel, Terminal};
+use crate::fmi2::model_description::{
+    guid, number, write_log_categories, write_units, DEFAULT_START_TIME, DEFAULT_TOLERANCE,
+};
+use crate::fmi2::variables::{
+    by_name, initial_dependencies, run_time_dependencies, Causality, Variable,
+};
+
+/// Value reference of the independent variable `time` (FMI 3.0 declares it; no table uses
+/// this reference, which `table_is_consistent` checks).
+pub const TIME_REFERENCE: u32 = 999;
+
+/// The complete FMI 3.0 `modelDescription.xml`. Its `instantiationToken` is the GUID of the
+/// FMI 2.0 edition: a digest of the same table, so both change together.
+pub fn model_description<M: FmuModel>() -> String {
+    render(|w| write_document::<M>(w))
+}
+
+fn render(write: impl FnOnce(&mut Writer<Vec<u8>>) -> io::Result<()>) -> String {
+    let mut writer = Writer::new_with_indent(Vec::new(), b' ', 2);
+    writer
+        .write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))
+        .and_then(|()| write(&mut writer))
+        .expect("writing to a Vec cannot fail");
+    let mut text = String::from_utf8(writer.into_inner()).expect("quick-xml writes UTF-8");
+    text.push('\n');
+    text
+}
+
+fn write_document<M: FmuModel>(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
+    let info = &M::INFO;
+    w.create_element("fmiModelDescription")
+        .with_attributes([
+            ("fmiVersion", "3.0"),
+            ("modelName", info.identifier),
+            ("instantiationToken", guid::<M>()),
+            ("description", info.description),
+            ("version", env!("CARGO_PKG_VERSION")),
+            (
+                "generationTool",
+                concat!("wheelset_hunting ", env!("CARGO_PKG_VERSION")),
+            ),
+            ("variableNamingConvention", "structured"),
+        ])
+        .write_inner_content(|w| {
+            write_interfaces(w, info.identifier)?;
+            write_units(w)?;
+            write_log_categories(w)?;
+            w.create_element("DefaultExperiment")
+                .with_attributes([
+                    ("startTime", number(DEFAULT_START_TIME).as_str()),
+                    ("stopTime", number(info.default_stop_time).as_str()),
+                    ("tolerance", number(DEFAULT_TOLERANCE).as_str()),
+                    ("stepSize", number(info.default_step_size).as_str()),
+                ])
+                .write_empty()?;
+            write_variables::<M>(w)?;
+            write_structure::<M>(w)
+        })?;
+    Ok(())
+}
+
+/// Capabilities of both interfaces; each is implemented and tested.
+const COMMON_CAPABILITIES: [(&str, &str); 6] = [
+    ("needsExecutionTool", "false"),
+    ("canBeInstantiatedOnlyOncePerProcess", "false"),
+    ("canGetAndSetFMUState", "true"),
+    ("canSerializeFMUState", "true"),
+    ("providesDirectionalDerivatives", "true"),
+    ("providesAdjointDerivatives", "true"),
+];
+
+fn write_interfaces(w: &mut Writer<Vec<u8>>, identifier: &str) -> io::Result<()> {
+    w.create_element("ModelExchange")
+        .with_attribute(("modelIdentifier", identifier))
+        .with_attributes(COMMON_CAPABILITIES)
+        // No discrete states: nothing to do at the end of an integrator step.
+        .with_attribute(("needsCompletedIntegratorStep", "false"))
+        .write_empty()?;
+    w.create_element("CoSimulation")
+        .with_attribute(("modelIdentifier", identifier))
+        .with_attributes(COMMON_CAPABILITIES)
+        .with_attributes([
+            ("canHandleVariableCommunicationStepSize", "true"),
+            ("maxOutputDerivativeOrder", "1"),
+            ("hasEventMode", "false"),
+        ])
+        .write_empty()?;
+    Ok(())
+}
+
+fn write_variables<M: FmuModel>(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
+    let time = TIME_REFERENCE.to_string();
+    w.create_element("ModelVariables")
+        .write_inner_content(|w| {
+            w.create_element("Float64")
+                .with_attributes([
+                    ("name", "time"),
+                    ("valueReference", time.as_str()),
+                    ("causality", "independent"),
+                    ("variability", "continuous"),
+                    ("description", "Simulation time [s]"),
+                ])
+                .write_empty()?;
+            for var in M::variables() {
+                write_variable(w, var)?;
+            }
+            Ok(())
+        })?;
+    Ok(())
+}
+
+fn write_variable<M: FmuModel>(w: &mut Writer<Vec<u8>>, var: &Variable<M>) -> io::Result<()> {
+    let mut attributes: Vec<(&str, String)> = vec![
+        ("name", var.name.to_string()),
+        ("valueReference", var.vr.to_string()),
+        ("description", var.description.to_string()),
+        ("causality", var.causality.as_str().to_string()),
+        ("variability", var.variability.as_str().to_string()),
+    ];
+    let mut optional = |key, value: Option<String>| {
+        if let Some(value) = value {
+            attributes.push((key, value));
+        }
+    };
+    optional("unit", var.unit.map(str::to_string));
+    optional("displayUnit", var.display_unit.map(str::to_string));
+    optional("min", var.min.map(number));
+    optional("max", var.max.map(number));
+    optional("start", var.start().map(number));
+    optional(
+        "derivative",
+        var.derivative_of
+            .map(|k| state_reference::<M>(k).to_string()),
+    );
+    w.create_element("Float64")
+        .with_attributes(attributes.iter().map(|(k, v)| (*k, v.as_str())))
+        .write_empty()?;
+    Ok(())
+}
+
+/// Value reference of the variable of continuous state `k`.
+fn state_reference<M: FmuModel>(k: usize) -> u32 {
+    M::variables()
+        .iter()
+        .find(|v| v.state == Some(k))
+        .expect("every state has a variable")
+        .vr
+}
+
+/// One element of `ModelStructure` for `var`, with the table positions `deps` of its
+/// dependencies, written as value references.
+fn write_unknown<M: FmuModel>(
+    w: &mut Writer<Vec<u8>>,
+    element: &str,
+    var: &Variable<M>,
+    deps: &[usize],
+) -> io::Result<()> {
+    let table = M::variables();
+    let vr = var.vr.to_string();
+    let dependencies = deps
+        .iter()
+        .map(|&d| table[d].vr.to_string())
+        .collect::<Vec<_>>()
+        .join(" ");
+    let kinds = vec!["dependent"; deps.len()].join(" ");
+    w.create_element(element)
+        .with_attributes([
+            ("valueReference", vr.as_str()),
+            ("dependencies", dependencies.as_str()),
+            ("dependenciesKind", kinds.as_str()),
+        ])
+        .write_empty()?;
+    Ok(())
+}
+
+fn write_structure<M: FmuModel>(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
+    let vars = M::variables();
+    w.create_element("ModelStructure")
+        .write_inner_content(|w| {
+            for var in vars.iter().filter(|v| v.causality == Causality::Output) {
+                write_unknown(w, "Output", var, &run_time_dependencies(var))?;
+            }
+            for var in vars.iter().filter(|v| v.derivative_of.is_some()) {
+                write_unknown(
+                    w,
+                    "ContinuousStateDerivative",
+                    var,
+                    &run_time_dependencies(var),
+                )?;
+            }
+            // Outputs and state derivatives (all initial="calculated") and calculated
+            // parameters, as in FMI 2.0.
+            for var in vars.iter().filter(|v| {
+                matches!(
+                    v.causality,
+                    Causality::Output | Causality::CalculatedParameter
+                ) || v.derivative_of.is_some()
+            }) {
+                write_unknown(w, "InitialUnknown", var, &initial_dependencies(var))?;
+            }
+            let mut indicators: Vec<&Variable<M>> = vars
+                .iter()
+                .filter(|v| v.event_indicator.is_some())
+                .collect();
+            indicators.sort_by_key(|v| v.event_indicator);
+            for var in indicators {
+                let vr = var.vr.to_string();
+                w.create_element("EventIndicator")
+                    .with_attribute(("valueReference", vr.as_str()))
+                    .write_empty()?;
+            }
+            Ok(())
+        })?;
+    Ok(())
+}
+
+/// `terminalsAndIcons/terminalsAndIcons.xml`: the model's terminals ([`crate::fmi2::model::ModelInfo`]), each
+/// a bus of signals that a master connects to the terminal of the same `terminalKind` of
+/// another FMU member by member (`matchingRule="plug"`: by member name, all of them).
+pub fn terminals_and_icons<M: FmuModel>() -> String {
+    render(|w| {
+        w.create_element("fmiTerminalsAndIcons")
+            .with_attribute(("fmiVersion", "3.0"))
+            .write_inner_content(|w| {
+                w.create_element("Terminals").write_inner_content(|w| {
+                    for terminal in M::INFO.terminals {
+                        write_terminal::<M>(w, terminal)?;
+                    }
+                    Ok(())
+                })?;
+                Ok(())
+            })?;
+        Ok(())
+    })
+}
+
+fn write_terminal<M: FmuModel>(w: &mut Writer<Vec<u8>>, terminal: &Terminal) -> io::Result<()> {
+    w.create_element("Terminal")
+        .with_attributes([
+            ("name", terminal.name),
+            ("matchingRule", "plug"),
+            ("terminalKind", terminal.kind),
+            ("description", terminal.description),
+        ])
+        .write_inner_content(|w| {
+            for (variable, member) in terminal.members {
+                assert!(
+                    by_name::<M>(variable).is_some(),
+                    "terminal {}: no variable {variable}",
+                    terminal.name
+                );
+                w.create_element("TerminalMemberVariable")
+                    .with_attributes([
+                        ("variableName", *variable),
+                        ("memberName", *member),
+                        ("variableKind", "signal"),
+                    ])
+                    .write_empty()?;
+            }
+            Ok(())
+        })?;
+    Ok(())
+}
