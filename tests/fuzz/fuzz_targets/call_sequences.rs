@@ -1,5 +1,6 @@
 //! Target (b): an interpreter of call sequences over the whole C API of both FMUs in one
-//! process. Each byte group is one call: which function, on which of up to four instances
+//! process, in both standards (an instance made by the FMI 3.0 functions gets FMI 2.0 calls
+//! too, which must refuse it, and the other way round). Each byte group is one call: which function, on which of up to four instances
 //! (of either model, either interface, or one already freed), with which model's function
 //! (a wheelset call on a frame instance is a foreign pointer), and arguments that cross
 //! between instances and models: FMU-state handles, serialized bytes (possibly damaged),
@@ -15,13 +16,14 @@ use std::ffi::c_char;
 use libfuzzer_sys::fuzz_target;
 use wheelset_hunting::fmi2::types::fmi2Status::*;
 use wheelset_hunting::fmi2::types::*;
+use wheelset_hunting::fmi3::types::fmi3Status;
 use wheelset_hunting_fuzz::{
-    check, deserialize_into, dispatch, instantiate, Bytes, CALL_BACK_INTO,
+    check, deserialize_into, dispatch, dispatch3, instantiate, instantiate3, Bytes, CALL_BACK_INTO,
 };
 
 struct Session {
-    /// (model, component, live).
-    instances: Vec<(u8, fmi2Component, bool)>,
+    /// (model, component, live, made by the FMI 3.0 functions).
+    instances: Vec<(u8, fmi2Component, bool, bool)>,
     /// Handles as the FMUs gave them, never removed (freed ones stay as stale handles).
     states: Vec<fmi2FMUstate>,
     blobs: Vec<Vec<u8>>,
@@ -33,7 +35,7 @@ impl Session {
         if self.instances.is_empty() {
             return None;
         }
-        let (model, c, _) = self.instances[input.below(self.instances.len())];
+        let (model, c, _, _) = self.instances[input.below(self.instances.len())];
         // Mostly the instance's own model; sometimes the other one's function.
         let model = if input.below(8) == 0 {
             1 - model
@@ -81,8 +83,14 @@ impl Session {
                 } else {
                     fmi2ModelExchange
                 };
-                let c = instantiate(model, kind, input.below(4) == 0);
-                self.instances.push((model, c, true));
+                let logging = input.below(4) == 0;
+                let fmi3 = input.below(3) == 0;
+                let c = if fmi3 {
+                    instantiate3(model, kind, logging)
+                } else {
+                    instantiate(model, kind, logging)
+                };
+                self.instances.push((model, c, true, fmi3));
             }
             return;
         }
@@ -107,9 +115,19 @@ impl Session {
         let status = match op % 32 {
             1 => {
                 let k = self.instances.iter().position(|i| i.1 == c).unwrap();
-                self.instances[k].2 = false;
-                dispatch!(model, fmi2FreeInstance(c));
-                if input.below(2) == 0 {
+                // Mostly its own standard's function, which frees it; the other standard's
+                // must leave it live.
+                let own = self.instances[k].3;
+                let with_fmi3 = if input.below(8) == 0 { !own } else { own };
+                if with_fmi3 == own && self.instances[k].0 == model {
+                    self.instances[k].2 = false;
+                }
+                if with_fmi3 {
+                    dispatch3!(model, fmi3FreeInstance(c));
+                } else {
+                    dispatch!(model, fmi2FreeInstance(c));
+                }
+                if !self.instances[k].2 && input.below(2) == 0 {
                     // Forget it, so that new instances can come; otherwise keep it as a
                     // dangling component for later calls.
                     self.instances.swap_remove(k);
@@ -252,6 +270,7 @@ impl Session {
                     fmi2SetDebugLogging(c, input.byte() as i32 & 1, k, names.as_ptr())
                 )
             }
+            30 => self.call3(model, c, input, &refs, &reals),
             _ => {
                 // The next message of any instance calls back into this one.
                 CALL_BACK_INTO.store(c, std::sync::atomic::Ordering::SeqCst);
@@ -259,6 +278,95 @@ impl Session {
             }
         };
         check(status);
+    }
+
+    /// One FMI 3.0 call on `c`, with the same kinds of arguments.
+    unsafe fn call3(
+        &mut self,
+        model: u8,
+        c: fmi2Component,
+        input: &mut Bytes,
+        refs: &[u32],
+        reals: &[f64],
+    ) -> fmi2Status {
+        let n = input.below(6);
+        let mut out = [0.0f64; 6];
+        let status = match input.below(10) {
+            0 => {
+                let tolerance = input.real();
+                dispatch3!(
+                    model,
+                    fmi3EnterInitializationMode(
+                        c,
+                        input.byte() & 1 == 0,
+                        tolerance,
+                        0.0,
+                        true,
+                        reals[0]
+                    )
+                )
+            }
+            1 => dispatch3!(model, fmi3ExitInitializationMode(c)),
+            2 => {
+                let h = [1e-3, 0.1, reals[1]][input.below(3)];
+                let (mut a, mut b, mut e, mut last) = (false, false, false, 0.0);
+                let status = dispatch3!(
+                    model,
+                    fmi3DoStep(c, self.time, h, true, &mut a, &mut b, &mut e, &mut last)
+                );
+                if status == fmi3Status::fmi3OK {
+                    self.time += h;
+                }
+                status
+            }
+            3 => dispatch3!(
+                model,
+                fmi3GetFloat64(c, refs.as_ptr(), n, out.as_mut_ptr(), input.below(6))
+            ),
+            4 => dispatch3!(
+                model,
+                fmi3SetFloat64(c, refs.as_ptr(), n, reals.as_ptr(), n)
+            ),
+            5 => {
+                let mut slot = std::ptr::null_mut();
+                let status = dispatch3!(model, fmi3GetFMUState(c, &mut slot));
+                if status == fmi3Status::fmi3OK {
+                    self.states.push(slot);
+                }
+                status
+            }
+            6 => dispatch3!(model, fmi3SetFMUState(c, self.handle(input))),
+            7 => dispatch3!(
+                model,
+                fmi3GetAdjointDerivative(
+                    c,
+                    refs.as_ptr(),
+                    n,
+                    refs.as_ptr(),
+                    n,
+                    reals.as_ptr(),
+                    n,
+                    out.as_mut_ptr(),
+                    input.below(6)
+                )
+            ),
+            8 => {
+                let mut flags = [false; 5];
+                let mut next = 0.0;
+                let [a, b, d, e, f] = &mut flags;
+                dispatch3!(model, fmi3UpdateDiscreteStates(c, a, b, d, e, f, &mut next))
+            }
+            _ => match input.below(3) {
+                0 => dispatch3!(model, fmi3Terminate(c)),
+                1 => dispatch3!(model, fmi3EnterContinuousTimeMode(c)),
+                _ => dispatch3!(
+                    model,
+                    fmi3GetContinuousStateDerivatives(c, out.as_mut_ptr(), n)
+                ),
+            },
+        };
+        assert_ne!(status, fmi3Status::fmi3Fatal);
+        fmi2OK
     }
 }
 
@@ -277,8 +385,10 @@ fuzz_target!(|data: &[u8]| {
     }
     CALL_BACK_INTO.store(std::ptr::null_mut(), std::sync::atomic::Ordering::SeqCst);
     // Free everything still live; the states the session never freed go with them.
-    for (model, c, live) in session.instances {
-        if live {
+    for (model, c, live, fmi3) in session.instances {
+        if live && fmi3 {
+            unsafe { dispatch3!(model, fmi3FreeInstance(c)) };
+        } else if live {
             unsafe { dispatch!(model, fmi2FreeInstance(c)) };
         }
     }

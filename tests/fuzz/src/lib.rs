@@ -26,6 +26,17 @@ macro_rules! dispatch {
     };
 }
 
+/// Calls `fmi3::api::$function` for the model numbered `$model`, as [`dispatch!`] does.
+#[macro_export]
+macro_rules! dispatch3 {
+    ($model:expr, $function:ident($($arg:expr),* $(,)?)) => {
+        match $model {
+            0 => wheelset_hunting::fmi3::api::$function::<$crate::Wheelset>($($arg),*),
+            _ => wheelset_hunting::fmi3::api::$function::<$crate::Frame>($($arg),*),
+        }
+    };
+}
+
 /// The component a re-entrant logger calls back into (null: it does not).
 pub static CALL_BACK_INTO: AtomicPtr<c_void> = AtomicPtr::new(std::ptr::null_mut());
 
@@ -60,6 +71,67 @@ unsafe extern "C" fn checking_logger(
         check(dispatch!(0, fmi2GetReal(c, &vr, 1, &mut y)));
         check(dispatch!(1, fmi2DoStep(c, 0.0, 1e-3, 1)));
     }
+}
+
+/// The FMI 3.0 logger: no message may report a panic or be empty, and no status is Fatal.
+unsafe extern "C" fn checking_logger3(
+    _env: *mut c_void,
+    status: wheelset_hunting::fmi3::types::fmi3Status,
+    category: *const c_char,
+    message: *const c_char,
+) {
+    let text = CStr::from_ptr(message).to_string_lossy();
+    assert!(!text.contains("panic"), "a panic reached the guard: {text}");
+    assert!(!CStr::from_ptr(category).to_bytes().is_empty());
+    assert_ne!(status, wheelset_hunting::fmi3::types::fmi3Status::fmi3Fatal);
+}
+
+/// A new instance of model `model` (0 or 1) and interface `kind`, made by the FMI 3.0
+/// functions.
+pub fn instantiate3(model: u8, kind: fmi2Type, logging: bool) -> fmi2Component {
+    let token = CString::new(if model == 0 {
+        guid::<Wheelset>()
+    } else {
+        guid::<Frame>()
+    })
+    .unwrap();
+    let (name, null) = (c"fuzz3".as_ptr(), std::ptr::null_mut());
+    let c = unsafe {
+        if kind == fmi2CoSimulation {
+            dispatch3!(
+                model,
+                fmi3InstantiateCoSimulation(
+                    name,
+                    token.as_ptr(),
+                    std::ptr::null(),
+                    false,
+                    logging,
+                    false,
+                    false,
+                    std::ptr::null(),
+                    0,
+                    null,
+                    Some(checking_logger3),
+                    None,
+                )
+            )
+        } else {
+            dispatch3!(
+                model,
+                fmi3InstantiateModelExchange(
+                    name,
+                    token.as_ptr(),
+                    std::ptr::null(),
+                    false,
+                    logging,
+                    null,
+                    Some(checking_logger3),
+                )
+            )
+        }
+    };
+    assert!(!c.is_null(), "a valid instantiation failed");
+    c
 }
 
 pub fn callbacks() -> fmi2CallbackFunctions {
