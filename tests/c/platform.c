@@ -61,11 +61,12 @@ static fmi2Component start(void) {
     return c;
 }
 
-/* Steps n times 1 ms from step k, reading vr into out (if not NULL); 0 on success. */
+/* Steps n times 1 ms from step k, reading vr into out (if not NULL); 0 on success. The
+   cycles restore earlier states, so no step sets noSetFMUStatePriorToCurrentPoint. */
 static int steps(fmi2Component c, long k, long n, fmi2ValueReference vr, double *out) {
     for (long i = 0; i < n; i++) {
         double y;
-        if (p_fmi2DoStep(c, (k + i) * 1e-3, 1e-3, fmi2True) != fmi2OK) return 1;
+        if (p_fmi2DoStep(c, (k + i) * 1e-3, 1e-3, fmi2False) != fmi2OK) return 1;
         if (p_fmi2GetReal(c, &vr, 1, &y) != fmi2OK) return 1;
         if (out) out[i] = y;
     }
