@@ -50,7 +50,10 @@ fn assert_references_kept(committed: &str, generated: &str) {
 }
 
 fn check_current(path: &Path, generated: &str) {
-    if path.file_name().is_some_and(|n| n == "modelDescription.xml") {
+    if path
+        .file_name()
+        .is_some_and(|n| n == "modelDescription.xml")
+    {
         if let Ok(committed) = std::fs::read_to_string(path) {
             assert_references_kept(&committed, generated);
         }
@@ -119,10 +122,17 @@ fn both_editions_share_the_value_references() {
             model_description::<wheelset::Values>(),
             fmi3::<wheelset::Values>(),
         ),
-        (model_description::<frame::Values>(), fmi3::<frame::Values>()),
+        (
+            model_description::<frame::Values>(),
+            fmi3::<frame::Values>(),
+        ),
     ] {
         let mut in_three = references(&three);
-        assert_eq!(in_three.remove(0).0, "time", "FMI 3.0 adds the independent variable");
+        assert_eq!(
+            in_three.remove(0).0,
+            "time",
+            "FMI 3.0 adds the independent variable"
+        );
         assert_eq!(references(&two), in_three);
     }
 }
