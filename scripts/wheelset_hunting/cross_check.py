@@ -1,36 +1,56 @@
 """The FMI cross-check layout ("compatibility information", github.com/modelica/fmi-cross-check)
-for both FMUs: the test FMUs with reference results and inputs under
-`fmus/2.0/<cs|me>/<platform>/wheelset_hunting/<version>/<Model>/`, and the results of three
-importers (fmpy, libcosim, Ecos) under `results/2.0/<cs|me>/linux64/<importer>/<version>/
-wheelset_hunting/<version>/<Model>/`, each marked `passed` only where it meets the
-cross-check's rule (fmpy.cross_check.validate_result).
+for both FMUs, in both editions (FMI 2.0 and 3.0): the test FMUs with reference results and
+inputs under `fmus/<2.0|3.0>/<cs|me>/<platform>/wheelset_hunting/<version>/<Model>/`, and the
+results of the importers (fmpy, libcosim, Ecos; libcosim on FMI 2.0 only) under
+`results/<2.0|3.0>/<cs|me>/<host>/<importer>/<version>/wheelset_hunting/<version>/<Model>/`,
+each marked `passed` only where it meets the cross-check's rule
+(fmpy.cross_check.validate_result).
 
-The reference is fmpy's Co-Simulation run at 1 ms steps (the FMU's own integrator at
-tolerance 1e-8), sampled every 10 ms; the importers run at 10 ms communication steps with the
-same inputs (the track alignment under the wheelset, a lateral force on the frame).
-`python -m fmpy.cross_check.validate_vendor_repo DIR` checks the folder. Its platforms are
-FMI 2.0's: linux64 and win64 (the aarch64-linux binary is in the same .fmu).
+The reference is fmpy's Co-Simulation run of the same edition at 1 ms steps (the FMU's own
+integrator at tolerance 1e-8), sampled every 10 ms; the importers run at 10 ms communication
+steps with the same inputs (the track alignment under the wheelset, a lateral force on the
+frame).
+
+Platforms ([`PLATFORMS`]): FMI 2.0's names linux64 and win64 (the aarch64-linux binary is in
+the same .fmu, but the 2.0 layout has no name for it); for FMI 3.0 its platform tuples, the
+names of the .fmu's `binaries/` folders: x86_64-linux, x86_64-windows, aarch64-linux.
+
+`python -m fmpy.cross_check.validate_vendor_repo DIR` checks the folder, but fmpy 0.3.32's
+validator (like the cross-check rules 4.1) knows FMI 1.0 and 2.0 only: it counts the 3.0 rows
+and skips them. [`validate`] runs the same checks (`validate_test_fmu`,
+`validate_cross_check_result`) on the 3.0 rows too.
 """
 
 from __future__ import annotations
 
 import shutil
 from dataclasses import dataclass
+from functools import cached_property
 from importlib.metadata import version
 from pathlib import Path
 
 import numpy as np
 from fmpy import read_model_description, simulate_fmu
 from fmpy.cross_check import validate_result
+from fmpy.cross_check.validate_vendor_repo import (validate_cross_check_result, validate_repo,
+                                                   validate_test_fmu)
 
 from wheelset_hunting import ecos, track
 from wheelset_hunting.fmu import start_values
-from wheelset_hunting.paths import FRAME_FMU, WHEELSET_FMU
+from wheelset_hunting.paths import FRAME_FMU, REPO, WHEELSET_FMU
 
 TOOL = "wheelset_hunting"
 START, STOP, STEP, REFERENCE_STEP = 0.0, 10.0, 0.01, 0.001
 TOLERANCE = 1e-8
 NANOSECONDS = 1_000_000_000
+PLATFORMS = {"2.0": ("linux64", "win64"),
+             "3.0": ("x86_64-linux", "x86_64-windows", "aarch64-linux")}
+"""The platforms of the test FMUs, in each FMI version's names (every one a binary in the
+.fmu: `binaries/linux64`, ... for 2.0, the folder named by the platform itself for 3.0)."""
+HOST = {"2.0": "linux64", "3.0": "x86_64-linux"}
+"""The platform the importers run on, in each FMI version's names."""
+FMI3_BUILD = REPO / "build" / "fmi3"
+"""Where scripts/build_fmu.sh puts the FMI 3.0 edition (the same file names)."""
 
 
 @dataclass(frozen=True)
@@ -45,8 +65,17 @@ class TestModel:
     def name(self) -> str:
         return self.fmu.stem
 
+    @property
+    def fmi_version(self) -> str:
+        return read_model_description(str(self.fmu)).fmiVersion
+
     def inputs(self) -> np.ndarray:
-        """Time and input values at every 10 ms, as fmpy's `input=` takes them."""
+        """Time and input values at every 10 ms, as fmpy's `input=` takes them (a copy of
+        the table, which is made once per model)."""
+        return self._inputs.copy()
+
+    @cached_property
+    def _inputs(self) -> np.ndarray:
         t = np.arange(START, STOP + 0.5 * STEP, STEP)
         inputs = start_values(self.fmu, causalities=("input",))
         # Every input, at its start value unless driven (a master may treat a missing one as
@@ -62,8 +91,15 @@ class TestModel:
 
 
 def models(wheelset_fmu=WHEELSET_FMU, frame_fmu=FRAME_FMU) -> list[TestModel]:
+    """The two test models of one edition (the FMI 2.0 one unless given other files)."""
     return [TestModel(Path(wheelset_fmu), ("y", "psi", "Y")),
             TestModel(Path(frame_fmu), ("y", "psi", "front_y"))]
+
+
+def models3(wheelset_fmu=FMI3_BUILD / WHEELSET_FMU.name,
+            frame_fmu=FMI3_BUILD / FRAME_FMU.name) -> list[TestModel]:
+    """The two test models of the FMI 3.0 edition."""
+    return models(wheelset_fmu, frame_fmu)
 
 
 def write_csv(path: Path, data: np.ndarray):
@@ -133,24 +169,30 @@ def run_ecos(model: TestModel) -> np.ndarray:
 
 
 IMPORTERS = {
-    "fmpy": (("cs", "me"), lambda model, interface: run_fmpy(model, interface, STEP)),
-    "libcosim": (("cs",), lambda model, interface: run_libcosim(model)),
-    "Ecos": (("cs",), lambda model, interface: run_ecos(model)),
+    "fmpy": (("cs", "me"), ("2.0", "3.0"),
+             lambda model, interface: run_fmpy(model, interface, STEP)),
+    # libcosimpy crashes on an FMI 3.0 FMU (not run there): FMI 2.0 only.
+    "libcosim": (("cs",), ("2.0",), lambda model, interface: run_libcosim(model)),
+    "Ecos": (("cs",), ("2.0", "3.0"), lambda model, interface: run_ecos(model)),
 }
+"""{importer: (interfaces, FMI versions, run)}."""
 IMPORTER_VERSIONS = {"fmpy": "fmpy", "libcosim": "libcosimpy", "Ecos": "ecospy"}
 
 
 def write(out: Path, test_models: list[TestModel]) -> dict[tuple, bool]:
-    """Writes the folder; returns {(interface, importer, model): passed}."""
+    """Writes the folder for the test models (of either FMI version); returns
+    {(fmi_version, interface, importer, model): passed}."""
     out = Path(out)
     shutil.rmtree(out, ignore_errors=True)
-    tool_version = read_model_description(str(test_models[0].fmu)).version
     verdicts = {}
     for model in test_models:
+        fmi_version = model.fmi_version
+        tool_version = read_model_description(str(model.fmu)).version
         reference = run_fmpy(model, "cs", REFERENCE_STEP)
         for interface in ("cs", "me"):
-            for platform in ("linux64", "win64"):
-                folder = out / "fmus" / "2.0" / interface / platform / TOOL / tool_version / model.name
+            for platform in PLATFORMS[fmi_version]:
+                folder = (out / "fmus" / fmi_version / interface / platform / TOOL
+                          / tool_version / model.name)
                 folder.mkdir(parents=True)
                 shutil.copyfile(model.fmu, folder / f"{model.name}.fmu")
                 write_csv(folder / f"{model.name}_ref.csv", reference)
@@ -158,14 +200,16 @@ def write(out: Path, test_models: list[TestModel]) -> dict[tuple, bool]:
                 (folder / f"{model.name}_ref.opt").write_text(
                     f"StartTime,{START}\nStopTime,{STOP}\nStepSize,{STEP}\nRelTol,{TOLERANCE}\n")
                 (folder / "ReadMe.md").write_text(
-                    f"# {model.name}\n\nExported by {TOOL} {tool_version}. The reference is "
-                    f"the FMU's Co-Simulation run in fmpy at {REFERENCE_STEP} s steps, sampled "
-                    f"every {STEP} s, with the inputs of `{model.name}_in.csv`.\n")
-        for importer, (interfaces, run) in IMPORTERS.items():
+                    f"# {model.name}\n\nExported by {TOOL} {tool_version} (FMI {fmi_version}). "
+                    f"The reference is the FMU's Co-Simulation run in fmpy at {REFERENCE_STEP} s "
+                    f"steps, sampled every {STEP} s, with the inputs of `{model.name}_in.csv`.\n")
+        for importer, (interfaces, fmi_versions, run) in IMPORTERS.items():
+            if fmi_version not in fmi_versions:
+                continue
             for interface in interfaces:
-                folder = (out / "results" / "2.0" / interface / "linux64" / importer
-                          / version(IMPORTER_VERSIONS[importer]) / TOOL / tool_version
-                          / model.name)
+                folder = (out / "results" / fmi_version / interface / HOST[fmi_version]
+                          / importer / version(IMPORTER_VERSIONS[importer]) / TOOL
+                          / tool_version / model.name)
                 folder.mkdir(parents=True)
                 try:
                     result = run(model, interface)
@@ -176,5 +220,24 @@ def write(out: Path, test_models: list[TestModel]) -> dict[tuple, bool]:
                     problem = validate_result(result, reference, START, STOP)
                 passed = problem is None
                 (folder / ("passed" if passed else "failed")).write_text(problem or "")
-                verdicts[(interface, importer, model.name)] = passed
+                verdicts[(fmi_version, interface, importer, model.name)] = passed
     return verdicts
+
+
+def _rows(out: Path, kind: str, depth: int) -> list[Path]:
+    """The folders of test FMUs (`kind` "fmus", depth 6) or results ("results", depth 8)."""
+    return sorted(p for p in Path(out, kind).glob("/".join(["*"] * depth)) if p.is_dir())
+
+
+def validate(out: Path) -> tuple[int, int, list[str]]:
+    """fmpy's `validate_repo` on the folder, and its checks of one test FMU and one result on
+    every FMI 3.0 row, which `validate_repo` counts but skips. Returns (test FMUs, results,
+    problems)."""
+    fmus, results, problems = validate_repo(str(out))
+    for folder in _rows(out, "fmus", 6):
+        if folder.relative_to(Path(out, "fmus")).parts[0] == "3.0":
+            problems += validate_test_fmu(str(folder))
+    for folder in _rows(out, "results", 8):
+        if folder.relative_to(Path(out, "results")).parts[0] == "3.0":
+            problems += validate_cross_check_result(str(folder))
+    return fmus, results, problems

@@ -1,5 +1,9 @@
 """A third master: the Ecos co-simulation engine (PyPI `ecospy`), on one FMU or on the bogie
-built from the same connections as every other master (`topology`).
+built from the same connections as every other master (`topology`). Ecos reads the FMI
+version from the file, so the FMI 2.0 and the FMI 3.0 edition (`build/fmi3/`) run through
+the same calls. (For each FMI 3.0 model Ecos prints `Function "fmi3GetVersion" is not
+provided by this FMU.`: it asks fmi4c for the version before the library is loaded, and
+takes "3.0" instead.)
 
 ecospy's library needs `libtbb.so.12`; the `tbb` wheel installs it into the venv's `lib/`,
 where the dynamic loader does not look, so it is loaded here first.
