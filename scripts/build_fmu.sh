@@ -29,7 +29,11 @@ cross=()
 for platform in "${PLATFORMS[@]}"; do
     read -r folder target _ strip <<<"$platform"
     if command -v "$strip" >/dev/null && rustup target list --installed | grep -qx "$target"; then
-        cargo build --release --quiet --target "$target" -p wheelset_hunting_fmu -p bogie_frame_fmu
+        # Cross-crate LTO for the cross builds (Cargo.toml leaves it off for the tests' sake):
+        # without it the Windows DLL keeps std's unused code and imports ProcessPrng from
+        # bcryptprimitives.dll, which wine 8 lacks.
+        CARGO_PROFILE_RELEASE_LTO=thin \
+            cargo build --release --quiet --target "$target" -p wheelset_hunting_fmu -p bogie_frame_fmu
         cross+=("$platform")
     else
         echo "note: no $folder binaries (run scripts/setup_cross.sh for the $target toolchain)"
@@ -51,10 +55,10 @@ folder_in() {
     fi
 }
 
-# package EDITION MODEL LIBRARY: build/MODEL.fmu (FMI 2.0) or build/fmi3/MODEL.fmu (FMI 3.0),
-# both with the same binaries (each library exports the functions of both standards).
+# package EDITION MODEL: build/MODEL.fmu (FMI 2.0) or build/fmi3/MODEL.fmu (FMI 3.0), both
+# with the same binaries (each library exports the functions of both standards).
 package() {
-    local edition=$1 model_identifier=$2 library=$3
+    local edition=$1 model_identifier=$2
     local stage=build/fmu$edition-$model_identifier out=build/$model_identifier.fmu
     [ "$edition" = 3 ] && out=build/fmi3/$model_identifier.fmu
     rm -rf "$stage" "$out"
@@ -73,22 +77,10 @@ package() {
         files+=(model.png)
     fi
     ./target/release/model-description "$model_identifier" html > "$stage/documentation/index.html"
-    local native
-    native=$stage/binaries/$(folder_in "$edition" linux64)
-    mkdir -p "$native"
-    cp "target/release/$library" "$native/$model_identifier.so"
-    strip --strip-debug "$native/$model_identifier.so" 2>/dev/null || true
-    local crate=${library#lib}
-    crate=${crate%.so}
-    for platform in "${cross[@]}"; do
-        read -r folder target pattern strip <<<"$platform"
-        local file dir
-        # shellcheck disable=SC2059
-        file=$(printf "$pattern" "$crate")
-        dir=$stage/binaries/$(folder_in "$edition" "$folder")
-        mkdir -p "$dir"
-        cp "target/$target/release/$file" "$dir/$model_identifier.${file##*.}"
-        "$strip" --strip-debug "$dir/$model_identifier.${file##*.}"
+    local folder
+    for folder in "${folders[@]}"; do
+        mkdir -p "$stage/binaries/$(folder_in "$edition" "$folder")"
+        cp build/binaries/"$folder"/"$model_identifier".* "$stage/binaries/$(folder_in "$edition" "$folder")/"
     done
     # A zip with '/' separators and modelDescription.xml at the root (Python's zipfile: no
     # dependency on the zip program).
@@ -98,7 +90,33 @@ package() {
     echo "built $out"
 }
 
+# Each library, stripped once (strip stamps the time into a PE file, so both editions take
+# this one copy): build/binaries/<FMI 2.0 folder>/<modelIdentifier>.<so|dll>.
+rm -rf build/binaries
+folders=(linux64)
+strip_library() {
+    local from=$1 folder=$2 model_identifier=$3 strip=$4
+    mkdir -p "build/binaries/$folder"
+    local to=build/binaries/$folder/$model_identifier.${from##*.}
+    cp "$from" "$to"
+    "$strip" --strip-debug "$to"
+}
+for pair in "WheelsetHunting wheelset_hunting_fmu" "BogieFrame bogie_frame_fmu"; do
+    read -r model_identifier crate <<<"$pair"
+    strip_library "target/release/lib$crate.so" linux64 "$model_identifier" strip
+    for platform in "${cross[@]}"; do
+        read -r folder target pattern strip <<<"$platform"
+        # shellcheck disable=SC2059
+        strip_library "target/$target/release/$(printf "$pattern" "$crate")" "$folder" \
+            "$model_identifier" "$strip"
+    done
+done
+for platform in "${cross[@]}"; do
+    read -r folder _ <<<"$platform"
+    folders+=("$folder")
+done
+
 for edition in 2 3; do
-    package "$edition" WheelsetHunting libwheelset_hunting_fmu.so
-    package "$edition" BogieFrame libbogie_frame_fmu.so
+    package "$edition" WheelsetHunting
+    package "$edition" BogieFrame
 done

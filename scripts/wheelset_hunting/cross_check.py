@@ -37,7 +37,8 @@ from fmpy.cross_check.validate_vendor_repo import (validate_cross_check_result, 
 
 from wheelset_hunting import ecos, track
 from wheelset_hunting.fmu import start_values
-from wheelset_hunting.paths import FRAME_FMU, REPO, WHEELSET_FMU
+from wheelset_hunting.paths import (FMI3_FRAME_FMU, FMI3_WHEELSET_FMU, FRAME_FMU,
+                                    WHEELSET_FMU)
 
 TOOL = "wheelset_hunting"
 START, STOP, STEP, REFERENCE_STEP = 0.0, 10.0, 0.01, 0.001
@@ -49,8 +50,6 @@ PLATFORMS = {"2.0": ("linux64", "win64"),
 .fmu: `binaries/linux64`, ... for 2.0, the folder named by the platform itself for 3.0)."""
 HOST = {"2.0": "linux64", "3.0": "x86_64-linux"}
 """The platform the importers run on, in each FMI version's names."""
-FMI3_BUILD = REPO / "build" / "fmi3"
-"""Where scripts/build_fmu.sh puts the FMI 3.0 edition (the same file names)."""
 
 
 @dataclass(frozen=True)
@@ -96,8 +95,7 @@ def models(wheelset_fmu=WHEELSET_FMU, frame_fmu=FRAME_FMU) -> list[TestModel]:
             TestModel(Path(frame_fmu), ("y", "psi", "front_y"))]
 
 
-def models3(wheelset_fmu=FMI3_BUILD / WHEELSET_FMU.name,
-            frame_fmu=FMI3_BUILD / FRAME_FMU.name) -> list[TestModel]:
+def models3(wheelset_fmu=FMI3_WHEELSET_FMU, frame_fmu=FMI3_FRAME_FMU) -> list[TestModel]:
     """The two test models of the FMI 3.0 edition."""
     return models(wheelset_fmu, frame_fmu)
 

@@ -123,24 +123,30 @@ class Fmu:
         self.time = 0.0
 
     def _quiet_callbacks(self):
-        """Callbacks that keep the FMU's messages in `messages` instead of printing them."""
+        """Callbacks that keep the FMU's messages in `messages` instead of printing them.
+
+        The FMU calls the (variadic) logger with the format "%s" and the message as its one
+        argument, so a logger of six fixed arguments reads it: on x86-64 and 64-bit ARM
+        Linux those travel in the same registers either way. (fmpy's addLoggerProxy would
+        format in C instead, but it keeps one process-wide logger, which a later instance
+        would call after this one's Python callback is gone.)
+        """
         from fmpy.fmi2 import fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, \
             fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE, calloc, free
 
-        def logger(env, instance, status, category, message):
-            if len(self.messages) < 100:
-                self.messages.append(message.decode(errors="replace"))
+        fixed = ctypes.CFUNCTYPE(None, ctypes.c_void_p, ctypes.c_char_p, ctypes.c_int,
+                                 ctypes.c_char_p, ctypes.c_char_p, ctypes.c_char_p)
 
+        def logger(env, instance, status, category, format, text):
+            if len(self.messages) < 100:
+                message = text if format == b"%s" else format
+                self.messages.append((message or b"").decode(errors="replace"))
+
+        self._logger = fixed(logger)  # kept alive as long as the instance
         callbacks = fmi2CallbackFunctions()
-        callbacks.logger = fmi2CallbackLoggerTYPE(logger)
+        callbacks.logger = ctypes.cast(self._logger, fmi2CallbackLoggerTYPE)
         callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
         callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-        try:
-            from fmpy.logging import addLoggerProxy  # formats the "%s" varargs in C
-
-            addLoggerProxy(ctypes.byref(callbacks))
-        except Exception:
-            pass
         return callbacks
 
     # -- set-up ---------------------------------------------------------------------------

@@ -5,9 +5,11 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parents[2]
 WHEELSET_FMU = REPO / "build" / "WheelsetHunting.fmu"
 FRAME_FMU = REPO / "build" / "BogieFrame.fmu"
-FMI3_WHEELSET_FMU = REPO / "build" / "fmi3" / "WheelsetHunting.fmu"
-FMI3_FRAME_FMU = REPO / "build" / "fmi3" / "BogieFrame.fmu"
-"""The FMI 3.0 edition of the same two FMUs (same binaries), built by scripts/build_fmu.sh."""
+FMI3_BUILD = REPO / "build" / "fmi3"
+"""The FMI 3.0 edition of the same two FMUs (same file names, same binaries), built by
+scripts/build_fmu.sh."""
+FMI3_WHEELSET_FMU = FMI3_BUILD / WHEELSET_FMU.name
+FMI3_FRAME_FMU = FMI3_BUILD / FRAME_FMU.name
 REFERENCE_BINARY = REPO / "target" / "release" / "bogie-reference"
 """The monolithic bogie in Rust (src/bin/bogie-reference.rs), built by
 `cargo build --release --bin bogie-reference`."""

@@ -263,7 +263,8 @@ fn run<M: FmuModel>(
         if !states.contains(instance.sim.state) {
             return Err(Failure::rejected(if states == States::NONE {
                 format!(
-                    "illegal call sequence: not a function of the {:?} interface",
+                    "not available in the {:?} interface of this FMU (see the capabilities \
+                     in modelDescription.xml)",
                     instance.sim.kind
                 )
             } else {

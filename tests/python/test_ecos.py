@@ -10,14 +10,14 @@ from fmpy import simulate_fmu
 
 from wheelset_hunting import bogie_ssp as bs
 from wheelset_hunting import ecos, topology
-from wheelset_hunting.paths import REPO
+from wheelset_hunting.paths import FMI3_FRAME_FMU, FMI3_WHEELSET_FMU
 
 STEP = 1e-3
 
 
 def fmi3_files():
     """The FMI 3.0 edition's wheelset and frame (build/fmi3/)."""
-    paths = [REPO / "build" / "fmi3" / name for name in ("WheelsetHunting.fmu", "BogieFrame.fmu")]
+    paths = [FMI3_WHEELSET_FMU, FMI3_FRAME_FMU]
     for path in paths:
         assert path.exists(), f"{path} is missing: run scripts/build_fmu.sh first"
     return tuple(str(p) for p in paths)

@@ -20,6 +20,7 @@ from fmpy.validation import validate_fmu
 from lxml import etree
 from PIL import Image
 
+from conftest import standard_functions
 from wheelset_hunting.paths import (FMI3_FRAME_FMU, FMI3_WHEELSET_FMU, FRAME_FMU, REPO,
                                     WHEELSET_FMU)
 
@@ -212,12 +213,11 @@ def compile_header(include_dir, tmp_path):
 def test_header_agrees_with_the_standards_declarations(tmp_path):
     run = compile_header(HEADER.parent, tmp_path)
     assert run.returncode == 0, run.stderr
-    standard = set(re.findall(r"^FMI3_Export\s+(fmi3\w+)TYPE\s+(fmi3\w+);",
-                              (FMPY / "c-code" / "fmi3Functions.h").read_text(), re.M))
-    assert all(a == b for a, b in standard) and len(standard) == 75
+    standard = standard_functions(3)
+    assert len(standard) == 75
     ours = re.findall(r"^[A-Za-z_][\w ]*?\**\b(fmi3\w+)\(", HEADER.read_text(), re.M)
     assert len(ours) == len(set(ours))
-    assert set(ours) == {name for name, _ in standard}
+    assert set(ours) == standard
 
 
 def test_a_wrong_declaration_in_the_header_does_not_compile(tmp_path):

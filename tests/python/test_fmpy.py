@@ -13,21 +13,10 @@ import pytest
 from fmpy.fmi2 import FMU2Slave
 from fmpy.fmi1 import FMICallException
 
+from conftest import FMI_FUNCTIONS
 from wheelset_hunting.laws import LAWS
 from wheelset_hunting.signals import amplitude
 
-# Every function of the FMI 2.0 common, Co-Simulation and Model Exchange interfaces.
-FMI2_FUNCTIONS = """fmi2GetTypesPlatform fmi2GetVersion fmi2SetDebugLogging fmi2Instantiate
-fmi2FreeInstance fmi2SetupExperiment fmi2EnterInitializationMode fmi2ExitInitializationMode
-fmi2Terminate fmi2Reset fmi2GetReal fmi2GetInteger fmi2GetBoolean fmi2GetString fmi2SetReal
-fmi2SetInteger fmi2SetBoolean fmi2SetString fmi2GetFMUstate fmi2SetFMUstate fmi2FreeFMUstate
-fmi2SerializedFMUstateSize fmi2SerializeFMUstate fmi2DeSerializeFMUstate
-fmi2GetDirectionalDerivative fmi2SetRealInputDerivatives fmi2GetRealOutputDerivatives
-fmi2DoStep fmi2CancelStep fmi2GetStatus fmi2GetRealStatus fmi2GetIntegerStatus
-fmi2GetBooleanStatus fmi2GetStringStatus fmi2EnterEventMode fmi2NewDiscreteStates
-fmi2EnterContinuousTimeMode fmi2CompletedIntegratorStep fmi2SetTime fmi2SetContinuousStates
-fmi2GetDerivatives fmi2GetEventIndicators fmi2GetContinuousStates
-fmi2GetNominalsOfContinuousStates""".split()
 
 
 def test_fmpy_validate_finds_no_problem(fmu_path):
@@ -42,14 +31,19 @@ def test_fmu_manipulation_toolbox_check_passes(fmu_path):
     assert "No semantic error" in output, output
 
 
-def test_binary_exports_every_fmi2_function_and_nothing_else(unpacked):
-    library = unpacked / "binaries" / "linux64" / "WheelsetHunting.so"
+def exports_exactly_the_fmi_functions(library):
+    """The library resolves every function of both standards, and exports nothing else."""
+    assert len(FMI_FUNCTIONS) == 44 + 75
     dll = ctypes.CDLL(str(library))
-    missing = [name for name in FMI2_FUNCTIONS if not hasattr(dll, name)]
-    assert missing == []
-    symbols = subprocess.run(["nm", "-D", "--defined-only", str(library)], capture_output=True, text=True, check=True)
+    assert [name for name in sorted(FMI_FUNCTIONS) if not hasattr(dll, name)] == []
+    symbols = subprocess.run(["nm", "-D", "--defined-only", str(library)], capture_output=True,
+                             text=True, check=True)
     exported = {line.split()[-1] for line in symbols.stdout.splitlines() if " T " in line}
-    assert exported == set(FMI2_FUNCTIONS), exported ^ set(FMI2_FUNCTIONS)
+    assert exported == FMI_FUNCTIONS, exported ^ FMI_FUNCTIONS
+
+
+def test_binary_exports_every_fmi_function_and_nothing_else(unpacked):
+    exports_exactly_the_fmi_functions(unpacked / "binaries" / "linux64" / "WheelsetHunting.so")
 
 
 def test_description_declares_default_experiment_and_units(description):

@@ -2,7 +2,6 @@
 exported symbols, and its static response and natural frequencies against the closed forms of
 its equations (src/model/frame.rs, README "bogie")."""
 
-import ctypes
 import math
 import subprocess
 import sys
@@ -14,7 +13,7 @@ import pytest
 from fmpy import read_model_description, simulate_fmu
 from fmpy.validation import validate_fmu
 
-from test_fmpy import FMI2_FUNCTIONS
+from test_fmpy import exports_exactly_the_fmi_functions
 
 
 def test_fmpy_validate_finds_no_problem(frame_fmu):
@@ -30,16 +29,10 @@ def test_fmu_manipulation_toolbox_check_passes(frame_fmu):
     assert "No semantic error" in output, output
 
 
-def test_binary_exports_every_fmi2_function_and_nothing_else(frame_fmu, tmp_path):
+def test_binary_exports_every_fmi_function_and_nothing_else(frame_fmu, tmp_path):
     with zipfile.ZipFile(frame_fmu) as z:
         z.extractall(tmp_path)
-    library = tmp_path / "binaries" / "linux64" / "BogieFrame.so"
-    dll = ctypes.CDLL(str(library))
-    assert [name for name in FMI2_FUNCTIONS if not hasattr(dll, name)] == []
-    symbols = subprocess.run(["nm", "-D", "--defined-only", str(library)],
-                             capture_output=True, text=True, check=True)
-    exported = {line.split()[-1] for line in symbols.stdout.splitlines() if " T " in line}
-    assert exported == set(FMI2_FUNCTIONS), exported ^ set(FMI2_FUNCTIONS)
+    exports_exactly_the_fmi_functions(tmp_path / "binaries" / "linux64" / "BogieFrame.so")
 
 
 def test_description_connects_to_the_wheelset(frame_fmu, fmu_path):

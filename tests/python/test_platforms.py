@@ -20,7 +20,8 @@ import numpy as np
 import pytest
 from fmpy import read_model_description
 
-from wheelset_hunting.paths import REPO
+from conftest import FMI_FUNCTIONS
+from wheelset_hunting.paths import FMI3_BUILD, REPO
 
 SETUP = "run scripts/setup_cross.sh (it installs the cross toolchains, wine and qemu-user)"
 # platform folder, compiler of the harness, how to run it, library suffix
@@ -128,7 +129,7 @@ BIT_FOR_BIT = {"linux64": True, "win64": False, "aarch64-linux": True}
 
 def test_fmi3_edition_on_every_platform_gives_the_fmi2_results(harnesses, harnesses3, tmp_path):
     model = "WheelsetHunting"
-    fmu2, fmu3 = REPO / "build" / f"{model}.fmu", REPO / "build" / "fmi3" / f"{model}.fmu"
+    fmu2, fmu3 = REPO / "build" / f"{model}.fmu", FMI3_BUILD / f"{model}.fmu"
     unpack(fmu2, tmp_path / "fmi2")
     unpack(fmu3, tmp_path / "fmi3")
     description2 = read_model_description(str(fmu2))
@@ -226,9 +227,7 @@ def test_each_binary_exports_exactly_the_fmi_functions_and_needs_only_system_lib
              for platform, (_, _, suffix) in PLATFORMS.items()}
     functions = found["linux64"][0]
     # The FMI 2.0 functions and, since the FMI 3.0 edition, the FMI 3.0 ones.
-    fmi2 = {name for name in functions if name.startswith("fmi2")}
-    fmi3 = {name for name in functions if name.startswith("fmi3")}
-    assert len(fmi2) == 44 and len(fmi3) == 75 and functions == fmi2 | fmi3
+    assert functions == FMI_FUNCTIONS, functions ^ FMI_FUNCTIONS
     for platform, (exports, imports) in found.items():
         assert exports == functions, platform
         if platform == "win64":
