@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="WheelsetHunting" guid="{ce2546c9-3e59-5209-aa22-b808871455c0}" description="Railway wheelset with elastic joints and linear or nonlinear (displacement-dependent) anti-hunting dampers, linear creep forces" version="0.1.0" generationTool="wheelset_hunting 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="4">
+<fmiModelDescription fmiVersion="2.0" modelName="WheelsetHunting" guid="{cbdb8ff3-1a9e-285f-fd76-893377a15f82}" description="Railway wheelset with elastic joints and linear or nonlinear (displacement-dependent) anti-hunting dampers, linear creep forces" version="0.1.0" generationTool="wheelset_hunting 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="6">
   <ModelExchange modelIdentifier="WheelsetHunting" completedIntegratorStepNotNeeded="true" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="WheelsetHunting" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -293,6 +293,30 @@
     <ScalarVariable name="switching.damper_x_rate" valueReference="73" description="Event indicator: the stroke rate of the longitudinal dampers (1 if a is 0)" causality="local" variability="continuous">
       <Real unit="m/s" displayUnit="mm/s"/>
     </ScalarVariable>
+    <!-- index 57 -->
+    <ScalarVariable name="switching.flange" valueReference="74" description="Event indicator: |y - track_y| - flange_clearance, where the flange force starts (1 without flange, flange_stiffness = 0)" causality="local" variability="continuous">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 58 -->
+    <ScalarVariable name="switching.saturation" valueReference="75" description="Event indicator: u - 3, where the Johnson-Vermeulen cubic reaches the friction limit (1 under the linear creep law)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 59 -->
+    <ScalarVariable name="mu" valueReference="80" description="Friction coefficient of the saturated creep law (&gt; 0)" causality="parameter" variability="fixed">
+      <Real min="0.0" start="0.3"/>
+    </ScalarVariable>
+    <!-- index 60 -->
+    <ScalarVariable name="flange_stiffness" valueReference="81" description="Lateral stiffness k0 of the flange contact; 0: no flange (the paper); the classic single-wheelset value is 1.823e7 N/m" causality="parameter" variability="fixed">
+      <Real unit="N/m" displayUnit="kN/mm" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 61 -->
+    <ScalarVariable name="flange_clearance" valueReference="82" description="Lateral clearance delta before the flange touches" causality="parameter" variability="fixed">
+      <Real unit="m" displayUnit="mm" min="0.0" start="0.0091"/>
+    </ScalarVariable>
+    <!-- index 62 -->
+    <ScalarVariable name="flange_force" valueReference="90" description="Lateral force of the flange on the wheelset: -k0*(|y_r| - delta)*sgn(y_r) beyond the clearance, y_r = y - track_y" causality="output" variability="continuous">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -300,20 +324,21 @@
       <Unknown index="33" dependencies="33" dependenciesKind="dependent"/>
       <Unknown index="34" dependencies="34" dependenciesKind="dependent"/>
       <Unknown index="35" dependencies="35" dependenciesKind="dependent"/>
-      <Unknown index="36" dependencies="29 30 32 35" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="37" dependencies="29 33 34" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="38" dependencies="29 33 34" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="36" dependencies="29 30 32 33 34 35" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="37" dependencies="29 30 32 33 34 35" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="38" dependencies="29 30 32 33 34 35" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="39" dependencies="27 28 34 35" dependenciesKind="dependent dependent dependent dependent"/>
       <Unknown index="40" dependencies="25 26 32 33" dependenciesKind="dependent dependent dependent dependent"/>
       <Unknown index="41" dependencies="25 26 32 33" dependenciesKind="dependent dependent dependent dependent"/>
       <Unknown index="42" dependencies="27 28 34 35" dependenciesKind="dependent dependent dependent dependent"/>
       <Unknown index="43" dependencies="43" dependenciesKind="dependent"/>
+      <Unknown index="62" dependencies="30 32" dependenciesKind="dependent dependent"/>
     </Outputs>
     <Derivatives>
       <Unknown index="44" dependencies="33" dependenciesKind="dependent"/>
-      <Unknown index="45" dependencies="25 26 29 32 33 34" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="45" dependencies="25 26 29 30 32 33 34 35" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="46" dependencies="35" dependenciesKind="dependent"/>
-      <Unknown index="47" dependencies="27 28 29 30 32 34 35" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="47" dependencies="27 28 29 30 32 33 34 35" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="48" dependencies="25 26 27 28 32 33 34 35" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Derivatives>
     <InitialUnknowns>
@@ -321,23 +346,24 @@
       <Unknown index="33" dependencies="22" dependenciesKind="dependent"/>
       <Unknown index="34" dependencies="23" dependenciesKind="dependent"/>
       <Unknown index="35" dependencies="24" dependenciesKind="dependent"/>
-      <Unknown index="36" dependencies="4 5 6 7 8 21 24 29 30" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="37" dependencies="7 8 22 23 29" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="38" dependencies="7 8 22 23 29" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="36" dependencies="4 5 6 7 8 21 22 23 24 29 30 59" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="37" dependencies="4 5 6 7 8 21 22 23 24 29 30 59" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="38" dependencies="4 5 6 7 8 21 22 23 24 29 30 59" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="39" dependencies="3 11 12 13 14 15 23 24 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="40" dependencies="16 17 18 19 20 21 22 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="41" dependencies="10 16 17 18 19 20 21 22 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="42" dependencies="3 9 11 12 13 14 15 23 24 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="43" dependencies="" dependenciesKind=""/>
       <Unknown index="44" dependencies="22" dependenciesKind="dependent"/>
-      <Unknown index="45" dependencies="1 7 8 10 16 17 18 19 20 21 22 23 25 26 29" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="45" dependencies="1 4 5 6 7 8 10 16 17 18 19 20 21 22 23 24 25 26 29 30 59 60 61" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="46" dependencies="24" dependenciesKind="dependent"/>
-      <Unknown index="47" dependencies="2 3 4 5 6 7 8 9 11 12 13 14 15 21 23 24 27 28 29 30" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="47" dependencies="2 3 4 5 6 7 8 9 11 12 13 14 15 21 22 23 24 27 28 29 30 59" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="48" dependencies="3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 16 17 18 19" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="50" dependencies="1 3 4 9 10" dependenciesKind="dependent dependent dependent dependent dependent"/>
       <Unknown index="51" dependencies="1 3 4 5 6 7 8 9 10" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="52" dependencies="1 3 4 5 6 9 10" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="62" dependencies="21 30 60 61" dependenciesKind="dependent dependent dependent dependent"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="WheelsetHunting" instantiationToken="{ce2546c9-3e59-5209-aa22-b808871455c0}" description="Railway wheelset with elastic joints and linear or nonlinear (displacement-dependent) anti-hunting dampers, linear creep forces" version="0.1.0" generationTool="wheelset_hunting 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="WheelsetHunting" instantiationToken="{cbdb8ff3-1a9e-285f-fd76-893377a15f82}" description="Railway wheelset with elastic joints and linear or nonlinear (displacement-dependent) anti-hunting dampers, linear creep forces" version="0.1.0" generationTool="wheelset_hunting 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="WheelsetHunting" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" needsCompletedIntegratorStep="false"/>
   <CoSimulation modelIdentifier="WheelsetHunting" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" hasEventMode="false"/>
   <UnitDefinitions>
@@ -126,49 +126,59 @@
     <Float64 name="switching.damper_y_rate" valueReference="71" description="Event indicator: the stroke rate of the lateral dampers (1 if a is 0)" causality="local" variability="continuous" unit="m/s" displayUnit="mm/s"/>
     <Float64 name="switching.damper_x_stroke" valueReference="72" description="Event indicator: the stroke b*(psi - frame_psi) of the longitudinal dampers, where eq. (4) switches (1 if their nonlinear term a is 0)" causality="local" variability="continuous" unit="m" displayUnit="mm"/>
     <Float64 name="switching.damper_x_rate" valueReference="73" description="Event indicator: the stroke rate of the longitudinal dampers (1 if a is 0)" causality="local" variability="continuous" unit="m/s" displayUnit="mm/s"/>
+    <Float64 name="switching.flange" valueReference="74" description="Event indicator: |y - track_y| - flange_clearance, where the flange force starts (1 without flange, flange_stiffness = 0)" causality="local" variability="continuous" unit="m" displayUnit="mm"/>
+    <Float64 name="switching.saturation" valueReference="75" description="Event indicator: u - 3, where the Johnson-Vermeulen cubic reaches the friction limit (1 under the linear creep law)" causality="local" variability="continuous"/>
+    <Float64 name="mu" valueReference="80" description="Friction coefficient of the saturated creep law (&gt; 0)" causality="parameter" variability="fixed" min="0.0" start="0.3"/>
+    <Float64 name="flange_stiffness" valueReference="81" description="Lateral stiffness k0 of the flange contact; 0: no flange (the paper); the classic single-wheelset value is 1.823e7 N/m" causality="parameter" variability="fixed" unit="N/m" displayUnit="kN/mm" min="0.0" start="0.0"/>
+    <Float64 name="flange_clearance" valueReference="82" description="Lateral clearance delta before the flange touches" causality="parameter" variability="fixed" unit="m" displayUnit="mm" min="0.0" start="0.0091"/>
+    <Float64 name="flange_force" valueReference="90" description="Lateral force of the flange on the wheelset: -k0*(|y_r| - delta)*sgn(y_r) beyond the clearance, y_r = y - track_y" causality="output" variability="continuous" unit="N" displayUnit="kN"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="40" dependencies="40" dependenciesKind="dependent"/>
     <Output valueReference="41" dependencies="41" dependenciesKind="dependent"/>
     <Output valueReference="42" dependencies="42" dependenciesKind="dependent"/>
     <Output valueReference="43" dependencies="43" dependenciesKind="dependent"/>
-    <Output valueReference="44" dependencies="34 35 40 43" dependenciesKind="dependent dependent dependent dependent"/>
-    <Output valueReference="45" dependencies="34 41 42" dependenciesKind="dependent dependent dependent"/>
-    <Output valueReference="46" dependencies="34 41 42" dependenciesKind="dependent dependent dependent"/>
+    <Output valueReference="44" dependencies="34 35 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="45" dependencies="34 35 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="46" dependencies="34 35 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
     <Output valueReference="47" dependencies="32 33 42 43" dependenciesKind="dependent dependent dependent dependent"/>
     <Output valueReference="48" dependencies="30 31 40 41" dependenciesKind="dependent dependent dependent dependent"/>
     <Output valueReference="49" dependencies="30 31 40 41" dependenciesKind="dependent dependent dependent dependent"/>
     <Output valueReference="50" dependencies="32 33 42 43" dependenciesKind="dependent dependent dependent dependent"/>
     <Output valueReference="51" dependencies="51" dependenciesKind="dependent"/>
+    <Output valueReference="90" dependencies="35 40" dependenciesKind="dependent dependent"/>
     <ContinuousStateDerivative valueReference="52" dependencies="41" dependenciesKind="dependent"/>
-    <ContinuousStateDerivative valueReference="53" dependencies="30 31 34 40 41 42" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="53" dependencies="30 31 34 35 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <ContinuousStateDerivative valueReference="54" dependencies="43" dependenciesKind="dependent"/>
-    <ContinuousStateDerivative valueReference="55" dependencies="32 33 34 35 40 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="55" dependencies="32 33 34 35 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <ContinuousStateDerivative valueReference="56" dependencies="30 31 32 33 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="40" dependencies="20" dependenciesKind="dependent"/>
     <InitialUnknown valueReference="41" dependencies="21" dependenciesKind="dependent"/>
     <InitialUnknown valueReference="42" dependencies="22" dependenciesKind="dependent"/>
     <InitialUnknown valueReference="43" dependencies="23" dependenciesKind="dependent"/>
-    <InitialUnknown valueReference="44" dependencies="3 4 5 6 7 20 23 34 35" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <InitialUnknown valueReference="45" dependencies="6 7 21 22 34" dependenciesKind="dependent dependent dependent dependent dependent"/>
-    <InitialUnknown valueReference="46" dependencies="6 7 21 22 34" dependenciesKind="dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="44" dependencies="3 4 5 6 7 20 21 22 23 34 35 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="45" dependencies="3 4 5 6 7 20 21 22 23 34 35 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="46" dependencies="3 4 5 6 7 20 21 22 23 34 35 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="47" dependencies="2 10 11 12 13 14 22 23 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="48" dependencies="15 16 17 18 19 20 21 30 31" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="49" dependencies="9 15 16 17 18 19 20 21 30 31" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="50" dependencies="2 8 10 11 12 13 14 22 23 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="51" dependencies="" dependenciesKind=""/>
     <InitialUnknown valueReference="52" dependencies="21" dependenciesKind="dependent"/>
-    <InitialUnknown valueReference="53" dependencies="0 6 7 9 15 16 17 18 19 20 21 22 30 31 34" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="53" dependencies="0 3 4 5 6 7 9 15 16 17 18 19 20 21 22 23 30 31 34 35 80 81 82" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="54" dependencies="23" dependenciesKind="dependent"/>
-    <InitialUnknown valueReference="55" dependencies="1 2 3 4 5 6 7 8 10 11 12 13 14 20 22 23 32 33 34 35" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="55" dependencies="1 2 3 4 5 6 7 8 10 11 12 13 14 20 21 22 23 32 33 34 35 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="56" dependencies="2 10 11 12 13 14 15 16 17 18 19 20 21 22 23 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="60" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="61" dependencies="0 2 3 8 9" dependenciesKind="dependent dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="62" dependencies="0 2 3 4 5 6 7 8 9" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="63" dependencies="0 2 3 4 5 8 9" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="90" dependencies="20 35 81 82" dependenciesKind="dependent dependent dependent dependent"/>
     <EventIndicator valueReference="70"/>
     <EventIndicator valueReference="71"/>
     <EventIndicator valueReference="72"/>
     <EventIndicator valueReference="73"/>
+    <EventIndicator valueReference="74"/>
+    <EventIndicator valueReference="75"/>
   </ModelStructure>
 </fmiModelDescription>

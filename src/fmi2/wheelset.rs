@@ -9,7 +9,8 @@ use super::variables::{self, units::*, Variable};
 use crate::model::wheelset::{Gradient, Jacobian, E_DISS, NOMINALS, PSI, PSID, SWITCH_LEN, Y, YD};
 use crate::model::{linear, unit};
 use crate::model::{
-    FrameMotion, InitialState, Outputs, TrackInput, Wheelset, WheelsetParams, STATE_LEN,
+    Contact, CreepLaw, FrameMotion, InitialState, Outputs, TrackInput, Wheelset, WheelsetParams,
+    STATE_LEN,
 };
 
 /// Everything a variable reads or writes: parameters, inputs and the current state. Its
@@ -148,6 +149,17 @@ impl FmuModel for Values {
             track: TrackInput {
                 y: 0.0007,
                 yd: -0.02,
+            },
+            // Saturated creep below the limit and the flange in contact (y - track_y = 1.3 mm
+            // beyond a 1 mm clearance), so that their terms act too.
+            params: WheelsetParams {
+                contact: Contact {
+                    creep_law: CreepLaw::Saturated,
+                    mu: 0.3,
+                    flange_stiffness: 1.823e7,
+                    flange_clearance: 1e-3,
+                },
+                ..WheelsetParams::default()
             },
             ..Values::default()
         }
@@ -301,11 +313,11 @@ variables::table! {
         output "psid" get(|v| v.x[PSID]) unit(RAD_S) state(PSID) jacobian(|_| unit(PSID)),
             "Yaw rate of the wheelset";
         output "Tx" get(|v| v.outputs().creep.tx) unit(FORCE) jacobian(|j| j.tx)
-            uses("e r lambda Q chi"), "Longitudinal creep force on one wheel, eq. (1)";
-        output "Ty" get(|v| v.outputs().creep.ty) unit(FORCE) jacobian(|j| j.ty) uses("Q chi"),
+            uses("e r lambda Q chi mu"), "Longitudinal creep force on one wheel, eq. (1)";
+        output "Ty" get(|v| v.outputs().creep.ty) unit(FORCE) jacobian(|j| j.ty) uses("e r lambda Q chi mu"),
             "Lateral creep force on one wheel, eq. (1)";
         output "Y" get(|v| v.outputs().lateral_force) unit(FORCE)
-            jacobian(|j| j.ty.map(|g| 2.0 * g)) uses("Q chi"),
+            jacobian(|j| j.ty.map(|g| 2.0 * g)) uses("e r lambda Q chi mu"),
             "Total lateral wheel-rail force of the wheelset, 2*Ty";
         output "Fx" get(|v| v.outputs().fx) unit(FORCE) jacobian(|j| j.fx) uses("b damper_x.*"),
             "Force of one longitudinal damper, eq. (4), stroke b*(psi - frame_psi)";
@@ -322,13 +334,14 @@ variables::table! {
         derivative "der(y)" get(|v| v.derivatives()[Y]) of(Y) unit(M_S)
             jacobian(|j| j.derivatives[Y]), "Time derivative of y";
         derivative "der(yd)" get(|v| v.derivatives()[YD]) of(YD) unit(ACCELERATION)
-            jacobian(|j| j.derivatives[YD]) uses("m0 Q chi ky damper_y.*"),
+            jacobian(|j| j.derivatives[YD])
+            uses("m0 e r lambda Q chi mu ky damper_y.* flange_stiffness flange_clearance"),
             "Time derivative of yd, eq. (3)";
         derivative "der(psi)" get(|v| v.derivatives()[PSI]) of(PSI) unit(RAD_S)
             jacobian(|j| j.derivatives[PSI]), "Time derivative of psi";
         derivative "der(psid)" get(|v| v.derivatives()[PSID]) of(PSID)
             unit(ANGULAR_ACCELERATION) jacobian(|j| j.derivatives[PSID])
-            uses("I0z b e r lambda Q chi kx damper_x.*"), "Time derivative of psid, eq. (3)";
+            uses("I0z b e r lambda Q chi mu kx damper_x.*"), "Time derivative of psid, eq. (3)";
         derivative "der(E_diss)" get(|v| v.derivatives()[E_DISS]) of(E_DISS) unit(POWER)
             jacobian(|j| j.derivatives[E_DISS]) uses("b damper_x.* damper_y.*"),
             "Power dissipated by all four dampers";
@@ -360,5 +373,26 @@ variables::table! {
              where eq. (4) switches (1 if their nonlinear term a is 0)";
         local "switching.damper_x_rate" get(|v| v.switching()[3]) unit(M_S) indicator(3),
             "Event indicator: the stroke rate of the longitudinal dampers (1 if a is 0)";
+        local "switching.flange" get(|v| v.switching()[4]) unit(M) indicator(4),
+            "Event indicator: |y - track_y| - flange_clearance, where the flange force starts \
+             (1 without flange, flange_stiffness = 0)";
+        local "switching.saturation" get(|v| v.switching()[5]) indicator(5),
+            "Event indicator: u - 3, where the Johnson-Vermeulen cubic reaches the friction \
+             limit (1 under the linear creep law)";
+    }
+    from 80 {
+        parameter "mu" [params.contact.mu] positive(),
+            "Friction coefficient of the saturated creep law (> 0)";
+        parameter "flange_stiffness" [params.contact.flange_stiffness] unit(STIFFNESS) min(0.0),
+            "Lateral stiffness k0 of the flange contact; 0: no flange (the paper); the classic \
+             single-wheelset value is 1.823e7 N/m";
+        parameter "flange_clearance" [params.contact.flange_clearance] unit(M) min(0.0),
+            "Lateral clearance delta before the flange touches";
+    }
+    from 90 {
+        output "flange_force" get(|v| v.outputs().flange_force) unit(FORCE)
+            jacobian(|j| j.flange_force) uses("flange_stiffness flange_clearance"),
+            "Lateral force of the flange on the wheelset: -k0*(|y_r| - delta)*sgn(y_r) beyond \
+             the clearance, y_r = y - track_y";
     }
 }

@@ -12,7 +12,7 @@ pub mod params;
 pub mod wheelset;
 
 pub use damper::DamperLaw;
-pub use params::{FrameMotion, InitialState, TrackInput, WheelsetParams};
+pub use params::{Contact, CreepLaw, FrameMotion, InitialState, TrackInput, WheelsetParams};
 pub use wheelset::{Outputs, Wheelset, STATE_LEN};
 
 /// The unit row `e_k` of a Jacobian: the partial derivatives of a state (or input) by itself.

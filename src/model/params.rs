@@ -32,6 +32,41 @@ pub struct WheelsetParams {
     pub damper_x: DamperLaw,
     /// Lateral dampers (stroke `y - frame_y`), one per side.
     pub damper_y: DamperLaw,
+    /// Beyond the paper: saturated creep and the flange (issue 12); the default is the
+    /// paper's model.
+    pub contact: Contact,
+}
+
+/// The creep law of eq. (1): linear (the paper), or saturated at the friction limit.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum CreepLaw {
+    #[default]
+    Linear,
+    /// Johnson-Vermeulen on each wheel (`super::contact::saturated_creep`).
+    Saturated,
+}
+
+/// The wheel-rail contact beyond the paper's small motions.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Contact {
+    pub creep_law: CreepLaw,
+    /// Friction coefficient `mu` of the saturated law [-].
+    pub mu: f64,
+    /// Lateral stiffness `k0` of the flange contact [N/m]; 0: no flange.
+    pub flange_stiffness: f64,
+    /// Lateral clearance `delta` before the flange touches [m].
+    pub flange_clearance: f64,
+}
+
+impl Default for Contact {
+    fn default() -> Self {
+        Contact {
+            creep_law: CreepLaw::Linear,
+            mu: 0.3,
+            flange_stiffness: 0.0,
+            flange_clearance: 9.1e-3,
+        }
+    }
 }
 
 impl Default for WheelsetParams {
@@ -49,6 +84,7 @@ impl Default for WheelsetParams {
             ky: 5.43e5,
             damper_x: DamperLaw::PAPER_DISPLACEMENT_DEPENDENT,
             damper_y: DamperLaw::PAPER_DISPLACEMENT_DEPENDENT,
+            contact: Contact::default(),
         }
     }
 }

@@ -1,14 +1,16 @@
 //! Equations of motion (3) of the wheelset joined to the bogie frame by springs and dampers.
 
+use super::contact::{flange_force, flange_stiffness, saturated_creep, saturation};
 use super::creep::{creep_forces, CreepForces};
-use super::{unit, FrameMotion, InitialState, TrackInput, WheelsetParams};
+use super::{unit, CreepLaw, FrameMotion, InitialState, TrackInput, WheelsetParams};
 use crate::integrator::OdeSystem;
 
 /// State vector: `[y, yd, psi, psid, e_diss]`. The dissipated energy is integrated with the
 /// motion so that it has the same accuracy.
 pub const STATE_LEN: usize = 5;
-/// Switching functions: stroke and stroke rate of the lateral and of the longitudinal damper.
-pub const SWITCH_LEN: usize = 4;
+/// Switching functions: stroke and stroke rate of the lateral and of the longitudinal damper,
+/// the flange clearance and the creep saturation.
+pub const SWITCH_LEN: usize = 6;
 
 pub const Y: usize = 0;
 pub const YD: usize = 1;
@@ -57,6 +59,8 @@ pub struct Outputs {
     pub frame_force_y: f64,
     /// Yaw moment the suspension exerts on the frame [N m].
     pub frame_moment_z: f64,
+    /// Lateral force of the flange on the wheelset [N] (0 without flange contact).
+    pub flange_force: f64,
 }
 
 impl Wheelset {
@@ -93,7 +97,7 @@ impl Wheelset {
     /// the alignment generator provides the pair, and a master may interpolate with it).
     pub fn creep(&self, x: &[f64; STATE_LEN]) -> CreepForces {
         let p = &self.params;
-        creep_forces(
+        let linear = creep_forces(
             p.chi,
             p.q,
             p.lambda,
@@ -104,7 +108,36 @@ impl Wheelset {
             x[YD],
             x[PSI],
             x[PSID],
-        )
+        );
+        match p.contact.creep_law {
+            CreepLaw::Linear => linear,
+            CreepLaw::Saturated => {
+                let [tx, ty] = saturated_creep(p.chi, p.q, p.contact.mu, self.creepages(x));
+                CreepForces { tx, ty }
+            }
+        }
+    }
+
+    /// The creepages `(xi_x, xi_y)` of eq. (1), relative to the rails.
+    pub fn creepages(&self, x: &[f64; STATE_LEN]) -> [f64; 2] {
+        let p = &self.params;
+        [
+            (p.lambda / p.r) * (x[Y] - self.track.y) + (p.e / self.v) * x[PSID],
+            x[YD] / self.v - x[PSI],
+        ]
+    }
+
+    /// `u` of the saturated law: the linear creep force over the friction limit `mu*Q/2`.
+    fn saturation_ratio(&self, x: &[f64; STATE_LEN]) -> f64 {
+        let p = &self.params;
+        let [xx, xy] = self.creepages(x);
+        p.chi * p.q * xx.hypot(xy) / (p.contact.mu * p.q / 2.0)
+    }
+
+    /// The flange force on the wheelset [N].
+    pub fn flange(&self, x: &[f64; STATE_LEN]) -> f64 {
+        let c = &self.params.contact;
+        flange_force(c.flange_stiffness, c.flange_clearance, x[Y] - self.track.y)
     }
 
     pub fn outputs(&self, x: &[f64; STATE_LEN]) -> Outputs {
@@ -122,6 +155,7 @@ impl Wheelset {
             // what they exert on the wheelset.
             frame_force_y: 2.0 * p.ky * s.lateral + 2.0 * fy,
             frame_moment_z: 2.0 * p.b * (p.kx * s.longitudinal + fx),
+            flange_force: self.flange(x),
         }
     }
 
@@ -133,8 +167,15 @@ impl Wheelset {
         let creep = self.creep(x);
         let fy = p.damper_y.force(s.lateral, s.lateral_rate);
         let fx = p.damper_x.force(s.longitudinal, s.longitudinal_rate);
-        // m0*ydd = -2*Ty - 2*ky*(y - frame_y) - 2*Fy
-        let ydd = -(2.0 * creep.ty + 2.0 * p.ky * s.lateral + 2.0 * fy) / p.m0;
+        // m0*ydd = -2*Ty - 2*ky*(y - frame_y) - 2*Fy (+ the flange force, which is 0
+        // without flange contact)
+        let lateral = 2.0 * creep.ty + 2.0 * p.ky * s.lateral + 2.0 * fy;
+        // (Without a flange, the paper's expression as it was: the same bits.)
+        let ydd = if p.contact.flange_stiffness == 0.0 {
+            -lateral / p.m0
+        } else {
+            (self.flange(x) - lateral) / p.m0
+        };
         // I0z*psidd = -2*e*Tx - 2*b*(kx*b*(psi - frame_psi) + Fx)
         let psidd = -(2.0 * p.e * creep.tx + 2.0 * p.b * (p.kx * s.longitudinal + fx)) / p.i0z;
         let dissipation = 2.0 * (fy * s.lateral_rate + fx * s.longitudinal_rate);
@@ -148,11 +189,22 @@ impl Wheelset {
         let smooth_y = self.params.damper_y.a == 0.0;
         let smooth_x = self.params.damper_x.a == 0.0;
         let pick = |smooth: bool, value: f64| if smooth { 1.0 } else { value };
+        let c = &self.params.contact;
         [
             pick(smooth_y, s.lateral),
             pick(smooth_y, s.lateral_rate),
             pick(smooth_x, s.longitudinal),
             pick(smooth_x, s.longitudinal_rate),
+            // The flange's kink: |y_r| = delta.
+            pick(
+                c.flange_stiffness == 0.0,
+                (x[Y] - self.track.y).abs() - c.flange_clearance,
+            ),
+            // The end of the cubic: u = 3.
+            pick(
+                c.creep_law == CreepLaw::Linear,
+                self.saturation_ratio(x) - 3.0,
+            ),
         ]
     }
 }
@@ -184,6 +236,7 @@ pub struct Jacobian {
     pub fy: Gradient,
     pub frame_force_y: Gradient,
     pub frame_moment_z: Gradient,
+    pub flange_force: Gradient,
 }
 
 fn combine(terms: &[(f64, &Gradient)]) -> Gradient {
@@ -218,9 +271,20 @@ impl Wheelset {
             (chi_q * p.e / v, &unit(PSID)),
             (-chi_q * p.e * x[PSID] / (v * v), &unit(SPEED)),
         ]);
+        let (tx, ty) = self.saturated_gradients(x, tx, ty);
         let frame_force_y = combine(&[(2.0 * p.ky, &d_sy), (2.0, &fy)]);
         let frame_moment_z = combine(&[(2.0 * p.b * p.kx, &d_sx), (2.0 * p.b, &fx)]);
-        let ydd = combine(&[(-2.0 / p.m0, &ty), (-1.0 / p.m0, &frame_force_y)]);
+        let k_flange = flange_stiffness(
+            p.contact.flange_stiffness,
+            p.contact.flange_clearance,
+            x[Y] - self.track.y,
+        );
+        let flange = combine(&[(k_flange, &unit(Y)), (-k_flange, &unit(TRACK_Y))]);
+        let ydd = combine(&[
+            (-2.0 / p.m0, &ty),
+            (-1.0 / p.m0, &frame_force_y),
+            (1.0 / p.m0, &flange),
+        ]);
         let psidd = combine(&[(-2.0 * p.e / p.i0z, &tx), (-1.0 / p.i0z, &frame_moment_z)]);
         // d/dt E = 2 (Fy * syd + Fx * sxd).
         let (f_y, f_x) = (
@@ -237,11 +301,47 @@ impl Wheelset {
             derivatives: [unit(YD), ydd, unit(PSID), psidd, power],
             tx,
             ty,
+            flange_force: flange,
             fx,
             fy,
             frame_force_y,
             frame_moment_z,
         }
+    }
+}
+
+impl Wheelset {
+    /// The gradients of the creep forces under the saturated law, from those of eq. (1)
+    /// (`linear_tx`, `linear_ty`): `T_i = L_i*g(u)`, so `dT_i = g*dL_i + L_i*g'(u)*du` with
+    /// `u = |L|/(mu*N)` and `du = (L_x*dL_x + L_y*dL_y)/(|L|*mu*N)`. Unchanged under the
+    /// linear law.
+    fn saturated_gradients(
+        &self,
+        x: &[f64; STATE_LEN],
+        linear_tx: Gradient,
+        linear_ty: Gradient,
+    ) -> (Gradient, Gradient) {
+        let p = &self.params;
+        if p.contact.creep_law == CreepLaw::Linear {
+            return (linear_tx, linear_ty);
+        }
+        let [xx, xy] = self.creepages(x);
+        let (lx, ly) = (p.chi * p.q * xx, p.chi * p.q * xy);
+        let resultant = lx.hypot(ly);
+        let limit = p.contact.mu * p.q / 2.0;
+        let (g, slope) = saturation(resultant / limit);
+        if resultant == 0.0 {
+            // g = 1 and the second term vanishes with L.
+            return (linear_tx, linear_ty);
+        }
+        let du = combine(&[
+            (lx / (resultant * limit), &linear_tx),
+            (ly / (resultant * limit), &linear_ty),
+        ]);
+        (
+            combine(&[(g, &linear_tx), (lx * slope, &du)]),
+            combine(&[(g, &linear_ty), (ly * slope, &du)]),
+        )
     }
 }
 
@@ -252,5 +352,129 @@ impl OdeSystem<STATE_LEN, SWITCH_LEN> for Wheelset {
 
     fn switching(&self, _t: f64, x: &[f64; STATE_LEN]) -> [f64; SWITCH_LEN] {
         Wheelset::switching(self, x)
+    }
+}
+
+#[cfg(test)]
+mod contact_tests {
+    use super::*;
+    use crate::model::{Contact, CreepLaw};
+
+    fn with_contact(saturated: bool, flange: f64) -> Wheelset {
+        let params = WheelsetParams {
+            contact: Contact {
+                creep_law: if saturated {
+                    CreepLaw::Saturated
+                } else {
+                    CreepLaw::Linear
+                },
+                mu: 0.3,
+                flange_stiffness: flange,
+                flange_clearance: 9.1e-3,
+            },
+            ..WheelsetParams::default()
+        };
+        Wheelset {
+            track: TrackInput { y: 0.0004, yd: 0.0 },
+            ..Wheelset::new(
+                params,
+                FrameMotion {
+                    y: 0.0005,
+                    yd: 0.01,
+                    psi: -0.0002,
+                    psid: 0.004,
+                },
+                70.0,
+            )
+        }
+    }
+
+    /// The analytical Jacobian of the right-hand side, the creep and the flange forces
+    /// against central differences in every state, with saturated creep below and above the
+    /// limit and the flange in contact on either side.
+    #[test]
+    fn the_jacobian_with_contact_matches_central_differences() {
+        for (saturated, flange) in [(true, 0.0), (false, 1.823e7), (true, 1.823e7)] {
+            let w = with_contact(saturated, flange);
+            for x in [
+                [0.002, 0.03, 0.001, 0.02, 0.0],
+                [0.012, -0.05, -0.004, 0.1, 0.0],
+                [-0.011, 0.2, 0.003, -0.3, 0.0],
+            ] {
+                let j = w.jacobian(&x);
+                for k in 0..4 {
+                    let h = 1e-7 * x[k].abs().max(1e-3);
+                    let (mut up, mut down) = (x, x);
+                    up[k] += h;
+                    down[k] -= h;
+                    let d = |f: &dyn Fn(&[f64; STATE_LEN]) -> f64, analytic: f64, what: &str| {
+                        let numeric = (f(&up) - f(&down)) / (2.0 * h);
+                        let scale = numeric.abs().max(analytic.abs()).max(1.0);
+                        assert!(
+                            (numeric - analytic).abs() <= 1e-5 * scale,
+                            "d {what} / d x{k} at {x:?} (saturated {saturated}, flange {flange}): \
+                             {analytic} analytic, {numeric} by differences"
+                        );
+                    };
+                    d(&|x| w.creep(x).tx, j.tx[k], "Tx");
+                    d(&|x| w.creep(x).ty, j.ty[k], "Ty");
+                    d(&|x| w.flange(x), j.flange_force[k], "flange force");
+                    d(&|x| w.derivatives(x)[YD], j.derivatives[YD][k], "ydd");
+                    d(&|x| w.derivatives(x)[PSID], j.derivatives[PSID][k], "psidd");
+                }
+            }
+        }
+    }
+
+    /// The defaults are the paper's model: the same right-hand side, bit for bit.
+    #[test]
+    fn the_default_contact_is_the_papers_model() {
+        let paper = with_contact(false, 0.0);
+        let x = [0.012, -0.05, -0.004, 0.1, 0.0];
+        let linear = creep_forces(
+            paper.params.chi,
+            paper.params.q,
+            paper.params.lambda,
+            paper.params.r,
+            paper.params.e,
+            paper.v,
+            x[Y] - paper.track.y,
+            x[YD],
+            x[PSI],
+            x[PSID],
+        );
+        assert_eq!(paper.creep(&x), linear);
+        assert_eq!(paper.flange(&x), 0.0);
+        assert_eq!(paper.switching(&x)[4..], [1.0, 1.0]);
+    }
+
+    /// Issue 12's check: linear creep, the flange on, no dampers, chi = 100 and 70 m/s (above
+    /// the linear critical speed): the motion grows until the flange holds it, and the cycle
+    /// settles with an amplitude just above the clearance.
+    #[test]
+    fn hunting_on_the_flange_settles_just_beyond_the_clearance() {
+        use crate::integrator::Dopri5;
+        let mut w = with_contact(false, 1.823e7);
+        w.params = w.params.with_dampers(crate::model::DamperLaw::NONE);
+        w.frame = FrameMotion::default();
+        w.track = TrackInput::default();
+        assert!(crate::model::linear::critical_speed(&w.params) < 70.0);
+        let mut solver = Dopri5::scaled(1e-8, &NOMINALS);
+        let (mut t, mut x) = (0.0, [0.001, 0.0, 0.0, 0.0, 0.0]);
+        let mut amplitude: f64 = 0.0;
+        for k in 1..=4000 {
+            solver
+                .integrate(&w, &mut t, &mut x, k as f64 * 0.01)
+                .unwrap();
+            if t > 30.0 {
+                amplitude = amplitude.max(x[Y].abs());
+            }
+        }
+        let delta = w.params.contact.flange_clearance;
+        eprintln!("hunting on the flange: amplitude {amplitude} m, clearance {delta} m");
+        assert!(
+            delta < amplitude && amplitude < delta + 3e-3,
+            "amplitude {amplitude} m with a clearance of {delta} m"
+        );
     }
 }
