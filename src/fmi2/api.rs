@@ -651,28 +651,43 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives<M: FmuModel>(
         c,
         (entry_point!(), OUTPUT_DERIVATIVES),
         vr,
-        nvr,
+        (nvr, nvr),
         order,
         value,
     )
 }
 
-/// The body of `fmi2GetRealOutputDerivatives` and `fmi3GetOutputDerivatives`.
+/// FMI 3.0 passes the length of the value array apart from that of the references: every
+/// variable of this FMU is a scalar, so the two must agree.
+pub(crate) fn scalars(n_references: usize, n_values: usize) -> Result<(), Failure> {
+    if n_references == n_values {
+        Ok(())
+    } else {
+        Err(Failure::rejected(format!(
+            "nValues = {n_values} but nValueReferences = {n_references}: every variable of \
+             this FMU is a scalar"
+        )))
+    }
+}
+
+/// The body of `fmi2GetRealOutputDerivatives` and `fmi3GetOutputDerivatives`; the lengths
+/// are (references, values), which FMI 2.0 gives as one.
 ///
 /// # Safety
-/// The arrays hold `nvr` elements.
+/// `vr` and `order` hold `nvr` elements, `value` `n_values`.
 pub(crate) unsafe fn output_derivatives<M: FmuModel>(
     c: fmi2Component,
     (function, allowed): (&'static str, Allowed),
     vr: *const fmi2ValueReference,
-    nvr: usize,
+    (nvr, n_values): (usize, usize),
     order: *const fmi2Integer,
     value: *mut fmi2Real,
 ) -> fmi2Status {
     guard::<M>(c, function, allowed, |inst| {
+        scalars(nvr, n_values)?;
         let refs = c_array(vr, nvr, "vr")?;
         let orders = c_array(order, nvr, "order")?;
-        let out = c_array_mut(value, nvr, "value")?;
+        let out = c_array_mut(value, n_values, "value")?;
         inst.get_output_derivatives(refs, orders, out)
     })
 }

@@ -179,22 +179,29 @@ fn write_document<M: FmuModel>(w: &mut Writer<Vec<u8>>, guid: &str) -> io::Resul
             write_co_simulation(w, info.identifier)?;
             write_units(w)?;
             write_log_categories(w)?;
-            w.create_element("DefaultExperiment")
-                .with_attributes([
-                    ("startTime", number(DEFAULT_START_TIME).as_str()),
-                    ("stopTime", number(info.default_stop_time).as_str()),
-                    ("tolerance", number(DEFAULT_TOLERANCE).as_str()),
-                    ("stepSize", number(info.default_step_size).as_str()),
-                ])
-                .write_empty()?;
+            write_default_experiment::<M>(w)?;
             write_variables::<M>(w)?;
             write_structure::<M>(w)
         })?;
     Ok(())
 }
 
+/// `DefaultExperiment`, the same in both editions.
+pub(crate) fn write_default_experiment<M: FmuModel>(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
+    let info = &M::INFO;
+    w.create_element("DefaultExperiment")
+        .with_attributes([
+            ("startTime", number(DEFAULT_START_TIME).as_str()),
+            ("stopTime", number(info.default_stop_time).as_str()),
+            ("tolerance", number(DEFAULT_TOLERANCE).as_str()),
+            ("stepSize", number(info.default_step_size).as_str()),
+        ])
+        .write_empty()?;
+    Ok(())
+}
+
 /// Capabilities common to both interfaces; each is implemented and tested.
-pub(crate) const COMMON_CAPABILITIES: [(&str, &str); 6] = [
+const COMMON_CAPABILITIES: [(&str, &str); 6] = [
     ("needsExecutionTool", "false"),
     ("canBeInstantiatedOnlyOncePerProcess", "false"),
     ("canNotUseMemoryManagementFunctions", "true"),
@@ -329,7 +336,7 @@ fn write_variable<M: FmuModel>(w: &mut Writer<Vec<u8>>, var: &Variable<M>) -> io
 }
 
 /// 1-based position in `ModelVariables` of continuous state `k`.
-pub(crate) fn state_variable_index<M: FmuModel>(k: usize) -> usize {
+fn state_variable_index<M: FmuModel>(k: usize) -> usize {
     M::variables()
         .iter()
         .position(|v| v.state == Some(k))
@@ -377,16 +384,9 @@ fn write_structure<M: FmuModel>(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
                 }
                 Ok(())
             })?;
-            // Outputs and state derivatives (all initial="calculated") and calculated
-            // parameters, by index.
             w.create_element("InitialUnknowns")
                 .write_inner_content(|w| {
-                    for (index, var) in indexed().filter(|(_, v)| {
-                        matches!(
-                            v.causality,
-                            Causality::Output | Causality::CalculatedParameter
-                        ) || v.derivative_of.is_some()
-                    }) {
+                    for (index, var) in indexed().filter(|(_, v)| v.is_initial_unknown()) {
                         write_unknown(w, index, &initial_dependencies(var))?;
                     }
                     Ok(())

@@ -239,6 +239,15 @@ impl<M: FmuModel> Variable<M> {
             .or_else(|| input_index(self).map(|i| M::nominals().len() + i))
     }
 
+    /// Whether it is an `InitialUnknown`: outputs and state derivatives (all
+    /// initial="calculated") and calculated parameters.
+    pub fn is_initial_unknown(&self) -> bool {
+        matches!(
+            self.causality,
+            Causality::Output | Causality::CalculatedParameter
+        ) || self.derivative_of.is_some()
+    }
+
     /// Parameters and inputs have a start value: their default.
     pub fn start(&self) -> Option<f64> {
         self.set.map(|_| (self.get)(&M::default()))
@@ -548,12 +557,11 @@ pub(crate) mod checks {
     pub fn initial_dependencies_hold<M: FmuModel>(points: &[M]) {
         let vars = M::variables();
         let same = |a: f64, b: f64| a == b || (a.is_nan() && b.is_nan());
-        for (u, unknown) in vars.iter().enumerate().filter(|(_, v)| {
-            matches!(
-                v.causality,
-                Causality::Output | Causality::CalculatedParameter
-            ) || v.derivative_of.is_some()
-        }) {
+        for (u, unknown) in vars
+            .iter()
+            .enumerate()
+            .filter(|(_, v)| v.is_initial_unknown())
+        {
             let mut sensitive = vec![false; vars.len()];
             for point in points {
                 // No point depends on a known the generic point does not show.

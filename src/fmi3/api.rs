@@ -15,8 +15,8 @@ use super::model_description::TIME_REFERENCE;
 use super::types::*;
 use crate::fmi2::api::{
     self as common, deserialize_state, free_fmu_state, get_fmu_state, get_none, instance_name,
-    no_variables_of_type, read_array, serialize_state, serialized_size, set_debug_logging,
-    set_fmu_state, set_none, unsupported, write_array,
+    no_variables_of_type, output_derivatives, read_array, scalars, serialize_state,
+    serialized_size, set_debug_logging, set_fmu_state, set_none, unsupported, write_array,
 };
 use crate::fmi2::guard::{self, c_array, c_array_mut, entry_point, guard, write_out};
 use crate::fmi2::instance::{Allowed, Failure, Instance, Kind, Outcome, State, States, Version};
@@ -58,19 +58,6 @@ const ME_READABLE: Allowed = Allowed::model_exchange(States::of(&[Init, Ev, Cont
 
 fn status(s: fmi2Status) -> fmi3Status {
     fmi3Status::from(s)
-}
-
-/// FMI 3.0 passes the length of the value array apart from that of the references: every
-/// variable of this FMU is a scalar, so the two must agree.
-fn scalars(n_references: usize, n_values: usize) -> Result<(), Failure> {
-    if n_references == n_values {
-        Ok(())
-    } else {
-        Err(Failure::rejected(format!(
-            "nValues = {n_values} but nValueReferences = {n_references}: every variable of \
-             this FMU is a scalar"
-        )))
-    }
 }
 
 pub extern "C" fn fmi3GetVersion() -> *const c_char {
@@ -1089,17 +1076,13 @@ pub unsafe extern "C" fn fmi3GetOutputDerivatives<M: FmuModel>(
     values: *mut fmi3Float64,
     nValues: usize,
 ) -> fmi3Status {
-    status(guard::<M>(
+    status(output_derivatives::<M>(
         instance,
-        entry_point!(),
-        OUTPUT_DERIVATIVES,
-        |inst| {
-            scalars(nValueReferences, nValues)?;
-            let refs = c_array(valueReferences, nValueReferences, "valueReferences")?;
-            let orders = c_array(orders, nValueReferences, "orders")?;
-            let out = c_array_mut(values, nValues, "values")?;
-            inst.get_output_derivatives(refs, orders, out)
-        },
+        (entry_point!(), OUTPUT_DERIVATIVES),
+        valueReferences,
+        (nValueReferences, nValues),
+        orders,
+        values,
     ))
 }
 

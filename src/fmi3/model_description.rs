@@ -10,7 +10,7 @@ use quick_xml::Writer;
 
 use crate::fmi2::model::{FmuModel, Terminal};
 use crate::fmi2::model_description::{
-    guid, number, write_log_categories, write_units, DEFAULT_START_TIME, DEFAULT_TOLERANCE,
+    guid, number, write_default_experiment, write_log_categories, write_units,
 };
 use crate::fmi2::variables::{
     by_name, initial_dependencies, run_time_dependencies, Causality, Variable,
@@ -56,14 +56,7 @@ fn write_document<M: FmuModel>(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
             write_interfaces(w, info.identifier)?;
             write_units(w)?;
             write_log_categories(w)?;
-            w.create_element("DefaultExperiment")
-                .with_attributes([
-                    ("startTime", number(DEFAULT_START_TIME).as_str()),
-                    ("stopTime", number(info.default_stop_time).as_str()),
-                    ("tolerance", number(DEFAULT_TOLERANCE).as_str()),
-                    ("stepSize", number(info.default_step_size).as_str()),
-                ])
-                .write_empty()?;
+            write_default_experiment::<M>(w)?;
             write_variables::<M>(w)?;
             write_structure::<M>(w)
         })?;
@@ -199,14 +192,7 @@ fn write_structure<M: FmuModel>(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
                     &run_time_dependencies(var),
                 )?;
             }
-            // Outputs and state derivatives (all initial="calculated") and calculated
-            // parameters, as in FMI 2.0.
-            for var in vars.iter().filter(|v| {
-                matches!(
-                    v.causality,
-                    Causality::Output | Causality::CalculatedParameter
-                ) || v.derivative_of.is_some()
-            }) {
+            for var in vars.iter().filter(|v| v.is_initial_unknown()) {
                 write_unknown(w, "InitialUnknown", var, &initial_dependencies(var))?;
             }
             let mut indicators: Vec<&Variable<M>> = vars

@@ -97,20 +97,19 @@ impl Wheelset {
     /// the alignment generator provides the pair, and a master may interpolate with it).
     pub fn creep(&self, x: &[f64; STATE_LEN]) -> CreepForces {
         let p = &self.params;
-        let linear = creep_forces(
-            p.chi,
-            p.q,
-            p.lambda,
-            p.r,
-            p.e,
-            self.v,
-            x[Y] - self.track.y,
-            x[YD],
-            x[PSI],
-            x[PSID],
-        );
         match p.contact.creep_law {
-            CreepLaw::Linear => linear,
+            CreepLaw::Linear => creep_forces(
+                p.chi,
+                p.q,
+                p.lambda,
+                p.r,
+                p.e,
+                self.v,
+                x[Y] - self.track.y,
+                x[YD],
+                x[PSI],
+                x[PSID],
+            ),
             CreepLaw::Saturated => {
                 let [tx, ty] = saturated_creep(p.chi, p.q, p.contact.mu, self.creepages(x));
                 CreepForces { tx, ty }
