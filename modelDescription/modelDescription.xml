@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="WheelsetHunting" guid="{cbdb8ff3-1a9e-285f-fd76-893377a15f82}" description="Railway wheelset with elastic joints and linear or nonlinear (displacement-dependent) anti-hunting dampers, linear creep forces" version="0.1.0" generationTool="wheelset_hunting 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="6">
+<fmiModelDescription fmiVersion="2.0" modelName="WheelsetHunting" guid="{8144cc97-d5a2-f685-e3bf-efb82f41babd}" description="Railway wheelset with elastic joints and linear or nonlinear (displacement-dependent) anti-hunting dampers; linear creep forces (the paper), or saturated creep and flange contact as options" version="0.1.0" generationTool="wheelset_hunting 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="6">
   <ModelExchange modelIdentifier="WheelsetHunting" completedIntegratorStepNotNeeded="true" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="WheelsetHunting" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -314,6 +314,10 @@
       <Real unit="m" displayUnit="mm" min="0.0" start="0.0091"/>
     </ScalarVariable>
     <!-- index 62 -->
+    <ScalarVariable name="creep_law" valueReference="83" description="Creep law: 0 = linear, eq. (1) (the paper); 1 = saturated, Johnson-Vermeulen on each wheel with normal load Q/2: T = chi*Q*xi*phi(u)/u, u = chi*Q*|xi|/(mu*Q/2), phi = u - u^2/3 + u^3/27 below u = 3 and 1 above" causality="parameter" variability="fixed">
+      <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <!-- index 63 -->
     <ScalarVariable name="flange_force" valueReference="90" description="Lateral force of the flange on the wheelset: -k0*(|y_r| - delta)*sgn(y_r) beyond the clearance, y_r = y - track_y" causality="output" variability="continuous">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
@@ -332,7 +336,7 @@
       <Unknown index="41" dependencies="25 26 32 33" dependenciesKind="dependent dependent dependent dependent"/>
       <Unknown index="42" dependencies="27 28 34 35" dependenciesKind="dependent dependent dependent dependent"/>
       <Unknown index="43" dependencies="43" dependenciesKind="dependent"/>
-      <Unknown index="62" dependencies="30 32" dependenciesKind="dependent dependent"/>
+      <Unknown index="63" dependencies="30 32" dependenciesKind="dependent dependent"/>
     </Outputs>
     <Derivatives>
       <Unknown index="44" dependencies="33" dependenciesKind="dependent"/>
@@ -346,24 +350,24 @@
       <Unknown index="33" dependencies="22" dependenciesKind="dependent"/>
       <Unknown index="34" dependencies="23" dependenciesKind="dependent"/>
       <Unknown index="35" dependencies="24" dependenciesKind="dependent"/>
-      <Unknown index="36" dependencies="4 5 6 7 8 21 22 23 24 29 30 59" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="37" dependencies="4 5 6 7 8 21 22 23 24 29 30 59" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="38" dependencies="4 5 6 7 8 21 22 23 24 29 30 59" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="36" dependencies="4 5 6 7 8 21 22 23 24 29 30 59 62" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="37" dependencies="4 5 6 7 8 21 22 23 24 29 30 59 62" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="38" dependencies="4 5 6 7 8 21 22 23 24 29 30 59 62" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="39" dependencies="3 11 12 13 14 15 23 24 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="40" dependencies="16 17 18 19 20 21 22 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="41" dependencies="10 16 17 18 19 20 21 22 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="42" dependencies="3 9 11 12 13 14 15 23 24 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="43" dependencies="" dependenciesKind=""/>
       <Unknown index="44" dependencies="22" dependenciesKind="dependent"/>
-      <Unknown index="45" dependencies="1 4 5 6 7 8 10 16 17 18 19 20 21 22 23 24 25 26 29 30 59 60 61" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="45" dependencies="1 4 5 6 7 8 10 16 17 18 19 20 21 22 23 24 25 26 29 30 59 60 61 62" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="46" dependencies="24" dependenciesKind="dependent"/>
-      <Unknown index="47" dependencies="2 3 4 5 6 7 8 9 11 12 13 14 15 21 22 23 24 27 28 29 30 59" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="47" dependencies="2 3 4 5 6 7 8 9 11 12 13 14 15 21 22 23 24 27 28 29 30 59 62" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="48" dependencies="3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 16 17 18 19" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="50" dependencies="1 3 4 9 10" dependenciesKind="dependent dependent dependent dependent dependent"/>
       <Unknown index="51" dependencies="1 3 4 5 6 7 8 9 10" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="52" dependencies="1 3 4 5 6 9 10" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="62" dependencies="21 30 60 61" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="63" dependencies="21 30 60 61" dependenciesKind="dependent dependent dependent dependent"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

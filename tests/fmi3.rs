@@ -585,6 +585,42 @@ fn time_is_the_independent_variable() {
     );
 }
 
+/// `creep_law` is an Int32 in FMI 3.0: fmi3Get/SetInt32 reach it, the Float64 functions
+/// refuse it, and the Int32 functions refuse the Float64 variables.
+#[test]
+fn creep_law_is_an_int32() {
+    type W = wheelset::Values;
+    let fmu = instance_in::<W>(Kind::CoSimulation, "Init");
+    let law = by_name::<W>("creep_law").unwrap().vr;
+    let mut n = -1;
+    unsafe {
+        assert_eq!(fmi3GetInt32::<W>(fmu.c, &law, 1, &mut n, 1), fmi3OK);
+        assert_eq!(n, 0);
+        assert_eq!(fmi3SetInt32::<W>(fmu.c, &law, 1, &1, 1), fmi3OK);
+        assert_eq!(fmi3GetInt32::<W>(fmu.c, &law, 1, &mut n, 1), fmi3OK);
+        assert_eq!(n, 1);
+        assert_eq!(fmi3SetInt32::<W>(fmu.c, &law, 1, &5, 1), fmi3Error);
+        assert_eq!(fmi3SetInt32::<W>(fmu.c, &law, 1, &0, 2), fmi3Error);
+        assert!(fmu.last_message().contains("nValues = 2"));
+        assert_eq!(fmu.get(law).0, fmi3Error);
+        assert!(
+            fmu.last_message()
+                .contains("creep_law is an Int32 variable, not Float64"),
+            "{}",
+            fmu.last_message()
+        );
+        let y = by_name::<W>("y").unwrap().vr;
+        assert_eq!(fmi3GetInt32::<W>(fmu.c, &y, 1, &mut n, 1), fmi3Error);
+        assert!(fmu
+            .last_message()
+            .contains("y is a Float64 variable, not Int32"));
+        assert_eq!(
+            fmi3GetInt32::<W>(fmu.c, &TIME_REFERENCE, 1, &mut n, 1),
+            fmi3Error
+        );
+    }
+}
+
 /// The adjoint derivatives are the transposed directional ones, and both are the Jacobian
 /// of the model, checked by finite differences of the outputs in the inputs.
 #[test]

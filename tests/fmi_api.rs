@@ -361,3 +361,73 @@ fn eight_instances_in_threads_match_a_sequential_run_bit_for_bit() {
         assert_eq!(t.join().unwrap(), reference);
     }
 }
+
+/// `creep_law` is the one Integer: it goes through fmi2Get/SetInteger only, within its range,
+/// and selects the creep law. The saturated creep force at the start (y0 only, so that the
+/// creepage is xi_x = lambda*y0/r) is the linear one times phi(u)/u of the Johnson-Vermeulen
+/// cubic, u = chi*Q*xi/(mu*Q/2), computed here from the FMU's parameters.
+#[test]
+fn creep_law_is_an_integer_parameter_that_selects_the_law() {
+    let fmu = Fmu::instantiate(true);
+    let law = vr("creep_law");
+    unsafe {
+        assert_eq!(fmu.setup(1e-8, 1.0), fmi2OK);
+        assert_eq!(fmu.set("y0", 0.004), fmi2OK);
+        assert_eq!(fmi2EnterInitializationMode(fmu.c), fmi2OK);
+        let mut n = -1;
+        assert_eq!(fmi2GetInteger(fmu.c, &law, 1, &mut n), fmi2OK);
+        assert_eq!(n, 0, "the paper's linear law by default");
+        assert_eq!(fmi2SetInteger(fmu.c, &law, 1, &2), fmi2Error);
+        assert!(fmu.last_message().contains("creep_law must be <= 1"));
+        assert_eq!(fmi2SetInteger(fmu.c, &law, 1, &-1), fmi2Error);
+        let mut x = 0.0;
+        assert_eq!(fmi2GetReal(fmu.c, &law, 1, &mut x), fmi2Error);
+        assert!(
+            fmu.last_message()
+                .contains("creep_law is an Integer variable, not Real"),
+            "{}",
+            fmu.last_message()
+        );
+        assert_eq!(fmi2SetReal(fmu.c, &law, 1, &1.0), fmi2Error);
+        assert_eq!(fmi2GetInteger(fmu.c, &vr("y"), 1, &mut n), fmi2Error);
+        assert!(fmu
+            .last_message()
+            .contains("y is a Real variable, not Integer"));
+        assert_eq!(fmi2SetInteger(fmu.c, &vr("chi"), 1, &100), fmi2Error);
+        assert_eq!(fmi2GetInteger(fmu.c, &4242, 1, &mut n), fmi2Error);
+
+        let linear = fmu.get("Tx");
+        assert_eq!(fmi2SetInteger(fmu.c, &law, 1, &1), fmi2OK);
+        assert_eq!(fmi2GetInteger(fmu.c, &law, 1, &mut n), fmi2OK);
+        assert_eq!(n, 1);
+        let saturated = fmu.get("Tx");
+        let [lambda, r, chi, q, mu] = fmu.get_many(&["lambda", "r", "chi", "Q", "mu"])[..] else {
+            unreachable!()
+        };
+        let xi = lambda * 0.004 / r;
+        let u = chi * q * xi / (mu * q / 2.0);
+        assert!(u > 0.1 && u < 3.0, "u = {u}");
+        let phi = u - u * u / 3.0 + u.powi(3) / 27.0;
+        assert!(
+            (saturated / linear - phi / u).abs() < 1e-12,
+            "{saturated} / {linear}"
+        );
+        assert_eq!(fmi2ExitInitializationMode(fmu.c), fmi2OK);
+        // A fixed parameter: not after initialization.
+        assert_eq!(fmi2SetInteger(fmu.c, &law, 1, &0), fmi2Error);
+        assert!(fmu.last_message().contains("fixed parameter"));
+        // An FMU state keeps it.
+        let state = fmu.get_state();
+        let bytes = fmu.serialize(state);
+        assert_eq!(fmi2Reset(fmu.c), fmi2OK);
+        assert_eq!(fmu.setup(1e-8, 1.0), fmi2OK);
+        assert_eq!(fmi2EnterInitializationMode(fmu.c), fmi2OK);
+        assert_eq!(fmi2GetInteger(fmu.c, &law, 1, &mut n), fmi2OK);
+        assert_eq!(n, 0);
+        let (status, restored) = fmu.deserialize(&bytes);
+        assert_eq!(status, fmi2OK);
+        assert_eq!(fmi2SetFMUstate(fmu.c, restored), fmi2OK);
+        assert_eq!(fmi2GetInteger(fmu.c, &law, 1, &mut n), fmi2OK);
+        assert_eq!(n, 1);
+    }
+}

@@ -16,21 +16,29 @@ fn repo() -> PathBuf {
 }
 
 /// `(name, valueReference)` of every variable of a model description (FMI 2.0's
-/// `ScalarVariable`, FMI 3.0's `Float64`).
+/// `ScalarVariable`, FMI 3.0's typed elements).
 fn references(xml: &str) -> Vec<(String, u32)> {
-    let element = if xml.contains("fmiVersion=\"3.0\"") {
-        "<Float64 name=\""
-    } else {
-        "<ScalarVariable name=\""
-    };
-    xml.split(element)
-        .skip(1)
-        .map(|rest| {
-            let name = rest.split('"').next().unwrap().to_string();
-            let vr = rest.split("valueReference=\"").nth(1).unwrap();
-            (name, vr.split('"').next().unwrap().parse().unwrap())
-        })
-        .collect()
+    use quick_xml::events::Event;
+    let mut reader = quick_xml::Reader::from_str(xml);
+    let (mut found, mut in_variables) = (Vec::new(), false);
+    loop {
+        match reader.read_event().unwrap() {
+            Event::Start(e) if e.name().as_ref() == b"ModelVariables" => in_variables = true,
+            Event::End(e) if e.name().as_ref() == b"ModelVariables" => in_variables = false,
+            Event::Start(e) | Event::Empty(e) if in_variables => {
+                let attribute = |key: &[u8]| {
+                    e.try_get_attribute(key)
+                        .unwrap()
+                        .map(|a| String::from_utf8(a.value.to_vec()).unwrap())
+                };
+                if let (Some(name), Some(vr)) = (attribute(b"name"), attribute(b"valueReference")) {
+                    found.push((name, vr.parse().unwrap()));
+                }
+            }
+            Event::Eof => return found,
+            _ => {}
+        }
+    }
 }
 
 /// The value references are the FMU's interface: a master's saved connections name them.

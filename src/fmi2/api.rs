@@ -7,7 +7,7 @@ use std::ffi::{c_char, CStr};
 
 use super::fmu_state::{deserialize, serialize};
 use super::guard::{self, c_array, c_array_mut, entry_point, guard, write_out};
-use super::instance::{Allowed, Failure, Instance, Kind, Outcome, State, States, Version};
+use super::instance::{Allowed, Failure, Instance, Kind, Outcome, Scalar, State, States, Version};
 use super::logging::{Callback, Category, Logger};
 use super::model::FmuModel;
 use super::model_description::guid;
@@ -263,6 +263,45 @@ pub unsafe extern "C" fn fmi2Reset<M: FmuModel>(c: fmi2Component) -> fmi2Status 
     guard::<M>(c, entry_point!(), ANY, |inst| inst.reset())
 }
 
+/// Body of the getters of the types with variables (Real, Integer; FMI 3.0 Float64, Int32);
+/// the lengths are (references, values), which FMI 2.0 gives as one.
+///
+/// # Safety
+/// `vr` holds `nvr` elements, `value` `n_values` (null is rejected).
+pub(crate) unsafe fn get_values<M: FmuModel, T: Scalar>(
+    c: fmi2Component,
+    (function, allowed): (&'static str, Allowed),
+    vr: *const fmi2ValueReference,
+    (nvr, n_values): (usize, usize),
+    value: *mut T,
+) -> fmi2Status {
+    guard::<M>(c, function, allowed, |inst| {
+        scalars(nvr, n_values)?;
+        let refs = c_array(vr, nvr, "vr")?;
+        let out = c_array_mut(value, nvr, "value")?;
+        inst.get(refs, out)
+    })
+}
+
+/// Body of the setters of the types with variables, as [`get_values`].
+///
+/// # Safety
+/// `vr` holds `nvr` elements, `value` `n_values` (null is rejected).
+pub(crate) unsafe fn set_values<M: FmuModel, T: Scalar>(
+    c: fmi2Component,
+    (function, allowed): (&'static str, Allowed),
+    vr: *const fmi2ValueReference,
+    (nvr, n_values): (usize, usize),
+    value: *const T,
+) -> fmi2Status {
+    guard::<M>(c, function, allowed, |inst| {
+        scalars(nvr, n_values)?;
+        let refs = c_array(vr, nvr, "vr")?;
+        let values = c_array(value, nvr, "value")?;
+        inst.set(refs, values)
+    })
+}
+
 /// # Safety
 /// `vr` and `value` must hold `nvr` elements (null is rejected).
 pub unsafe extern "C" fn fmi2GetReal<M: FmuModel>(
@@ -271,11 +310,7 @@ pub unsafe extern "C" fn fmi2GetReal<M: FmuModel>(
     nvr: usize,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    guard::<M>(c, entry_point!(), READABLE, |inst| {
-        let refs = c_array(vr, nvr, "vr")?;
-        let out = c_array_mut(value, nvr, "value")?;
-        inst.get_real(refs, out)
-    })
+    get_values::<M, _>(c, (entry_point!(), READABLE), vr, (nvr, nvr), value)
 }
 
 /// # Safety
@@ -286,14 +321,10 @@ pub unsafe extern "C" fn fmi2SetReal<M: FmuModel>(
     nvr: usize,
     value: *const fmi2Real,
 ) -> fmi2Status {
-    guard::<M>(c, entry_point!(), WRITABLE, |inst| {
-        let refs = c_array(vr, nvr, "vr")?;
-        let values = c_array(value, nvr, "value")?;
-        inst.set_real(refs, values)
-    })
+    set_values::<M, _>(c, (entry_point!(), WRITABLE), vr, (nvr, nvr), value)
 }
 
-/// The model has only Real variables: any value reference of another type is unknown.
+/// The model has no variables of type `kind`: any value reference is unknown to its functions.
 pub(crate) fn no_variables_of_type(
     kind: &str,
     refs: &[fmi2ValueReference],
@@ -350,7 +381,7 @@ pub unsafe extern "C" fn fmi2GetInteger<M: FmuModel>(
     nvr: usize,
     value: *mut fmi2Integer,
 ) -> fmi2Status {
-    get_none::<M, _>(c, (entry_point!(), READABLE), vr, nvr, value, "Integer")
+    get_values::<M, _>(c, (entry_point!(), READABLE), vr, (nvr, nvr), value)
 }
 
 /// # Safety
@@ -383,7 +414,7 @@ pub unsafe extern "C" fn fmi2SetInteger<M: FmuModel>(
     nvr: usize,
     value: *const fmi2Integer,
 ) -> fmi2Status {
-    set_none::<M, _>(c, (entry_point!(), WRITABLE), vr, nvr, value, "Integer")
+    set_values::<M, _>(c, (entry_point!(), WRITABLE), vr, (nvr, nvr), value)
 }
 
 /// # Safety

@@ -8,7 +8,9 @@ use super::logging::{Category, Logger};
 use super::model::{FmuModel, Solver};
 use super::model_description::DEFAULT_TOLERANCE;
 use super::types::fmi2Status;
-use super::variables::{by_reference, input_index, inputs, Causality, Variability, Variable};
+use super::variables::{
+    by_reference, input_index, inputs, Causality, ValueType, Variability, Variable,
+};
 use crate::integrator::IntegrationError;
 
 /// The version of the standard whose functions created an instance: the other version's
@@ -262,6 +264,35 @@ fn variable<M: FmuModel>(vr: u32) -> Result<&'static Variable<M>, Failure> {
     by_reference::<M>(vr).ok_or_else(|| Failure::rejected(format!("unknown value reference {vr}")))
 }
 
+/// A type of the FMI getters and setters that has variables here: `fmi2Real`/`fmi3Float64`
+/// and `fmi2Integer`/`fmi3Int32`. The model keeps every value as an `f64`.
+pub trait Scalar: Copy {
+    const TYPE: ValueType;
+    fn to_f64(self) -> f64;
+    fn from_f64(x: f64) -> Self;
+}
+
+impl Scalar for f64 {
+    const TYPE: ValueType = ValueType::Real;
+    fn to_f64(self) -> f64 {
+        self
+    }
+    fn from_f64(x: f64) -> f64 {
+        x
+    }
+}
+
+impl Scalar for i32 {
+    const TYPE: ValueType = ValueType::Integer;
+    fn to_f64(self) -> f64 {
+        f64::from(self)
+    }
+    /// The table's Integers hold whole numbers within their range.
+    fn from_f64(x: f64) -> i32 {
+        x as i32
+    }
+}
+
 impl<M: FmuModel> Instance<M> {
     pub fn new(logger: Logger, kind: Kind, version: Version) -> Instance<M> {
         Instance {
@@ -375,22 +406,45 @@ impl<M: FmuModel> Instance<M> {
         Ok(fmi2Status::fmi2OK)
     }
 
-    pub fn get_real(&self, references: &[u32], values: &mut [f64]) -> Outcome {
+    /// The variable `vr`, which must be of type `T`: a getter or setter of another type is
+    /// refused with the one that fits.
+    fn typed<T: Scalar>(&self, vr: u32) -> Result<&'static Variable<M>, Failure> {
+        let var = variable::<M>(vr)?;
+        if var.value_type != T::TYPE {
+            let (wanted, actual) = (
+                T::TYPE.name(self.version),
+                var.value_type.name(self.version),
+            );
+            return Err(Failure::rejected(format!(
+                "{} is {} {actual} variable, not {wanted}: use the {actual} getters and setters",
+                var.name,
+                if var.value_type == ValueType::Integer {
+                    "an"
+                } else {
+                    "a"
+                },
+            )));
+        }
+        Ok(var)
+    }
+
+    pub fn get<T: Scalar>(&self, references: &[u32], values: &mut [T]) -> Outcome {
         for (vr, out) in references.iter().zip(values.iter_mut()) {
-            *out = (variable::<M>(*vr)?.get)(&self.sim.values);
+            *out = T::from_f64((self.typed::<T>(*vr)?.get)(&self.sim.values));
         }
         Ok(fmi2Status::fmi2OK)
     }
 
     /// Sets all values or none: every value is checked, then the whole set is checked
     /// together, and only then is anything changed.
-    pub fn set_real(&mut self, references: &[u32], values: &[f64]) -> Outcome {
+    pub fn set<T: Scalar>(&mut self, references: &[u32], values: &[T]) -> Outcome {
         let state = self.sim.state;
         let before_start = matches!(state, State::Instantiated | State::InitializationMode);
         let mut candidate = self.sim.values.clone();
         let mut parameter_changed = false;
         for (vr, value) in references.iter().zip(values) {
-            let var = variable::<M>(*vr)?;
+            let var = self.typed::<T>(*vr)?;
+            let value = &value.to_f64();
             let setter = var.set.ok_or_else(|| {
                 Failure::rejected(format!(
                     "{} is a {} and cannot be set",

@@ -5,6 +5,7 @@ use std::io;
 use quick_xml::events::{BytesDecl, Event};
 use quick_xml::Writer;
 
+use super::instance::Version;
 use super::logging::Category;
 use super::model::FmuModel;
 use super::variables::{initial_dependencies, run_time_dependencies, Causality, Variable};
@@ -316,18 +317,18 @@ fn write_variable<M: FmuModel>(w: &mut Writer<Vec<u8>>, var: &Variable<M>) -> io
                 attributes.push(("displayUnit", display.to_string()));
             }
             if let Some(min) = var.min {
-                attributes.push(("min", number(min)));
+                attributes.push(("min", var.format(min)));
             }
             if let Some(max) = var.max {
-                attributes.push(("max", number(max)));
+                attributes.push(("max", var.format(max)));
             }
             if let Some(start) = var.start() {
-                attributes.push(("start", number(start)));
+                attributes.push(("start", var.format(start)));
             }
             if let Some(k) = var.derivative_of {
                 attributes.push(("derivative", state_variable_index::<M>(k).to_string()));
             }
-            w.create_element("Real")
+            w.create_element(var.value_type.name(Version::Fmi2))
                 .with_attributes(attributes.iter().map(|(k, v)| (*k, v.as_str())))
                 .write_empty()?;
             Ok(())

@@ -43,6 +43,28 @@ impl Variability {
     }
 }
 
+/// The FMI type of a variable. The model reads and writes every value as an `f64`; the FMI
+/// layer passes an Integer's whole numbers through it exactly (|n| < 2^53).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ValueType {
+    Real,
+    Integer,
+}
+
+impl ValueType {
+    /// The element and the function names of `version`: `Real`/`Integer` in FMI 2.0,
+    /// `Float64`/`Int32` in FMI 3.0.
+    pub fn name(self, version: super::instance::Version) -> &'static str {
+        use super::instance::Version::*;
+        match (self, version) {
+            (ValueType::Real, Fmi2) => "Real",
+            (ValueType::Integer, Fmi2) => "Integer",
+            (ValueType::Real, Fmi3) => "Float64",
+            (ValueType::Integer, Fmi3) => "Int32",
+        }
+    }
+}
+
 pub type Getter<M> = fn(&M) -> f64;
 /// The row of the model's Jacobian that belongs to an output or a state derivative.
 pub type JacobianRow<M> = fn(&<M as FmuModel>::Jacobian) -> <M as FmuModel>::Gradient;
@@ -50,11 +72,12 @@ pub type Setter<M> = fn(&mut M, f64);
 /// `(unit, display unit)`, both as declared in `UnitDefinitions`; `None`: dimensionless.
 pub type Unit = Option<(&'static str, &'static str)>;
 
-/// One `fmi2Real` variable: one row of a [`table!`].
+/// One variable: one row of a [`table!`].
 pub struct Variable<M: FmuModel> {
     /// Derived from the row's position in its section of the table.
     pub vr: u32,
     pub name: &'static str,
+    pub value_type: ValueType,
     pub causality: Causality,
     pub variability: Variability,
     pub unit: Option<&'static str>,
@@ -96,6 +119,7 @@ impl<M: FmuModel> Variable<M> {
         Variable {
             vr: 0,
             name,
+            value_type: ValueType::Real,
             causality,
             variability,
             unit: None,
@@ -170,6 +194,12 @@ impl<M: FmuModel> Variable<M> {
     /// Read-only: outputs, derivatives and calculated parameters.
     pub const fn get(mut self, get: Getter<M>) -> Variable<M> {
         self.get = get;
+        self
+    }
+
+    /// An Integer (FMI 3.0: Int32) rather than a Real: a choice among numbered options.
+    pub const fn integer(mut self) -> Variable<M> {
+        self.value_type = ValueType::Integer;
         self
     }
 
@@ -251,6 +281,15 @@ impl<M: FmuModel> Variable<M> {
     /// Parameters and inputs have a start value: their default.
     pub fn start(&self) -> Option<f64> {
         self.set.map(|_| (self.get)(&M::default()))
+    }
+
+    /// `value` as the description writes it: a Real in full precision, an Integer as a whole
+    /// number.
+    pub fn format(&self, value: f64) -> String {
+        match self.value_type {
+            ValueType::Real => format!("{value:?}"),
+            ValueType::Integer => format!("{}", value as i64),
+        }
     }
 
     /// Whether `value` lies in the declared range. A zero where the start value is not zero
@@ -494,16 +533,40 @@ pub(crate) mod checks {
         assert!(by_reference::<M>(9999).is_none());
         assert!(by_reference::<M>(crate::fmi3::model_description::TIME_REFERENCE).is_none());
 
+        let same = |a: f64, b: f64| a == b || (a.is_nan() && b.is_nan());
         for var in vars.iter().filter(|v| v.set.is_some()) {
-            let mut values = M::default();
-            let probe = 0.123_456;
+            let default = M::default();
+            let start = (var.get)(&default);
+            // A value no default has; for an Integer, another whole number in its range.
+            let probe = match var.value_type {
+                ValueType::Real => 0.123_456,
+                ValueType::Integer => {
+                    assert!(
+                        var.min.is_some() && var.max.is_some(),
+                        "{} has a range",
+                        var.name
+                    );
+                    assert!(var.unit.is_none(), "{}: an Integer has no unit", var.name);
+                    assert_eq!(start.fract(), 0.0, "{}", var.name);
+                    if Some(start) == var.max {
+                        start - 1.0
+                    } else {
+                        start + 1.0
+                    }
+                }
+            };
+            let mut values = default.clone();
             (var.set.unwrap())(&mut values, probe);
             assert_eq!((var.get)(&values), probe, "{}", var.name);
-            let changed = vars
-                .iter()
-                .filter(|o| o.set.is_some() && (o.get)(&values) == probe)
-                .count();
-            assert_eq!(changed, 1, "{} writes more than itself", var.name);
+            var.check_range(probe).unwrap();
+            for other in vars.iter().filter(|o| o.set.is_some() && o.vr != var.vr) {
+                assert!(
+                    same((other.get)(&values), (other.get)(&default)),
+                    "{} writes {}",
+                    var.name,
+                    other.name
+                );
+            }
         }
 
         let knowns = vars.iter().filter(|v| v.jacobian_column().is_some());
@@ -580,7 +643,10 @@ pub(crate) mod checks {
                     let Some(set) = known.set else { continue };
                     let mut moved = point.clone();
                     let x = (known.get)(&moved);
-                    let step = 1e-6 * (x.abs() + 1e-3);
+                    let step = match known.value_type {
+                        ValueType::Real => 1e-6 * (x.abs() + 1e-3),
+                        ValueType::Integer => 1.0,
+                    };
                     let up = known.max.is_none_or(|max| x + step <= max);
                     set(&mut moved, if up { x + step } else { x - step });
                     if !same((unknown.get)(&at_start(moved)), base) {

@@ -90,7 +90,8 @@ impl FmuModel for Values {
     const INFO: ModelInfo = ModelInfo {
         identifier: "WheelsetHunting",
         description: "Railway wheelset with elastic joints and linear or nonlinear \
-                      (displacement-dependent) anti-hunting dampers, linear creep forces",
+                      (displacement-dependent) anti-hunting dampers; linear creep forces (the paper), or \
+                      saturated creep and flange contact as options",
         default_stop_time: 20.0,
         default_step_size: 1e-3,
         documentation: super::documentation::WHEELSET,
@@ -313,11 +314,11 @@ variables::table! {
         output "psid" get(|v| v.x[PSID]) unit(RAD_S) state(PSID) jacobian(|_| unit(PSID)),
             "Yaw rate of the wheelset";
         output "Tx" get(|v| v.outputs().creep.tx) unit(FORCE) jacobian(|j| j.tx)
-            uses("e r lambda Q chi mu"), "Longitudinal creep force on one wheel, eq. (1)";
-        output "Ty" get(|v| v.outputs().creep.ty) unit(FORCE) jacobian(|j| j.ty) uses("e r lambda Q chi mu"),
+            uses("e r lambda Q chi creep_law mu"), "Longitudinal creep force on one wheel, eq. (1)";
+        output "Ty" get(|v| v.outputs().creep.ty) unit(FORCE) jacobian(|j| j.ty) uses("e r lambda Q chi creep_law mu"),
             "Lateral creep force on one wheel, eq. (1)";
         output "Y" get(|v| v.outputs().lateral_force) unit(FORCE)
-            jacobian(|j| j.ty.map(|g| 2.0 * g)) uses("e r lambda Q chi mu"),
+            jacobian(|j| j.ty.map(|g| 2.0 * g)) uses("e r lambda Q chi creep_law mu"),
             "Total lateral wheel-rail force of the wheelset, 2*Ty";
         output "Fx" get(|v| v.outputs().fx) unit(FORCE) jacobian(|j| j.fx) uses("b damper_x.*"),
             "Force of one longitudinal damper, eq. (4), stroke b*(psi - frame_psi)";
@@ -335,13 +336,13 @@ variables::table! {
             jacobian(|j| j.derivatives[Y]), "Time derivative of y";
         derivative "der(yd)" get(|v| v.derivatives()[YD]) of(YD) unit(ACCELERATION)
             jacobian(|j| j.derivatives[YD])
-            uses("m0 e r lambda Q chi mu ky damper_y.* flange_stiffness flange_clearance"),
+            uses("m0 e r lambda Q chi creep_law mu ky damper_y.* flange_stiffness flange_clearance"),
             "Time derivative of yd, eq. (3)";
         derivative "der(psi)" get(|v| v.derivatives()[PSI]) of(PSI) unit(RAD_S)
             jacobian(|j| j.derivatives[PSI]), "Time derivative of psi";
         derivative "der(psid)" get(|v| v.derivatives()[PSID]) of(PSID)
             unit(ANGULAR_ACCELERATION) jacobian(|j| j.derivatives[PSID])
-            uses("I0z b e r lambda Q chi mu kx damper_x.*"), "Time derivative of psid, eq. (3)";
+            uses("I0z b e r lambda Q chi creep_law mu kx damper_x.*"), "Time derivative of psid, eq. (3)";
         derivative "der(E_diss)" get(|v| v.derivatives()[E_DISS]) of(E_DISS) unit(POWER)
             jacobian(|j| j.derivatives[E_DISS]) uses("b damper_x.* damper_y.*"),
             "Power dissipated by all four dampers";
@@ -388,6 +389,12 @@ variables::table! {
              single-wheelset value is 1.823e7 N/m";
         parameter "flange_clearance" [params.contact.flange_clearance] unit(M) min(0.0),
             "Lateral clearance delta before the flange touches";
+        parameter "creep_law" integer() range(0.0, 1.0)
+            access(|v| f64::from(v.params.contact.creep_law as i32),
+                   |v, x| v.params.contact.creep_law = CreepLaw::from_number(x as i32).unwrap_or_default()),
+            "Creep law: 0 = linear, eq. (1) (the paper); 1 = saturated, Johnson-Vermeulen on \
+             each wheel with normal load Q/2: T = chi*Q*xi*phi(u)/u, u = chi*Q*|xi|/(mu*Q/2), \
+             phi = u - u^2/3 + u^3/27 below u = 3 and 1 above";
     }
     from 90 {
         output "flange_force" get(|v| v.outputs().flange_force) unit(FORCE)

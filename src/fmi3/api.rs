@@ -14,9 +14,10 @@ use std::ffi::c_char;
 use super::model_description::TIME_REFERENCE;
 use super::types::*;
 use crate::fmi2::api::{
-    self as common, deserialize_state, free_fmu_state, get_fmu_state, get_none, instance_name,
-    no_variables_of_type, output_derivatives, read_array, scalars, serialize_state,
-    serialized_size, set_debug_logging, set_fmu_state, set_none, unsupported, write_array,
+    self as common, deserialize_state, free_fmu_state, get_fmu_state, get_none, get_values,
+    instance_name, no_variables_of_type, output_derivatives, read_array, scalars, serialize_state,
+    serialized_size, set_debug_logging, set_fmu_state, set_none, set_values, unsupported,
+    write_array,
 };
 use crate::fmi2::guard::{self, c_array, c_array_mut, entry_point, guard, write_out};
 use crate::fmi2::instance::{Allowed, Failure, Instance, Kind, Outcome, State, States, Version};
@@ -279,7 +280,7 @@ fn get_one<M: FmuModel>(inst: &Instance<M>, vr: u32, out: &mut f64) -> Outcome {
         *out = inst.sim.time;
         return Ok(fmi2Status::fmi2OK);
     }
-    inst.get_real(std::slice::from_ref(&vr), std::slice::from_mut(out))
+    inst.get(std::slice::from_ref(&vr), std::slice::from_mut(out))
 }
 
 /// # Safety
@@ -320,7 +321,7 @@ pub unsafe extern "C" fn fmi3SetFloat64<M: FmuModel>(
                  (Model Exchange) or advances it with fmi3DoStep",
             ));
         }
-        inst.set_real(refs, c_array(values, nValues, "values")?)
+        inst.set(refs, c_array(values, nValues, "values")?)
     }))
 }
 
@@ -370,13 +371,48 @@ macro_rules! no_variables {
     )*};
 }
 
+/// # Safety
+/// `valueReferences` holds `nValueReferences` elements, `values` `nValues`.
+pub unsafe extern "C" fn fmi3GetInt32<M: FmuModel>(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *mut fmi3Int32,
+    nValues: usize,
+) -> fmi3Status {
+    status(get_values::<M, _>(
+        instance,
+        (entry_point!(), ANY),
+        valueReferences,
+        (nValueReferences, nValues),
+        values,
+    ))
+}
+
+/// # Safety
+/// `valueReferences` holds `nValueReferences` elements, `values` `nValues`.
+pub unsafe extern "C" fn fmi3SetInt32<M: FmuModel>(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *const fmi3Int32,
+    nValues: usize,
+) -> fmi3Status {
+    status(set_values::<M, _>(
+        instance,
+        (entry_point!(), WRITABLE),
+        valueReferences,
+        (nValueReferences, nValues),
+        values,
+    ))
+}
+
 no_variables! {
     fmi3GetFloat32 fmi3SetFloat32 fmi3Float32, "Float32";
     fmi3GetInt8 fmi3SetInt8 fmi3Int8, "Int8";
     fmi3GetUInt8 fmi3SetUInt8 fmi3UInt8, "UInt8";
     fmi3GetInt16 fmi3SetInt16 fmi3Int16, "Int16";
     fmi3GetUInt16 fmi3SetUInt16 fmi3UInt16, "UInt16";
-    fmi3GetInt32 fmi3SetInt32 fmi3Int32, "Int32";
     fmi3GetUInt32 fmi3SetUInt32 fmi3UInt32, "UInt32";
     fmi3GetInt64 fmi3SetInt64 fmi3Int64, "Int64";
     fmi3GetUInt64 fmi3SetUInt64 fmi3UInt64, "UInt64";

@@ -8,9 +8,10 @@ use std::io;
 use quick_xml::events::{BytesDecl, Event};
 use quick_xml::Writer;
 
+use crate::fmi2::instance::Version;
 use crate::fmi2::model::{FmuModel, Terminal};
 use crate::fmi2::model_description::{
-    guid, number, write_default_experiment, write_log_categories, write_units,
+    guid, write_default_experiment, write_log_categories, write_units,
 };
 use crate::fmi2::variables::{
     by_name, initial_dependencies, run_time_dependencies, Causality, Variable,
@@ -128,15 +129,15 @@ fn write_variable<M: FmuModel>(w: &mut Writer<Vec<u8>>, var: &Variable<M>) -> io
     };
     optional("unit", var.unit.map(str::to_string));
     optional("displayUnit", var.display_unit.map(str::to_string));
-    optional("min", var.min.map(number));
-    optional("max", var.max.map(number));
-    optional("start", var.start().map(number));
+    optional("min", var.min.map(|x| var.format(x)));
+    optional("max", var.max.map(|x| var.format(x)));
+    optional("start", var.start().map(|x| var.format(x)));
     optional(
         "derivative",
         var.derivative_of
             .map(|k| state_reference::<M>(k).to_string()),
     );
-    w.create_element("Float64")
+    w.create_element(var.value_type.name(Version::Fmi3))
         .with_attributes(attributes.iter().map(|(k, v)| (*k, v.as_str())))
         .write_empty()?;
     Ok(())

@@ -41,9 +41,20 @@ pub struct WheelsetParams {
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub enum CreepLaw {
     #[default]
-    Linear,
+    Linear = 0,
     /// Johnson-Vermeulen on each wheel (`super::contact::saturated_creep`).
-    Saturated,
+    Saturated = 1,
+}
+
+impl CreepLaw {
+    /// The law numbered `n` (0 linear, 1 saturated), as a parameter selects it.
+    pub fn from_number(n: i32) -> Option<CreepLaw> {
+        match n {
+            0 => Some(CreepLaw::Linear),
+            1 => Some(CreepLaw::Saturated),
+            _ => None,
+        }
+    }
 }
 
 /// The wheel-rail contact beyond the paper's small motions.

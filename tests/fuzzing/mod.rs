@@ -203,6 +203,17 @@ impl Session {
                     status
                 }
                 6 | 7 => fmi2GetReal(c, refs_ptr, n, out_ptr),
+                8 if rng.chance(25) => {
+                    // The Integer functions: creep_law and every other reference, with
+                    // whole numbers in and around its range.
+                    let integers: Vec<i32> = (0..MAX_N).map(|_| rng.below(4) as i32 - 1).collect();
+                    let mut got = [0; MAX_N];
+                    if rng.chance(50) {
+                        fmi2SetInteger(c, refs_ptr, n, integers.as_ptr())
+                    } else {
+                        fmi2GetInteger(c, refs_ptr, n, got.as_mut_ptr())
+                    }
+                }
                 8 | 9 => fmi2SetReal(
                     c,
                     refs_ptr,

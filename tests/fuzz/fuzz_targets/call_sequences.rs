@@ -98,7 +98,8 @@ impl Session {
             return;
         };
         let n = input.below(6);
-        let refs: Vec<u32> = (0..6).map(|_| input.below(70) as u32).collect();
+        // Every value reference of both tables, and some beyond them.
+        let refs: Vec<u32> = (0..6).map(|_| input.below(100) as u32).collect();
         let reals: Vec<f64> = (0..6).map(|_| input.real()).collect();
         let mut out = [0.0f64; 6];
         let null = input.below(10) == 0;
@@ -164,7 +165,17 @@ impl Session {
                 status
             }
             11 | 12 => dispatch!(model, fmi2GetReal(c, refs_ptr, n, out_ptr)),
-            13 | 14 => dispatch!(model, fmi2SetReal(c, refs_ptr, n, reals.as_ptr())),
+            13 => dispatch!(model, fmi2SetReal(c, refs_ptr, n, reals.as_ptr())),
+            14 => {
+                // Whole numbers in and around creep_law's range.
+                let integers: Vec<i32> = (0..6).map(|_| input.below(4) as i32 - 1).collect();
+                let mut got = [0i32; 6];
+                if input.below(2) == 0 {
+                    dispatch!(model, fmi2SetInteger(c, refs_ptr, n, integers.as_ptr()))
+                } else {
+                    dispatch!(model, fmi2GetInteger(c, refs_ptr, n, got.as_mut_ptr()))
+                }
+            }
             15 => {
                 let orders: Vec<i32> = (0..6).map(|_| input.below(4) as i32 - 1).collect();
                 dispatch!(
@@ -323,6 +334,21 @@ impl Session {
                 model,
                 fmi3GetFloat64(c, refs.as_ptr(), n, out.as_mut_ptr(), input.below(6))
             ),
+            4 if input.below(4) == 0 => {
+                let integers: Vec<i32> = (0..6).map(|_| input.below(4) as i32 - 1).collect();
+                let mut got = [0i32; 6];
+                if input.below(2) == 0 {
+                    dispatch3!(
+                        model,
+                        fmi3SetInt32(c, refs.as_ptr(), n, integers.as_ptr(), n)
+                    )
+                } else {
+                    dispatch3!(
+                        model,
+                        fmi3GetInt32(c, refs.as_ptr(), n, got.as_mut_ptr(), input.below(6))
+                    )
+                }
+            }
             4 => dispatch3!(
                 model,
                 fmi3SetFloat64(c, refs.as_ptr(), n, reals.as_ptr(), n)
