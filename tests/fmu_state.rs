@@ -6,7 +6,7 @@ type Model = wheelset_hunting::fmi2::wheelset::Values;
 mod common;
 
 use common::exports::*;
-use common::Fmu;
+use common::{Fmu, CONTACT_OPTIONS};
 use wheelset_hunting::fmi2::types::fmi2Status::*;
 
 const OUTPUTS: [&str; 6] = ["y", "psi", "Y", "Fy", "E_diss", "frame_moment_z"];
@@ -48,6 +48,48 @@ fn restoring_a_state_repeats_the_run_bit_for_bit() {
             "freeing NULL is a no-op"
         );
     }
+}
+
+/// With saturated creep and the flange on, both kinks of the contact (the flange's clearance
+/// and the friction limit u = 3) are crossed in the replayed window, and the replay is
+/// still bit for bit.
+#[test]
+fn restoring_a_state_repeats_the_run_bit_for_bit_with_the_contact_options() {
+    // Without dampers: the wheelset hunts onto the flange.
+    let undamped = ["damper_x.a", "damper_x.c", "damper_y.a", "damper_y.c"].map(|k| (k, 0.0));
+    let fmu = Fmu::started(1e-8, 10.0, &[&CONTACT_OPTIONS[..], &undamped].concat());
+    continue_run(&fmu, 0.0, 1e-3, 200);
+    let state = fmu.get_state();
+    let (mut flange, mut free, mut saturated, mut below) = (0, 0, 0, 0);
+    let first: Vec<Vec<f64>> = (0..700)
+        .map(|i| {
+            let mut row = continue_run(&fmu, 0.2 + i as f64 * 1e-3, 1e-3, 1).remove(0);
+            let force = fmu.get("flange_force");
+            if force == 0.0 {
+                free += 1;
+            } else {
+                flange += 1;
+            }
+            if fmu.get("switching.saturation") > 0.0 {
+                saturated += 1;
+            } else {
+                below += 1;
+            }
+            row.push(force);
+            row
+        })
+        .collect();
+    assert!(flange > 10 && free > 10, "on the flange {flange}, off {free}");
+    assert!(saturated > 10 && below > 10, "u >= 3 {saturated}, below {below}");
+    unsafe { assert_eq!(fmi2SetFMUstate(fmu.c, state), fmi2OK) };
+    let second: Vec<Vec<f64>> = (0..700)
+        .map(|i| {
+            let mut row = continue_run(&fmu, 0.2 + i as f64 * 1e-3, 1e-3, 1).remove(0);
+            row.push(fmu.get("flange_force"));
+            row
+        })
+        .collect();
+    assert_eq!(first, second);
 }
 
 #[test]

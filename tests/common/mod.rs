@@ -30,6 +30,16 @@ pub fn guid() -> &'static str {
     model_description::guid::<Model>()
 }
 
+/// The contact options beyond the paper, all on: saturated creep on a low-adhesion rail
+/// (mu = 0.03, so that hunting reaches the friction limit) and a flange close enough (2 mm)
+/// that an undamped wheelset hunts onto it.
+pub const CONTACT_OPTIONS: [(&str, f64); 4] = [
+    ("creep_law", 1.0),
+    ("mu", 0.03),
+    ("flange_stiffness", 1.823e7),
+    ("flange_clearance", 2e-3),
+];
+
 pub struct Fmu {
     pub c: fmi2Component,
     pub log: Box<Log>,
@@ -94,8 +104,16 @@ impl Fmu {
         unsafe { fmi2SetupExperiment(self.c, fmi2True, tolerance, 0.0, fmi2True, stop) }
     }
 
+    /// Sets a Real, or an Integer (`creep_law`) through fmi2SetInteger.
     pub fn set(&self, name: &str, value: f64) -> fmi2Status {
-        unsafe { fmi2SetReal(self.c, &vr(name), 1, &value) }
+        unsafe {
+            match variables::by_name::<Model>(name).map(|v| v.value_type) {
+                Some(variables::ValueType::Integer) => {
+                    fmi2SetInteger(self.c, &vr(name), 1, &(value as i32))
+                }
+                _ => fmi2SetReal(self.c, &vr(name), 1, &value),
+            }
+        }
     }
 
     pub fn get(&self, name: &str) -> f64 {
