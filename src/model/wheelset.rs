@@ -476,4 +476,124 @@ mod contact_tests {
             "amplitude {amplitude} m with a clearance of {delta} m"
         );
     }
+
+    /// Samples of `(t, x)` every `dt` up to `end`, from `x0`, at tolerance 1e-10.
+    fn run(w: &Wheelset, x0: [f64; STATE_LEN], dt: f64, end: f64) -> Vec<(f64, [f64; STATE_LEN])> {
+        use crate::integrator::Dopri5;
+        let mut solver = Dopri5::scaled(1e-10, &NOMINALS);
+        let (mut t, mut x) = (0.0, x0);
+        let mut samples = vec![(t, x)];
+        for k in 1..=(end / dt).round() as usize {
+            solver.integrate(w, &mut t, &mut x, k as f64 * dt).unwrap();
+            samples.push((t, x));
+        }
+        samples
+    }
+
+    /// Far below saturation the saturated law is eq. (1) times phi(u)/u = 1 - u/3 + ...: with
+    /// linear dampers (so that the linear-creep model is exactly linear) the two runs differ
+    /// by a fraction of the motion of the order of u, and ten times the amplitude gives ten
+    /// times that fraction (the cubic's first-order term, not some other error).
+    #[test]
+    fn far_below_saturation_the_motion_is_the_linear_one_to_first_order() {
+        let mut linear = with_contact(false, 0.0);
+        linear.params = linear
+            .params
+            .with_dampers(crate::model::DamperLaw::linear(1e4));
+        linear.frame = FrameMotion::default();
+        linear.track = TrackInput::default();
+        let mut saturated = linear;
+        saturated.params.contact.creep_law = CreepLaw::Saturated;
+        let p = linear.params;
+        let mut fractions = vec![];
+        for y0 in [1e-5, 1e-4] {
+            let x0 = [y0, 0.0, 0.0, 0.0, 0.0];
+            let (a, b) = (run(&linear, x0, 1e-3, 2.0), run(&saturated, x0, 1e-3, 2.0));
+            let amplitude = a.iter().fold(0.0_f64, |m, (_, x)| m.max(x[Y].abs()));
+            let deviation = a.iter().zip(&b).fold(0.0_f64, |m, ((_, xa), (_, xb))| {
+                m.max((xa[Y] - xb[Y]).abs())
+            });
+            // u at the largest creepage of the linear run.
+            let u_max = a.iter().fold(0.0_f64, |m, (_, x)| {
+                let [xx, xy] = linear.creepages(x);
+                m.max(p.chi * p.q * xx.hypot(xy) / (p.contact.mu * p.q / 2.0))
+            });
+            let fraction = deviation / amplitude;
+            eprintln!("y0 {y0}: u_max {u_max:.3e}, deviation / amplitude {fraction:.3e}");
+            assert!(u_max < 0.1, "far below saturation: u = {u_max}");
+            // The force differs by u/3 at most; over the run the motion drifts by a
+            // fraction of the order of u (a slightly changed damping and frequency).
+            assert!(
+                fraction > 0.0 && fraction < 2.0 * u_max,
+                "{fraction} vs u {u_max}"
+            );
+            fractions.push(fraction);
+        }
+        let ratio = fractions[1] / fractions[0];
+        assert!(
+            (ratio - 10.0).abs() < 0.5,
+            "first order in the amplitude: {ratio}"
+        );
+    }
+
+    /// The energy of the wheelset, its joints and the flange (on a fixed frame and a
+    /// straight track) changes by the work of the creep forces less the dissipated energy:
+    /// the flange stores and returns energy. Over a settled cycle the energy comes back, so
+    /// the dissipated energy equals the work of the creep forces.
+    #[test]
+    fn with_the_flange_the_dissipated_energy_is_the_work_of_the_creep_forces() {
+        const DAMPING: f64 = 2e3;
+        let mut w = with_contact(true, 1.823e7);
+        w.params = w
+            .params
+            .with_dampers(crate::model::DamperLaw::linear(DAMPING));
+        w.frame = FrameMotion::default();
+        w.track = TrackInput::default();
+        let p = w.params;
+        let energy = |x: &[f64; STATE_LEN]| {
+            let beyond = (x[Y].abs() - p.contact.flange_clearance).max(0.0);
+            0.5 * p.m0 * x[YD].powi(2)
+                + 0.5 * p.i0z * x[PSID].powi(2)
+                + p.ky * x[Y].powi(2)
+                + p.kx * (p.b * x[PSI]).powi(2)
+                + 0.5 * p.contact.flange_stiffness * beyond.powi(2)
+        };
+        let creep_power = |x: &[f64; STATE_LEN]| {
+            let c = w.creep(x);
+            -2.0 * c.ty * x[YD] - 2.0 * p.e * c.tx * x[PSID]
+        };
+        let dt = 1e-4;
+        let samples = run(&w, [0.001, 0.0, 0.0, 0.0, 0.0], dt, 40.0);
+        let settled: Vec<_> = samples.iter().filter(|(t, _)| *t >= 30.0).collect();
+        let amplitude = settled.iter().fold(0.0_f64, |m, (_, x)| m.max(x[Y].abs()));
+        assert!(
+            amplitude > p.contact.flange_clearance,
+            "the cycle reaches the flange: {amplitude}"
+        );
+        // One cycle: between the first two upward zero crossings of y after 30 s.
+        let ups: Vec<usize> = (1..settled.len())
+            .filter(|&k| settled[k - 1].1[Y] < 0.0 && settled[k].1[Y] >= 0.0)
+            .collect();
+        let cycle = &settled[ups[0]..=ups[1]];
+        let work: f64 = cycle
+            .windows(2)
+            .map(|s| 0.5 * dt * (creep_power(&s[0].1) + creep_power(&s[1].1)))
+            .sum();
+        let (first, last) = (cycle[0].1, cycle[cycle.len() - 1].1);
+        let dissipated = last[E_DISS] - first[E_DISS];
+        let stored = energy(&last) - energy(&first);
+        eprintln!(
+            "one cycle: creep work {work} J, dissipated {dissipated} J, stored {stored} J, \
+             amplitude {amplitude} m"
+        );
+        assert!(dissipated > 1.0, "the dampers work: {dissipated}");
+        assert!(
+            (work - dissipated - stored).abs() < 1e-6 * dissipated,
+            "balance {work} = {dissipated} + {stored}"
+        );
+        assert!(
+            (work - dissipated).abs() < 1e-3 * dissipated,
+            "over a cycle {work} = {dissipated}"
+        );
+    }
 }
