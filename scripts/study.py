@@ -7,6 +7,9 @@ critical speeds by every method, and maps the critical speed over damper paramet
   study.py map --out DIR --param NAME=LO:HI:N[:log] --param ...
                                            critical speed over a grid of your parameters,
                                            with a heat map (study.py map --help)
+  study.py contact --out DIR [--chi 100]   saturated creep and flange (issue 12): linear and
+                                           nonlinear critical speeds, bifurcation diagrams
+                                           with unstable cycles (study.py contact --help)
 
 Runs go to a dask.distributed LocalCluster (--workers processes) unless --scheduler gives the
 address of an existing cluster, or 'serial' runs them in this process. Every finished task is
@@ -22,6 +25,7 @@ from pathlib import Path
 from wheelset_hunting.laws import LAWS
 from wheelset_hunting.paths import WHEELSET_FMU
 from wheelset_hunting.study import reproduction as study
+from wheelset_hunting.study.contact import CONTACT, CONTACT_LAWS, contact_study
 from wheelset_hunting.study.reproduction import DEFAULT_CHI
 
 
@@ -29,19 +33,15 @@ def float_list(text):
     return [float(x) for x in text.split(",") if x.strip()]
 
 
-def common_options(parser):
-    """Options shared by the reproduction and the map."""
+def common_options(parser, limits=True):
+    """Options shared by the reproduction, the map and (without the limits) the contact study."""
     parser.add_argument("--out", type=Path, required=True, help="output folder")
     parser.add_argument("--chi", type=float_list, default=None,
                         help="creep coefficients, comma-separated (default: 15 values "
                              + ",".join(f"{c:g}" for c in DEFAULT_CHI) + ")")
     parser.add_argument("--fmu", type=Path, default=WHEELSET_FMU, help="the .fmu (default: %(default)s)")
-    parser.add_argument("--amplitude-limit", type=float, default=5.0,
-                        help="limit of the steady amplitude of y in mm (default: %(default)s, flange clearance)")
-    parser.add_argument("--axle-load", type=float, default=None,
-                        help="axle load P in N for Prud'homme's limit 10 kN + P/3 (default: the FMU's Q)")
-    parser.add_argument("--force-limit", type=float, default=None,
-                        help="limit of |Y| in N (default: Prud'homme, 10 kN + P/3 = 35 kN for P = 75 kN)")
+    if limits:
+        limit_options(parser)
     parser.add_argument("--top-speed", type=float, default=150.0,
                         help="top speed of every sweep in m/s; 'inf' means no limit up to it (default: %(default)s)")
     parser.add_argument("--sweep-step", type=float, default=2.0,
@@ -51,6 +51,16 @@ def common_options(parser):
     parser.add_argument("--workers", type=int, default=2, help="LocalCluster worker processes (default: %(default)s)")
     parser.add_argument("--cache", type=Path, default=None, help="cache folder (default: OUT/cache)")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
+
+
+def limit_options(parser):
+    """The amplitude and force limits of the reproduction and the map."""
+    parser.add_argument("--amplitude-limit", type=float, default=5.0,
+                        help="limit of the steady amplitude of y in mm (default: %(default)s, flange clearance)")
+    parser.add_argument("--axle-load", type=float, default=None,
+                        help="axle load P in N for Prud'homme's limit 10 kN + P/3 (default: the FMU's Q)")
+    parser.add_argument("--force-limit", type=float, default=None,
+                        help="limit of |Y| in N (default: Prud'homme, 10 kN + P/3 = 35 kN for P = 75 kN)")
 
 
 def map_main(argv):
@@ -72,10 +82,35 @@ def map_main(argv):
     return study.parameter_map(study.Options(**vars(args)))
 
 
+def contact_main(argv):
+    parser = argparse.ArgumentParser(
+        prog="study.py contact",
+        description="Hunting beyond the paper's small motions (issue 12): saturated creep and a "
+                    "flange. Writes critical_speed_contact.csv (v_linear, and v_nonlinear, the "
+                    "lowest speed of a stable hunting cycle), bifurcation diagrams with stable and "
+                    "unstable branches, and report_contact.md. Example: study.py contact --out "
+                    "out/contact --chi 100")
+    common_options(parser, limits=False)
+    parser.add_argument("--laws", type=lambda t: [x for x in t.split(",") if x], default=None,
+                        help="damper laws, comma-separated (default: " + ",".join(CONTACT_LAWS) + ")")
+    parser.add_argument("--creep-law", type=int, choices=[0, 1], default=None,
+                        help=f"0: linear creep (eq. 1), 1: saturated, Johnson-Vermeulen (default: {CONTACT['creep_law']})")
+    parser.add_argument("--mu", type=float, default=None,
+                        help=f"friction coefficient of the saturated creep (default: {CONTACT['mu']:g})")
+    parser.add_argument("--flange-stiffness", type=float, default=None,
+                        help=f"flange stiffness k0 in N/m, 0: no flange (default: {CONTACT['flange_stiffness']:g})")
+    parser.add_argument("--flange-clearance", type=float, default=None,
+                        help=f"flange clearance delta in m (default: {CONTACT['flange_clearance']:g})")
+    args = parser.parse_args(argv)
+    return contact_study(study.Options(**vars(args)))
+
+
 def main(argv=None):
     argv = sys.argv[1:] if argv is None else argv
     if argv and argv[0] == "map":
         return map_main(argv[1:])
+    if argv and argv[0] == "contact":
+        return contact_main(argv[1:])
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     common_options(parser)
     return study.reproduce(study.Options(**vars(parser.parse_args(argv))))

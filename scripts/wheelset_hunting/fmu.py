@@ -36,10 +36,21 @@ def _description(path: str):
     return fmpy.read_model_description(path, validate=False)
 
 
-def start_values(fmu_path, causalities=("parameter", "input")) -> dict[str, float]:
+INTEGER_TYPES = ("Integer", "Enumeration")
+"""modelDescription types read and written through fmi2GetInteger/fmi2SetInteger."""
+
+
+def typed_start(variable):
+    """A variable's start value in its modelDescription type: an int for an Integer (such as
+    the wheelset's `creep_law`), a float for a Real."""
+    return int(variable.start) if variable.type in INTEGER_TYPES else float(variable.start)
+
+
+def start_values(fmu_path, causalities=("parameter", "input")) -> dict[str, float | int]:
     """The start values the FMU's modelDescription declares, by name, for the variables of
-    these causalities: the FMU's own defaults, never restated in Python."""
-    return {v.name: float(v.start) for v in _description(str(fmu_path)).modelVariables
+    these causalities: the FMU's own defaults, never restated in Python (Integer variables
+    as ints)."""
+    return {v.name: typed_start(v) for v in _description(str(fmu_path)).modelVariables
             if v.start is not None and v.causality in causalities}
 
 
@@ -108,7 +119,11 @@ class Fmu:
         self.owns_folder = owns_folder
         self.description = fmpy.read_model_description(str(self.folder))
         self.refs = {v.name: v.valueReference for v in self.description.modelVariables}
-        self.starts = {v.name: float(v.start) for v in self.description.modelVariables
+        self.integers = {v.name for v in self.description.modelVariables
+                         if v.type in INTEGER_TYPES}
+        """Names of the variables that go through fmi2SetInteger/fmi2GetInteger (their
+        modelDescription type); all others are Real."""
+        self.starts = {v.name: typed_start(v) for v in self.description.modelVariables
                        if v.start is not None and v.causality in ("parameter", "input")}
         cs = self.description.coSimulation
         self.can_interpolate_inputs = bool(cs.canInterpolateInputs)
@@ -161,8 +176,7 @@ class Fmu:
             s.reset()
         self._fresh = False
         s.setupExperiment(tolerance=tolerance, startTime=0.0)
-        names = list(values)
-        s.setReal([self.refs[n] for n in names], [float(values[n]) for n in names])
+        self._set_values(values)
         s.enterInitializationMode()
         s.exitInitializationMode()
         self._initialised = True
@@ -177,14 +191,41 @@ class Fmu:
             shutil.rmtree(self.folder, ignore_errors=True)
 
     # -- calls by name, for the masters ---------------------------------------------------
+    def _set_values(self, values: dict):
+        """fmi2SetInteger for the Integer variables, fmi2SetReal for the others. An Integer
+        must be given a whole number (1 or 1.0, not 1.5)."""
+        reals = [n for n in values if n not in self.integers]
+        integers = [n for n in values if n in self.integers]
+        if reals:
+            self.slave.setReal([self.refs[n] for n in reals], [float(values[n]) for n in reals])
+        if integers:
+            as_int = []
+            for n in integers:
+                if float(values[n]) != int(values[n]):
+                    raise ValueError(f"{n} is an Integer variable, got {values[n]!r}")
+                as_int.append(int(values[n]))
+            self.slave.setInteger([self.refs[n] for n in integers], as_int)
+
     def get(self, names) -> np.ndarray:
-        return np.array(self.slave.getReal([self.refs[n] for n in names]))
+        """The values of `names`, in order: Integer variables through fmi2GetInteger (as
+        whole numbers in the array; an array of Integers alone is of integer dtype)."""
+        names = list(names)
+        reals = [n for n in names if n not in self.integers]
+        integers = [n for n in names if n in self.integers]
+        if not integers:
+            return np.array(self.slave.getReal([self.refs[n] for n in names]))
+        got = dict(zip(integers, self.slave.getInteger([self.refs[n] for n in integers])))
+        if reals:
+            got.update(zip(reals, self.slave.getReal([self.refs[n] for n in reals])))
+        return np.array([got[n] for n in names])
 
     def set(self, names, values, rates=None):
-        """Sets inputs, and with `rates` their slopes over the next step."""
-        refs = [self.refs[n] for n in names]
-        self.slave.setReal(refs, [float(x) for x in values])
+        """Sets inputs (or tunable parameters), and with `rates` the slopes of Real inputs
+        over the next step."""
+        names = list(names)
+        self._set_values(dict(zip(names, values)))
         if rates is not None:
+            refs = [self.refs[n] for n in names]
             self.slave.setRealInputDerivatives(refs, [1] * len(refs), [float(r) for r in rates])
 
     def output_rates(self, names) -> np.ndarray:

@@ -9,6 +9,7 @@ dicts, so that the same code runs serially and on dask workers).
 
 from __future__ import annotations
 
+import itertools
 import math
 from contextlib import closing
 from dataclasses import asdict, dataclass
@@ -173,8 +174,12 @@ class WheelsetFmu:
 
 
 def is_linear_law(values: dict) -> bool:
-    """Both dampers without a nonlinear term: then the motion is that of a linear system."""
-    return all(float(values.get(f"damper_{s}.a", 1.0)) == 0.0 for s in "xy")
+    """Both dampers without a nonlinear term, and the contact of the paper (linear creep, no
+    flange: the FMU's model unless `creep_law` or `flange_stiffness` say otherwise): then the
+    motion is that of a linear system."""
+    contact_is_linear = (float(values.get("flange_stiffness", 0.0)) == 0.0
+                         and int(values.get("creep_law", 0)) == 0)
+    return contact_is_linear and all(float(values.get(f"damper_{s}.a", 1.0)) == 0.0 for s in "xy")
 
 
 # --- the simulation-based critical speed of linear laws -------------------------------------
@@ -360,6 +365,9 @@ class Point:
     """Unconverged: where the amplitude of y is heading (Aitken)."""
     start: dict | None = None
     """In a sweep: the start values it ran from."""
+    cycle: bool | None = None
+    """In a continuation of large cycles (`continue_down`): whether the run ended on a stable
+    hunting cycle (`holds_cycle`)."""
 
     def value(self, key: str) -> float:
         """`amplitude_y` or `max_Y`; an unconverged point judged by where it is heading."""
@@ -379,6 +387,12 @@ def steady_state(sim: Simulator, values: dict, v: float, ic: dict, s: Settings,
     """Runs at speed v from `ic` in chunks until the amplitude of y settles, decays or
     diverges: the steady amplitudes of y and psi, the largest |Y|, the frequency, the status
     and the final state (to continue a sweep from)."""
+    return settle(sim, values, v, ic, s, linear_law)[0]
+
+
+def settle(sim: Simulator, values: dict, v: float, ic: dict, s: Settings,
+           linear_law: bool | None = None) -> tuple[Point, list]:
+    """`steady_state`, and the chunk amplitudes of y it was decided on."""
     if linear_law is None:
         linear_law = is_linear_law(values)
     history, last = [], None
@@ -397,16 +411,16 @@ def steady_state(sim: Simulator, values: dict, v: float, ic: dict, s: Settings,
                 status = verdict
                 break
     if status == "unbounded":
-        return Point(v, status, t, len(history), math.inf, math.inf, math.inf, math.nan, None)
+        return Point(v, status, t, len(history), math.inf, math.inf, math.inf, math.nan, None), history
     if status == "equilibrium" or last is None:
-        return Point(v, status, t, len(history), 0.0, 0.0, 0.0, math.nan, None)
+        return Point(v, status, t, len(history), 0.0, 0.0, 0.0, math.nan, None), history
     chunk, amps = last
     point = Point(v, status, t, len(history), amps.y, amps.psi, amps.Y,
                   frequency(chunk.time, chunk.wheelsets[0]["y"]), chunk.state)
     if status == "unconverged":
         ratio = aitken_ratio(history, s.aitken_spacing)
         point.heading = ratio * amps.y if ratio is not None else amps.y
-    return point
+    return point, history
 
 
 # --- bifurcation diagram and limit speeds ----------------------------------------------------
@@ -542,6 +556,151 @@ def limit_speed(sim: Simulator, values: dict, branch: list[Point], key: str, lim
     how = f"grid {s.sweep_step:g} m/s, bisection to {s.limit_tol:g} m/s ({runs} runs"
     how += f", {undecided} decided by extrapolation at {s.t_max:g} s)" if undecided else ")"
     return LimitSpeed(0.5 * (lo + hi), how, runs, undecided)
+
+
+# --- coexisting motions: the nonlinear critical speed and the unstable cycle ---------------
+
+def holds_cycle(point: Point, history: list, s: Settings) -> bool:
+    """Whether a run ended on a stable, bounded hunting cycle of more than `s.cycle_amplitude`.
+
+    Settled: its amplitude decides. Still drifting at `t_max`: a run still falling is taken
+    to collapse (near a bifurcation the decay is slow, algebraic next to a Hopf point and a
+    slow passage just below a fold, and no extrapolation tells it from a slow approach to a
+    cycle; this errs towards a higher v_nonlinear, by at most the speeds at which a cycle
+    takes longer than `t_max` to settle); one still rising holds its cycle. A divergence is
+    no stable cycle."""
+    if point.status in ("unbounded", "equilibrium"):
+        return False
+    if point.status == "unconverged" and len(history) >= 2 and history[-1] < history[-2]:
+        return False
+    return point.amplitude_y > s.cycle_amplitude
+
+
+def continue_down(sim: Simulator, values: dict, s: Settings, large_start: float) -> list[Point]:
+    """The branch of large hunting cycles, followed downward in speed in steps of
+    `s.sweep_step` from `s.sweep_high` by continuation: each speed starts from the previous
+    speed's final state, and from a lateral displacement `large_start` (everything else at
+    rest) at the top and wherever the previous speed held no cycle. Below `s.sweep_low` it
+    goes on for as long as the cycle holds (down to the last step above 0), so that the
+    branch always ends where its cycle collapses. Each point says whether it held a cycle
+    (`Point.cycle`)."""
+    restart = sim.lateral_start(large_start)
+    ic, points = restart, []
+    for k in itertools.count():
+        v = s.sweep_high - k * s.sweep_step
+        if v <= 1e-9 or (v < s.sweep_low - 1e-9 and points and not points[-1].cycle):
+            break
+        point, history = settle(sim, values, v, ic, s)
+        point.start = ic
+        point.cycle = holds_cycle(point, history, s)
+        points.append(point)
+        ic = point.state if point.cycle else restart
+    return points
+
+
+@dataclass
+class LowestCycle:
+    """The nonlinear critical speed: the lowest speed of a stable hunting cycle."""
+
+    v: float
+    """inf: no stable cycle up to the top speed."""
+    amplitude_y: float
+    """Amplitude of y of the lowest cycle found [m] (nan if none)."""
+    v_cycle: float
+    """The speed of that cycle: within `limit_tol` above `v`, or the lowest grid speed that
+    held one when the cycle is born at the linear critical speed."""
+    state: dict | None
+    """Start values on that cycle."""
+    bracket: list
+    runs: int
+    how: str
+
+
+def lowest_cycle_speed(sim: Simulator, values: dict, branch: list[Point], v_linear: float,
+                       s: Settings) -> LowestCycle:
+    """The lowest speed at which the branch of `continue_down` holds a stable cycle, refined
+    by bisection to `s.limit_tol` between the lowest grid speed that held one and the grid
+    speed below, where it collapsed. Each bisection run continues from the lowest cycle found
+    so far.
+
+    Above the linear critical speed `v_linear` the centred position is unstable, so a motion
+    that stays bounded there never comes to rest: every bounded grid point above `v_linear`
+    counts as a cycle, however small or slow to settle, and the bracket's upper end is at
+    most `v_linear`. If no speed below it holds a cycle, the cycle is born at `v_linear` (a
+    supercritical Hopf point, or a linear growth caught by the flange) and `v` = `v_linear`.
+    """
+    ordered = sorted(branch, key=lambda p: p.v)
+    cycles = [p for p in ordered if p.cycle]
+    if not cycles:
+        return LowestCycle(math.inf, math.nan, math.nan, None, [], 0,
+                           f"no stable cycle up to {s.sweep_high:g} m/s")
+    held = [i for i, p in enumerate(ordered)
+            if p.cycle or (p.v > v_linear and p.status != "unbounded")]
+    i = held[0]
+    found = (cycles[0].state, cycles[0].amplitude_y, cycles[0].v)
+    if i == 0:
+        return LowestCycle(ordered[0].v, found[1], found[2], found[0], [0.0, ordered[0].v], 0,
+                           f"a cycle still at the lowest speed run, {ordered[0].v:g} m/s")
+    lo, hi = ordered[i - 1].v, ordered[i].v
+    capped = lo < v_linear < hi
+    if capped:
+        hi = v_linear
+    runs = 0
+    while hi - lo > s.limit_tol:
+        mid = 0.5 * (lo + hi)
+        point, history = settle(sim, values, mid, found[0], s)
+        runs += 1
+        if holds_cycle(point, history, s):
+            hi, found = mid, (point.state, point.amplitude_y, mid)
+        else:
+            lo = mid
+    state, amplitude, v_cycle = found
+    how = f"grid {s.sweep_step:g} m/s, bisection to {s.limit_tol:g} m/s ({runs} runs)"
+    if capped and v_cycle > v_linear:
+        return LowestCycle(v_linear, amplitude, v_cycle, state, [lo, hi], runs,
+                           how + "; no cycle below v_linear: born there")
+    return LowestCycle(0.5 * (lo + hi), amplitude, v_cycle, state, [lo, hi], runs, how)
+
+
+@dataclass
+class UnstableCycle:
+    """The unstable cycle at one speed, between two stable motions."""
+
+    v: float
+    amplitude_y: float
+    """Midpoint of the final bracket of start amplitudes [m]."""
+    decays_from: float
+    """The largest start amplitude found to fall back to the lower motion [m]."""
+    grows_from: float
+    """The smallest start amplitude found to grow to the stable cycle [m]."""
+    runs: int
+    undecided: int
+    """Runs decided at `t_max` by the side of their last amplitude."""
+
+
+def unstable_cycle(sim: Simulator, values: dict, v: float, cycle_state: dict,
+                   cycle_amplitude: float, lower_amplitude: float, s: Settings,
+                   rel_tol: float = 0.02) -> UnstableCycle:
+    """The unstable cycle between a stable motion of amplitude `lower_amplitude` (0: the
+    centred position; or a small cycle) and the stable cycle of `cycle_amplitude`, by
+    bisection on the starting amplitude: each start is the stable cycle's state scaled to that
+    amplitude (the nearest cycle shape), and whether it grows or decays is read from the
+    trend of the amplitude of y (`exceeds`). The slow amplitude dynamics is one-dimensional,
+    so the starts that grow and those that decay are separated by the unstable cycle; the
+    bracket is refined until its width is `rel_tol` of its upper end."""
+    lo, hi = lower_amplitude, cycle_amplitude
+    runs = undecided = 0
+    while hi - lo > rel_tol * hi and runs < 40:
+        mid = 0.5 * (lo + hi)
+        start = {name: x * (mid / cycle_amplitude) for name, x in cycle_state.items()}
+        grows, decided = exceeds(sim, values, v, start, "amplitude_y", mid, s)
+        runs += 1
+        undecided += not decided
+        if grows:
+            hi = mid
+        else:
+            lo = mid
+    return UnstableCycle(v, 0.5 * (lo + hi), lo, hi, runs, undecided)
 
 
 # --- linearised model in Python: an independent reference -----------------------------------

@@ -227,3 +227,80 @@ def heat_map(out, table, x, y, value, title, name):
     fig.colorbar(mesh, label=f"{value} [m/s] (inf shown at the top colour)")
     ax.set_title(title, fontsize=9)
     return _save(fig, out, name)
+
+
+def contact_bifurcation(out, chi, laws, branches, unstable, contact):
+    """The contact study's bifurcation diagrams at one chi, a panel per law: the amplitude of
+    y against speed, stable branches solid (continued up from a small disturbance and down
+    from a large cycle), the unstable cycle dashed, the flange clearance as a line and the
+    cycles that touch the flange marked. A subcritical range narrower than a few grid steps
+    is shown again, enlarged, in an inset."""
+    clearance_mm = contact["flange_clearance"] * 1e3
+    cols = 2 if len(laws) > 1 else 1
+    rows = math.ceil(len(laws) / cols)
+    fig, axes = plt.subplots(rows, cols, figsize=(6.2 * cols, 4.2 * rows), squeeze=False)
+    for ax, law in zip(axes.flat, laws):
+        r = branches[(law, chi)]
+        found = {v: u for (name, c, v), u in unstable.items() if name == law and c == chi}
+        lowest = r["lowest"]
+        _contact_panel(ax, law, r, found, clearance_mm, legend=True)
+        ax.set_title(LABELS[law], fontsize=9)
+        gap = r["v_linear"] - lowest["v"]
+        if math.isfinite(gap) and 0.1 < gap < 4 * abs(r["down"][0]["v"] - r["down"][1]["v"]):
+            inset = ax.inset_axes([0.6, 0.1, 0.37, 0.4])
+            _contact_panel(inset, law, r, found, clearance_mm, legend=False)
+            inset.set_xlim(lowest["v"] - gap, r["v_linear"] + gap)
+            top = max([u["cycle_amplitude"] for u in found.values()] + [lowest["amplitude_y"]])
+            inset.set_ylim(-0.05 * top * 1e3, 1.15 * top * 1e3)
+            inset.tick_params(labelsize=6)
+            inset.set_title("subcritical range, enlarged", fontsize=6)
+    for ax in list(axes.flat)[len(laws):]:
+        ax.set_visible(False)
+    creep = "saturated (Johnson-Vermeulen)" if contact["creep_law"] == 1 else "linear"
+    fig.suptitle(f"Bifurcation diagrams with contact, chi = {chi:g}: {creep} creep, mu = "
+                 f"{contact['mu']:g}, flange k0 = {contact['flange_stiffness']:g} N/m")
+    return _save(fig, out, f"bifurcation_contact_chi{chi:g}.png")
+
+
+def _contact_panel(ax, law, r, unstable, clearance_mm, legend):
+    """One law's branches on `ax`; `unstable` maps speed to the unstable-cycle result, which
+    also holds the stable cycle settled at that speed."""
+    up = [(p["v"], p["amplitude_y"]) for p in r["up"] if p["status"] != "unbounded"]
+    stable = {p["v"]: p["amplitude_y"] for p in r["down"] if p["cycle"]}
+    stable.update({v: u["cycle_amplitude"] for v, u in unstable.items()})
+    lowest = r["lowest"]
+    if lowest["state"] is not None:
+        stable[lowest["v_cycle"]] = lowest["amplitude_y"]
+    down = sorted(stable.items())
+    # Above v_linear a run that has not settled is a small cycle still drifting, not a collapse.
+    drifting = [(p["v"], p["amplitude_y"]) for p in r["down"] if not p["cycle"]
+                and p["v"] > r["v_linear"] and p["status"] == "unconverged"]
+    gone = [p["v"] for p in r["down"] if not p["cycle"] and (p["v"], p["amplitude_y"]) not in drifting]
+    mm = 1e3
+    ax.plot([v for v, _ in down], [a * mm for _, a in down], "-s", ms=4, lw=2.2,
+            color=COLORS[law], label="stable, continued down from a large cycle")
+    ax.plot([v for v, _ in up], [a * mm for _, a in up], "-o" if legend else "o", ms=2, lw=0.8,
+            color="k", label="stable, continued up from a small disturbance")
+    if gone:
+        ax.plot(gone, [0.0] * len(gone), "s", ms=4, mfc="none", color=COLORS[law],
+                label="down: cycle collapsed")
+    if drifting:
+        ax.plot([v for v, _ in drifting], [a * mm for _, a in drifting], "o", ms=5, mfc="none",
+                color=COLORS[law], label="down: still drifting at t_max")
+    if unstable:
+        points = sorted((v, u["amplitude_y"]) for v, u in unstable.items())
+        ax.plot([v for v, _ in points], [a * mm for _, a in points], "--x", ms=4, lw=1.2,
+                color="tab:purple", label="unstable cycle (bisection on the start)")
+    touched = [(v, a * mm) for v, a in up + down if math.isfinite(a) and a * mm > clearance_mm]
+    if touched:
+        ax.plot(*zip(*touched), "^", ms=5, color="tab:red", label="flange touched (|y| > δ)")
+    ax.axhline(clearance_mm, color="tab:red", lw=0.8, ls=":", label=f"flange clearance δ = {clearance_mm:g} mm")
+    if math.isfinite(r["v_linear"]):
+        ax.axvline(r["v_linear"], color="0.4", lw=0.8, ls=":", label=f"v_linear = {r['v_linear']:.2f} m/s")
+    if math.isfinite(lowest["v"]):
+        ax.axvline(lowest["v"], color="k", lw=0.8, ls="-.", label=f"v_nonlinear = {lowest['v']:.2f} m/s")
+    ax.grid(alpha=0.3)
+    if legend:
+        ax.set_xlabel("v [m/s]")
+        ax.set_ylabel("steady amplitude of y [mm]")
+        ax.legend(fontsize=6.5, loc="upper left")

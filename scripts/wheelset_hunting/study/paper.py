@@ -97,7 +97,7 @@ def harmonic_specs():
     return {name: {"damper": d, **HARMONIC_STROKE} for name, d in HARMONIC_CASES.items()}
 
 
-def _blank(x):
+def csv_cell(x):
     """CSV cell: '' where a method does not apply, 'inf' where no limit is reached."""
     if x is None or (isinstance(x, float) and math.isnan(x)):
         return ""
@@ -127,7 +127,7 @@ def write_critical_csv(table: pd.DataFrame, path):
     better), '' for 'does not apply', 'inf' for 'not reached up to the top speed'."""
     lines = [",".join(CSV_HEADER)]
     for row in table.itertuples(index=False):
-        cells = [row.law, f"{row.chi:g}"] + [_blank(getattr(row, c)) for c in CSV_HEADER[2:]]
+        cells = [row.law, f"{row.chi:g}"] + [csv_cell(getattr(row, c)) for c in CSV_HEADER[2:]]
         lines.append(",".join(cells))
     path.write_text("\n".join(lines) + "\n")
 

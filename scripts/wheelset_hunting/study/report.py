@@ -7,6 +7,7 @@ import math
 import numpy as np
 import pandas as pd
 
+from wheelset_hunting.laws import V_300
 from wheelset_hunting.study.paper import LABELS, LAW_ORDER
 
 
@@ -316,3 +317,183 @@ def hysteresis_text(crit: dict, chis) -> str:
                 "with a stable centred position.")
     return (f"**Hysteresis found**: largest relative difference between branches {rel:.2f} "
             f"({law}, χ = {chi:g}, v = {v:g} m/s: up {a * 1e3:.3f} mm, down {b * 1e3:.3f} mm).")
+
+
+# --- the contact study (issue 12) -----------------------------------------------------------
+
+def _chi_list(chis) -> str:
+    return ", ".join(f"{c:g}" for c in chis)
+
+
+def _speed(x) -> str:
+    return "none up to the top speed" if math.isinf(x) else f"{x:.2f} m/s"
+
+
+def contact_answer(table: pd.DataFrame, bifurcation: pd.DataFrame, tol: float,
+                   v_look: float) -> str:
+    """The paper's question asked again, answered from the numbers: do the displacement-
+    dependent dampers raise the nonlinear critical speed compared with the linear ones, and
+    for which chi? Speeds within `tol` [m/s] count as equal; the stable cycles are compared
+    at the grid speed nearest `v_look` (300 km/h)."""
+    if not {"linear", "displacement"} <= set(table.law):
+        return ("The run did not include both the `linear` and the `displacement` law, so the "
+                "question is not asked here.")
+    nl = table.pivot_table(index="chi", columns="law", values="v_nonlinear", aggfunc="first")
+    vl = table.pivot_table(index="chi", columns="law", values="v_linear", aggfunc="first")
+    chis = list(nl.index)
+    groups = {"higher": [], "lower": [], "equal": []}
+    for chi in chis:
+        d, lin = nl.at[chi, "displacement"], nl.at[chi, "linear"]
+        if math.isinf(d) or math.isinf(lin):
+            diff = 0.0 if d == lin else (math.inf if math.isinf(d) else -math.inf)
+        else:
+            diff = d - lin
+        key = "higher" if diff > tol else "lower" if diff < -tol else "equal"
+        groups[key].append((chi, f"χ = {chi:g}: {_speed(d)} against {_speed(lin)}", diff))
+    higher = [chi for chi, *_ in groups["higher"]]
+    if len(higher) == len(chis):
+        verdict = f"**Yes, for every χ of the run ({_chi_list(chis)}).**"
+    elif not higher:
+        verdict = f"**No, for none of the χ of the run ({_chi_list(chis)}).**"
+    else:
+        others = [c for c in chis if c not in higher]
+        verdict = f"**Yes for χ = {_chi_list(higher)}; no for χ = {_chi_list(others)}.**"
+    parts = [verdict, " The nonlinear critical speed v_nonlinear (the lowest speed of a stable "
+             "hunting cycle) with displacement-dependent dampers against linear ones is"]
+
+    def listed(items):
+        """Every chi's pair of speeds, or for many chi their span of differences."""
+        finite = [item for item in items if math.isfinite(item[2])]
+        if len(items) <= 4 or len(finite) < len(items):
+            return "; ".join(text for _, text, _ in items)
+        small = min(finite, key=lambda item: abs(item[2]))
+        large = max(finite, key=lambda item: abs(item[2]))
+        return (f"χ = {_chi_list(chi for chi, *_ in items)}, by {abs(small[2]):.2f} m/s "
+                f"({small[1]}) to {abs(large[2]):.2f} m/s ({large[1]})")
+
+    said = [f" {key} at {listed(items)}" for key, items in groups.items() if items]
+    parts.append(";".join(said).replace(" equal at", f" equal within {tol:g} m/s at") + ".")
+    lin_higher = [chi for chi in chis if vl.at[chi, "displacement"] > vl.at[chi, "linear"] + tol]
+    parts.append(" By the linear critical speed v_linear (the eigenvalues at the centre, the "
+                 "small-motion measure), the displacement-dependent dampers are higher for "
+                 + (f"χ = {_chi_list(lin_higher)}" if lin_higher else "none of them") + ".")
+    gaps = []
+    for law in sorted(set(table.law), key=list(table.law).index):
+        gap = (vl[law] - nl[law]).replace([math.inf, -math.inf], math.nan).dropna()
+        if len(gap) == 0:
+            continue
+        if gap.max() <= tol:
+            gaps.append(f"none for `{law}` (the cycle is born at v_linear)")
+        else:
+            gaps.append(f"{gap.min():.2f} to {gap.max():.2f} m/s for `{law}`")
+    if gaps:
+        parts.append(" The subcritical range v_linear − v_nonlinear, where a large disturbance "
+                     "keeps hunting while a small one dies out, is " + "; ".join(gaps) + ".")
+    down = bifurcation[(bifurcation.branch == "down") & (bifurcation.cycle == True)]  # noqa: E712
+    if len(down):
+        looks = []
+        for chi in chis:
+            row = {}
+            for law in ("displacement", "linear"):
+                pts = down[(down.law == law) & (down.chi == chi)]
+                if len(pts):
+                    near = pts.iloc[(pts.v - v_look).abs().argsort().iloc[0]]
+                    row[law] = near
+            if len(row) == 2:
+                d, lin = row["displacement"], row["linear"]
+                looks.append(f"χ = {chi:g} at {d.v:g} m/s: {d.amplitude_y_mm:.2f} mm against "
+                             f"{lin.amplitude_y_mm:.2f} mm")
+        if looks:
+            parts.append(" Near 300 km/h the large-disturbance cycle has an amplitude of y of "
+                         + "; ".join(looks[:6]) + ("; ..." if len(looks) > 6 else "")
+                         + " (displacement-dependent against linear dampers).")
+    return "".join(parts)
+
+
+def contact_report(ctx) -> str:
+    """The contact study's markdown report."""
+    s = ctx["settings"]
+    c = ctx["contact"]
+    table = ctx["table"]
+    creep = ("saturated, Johnson-Vermeulen per wheel with N = Q/2 (`creep_law = 1`)"
+             if ctx["creep_law"] == 1 else "linear, eq. (1) (`creep_law = 0`)")
+    unstable = ctx["bifurcation"][ctx["bifurcation"].branch == "unstable"]
+    cached = f", {ctx['from_cache']} tasks from the cache" if ctx["from_cache"] else ""
+    parts = [f"""# The contact study: hunting with saturated creep and a flange
+
+Generated by `scripts/study.py contact --out {ctx['out_name']}` with the FMU
+`{ctx['fmu_name']}` (sha256 {ctx['digest']}), tolerance {ctx['tolerance']:g}:
+{ctx['computed']} tasks computed in {ctx['wall']:.1f} s wall time on {ctx['where']}{cached}.
+
+Contact: creep {creep}, μ = {c['mu']:g}; flange stiffness k0 = {c['flange_stiffness']:g} N/m
+beyond the clearance δ = {c['flange_clearance'] * 1e3:g} mm. Laws: {', '.join(f'`{law}`' for law in ctx['laws'])};
+χ = {_chi_list(ctx['chis'])}. Everything else is the FMU's defaults (the paper's wheelset),
+the bogie frame fixed.
+
+## How the speeds and branches are computed
+
+* **v_linear**: the FMU's calculated parameter `v_crit_linear`, the eigenvalues of eq. (3)
+  linearised about the centre. Saturation does not act there (the Johnson-Vermeulen force
+  has the slope of eq. (1) at zero creepage) and the flange does not touch within δ, so it
+  is the paper's linear critical speed; cross-checked against the eigenvalues of eq. (3)
+  in Python (largest relative difference
+  {float(((table.v_python - table.v_linear).abs() / table.v_linear).max()):.1e}).
+* **Stable branches** by continuation in {s.sweep_step:g} m/s steps, each speed starting from
+  the previous speed's final state: *down* from a {ctx['large_start'] * 1e3:g} mm lateral start at
+  {s.sweep_high:g} m/s (restarted from it wherever the cycle was lost), followed below
+  {s.sweep_low:g} m/s for as long as it holds a cycle; *up* from a {s.seed * 1e3:g} mm disturbance
+  (restarted from it after a decay), from the lowest speed of the down branch. Each run is
+  sampled every {s.sample_step * 1e3:g} ms and settled in {s.chunk:g} s chunks as in the
+  reproduction (relative change and Aitken-extrapolated remaining change below {s.rtol:g}), at
+  most {s.t_max:g} s; a run still drifting then is judged by its trend (a geometric approach:
+  where it heads; a fall that does not slow down: a collapse).
+* **v_nonlinear**: the lowest speed at which the down branch holds a stable cycle of more than
+  {s.cycle_amplitude * 1e3:g} mm, refined by bisection to {s.limit_tol:g} m/s between the lowest grid
+  speed that held one and the grid speed below, each run continuing from the lowest cycle
+  found so far. Above v_linear the centre is unstable, so a bounded motion there never comes
+  to rest: where no speed below v_linear holds a cycle, the cycle is born at v_linear (a
+  supercritical Hopf point, or a linear growth caught by the flange) and v_nonlinear =
+  v_linear. `inf`: no stable cycle up to {s.sweep_high:g} m/s.
+  `amplitude_at_v_nonlinear_mm` is the amplitude of y of the lowest settled cycle found:
+  within {s.limit_tol:g} m/s above v_nonlinear, or, where the cycle is born at v_linear, at
+  the lowest grid speed where the continuation settled on one (towards a supercritical Hopf
+  point the amplitude shrinks to zero, ever more slowly).
+* **Unstable cycle**, at each speed where the two stable branches differ (the down branch on a
+  cycle, the up branch at the centre or on a distinctly smaller cycle), and at the lowest cycle:
+  bisection on the starting amplitude between the two stable motions. Each start is the
+  stable cycle's state scaled to the trial amplitude; whether it grows to the stable cycle or
+  decays is read from the trend of the amplitude of y between chunks, after
+  {s.transient_chunks + 1} chunks of transient
+  (the slow amplitude dynamics is one-dimensional, so the unstable cycle separates the starts
+  that grow from those that decay), to a bracket of {ctx['unstable_tol'] * 100:g}% of its upper end;
+  the diagrams show its midpoint ({len(unstable)} speeds in all).
+
+## Critical speeds (m/s)
+
+`critical_speed_contact.csv` (`{','.join(ctx['csv_header'])}`; `flange` is k0 in N/m):
+
+"""]
+    parts.append(markdown_table(table, {"law": None, "chi": 0, "creep_law": lambda x: str(int(x)),
+                                        "flange": lambda x: f"{x:g}", "v_linear": 2,
+                                        "v_nonlinear": 2, "amplitude_at_v_nonlinear_mm": 2}))
+    parts.append(f"""
+
+## The paper's question, asked again
+
+Do the displacement-dependent dampers raise the nonlinear critical speed, compared with the
+linear dampers, and for which χ?
+
+{contact_answer(table, ctx['bifurcation'], 2 * s.limit_tol, V_300)}
+
+## Bifurcation diagrams
+
+Amplitude of y against speed: stable branches solid (thin black: continued up from a small
+disturbance; thick, in the law's colour: continued down from a large cycle, open squares
+where it collapsed), the unstable cycle dashed (purple), the flange clearance dotted, red
+triangles where a stable cycle touches the flange (|y| > δ). All points are in `bifurcation_contact.csv` (branch, status,
+frequency, largest |Y|, and for the unstable cycle the bracket of start amplitudes).
+
+""")
+    for name in ctx["figures"]:
+        parts.append(f"![{name}]({name})\n\n")
+    return "".join(parts)

@@ -47,6 +47,13 @@ class Options:
     law: str = "displacement"
     param: list = field(default_factory=list)
     criterion: str = "v_limit"
+    laws: list | None = None
+    """The contact study's laws (None: contact.CONTACT_LAWS)."""
+    creep_law: int | None = None
+    """The contact study's contact; None: contact.CONTACT."""
+    mu: float | None = None
+    flange_stiffness: float | None = None
+    flange_clearance: float | None = None
 
 
 def axle_load(args) -> float:

@@ -6,7 +6,7 @@ computed anywhere: in this process or on any dask worker.
 from __future__ import annotations
 
 import math
-from dataclasses import asdict
+from dataclasses import asdict, replace
 
 import numpy as np
 
@@ -164,7 +164,51 @@ def harmonic_stroke(model: Model, spec: dict) -> dict:
             "steps": len(run["time"]) - 1}
 
 
-TASKS = {"critical": critical, "history": history, "cycle": cycle, "harmonic": harmonic_stroke}
+def contact_branches(model: Model, spec: dict) -> dict:
+    """The stable hunting cycles of one damper law, creep coefficient and contact (creep law,
+    friction, flange) over speed, and the nonlinear critical speed.
+
+    - v_linear: the FMU's eigenvalue critical speed of the linearisation about the centre
+      (saturation and a flange with clearance do not act there); v_python: the same from
+      eq. (3) in Python, as a cross-check.
+    - down: the branch of large cycles, continued downward from a `large_start` lateral
+      displacement at the top speed until it collapses (`analysis.continue_down`).
+    - lowest: its lowest speed, refined by bisection (`analysis.lowest_cycle_speed`): the
+      nonlinear critical speed v_nonlinear.
+    - up: the branch small disturbances reach, swept upward from the lowest speed of `down`
+      (`analysis.sweep`, restarted from `Settings.seed` after a decay).
+    """
+    s = an.Settings.from_dict(spec["settings"])
+    values = spec["values"]
+    sim = an.WheelsetFmu(model)
+    v_linear = model.calculated(values)["v_crit_linear"]
+    down = an.continue_down(sim, values, s, spec["large_start"])
+    lowest = an.lowest_cycle_speed(sim, values, down, v_linear, s)
+    up = an.sweep(sim, values, replace(s, sweep_low=min(p.v for p in down)), "up")
+    return {"v_linear": v_linear, "v_python": an.python_critical_speed({**model.starts, **values}),
+            "down": [asdict(p) for p in down], "up": [asdict(p) for p in up],
+            "lowest": asdict(lowest)}
+
+
+def unstable_cycle(model: Model, spec: dict) -> dict | None:
+    """The unstable cycle at one speed: the stable cycle there, settled from `cycle_start`
+    (a cycle at this or a nearby speed), then the bisection on the starting amplitude between
+    it and a lower stable motion of amplitude `lower_amplitude` (0: the centre;
+    `analysis.unstable_cycle`). None if no stable cycle settles there."""
+    s = an.Settings.from_dict(spec["settings"])
+    sim = an.WheelsetFmu(model)
+    values, v = spec["values"], spec["v"]
+    cycle, history = an.settle(sim, values, v, spec["cycle_start"], s)
+    if not an.holds_cycle(cycle, history, s) or cycle.state is None:
+        return None
+    found = an.unstable_cycle(sim, values, v, cycle.state, cycle.amplitude_y,
+                              spec["lower_amplitude"], s, spec.get("rel_tol", 0.02))
+    return {**asdict(found), "cycle_amplitude": cycle.amplitude_y, "cycle_state": cycle.state,
+            "lower_amplitude": spec["lower_amplitude"]}
+
+
+TASKS = {"critical": critical, "history": history, "cycle": cycle, "harmonic": harmonic_stroke,
+         "contact_branches": contact_branches, "unstable_cycle": unstable_cycle}
 
 
 def execute(kind: str, spec: dict, fmu: bytes):
