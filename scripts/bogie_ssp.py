@@ -4,13 +4,17 @@ schema, and run it with libcosim, fmpy's SSP runner and the fmpy masters.
 
     .venv/bin/python scripts/bogie_ssp.py                 # write out/bogie/bogie.ssp
     .venv/bin/python scripts/bogie_ssp.py --validate      # ... and check it against the XSD
-    .venv/bin/python scripts/bogie_ssp.py --compare       # ... run it, errors vs the reference
+    .venv/bin/python scripts/bogie_ssp.py --compare       # ... and every master's error table
+
+--compare runs scripts/compare_masters.py's table (wheelset_hunting.master_table) with the
+FMUs and speed given here.
 """
 
 import argparse
 from pathlib import Path
 
 from wheelset_hunting import bogie_ssp as bs
+from wheelset_hunting import master_table
 from wheelset_hunting.coupling import BOGIE_SPEED
 from wheelset_hunting.laws import PAPER_Y0
 
@@ -29,8 +33,9 @@ def main(argv=None):
     parser.add_argument("--ssv", choices=("inline", "files"), default="inline")
     parser.add_argument("--validate", action="store_true")
     parser.add_argument("--compare", action="store_true",
-                        help="run at h = 1e-4 .. 1e-2 s with libcosim, fmpy.ssp and the fmpy "
-                             "masters of bogie_cosim, errors vs target/release/bogie-reference")
+                        help="every master (libcosim, fmpy.ssp, Ecos, the fmpy masters, the "
+                             "adaptive master) against the monolithic reference: "
+                             "scripts/compare_masters.py's table")
     args = parser.parse_args(argv)
     path = bs.write_ssp(args.out, args.wheelset_fmu, None if args.no_frame else args.frame_fmu,
                         v=args.v, front_y0=args.front_y0, step=args.step, t_end=args.t_end,
@@ -39,18 +44,11 @@ def main(argv=None):
     if args.validate:
         print("valid against the SSP 1.0 schema:", ", ".join(bs.validate(path)))
     if args.compare:
-        table = bs.compare(path, args.t_end, v=args.v, wheelset_fmu=args.wheelset_fmu,
-                           frame_fmu=args.frame_fmu)
-        cols = list(next(iter(table.values())))
-        print("| h [s] | " + " | ".join(cols) + " |")
-        print("|---" * (len(cols) + 1) + "|")
-        for h, row in table.items():
-            print(f"| {h:g} | " + " | ".join(f"{row[c]:.2e}" for c in cols) + " |")
-        for column in cols[:-1]:
-            print(f"largest step with error < 1%, {column}: "
-                  f"{bs.largest_step_under(table, column) or 'none'}")
-        bs.write_ssp(args.out, args.wheelset_fmu, args.frame_fmu, v=args.v,
-                     front_y0=args.front_y0, step=args.step, t_end=args.t_end, ssv=args.ssv)
+        source, measurements = master_table.measure(
+            args.t_end, v=args.v, front_y0=args.front_y0, wheelset_fmu=args.wheelset_fmu,
+            frame_fmu=args.frame_fmu)
+        print(f"reference: {source}\n")
+        print(master_table.markdown(measurements))
 
 
 if __name__ == "__main__":

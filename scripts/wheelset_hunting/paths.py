@@ -5,6 +5,8 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parents[2]
 WHEELSET_FMU = REPO / "build" / "WheelsetHunting.fmu"
 FRAME_FMU = REPO / "build" / "BogieFrame.fmu"
+MONOLITHIC_FMU = REPO / "build" / "BogieHunting.fmu"
+"""The monolithic bogie as an FMU: the model of `bogie-reference` (below)."""
 FMI3_BUILD = REPO / "build" / "fmi3"
 """The FMI 3.0 edition of the same two FMUs (same file names, same binaries), built by
 scripts/build_fmu.sh."""
