@@ -100,7 +100,8 @@ def reference(t_end=2.0, *, v=BOGIE_SPEED, front_y0=PAPER_Y0, rear_y0=0.0, sourc
 
 def coupling_error(run, ref, a=None) -> float:
     """`bogie_cosim.coupling_error` at any communication points: the reference is read there
-    through its cubic spline; points beyond the reference are an error."""
+    through its cubic spline (each signal over its peak at those points, as there); points
+    beyond the reference are an error."""
     a = bogie_cosim.frame_parameters()["a"] if a is None else a
     times = np.asarray(run["time"])
     if times.min() < ref["time"][0] - 1e-12 or times.max() > ref["time"][-1] + 1e-12:
@@ -110,7 +111,7 @@ def coupling_error(run, ref, a=None) -> float:
         scale = a if name == "frame.psi" else 1.0
         exact = CubicSpline(ref["time"], scale * ref[name])(times)
         worst = max(worst, np.abs(scale * np.asarray(run[name]) - exact).max()
-                    / np.abs(scale * ref[name]).max())
+                    / np.abs(exact).max())
     return float(worst)
 
 

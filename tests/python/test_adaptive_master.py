@@ -161,6 +161,28 @@ def test_adaptive_master_on_two_masses_against_the_closed_form(fmu_path, frame_f
     assert 1.8 < steps[1e-5] / steps[1e-4] < 2.6, steps
 
 
+def test_the_table_measures_as_bogie_cosim_does():
+    """master_table.coupling_error, which reads the reference through its spline at any point,
+    is bogie_cosim.coupling_error at the reference's own samples: a run equal to the
+    reference every 1 ms but for a known offset in one signal gets that offset over its
+    peak from both."""
+    from wheelset_hunting import bogie_cosim
+
+    ref = master_table.reference(0.5, v=30.0, source="binary")
+    run = {name: values[::10].copy() for name, values in ref.items()}
+    run["rear.y"][20] += 1e-6
+    expected = 1e-6 / np.abs(ref["rear.y"][::10]).max()
+    assert bogie_cosim.coupling_error(run, ref) == pytest.approx(expected, rel=1e-9)
+    assert master_table.coupling_error(run, ref) == pytest.approx(expected, rel=1e-9)
+    # Between its samples the spline is the reference to far below any master's error: the
+    # reference every 2e-4 s read halfway, against the reference's own samples there.
+    coarse = {name: values[::2] for name, values in ref.items()}
+    halfway = {name: values[1::2] for name, values in ref.items()}
+    spline_error = master_table.coupling_error(halfway, coarse)
+    print(f"spline between samples 2e-4 s apart: {spline_error:.2g}")
+    assert spline_error < 1e-7
+
+
 def test_adaptive_master_on_the_bogie_meets_the_readme(fmu_path, frame_fmu):
     """README: at TOL = 1e-4 over 2 s at 30 m/s, an error against the monolithic reference
     below 1e-3 (measured 1.4e-4) with a mean communication step of at least 1 ms (2.2 ms)."""
