@@ -79,8 +79,14 @@ fn restoring_a_state_repeats_the_run_bit_for_bit_with_the_contact_options() {
             row
         })
         .collect();
-    assert!(flange > 10 && free > 10, "on the flange {flange}, off {free}");
-    assert!(saturated > 10 && below > 10, "u >= 3 {saturated}, below {below}");
+    assert!(
+        flange > 10 && free > 10,
+        "on the flange {flange}, off {free}"
+    );
+    assert!(
+        saturated > 10 && below > 10,
+        "u >= 3 {saturated}, below {below}"
+    );
     unsafe { assert_eq!(fmi2SetFMUstate(fmu.c, state), fmi2OK) };
     let second: Vec<Vec<f64>> = (0..700)
         .map(|i| {

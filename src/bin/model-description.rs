@@ -6,6 +6,8 @@
 //! ```text
 //! model-description [WheelsetHunting|BogieFrame] [html|png|fmi3|terminals]
 //! ```
+//! With `SOURCE_DATE_EPOCH` set (scripts/build_fmu.sh sets it to the commit's time), the
+//! descriptions carry it as `generationDateAndTime`.
 
 use std::io::Write;
 
@@ -14,12 +16,20 @@ use wheelset_hunting::fmi2::{documentation, frame, icon, model_description, whee
 use wheelset_hunting::fmi3;
 
 fn print<M: FmuModel>(what: Option<&str>) {
+    let date = std::env::var("SOURCE_DATE_EPOCH").ok().map(|text| {
+        let seconds = text.trim().parse().unwrap_or_else(|_| {
+            eprintln!("model-description: SOURCE_DATE_EPOCH is not a count of seconds: {text:?}");
+            std::process::exit(2);
+        });
+        model_description::generation_date(seconds)
+    });
+    let date = date.as_deref();
     let bytes = match what {
         Some("html") => documentation::documentation_html::<M>().into_bytes(),
         Some("png") => icon::png(M::INFO.icon),
-        Some("fmi3") => fmi3::model_description::model_description::<M>().into_bytes(),
+        Some("fmi3") => fmi3::model_description::model_description_dated::<M>(date).into_bytes(),
         Some("terminals") => fmi3::model_description::terminals_and_icons::<M>().into_bytes(),
-        _ => model_description::model_description::<M>().into_bytes(),
+        _ => model_description::model_description_dated::<M>(date).into_bytes(),
     };
     std::io::stdout()
         .write_all(&bytes)

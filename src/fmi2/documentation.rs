@@ -146,6 +146,14 @@ pub fn documentation_html<M: FmuModel>() -> String {
             escape(v.description)
         ));
     }
-    html.push_str("</table>\n</body>\n</html>\n");
+    html.push_str("</table>\n");
+    html.push_str(&format!(
+        "<h2>Licenses</h2>\n<p>Version {}. This FMU is under the MIT license: \
+         <a href=\"licenses/LICENSE.txt\">licenses/LICENSE.txt</a>. Its binaries link Rust \
+         crates whose notices travel with it: \
+         <a href=\"licenses/third-party.html\">licenses/third-party.html</a>.</p>\n",
+        env!("CARGO_PKG_VERSION")
+    ));
+    html.push_str("</body>\n</html>\n");
     html
 }

@@ -115,7 +115,7 @@ pub fn unit_is_declared(unit: &str, display: Option<&str>) -> bool {
 pub fn guid<M: FmuModel>() -> &'static str {
     // Kept inline (no heap), so that unloading the library leaves nothing allocated.
     let bytes = M::guid_cell().get_or_init(|| {
-        let hex = format!("{:032x}", fnv1a_128(render::<M>("").as_bytes()));
+        let hex = format!("{:032x}", fnv1a_128(render::<M>("", None).as_bytes()));
         let text = format!(
             "{{{}-{}-{}-{}-{}}}",
             &hex[0..8],
@@ -131,9 +131,58 @@ pub fn guid<M: FmuModel>() -> &'static str {
     std::str::from_utf8(bytes).expect("hex digits are ASCII")
 }
 
-/// The complete `modelDescription.xml`.
+/// The complete `modelDescription.xml`, without a generation date (the committed copy).
 pub fn model_description<M: FmuModel>() -> String {
-    render::<M>(guid::<M>())
+    render::<M>(guid::<M>(), None)
+}
+
+/// The `modelDescription.xml` of a build, with `generationDateAndTime` (an `xs:dateTime`
+/// such as `2026-12-16T10:00:00Z`, from the commit: [`generation_date`]). The date is not
+/// part of the GUID's digest: a rebuild of the same interface keeps its GUID.
+pub fn model_description_dated<M: FmuModel>(date: Option<&str>) -> String {
+    render::<M>(guid::<M>(), date)
+}
+
+/// `seconds` since 1970 (`SOURCE_DATE_EPOCH`) as an `xs:dateTime` in UTC.
+pub fn generation_date(seconds: u64) -> String {
+    let (days, rest) = (seconds / 86_400, seconds % 86_400);
+    // Civil date from the day count (Gregorian, era of 400 years = 146,097 days).
+    let z = days as i64 + 719_468;
+    let era = z.div_euclid(146_097);
+    let day_of_era = z - era * 146_097;
+    let year_of_era =
+        (day_of_era - day_of_era / 1460 + day_of_era / 36_524 - day_of_era / 146_096) / 365;
+    let day_of_year = day_of_era - (365 * year_of_era + year_of_era / 4 - year_of_era / 100);
+    let month_index = (5 * day_of_year + 2) / 153;
+    let day = day_of_year - (153 * month_index + 2) / 5 + 1;
+    let month = if month_index < 10 {
+        month_index + 3
+    } else {
+        month_index - 9
+    };
+    let year = year_of_era + era * 400 + i64::from(month <= 2);
+    format!(
+        "{year:04}-{month:02}-{day:02}T{:02}:{:02}:{:02}Z",
+        rest / 3600,
+        rest % 3600 / 60,
+        rest % 60
+    )
+}
+
+/// The root element's attributes that both editions share after their first ones: version,
+/// generation tool and, for a build, date.
+pub(crate) fn provenance(date: Option<&str>) -> Vec<(&'static str, &str)> {
+    let mut attributes = vec![
+        ("version", env!("CARGO_PKG_VERSION")),
+        (
+            "generationTool",
+            concat!("wheelset_hunting ", env!("CARGO_PKG_VERSION")),
+        ),
+    ];
+    if let Some(date) = date {
+        attributes.push(("generationDateAndTime", date));
+    }
+    attributes
 }
 
 /// 128-bit FNV-1a: not cryptographic, which a GUID need not be.
@@ -149,15 +198,19 @@ pub(crate) fn number(x: f64) -> String {
     format!("{x:?}")
 }
 
-fn render<M: FmuModel>(guid: &str) -> String {
+fn render<M: FmuModel>(guid: &str, date: Option<&str>) -> String {
     let mut writer = Writer::new_with_indent(Vec::new(), b' ', 2);
-    write_document::<M>(&mut writer, guid).expect("writing to a Vec cannot fail");
+    write_document::<M>(&mut writer, guid, date).expect("writing to a Vec cannot fail");
     let mut text = String::from_utf8(writer.into_inner()).expect("quick-xml writes UTF-8");
     text.push('\n');
     text
 }
 
-fn write_document<M: FmuModel>(w: &mut Writer<Vec<u8>>, guid: &str) -> io::Result<()> {
+fn write_document<M: FmuModel>(
+    w: &mut Writer<Vec<u8>>,
+    guid: &str,
+    date: Option<&str>,
+) -> io::Result<()> {
     let info = &M::INFO;
     let event_indicators = M::EVENT_INDICATORS.to_string();
     w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
@@ -167,11 +220,9 @@ fn write_document<M: FmuModel>(w: &mut Writer<Vec<u8>>, guid: &str) -> io::Resul
             ("modelName", info.identifier),
             ("guid", guid),
             ("description", info.description),
-            ("version", env!("CARGO_PKG_VERSION")),
-            (
-                "generationTool",
-                concat!("wheelset_hunting ", env!("CARGO_PKG_VERSION")),
-            ),
+        ])
+        .with_attributes(provenance(date))
+        .with_attributes([
             ("variableNamingConvention", "structured"),
             ("numberOfEventIndicators", event_indicators.as_str()),
         ])
@@ -395,4 +446,40 @@ fn write_structure<M: FmuModel>(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
             Ok(())
         })?;
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Against GNU `date -u -d @SECONDS +%FT%TZ`: the epoch, leap days in a year divisible
+    /// by 400 and by 4, and 2100, which is not a leap year.
+    #[test]
+    fn the_generation_date_is_the_utc_calendar_date() {
+        for (seconds, date) in [
+            (0, "1970-01-01T00:00:00Z"),
+            (951_782_400, "2000-02-29T00:00:00Z"),
+            (1_709_208_000, "2024-02-29T12:00:00Z"),
+            (1_797_417_600, "2026-12-16T10:40:00Z"),
+            (4_107_542_399, "2100-02-28T23:59:59Z"),
+        ] {
+            assert_eq!(generation_date(seconds), date);
+        }
+    }
+
+    /// A build's description differs from the committed one by the date alone, and the
+    /// GUID does not see it.
+    #[test]
+    fn the_date_is_one_attribute_and_not_in_the_guid() {
+        use crate::fmi2::wheelset::Values;
+        let plain = model_description::<Values>();
+        let dated = model_description_dated::<Values>(Some("2026-12-16T10:40:00Z"));
+        assert_eq!(
+            dated.replace(" generationDateAndTime=\"2026-12-16T10:40:00Z\"", ""),
+            plain
+        );
+        let dated3 = crate::fmi3::model_description::model_description_dated::<Values>(Some("x"));
+        assert!(dated3.contains(" generationDateAndTime=\"x\""));
+        assert!(dated.contains(guid::<Values>()));
+    }
 }

@@ -11,7 +11,7 @@ use quick_xml::Writer;
 use crate::fmi2::instance::Version;
 use crate::fmi2::model::{FmuModel, Terminal};
 use crate::fmi2::model_description::{
-    guid, write_default_experiment, write_log_categories, write_units,
+    guid, provenance, write_default_experiment, write_log_categories, write_units,
 };
 use crate::fmi2::variables::{
     by_name, initial_dependencies, run_time_dependencies, Causality, Variable,
@@ -24,7 +24,13 @@ pub const TIME_REFERENCE: u32 = 999;
 /// The complete FMI 3.0 `modelDescription.xml`. Its `instantiationToken` is the GUID of the
 /// FMI 2.0 edition: a digest of the same table, so both change together.
 pub fn model_description<M: FmuModel>() -> String {
-    render(|w| write_document::<M>(w))
+    model_description_dated::<M>(None)
+}
+
+/// With `generationDateAndTime`, as the FMI 2.0 edition's
+/// [`crate::fmi2::model_description::model_description_dated`].
+pub fn model_description_dated<M: FmuModel>(date: Option<&str>) -> String {
+    render(|w| write_document::<M>(w, date))
 }
 
 fn render(write: impl FnOnce(&mut Writer<Vec<u8>>) -> io::Result<()>) -> String {
@@ -38,7 +44,7 @@ fn render(write: impl FnOnce(&mut Writer<Vec<u8>>) -> io::Result<()>) -> String 
     text
 }
 
-fn write_document<M: FmuModel>(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
+fn write_document<M: FmuModel>(w: &mut Writer<Vec<u8>>, date: Option<&str>) -> io::Result<()> {
     let info = &M::INFO;
     w.create_element("fmiModelDescription")
         .with_attributes([
@@ -46,13 +52,9 @@ fn write_document<M: FmuModel>(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
             ("modelName", info.identifier),
             ("instantiationToken", guid::<M>()),
             ("description", info.description),
-            ("version", env!("CARGO_PKG_VERSION")),
-            (
-                "generationTool",
-                concat!("wheelset_hunting ", env!("CARGO_PKG_VERSION")),
-            ),
-            ("variableNamingConvention", "structured"),
         ])
+        .with_attributes(provenance(date))
+        .with_attributes([("variableNamingConvention", "structured")])
         .write_inner_content(|w| {
             write_interfaces(w, info.identifier)?;
             write_units(w)?;
