@@ -7,7 +7,7 @@ type Model = wheelset_hunting::fmi2::wheelset::Values;
 mod common;
 
 use common::exports::*;
-use common::{vr, Fmu};
+use common::{vr, Fmu, CONTACT_OPTIONS};
 use wheelset_hunting::fmi2::types::fmi2Status::*;
 use wheelset_hunting::fmi2::types::*;
 
@@ -21,7 +21,7 @@ const INPUTS: [&str; 7] = [
     "track_y",
     "track_yd",
 ];
-const UNKNOWNS: [&str; 17] = [
+const UNKNOWNS: [&str; 18] = [
     "der(y)",
     "der(yd)",
     "der(psi)",
@@ -39,11 +39,16 @@ const UNKNOWNS: [&str; 17] = [
     "frame_force_y",
     "frame_moment_z",
     "E_diss",
+    "flange_force",
 ];
 
-/// A Model Exchange instance in continuous-time mode at state `x`, frame moving.
-fn model_exchange_at(x: [f64; 5]) -> Fmu {
+/// A Model Exchange instance in continuous-time mode at state `x`, frame moving, with the
+/// parameters `options`.
+fn model_exchange_at(x: [f64; 5], options: &[(&str, f64)]) -> Fmu {
     let fmu = Fmu::instantiate_as(fmi2ModelExchange, false);
+    for (name, value) in options {
+        assert_eq!(fmu.set(name, *value), fmi2OK, "{name}");
+    }
     unsafe {
         assert_eq!(fmi2SetupExperiment(fmu.c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
         assert_eq!(fmi2EnterInitializationMode(fmu.c), fmi2OK);
@@ -79,16 +84,33 @@ fn set_known(fmu: &Fmu, name: &str, value: f64) {
     }
 }
 
+/// The paper's model, and the contact options: a flange at 2 mm beyond track_y = 0.7 mm, so
+/// that the points below are on the flange on either side and off it, and saturated creep
+/// with mu = 0.03 (every point beyond the friction limit) or 0.3 (every point below it).
 #[test]
 fn directional_derivatives_match_central_differences() {
+    let mut below_the_limit = CONTACT_OPTIONS;
+    below_the_limit[1] = ("mu", 0.3);
+    for options in [&[][..], &CONTACT_OPTIONS[..], &below_the_limit[..]] {
+        directional_derivatives_match_at(options);
+    }
+}
+
+fn directional_derivatives_match_at(options: &[(&str, f64)]) {
     // Points on both sides of each damper's centre and direction of motion, away from the
     // switching surfaces where the law has no derivative.
     for x in [
-        [0.002, 0.03, 0.001, 0.02, 5.0],
+        [0.004, 0.03, 0.001, 0.02, 5.0],
         [-0.003, 0.02, 0.0015, -0.01, 1.0],
         [0.001, -0.04, -0.002, 0.03, 0.0],
     ] {
-        let fmu = model_exchange_at(x);
+        let fmu = model_exchange_at(x, options);
+        if !options.is_empty() {
+            let flange = fmu.get("flange_force");
+            assert_eq!(flange == 0.0, x[0] == 0.001, "{x:?}: flange force {flange}");
+            let beyond = fmu.get("switching.saturation") > 0.0;
+            assert_eq!(beyond, fmu.get("mu") < 0.1, "{x:?}: u - 3 beyond the limit");
+        }
         let unknown_refs: Vec<u32> = UNKNOWNS.iter().map(|n| vr(n)).collect();
         for known in STATES.iter().chain(&INPUTS) {
             let mut analytic = vec![0.0; UNKNOWNS.len()];
@@ -116,7 +138,8 @@ fn directional_derivatives_match_central_differences() {
                 let scale = numeric.abs().max(analytic[i].abs()).max(1e-6);
                 assert!(
                     (numeric - analytic[i]).abs() <= 1e-5 * scale,
-                    "d {name} / d {known} at {x:?}: analytic {}, central difference {numeric}",
+                    "d {name} / d {known} at {x:?} with {options:?}: analytic {}, central \
+                     difference {numeric}",
                     analytic[i]
                 );
             }
@@ -126,7 +149,7 @@ fn directional_derivatives_match_central_differences() {
 
 #[test]
 fn directional_derivative_rejects_what_has_none() {
-    let fmu = model_exchange_at([0.002, 0.03, 0.001, 0.02, 5.0]);
+    let fmu = model_exchange_at([0.002, 0.03, 0.001, 0.02, 5.0], &[]);
     let mut out = 0.0;
     unsafe {
         // Known that is a parameter, unknown that is an input.
