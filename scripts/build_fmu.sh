@@ -157,5 +157,10 @@ for edition in 2 3; do
     package "$edition" BogieFrame
 done
 
-# The digests, for a user to check that a .fmu is the one built from a commit.
+# The digests, for a user to check that a .fmu is the one built from a commit, and the commit
+# ("-modified" when the tree had changes).
 (cd build && sha256sum ./*.fmu fmi3/*.fmu | sed 's| \./| |' > SHA256SUMS && cat SHA256SUMS)
+if commit=$(git rev-parse HEAD 2>/dev/null); then
+    [ -z "$(git status --porcelain)" ] || commit+=-modified
+    echo "$commit" > build/COMMIT
+fi

@@ -119,11 +119,12 @@ def build_clone(folder: Path) -> dict[str, str]:
 
 def test_a_build_in_another_folder_gives_the_same_bytes(tmp_path):
     """Two builds of the commit in two folders give the same sha256 for every .fmu. The
-    first is this checkout's own when it holds exactly the commit (as in CI), otherwise a
-    second clone."""
-    clean = not subprocess.run(["git", "status", "--porcelain"], cwd=REPO, capture_output=True,
-                               text=True, check=True).stdout.strip()
-    first = digests(REPO) if clean else build_clone(tmp_path / "first")
+    first is this checkout's own build when it was made from exactly the commit (as in CI:
+    build/COMMIT), otherwise a second clone's."""
+    head = subprocess.run(["git", "rev-parse", "HEAD"], cwd=REPO, capture_output=True, text=True,
+                          check=True).stdout.strip()
+    built = (REPO / "build" / "COMMIT").read_text().strip() if (REPO / "build" / "COMMIT").exists() else ""
+    first = digests(REPO) if built == head else build_clone(tmp_path / "first")
     second = build_clone(tmp_path / "second")
     assert len(first) == 4 and first == second
     shutil.rmtree(tmp_path / "second")
