@@ -42,10 +42,15 @@ PLATFORMS=(
 # The sources of the crates from the registry are named where Cargo keeps them: their
 # panic messages would carry this machine's CARGO_HOME. (Ours are passed by relative paths.)
 registry=$(realpath -m "${CARGO_HOME:-$HOME/.cargo}/registry/src")
-export CARGO_ENCODED_RUSTFLAGS="--remap-path-prefix=$registry=/cargo/registry/src"
 built=()
 for platform in "${PLATFORMS[@]}"; do
     read -r folder target _ strip <<<"$platform"
+    export CARGO_ENCODED_RUSTFLAGS="--remap-path-prefix=$registry=/cargo/registry/src"
+    if [ "$folder" = win64 ]; then
+        # GNU ld stamps the link time into a PE image (its header and export directory)
+        # unless told not to.
+        CARGO_ENCODED_RUSTFLAGS+=$'\x1f''-Clink-arg=-Wl,--no-insert-timestamp'
+    fi
     if command -v "$strip" >/dev/null && rustup target list --installed | grep -qx "$target"; then
         # Cross-crate LTO (Cargo.toml leaves it off for the tests' sake): without it the
         # Windows DLL keeps std's unused code and imports ProcessPrng from
