@@ -26,43 +26,45 @@ fi
 export SOURCE_DATE_EPOCH
 target_dir=${CARGO_TARGET_DIR:-target}
 
+# shellcheck source=scripts/rustflags.sh
+. scripts/rustflags.sh
 # bogie-reference: the monolithic bogie that the co-simulation tests compare against.
 # --lib: the two FMU libraries (fmus/*) and the shared rlib; --bins: model-description, bogie-reference.
 cargo build --release --quiet --workspace --lib --bins
 
 export CARGO_TARGET_X86_64_PC_WINDOWS_GNU_LINKER=x86_64-w64-mingw32-gcc-posix
 export CARGO_TARGET_AARCH64_UNKNOWN_LINUX_GNU_LINKER=aarch64-linux-gnu-gcc
-# platform folder, Rust target, library file pattern (%s: the crate's name), strip tool. Each
-# library is built for its target explicitly, apart from the tests' build in target/release.
+# platform folder, Rust target ("-": the host build above), library file pattern (%s: the
+# crate's name), strip tool
 PLATFORMS=(
-    "linux64 x86_64-unknown-linux-gnu lib%s.so strip"
+    "linux64 - lib%s.so strip"
     "win64 x86_64-pc-windows-gnu %s.dll x86_64-w64-mingw32-strip"
     "aarch64-linux aarch64-unknown-linux-gnu lib%s.so aarch64-linux-gnu-strip"
 )
-# The sources of the crates from the registry are named where Cargo keeps them: their
-# panic messages would carry this machine's CARGO_HOME. (Ours are passed by relative paths.)
-registry=$(realpath -m "${CARGO_HOME:-$HOME/.cargo}/registry/src")
 built=()
 for platform in "${PLATFORMS[@]}"; do
     read -r folder target _ strip <<<"$platform"
-    export CARGO_ENCODED_RUSTFLAGS="--remap-path-prefix=$registry=/cargo/registry/src"
-    if [ "$folder" = win64 ]; then
-        # GNU ld stamps the link time into a PE image (its header and export directory)
-        # unless told not to.
-        CARGO_ENCODED_RUSTFLAGS+=$'\x1f''-Clink-arg=-Wl,--no-insert-timestamp'
+    if [ "$target" = - ]; then
+        built+=("$platform")
+        continue
     fi
     if command -v "$strip" >/dev/null && rustup target list --installed | grep -qx "$target"; then
+        flags=$CARGO_ENCODED_RUSTFLAGS
+        if [ "$folder" = win64 ]; then
+            # GNU ld stamps the link time into a PE image (its header and export directory)
+            # unless told not to.
+            flags+=$'\x1f''-Clink-arg=-Wl,--no-insert-timestamp'
+        fi
         # Cross-crate LTO (Cargo.toml leaves it off for the tests' sake): without it the
         # Windows DLL keeps std's unused code and imports ProcessPrng from
         # bcryptprimitives.dll, which wine 8 lacks.
-        CARGO_PROFILE_RELEASE_LTO=thin \
+        CARGO_ENCODED_RUSTFLAGS=$flags CARGO_PROFILE_RELEASE_LTO=thin \
             cargo build --release --quiet --target "$target" -p wheelset_hunting_fmu -p bogie_frame_fmu
         built+=("$platform")
     else
         echo "note: no $folder binaries (run scripts/setup_cross.sh for the $target toolchain)"
     fi
 done
-unset CARGO_ENCODED_RUSTFLAGS
 
 # The platform folder of each binary in each edition: FMI 2.0 names x86-64 linux64 and win64,
 # FMI 3.0 names every platform by its tuple.
@@ -152,7 +154,9 @@ for platform in "${built[@]}"; do
     for pair in "WheelsetHunting wheelset_hunting_fmu" "BogieFrame bogie_frame_fmu"; do
         read -r model_identifier crate <<<"$pair"
         # shellcheck disable=SC2059
-        strip_library "$target_dir/$target/release/$(printf "$pattern" "$crate")" "$folder" \
+        local_dir=$target_dir/$target/release
+        [ "$target" = - ] && local_dir=$target_dir/release
+        strip_library "$local_dir/$(printf "$pattern" "$crate")" "$folder" \
             "$model_identifier" "$strip"
     done
 done

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # scripts/release.sh VERSION: the release of a clean commit. It checks that the tree is clean,
 # that VERSION is the workspace version and has a CHANGELOG.md entry, runs every test (the
-# README's test command, which builds every .fmu), checks that each .fmu carries all three
-# platforms and its notices, and copies them to dist/VERSION/:
+# README's test command), builds every .fmu again from a fresh target directory, checks that
+# each carries all three platforms and its notices, and copies them to dist/VERSION/:
 #   fmi2/*.fmu, fmi3/*.fmu, SHA256SUMS, LICENSE, third-party.html, CHANGELOG.md
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -16,6 +16,11 @@ workspace=$(cargo metadata --format-version 1 --no-deps |
 grep -q "^## \[$version\]" CHANGELOG.md || fail "CHANGELOG.md has no entry '## [$version]'"
 
 scripts/test.sh
+# The released files come from a fresh target directory: one that has built the libraries
+# under other settings before can give a Windows DLL with other bytes (seen once, not yet
+# explained), so a release is built the way anyone checking it would build it.
+rm -rf target/release-build
+CARGO_TARGET_DIR=target/release-build scripts/build_fmu.sh
 
 dist=dist/$version
 rm -rf "$dist"
