@@ -4,7 +4,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::model::{self, FmuModel, Integrator, ModelInfo};
-use super::variables::{self, units::*, Variable};
+use super::variables::{self, start_values, units::*, Variable};
 use crate::model::frame::{
     Frame, FrameGradient, FrameJacobian, FrameParams, Position, Reaction, E_SECONDARY, FRAME_LEN,
     FRAME_NOMINALS, PSIDF, PSIF, YDF, YF,
@@ -161,28 +161,39 @@ pub fn by_name(name: &str) -> Option<&'static Variable<Values>> {
     variables::by_name::<Values>(name)
 }
 
+/// The parameters of the bogie frame and its secondary suspension, named `$prefix` + name, in
+/// the [`FrameParams`] field `$field` of the values: the frame FMU's (`""`, `params`) and the
+/// frame's of a bogie.
+macro_rules! frame_parameters {
+    ($model:ty; $prefix:literal $field:ident) => {{
+        use $crate::fmi2::variables::units::*;
+        $crate::fmi2::variables::table!(@rows $model;
+            parameter (concat!($prefix, "mass")) [$field.mass] unit(KG) positive(), "Frame mass m_f (must be > 0)";
+            parameter (concat!($prefix, "yaw_inertia")) [$field.yaw_inertia] unit(KG_M2) positive(),
+                "Yaw moment of inertia I_fz of the frame (must be > 0)";
+            parameter (concat!($prefix, "a")) [$field.semi_wheelbase] unit(M) positive(),
+                "Semi-wheelbase: the front wheelset sits at +a, the rear one at -a (must be > 0)";
+            parameter (concat!($prefix, "ky2")) [$field.ky2] unit(STIFFNESS) min(0.0),
+                "Lateral stiffness of each of the two secondary springs";
+            parameter (concat!($prefix, "cy2")) [$field.cy2] unit(DAMPING) tunable() min(0.0),
+                "Lateral coefficient of each of the two secondary dampers";
+            parameter (concat!($prefix, "kx2")) [$field.kx2] unit(STIFFNESS) min(0.0),
+                "Longitudinal stiffness of each of the two secondary springs, at +/-b2: yaw \
+                 stiffness 2*b2^2*kx2";
+            parameter (concat!($prefix, "cx2")) [$field.cx2] unit(DAMPING) tunable() min(0.0),
+                "Longitudinal coefficient of each of the two secondary (yaw) dampers, at +/-b2";
+            parameter (concat!($prefix, "b2")) [$field.b2] unit(M) positive(),
+                "Lateral semi-spacing of the secondary springs and dampers (must be > 0)";
+        )
+    }};
+}
+pub(crate) use frame_parameters;
+
 variables::table! {
     /// The bogie frame's variables, a `static` that the compiler builds, never allocated.
     static VARIABLES: [Values];
-    from 0 {
-        parameter "mass" [params.mass] unit(KG) positive(), "Frame mass m_f (must be > 0)";
-        parameter "yaw_inertia" [params.yaw_inertia] unit(KG_M2) positive(),
-            "Yaw moment of inertia I_fz of the frame (must be > 0)";
-        parameter "a" [params.semi_wheelbase] unit(M) positive(),
-            "Semi-wheelbase: the front wheelset sits at +a, the rear one at -a (must be > 0)";
-        parameter "ky2" [params.ky2] unit(STIFFNESS) min(0.0),
-            "Lateral stiffness of each of the two secondary springs";
-        parameter "cy2" [params.cy2] unit(DAMPING) tunable() min(0.0),
-            "Lateral coefficient of each of the two secondary dampers";
-        parameter "kx2" [params.kx2] unit(STIFFNESS) min(0.0),
-            "Longitudinal stiffness of each of the two secondary springs, at +/-b2: yaw \
-             stiffness 2*b2^2*kx2";
-        parameter "cx2" [params.cx2] unit(DAMPING) tunable() min(0.0),
-            "Longitudinal coefficient of each of the two secondary (yaw) dampers, at +/-b2";
-        parameter "b2" [params.b2] unit(M) positive(),
-            "Lateral semi-spacing of the secondary springs and dampers (must be > 0)";
-    }
-    from 8 { start_values }
+    from 0 { frame_parameters!("" params) }
+    from 8 { start_values!("" init 0) }
     from 12 {
         input "front_force_y" [front.force_y] unit(FORCE),
             "Lateral force of the front wheelset's primary suspension on the frame, at +a \

@@ -354,8 +354,8 @@ pub mod units {
 /// [`Variable`] (`parameter`, `input`, `output`, `derivative`, `calculated`), the optional
 /// `[field.path]` of the values gives the getter and the setter, and each `key(args)` is a
 /// builder method (`unit(M)`, `positive()`, `get(|v| ...)`, `jacobian(|j| ...)`, ...).
-/// The section `{ start_values }` is the four start values `y0 .. psid0` of a model whose
-/// values keep them in a field `init: InitialState`.
+/// A section may instead be written by a macro, `{ start_values!("" init 0) }`: rows that
+/// several tables share, with a prefix of their names (`"front."`) and their field.
 ///
 /// A `macro_rules!` table rather than a derive: a derive would need a proc-macro crate, and
 /// outputs, whose getters are expressions, do not map onto struct fields.
@@ -364,30 +364,18 @@ macro_rules! table {
      $(from $base:literal { $($body:tt)* })*) => {
         $(#[$doc])*
         static $table: [$crate::fmi2::variables::Variable<$model>;
-            0 $(+ $crate::fmi2::variables::table!(@count $($body)*))*] =
+            0 $(+ <[$crate::fmi2::variables::Variable<$model>]>::len(
+                &$crate::fmi2::variables::table!(@rows $model; $($body)*)))*] =
             $crate::fmi2::variables::numbered(&[$(
                 ($base, &$crate::fmi2::variables::table!(@rows $model; $($body)*))
             ),*]);
     };
-    (@count start_values) => { 4 };
-    (@count $($kind:ident $name:literal $([$($path:tt)+])? $($key:ident($($arg:tt)*))*,
-              $desc:expr;)*) => {
-        <[&str]>::len(&[$($name),*])
+    // A section of rows that a macro writes (`wheelset_parameters!("front." front)`): the
+    // rows that several tables share, under a prefix of their names and their field.
+    (@rows $model:ty; $rows:ident ! ($($args:tt)*)) => {
+        $rows!($model; $($args)*)
     };
-    (@rows $model:ty; start_values) => {{
-        use $crate::fmi2::variables::units::{M, M_S, RAD, RAD_S};
-        $crate::fmi2::variables::table!(@rows $model;
-            parameter "y0" [init.y0] unit(M) start_of(0),
-                "Start value of the lateral displacement y";
-            parameter "yd0" [init.yd0] unit(M_S) start_of(1),
-                "Start value of the lateral velocity yd";
-            parameter "psi0" [init.psi0] unit(RAD) start_of(2),
-                "Start value of the yaw angle psi";
-            parameter "psid0" [init.psid0] unit(RAD_S) start_of(3),
-                "Start value of the yaw rate psid";
-        )
-    }};
-    (@rows $model:ty; $($kind:ident $name:literal $([$($path:tt)+])? $($key:ident($($arg:tt)*))*,
+    (@rows $model:ty; $($kind:ident $name:tt $([$($path:tt)+])? $($key:ident($($arg:tt)*))*,
                         $desc:expr;)*) => {
         [$(
             $crate::fmi2::variables::Variable::<$model>::$kind($name, $desc)
@@ -397,6 +385,26 @@ macro_rules! table {
     };
 }
 pub(crate) use table;
+
+/// The four start values `y0 .. psid0` of a wheelset whose [`crate::model::InitialState`] is
+/// the field `$field` of the values and whose states start at `$first`, named `$prefix` +
+/// name: `from 20 { start_values!("" init 0) }`.
+macro_rules! start_values {
+    ($model:ty; $prefix:literal $field:ident $first:expr) => {{
+        use $crate::fmi2::variables::units::{M, M_S, RAD, RAD_S};
+        $crate::fmi2::variables::table!(@rows $model;
+            parameter (concat!($prefix, "y0")) [$field.y0] unit(M) start_of($first),
+                "Start value of the lateral displacement y";
+            parameter (concat!($prefix, "yd0")) [$field.yd0] unit(M_S) start_of($first + 1),
+                "Start value of the lateral velocity yd";
+            parameter (concat!($prefix, "psi0")) [$field.psi0] unit(RAD) start_of($first + 2),
+                "Start value of the yaw angle psi";
+            parameter (concat!($prefix, "psid0")) [$field.psid0] unit(RAD_S)
+                start_of($first + 3), "Start value of the yaw rate psid";
+        )
+    }};
+}
+pub(crate) use start_values;
 
 /// The table from its sections `(first value reference, rows)`: each row gets its value
 /// reference from its place. Sections must not overlap.

@@ -5,7 +5,7 @@ use serde::{Deserialize, Serialize};
 use std::cell::OnceCell;
 
 use super::model::{self, FmuModel, Integrator, ModelInfo};
-use super::variables::{self, units::*, Variable};
+use super::variables::{self, start_values, units::*, Variable};
 use crate::model::wheelset::{Gradient, Jacobian, E_DISS, NOMINALS, PSI, PSID, SWITCH_LEN, Y, YD};
 use crate::model::{linear, unit};
 use crate::model::{
@@ -247,49 +247,86 @@ macro_rules! damper_text {
         )
     };
 }
+pub(crate) use damper_text;
+
+/// The parameters of one wheelset (eq. 1-4), named `$prefix` + name, in the
+/// [`WheelsetParams`] field `$field` of the values: the wheelset FMU's (`""`, `params`) and
+/// each wheelset's of a bogie.
+macro_rules! wheelset_parameters {
+    ($model:ty; $prefix:literal $field:ident) => {{
+        use $crate::fmi2::variables::units::*;
+        $crate::fmi2::variables::table!(@rows $model;
+            parameter (concat!($prefix, "m0")) [$field.m0] unit(KG) positive(), "Wheelset mass (must be > 0)";
+            parameter (concat!($prefix, "I0z")) [$field.i0z] unit(KG_M2) positive(),
+                "Central yaw moment of inertia of the wheelset (must be > 0)";
+            parameter (concat!($prefix, "b")) [$field.b] unit(M) positive(),
+                "Lateral semi-spacing of the longitudinal springs and dampers, their yaw arm (> 0)";
+            parameter (concat!($prefix, "e")) [$field.e] unit(M) positive(),
+                "Half the lateral distance between the wheel-rail contact points (> 0)";
+            parameter (concat!($prefix, "r")) [$field.r] unit(M) positive(), "Nominal rolling radius (> 0)";
+            parameter (concat!($prefix, "lambda")) [$field.lambda] min(0.0), "Equivalent conicity of the wheel treads";
+            parameter (concat!($prefix, "Q")) [$field.q] unit(FORCE) positive(),
+                "Axle load (the paper prints 75,000 kN; it is 75 kN) (> 0)";
+            parameter (concat!($prefix, "chi")) [$field.chi] tunable() min(0.0),
+                "Creep (pseudo-sliding) coefficient, equal lateral and longitudinal, eq. (1); \
+                 the paper covers 50 to 400; tunable during the run (wet or dry rail)";
+            parameter (concat!($prefix, "kx")) [$field.kx] unit(STIFFNESS) min(0.0),
+                "Longitudinal stiffness of each elastic joint";
+            parameter (concat!($prefix, "ky")) [$field.ky] unit(STIFFNESS) min(0.0),
+                "Lateral stiffness of each elastic joint";
+            parameter (concat!($prefix, "damper_x.c")) [$field.damper_x.c] unit(DAMPING) min(0.0),
+                $crate::fmi2::wheelset::damper_text!(c, "longitudinal");
+            parameter (concat!($prefix, "damper_x.a")) [$field.damper_x.a] min(0.0), $crate::fmi2::wheelset::damper_text!(a, "longitudinal");
+            parameter (concat!($prefix, "damper_x.alpha")) [$field.damper_x.alpha] min(0.0),
+                $crate::fmi2::wheelset::damper_text!(alpha, "longitudinal");
+            parameter (concat!($prefix, "damper_x.beta")) [$field.damper_x.beta] min(0.0),
+                $crate::fmi2::wheelset::damper_text!(beta, "longitudinal");
+            parameter (concat!($prefix, "damper_x.eps")) [$field.damper_x.eps] range(-1.0, 1.0),
+                $crate::fmi2::wheelset::damper_text!(eps, "longitudinal");
+            parameter (concat!($prefix, "damper_y.c")) [$field.damper_y.c] unit(DAMPING) min(0.0),
+                $crate::fmi2::wheelset::damper_text!(c, "lateral");
+            parameter (concat!($prefix, "damper_y.a")) [$field.damper_y.a] min(0.0), $crate::fmi2::wheelset::damper_text!(a, "lateral");
+            parameter (concat!($prefix, "damper_y.alpha")) [$field.damper_y.alpha] min(0.0),
+                $crate::fmi2::wheelset::damper_text!(alpha, "lateral");
+            parameter (concat!($prefix, "damper_y.beta")) [$field.damper_y.beta] min(0.0),
+                $crate::fmi2::wheelset::damper_text!(beta, "lateral");
+            parameter (concat!($prefix, "damper_y.eps")) [$field.damper_y.eps] range(-1.0, 1.0),
+                $crate::fmi2::wheelset::damper_text!(eps, "lateral");
+        )
+    }};
+}
+pub(crate) use wheelset_parameters;
+
+/// The contact parameters beyond the paper (saturated creep, the flange) of one wheelset, as
+/// [`wheelset_parameters`].
+macro_rules! contact_parameters {
+    ($model:ty; $prefix:literal $field:ident) => {{
+        use $crate::fmi2::variables::units::*;
+        $crate::fmi2::variables::table!(@rows $model;
+            parameter (concat!($prefix, "mu")) [$field.contact.mu] positive(),
+                "Friction coefficient of the saturated creep law (> 0)";
+            parameter (concat!($prefix, "flange_stiffness")) [$field.contact.flange_stiffness] unit(STIFFNESS) min(0.0),
+                "Lateral stiffness k0 of the flange contact; 0: no flange (the paper); the classic \
+                 single-wheelset value is 1.823e7 N/m";
+            parameter (concat!($prefix, "flange_clearance")) [$field.contact.flange_clearance] unit(M) min(0.0),
+                "Lateral clearance delta before the flange touches";
+            parameter (concat!($prefix, "creep_law")) integer() range(0.0, 1.0)
+                access(|v| f64::from(v.$field.contact.creep_law as i32),
+                       |v, x| v.$field.contact.creep_law =
+                           $crate::model::CreepLaw::from_number(x as i32).unwrap_or_default()),
+                "Creep law: 0 = linear, eq. (1) (the paper); 1 = saturated, Johnson-Vermeulen on \
+                 each wheel with normal load Q/2: T = chi*Q*xi*phi(u)/u, u = chi*Q*|xi|/(mu*Q/2), \
+                 phi = u - u^2/3 + u^3/27 below u = 3 and 1 above";
+        )
+    }};
+}
+pub(crate) use contact_parameters;
 
 variables::table! {
     /// The wheelset's variables, a `static` that the compiler builds, never allocated.
     static VARIABLES: [Values];
-    from 0 {
-        parameter "m0" [params.m0] unit(KG) positive(), "Wheelset mass (must be > 0)";
-        parameter "I0z" [params.i0z] unit(KG_M2) positive(),
-            "Central yaw moment of inertia of the wheelset (must be > 0)";
-        parameter "b" [params.b] unit(M) positive(),
-            "Lateral semi-spacing of the longitudinal springs and dampers, their yaw arm (> 0)";
-        parameter "e" [params.e] unit(M) positive(),
-            "Half the lateral distance between the wheel-rail contact points (> 0)";
-        parameter "r" [params.r] unit(M) positive(), "Nominal rolling radius (> 0)";
-        parameter "lambda" [params.lambda] min(0.0), "Equivalent conicity of the wheel treads";
-        parameter "Q" [params.q] unit(FORCE) positive(),
-            "Axle load (the paper prints 75,000 kN; it is 75 kN) (> 0)";
-        parameter "chi" [params.chi] tunable() min(0.0),
-            "Creep (pseudo-sliding) coefficient, equal lateral and longitudinal, eq. (1); \
-             the paper covers 50 to 400; tunable during the run (wet or dry rail)";
-        parameter "kx" [params.kx] unit(STIFFNESS) min(0.0),
-            "Longitudinal stiffness of each elastic joint";
-        parameter "ky" [params.ky] unit(STIFFNESS) min(0.0),
-            "Lateral stiffness of each elastic joint";
-        parameter "damper_x.c" [params.damper_x.c] unit(DAMPING) min(0.0),
-            damper_text!(c, "longitudinal");
-        parameter "damper_x.a" [params.damper_x.a] min(0.0), damper_text!(a, "longitudinal");
-        parameter "damper_x.alpha" [params.damper_x.alpha] min(0.0),
-            damper_text!(alpha, "longitudinal");
-        parameter "damper_x.beta" [params.damper_x.beta] min(0.0),
-            damper_text!(beta, "longitudinal");
-        parameter "damper_x.eps" [params.damper_x.eps] range(-1.0, 1.0),
-            damper_text!(eps, "longitudinal");
-        parameter "damper_y.c" [params.damper_y.c] unit(DAMPING) min(0.0),
-            damper_text!(c, "lateral");
-        parameter "damper_y.a" [params.damper_y.a] min(0.0), damper_text!(a, "lateral");
-        parameter "damper_y.alpha" [params.damper_y.alpha] min(0.0),
-            damper_text!(alpha, "lateral");
-        parameter "damper_y.beta" [params.damper_y.beta] min(0.0),
-            damper_text!(beta, "lateral");
-        parameter "damper_y.eps" [params.damper_y.eps] range(-1.0, 1.0),
-            damper_text!(eps, "lateral");
-    }
-    from 20 { start_values }
+    from 0 { wheelset_parameters!("" params) }
+    from 20 { start_values!("" init 0) }
     from 30 {
         input "frame_y" [frame.y] unit(M),
             "Lateral displacement of the bogie frame at the wheelset";
@@ -381,21 +418,7 @@ variables::table! {
             "Event indicator: u - 3, where the Johnson-Vermeulen cubic reaches the friction \
              limit (1 under the linear creep law)";
     }
-    from 80 {
-        parameter "mu" [params.contact.mu] positive(),
-            "Friction coefficient of the saturated creep law (> 0)";
-        parameter "flange_stiffness" [params.contact.flange_stiffness] unit(STIFFNESS) min(0.0),
-            "Lateral stiffness k0 of the flange contact; 0: no flange (the paper); the classic \
-             single-wheelset value is 1.823e7 N/m";
-        parameter "flange_clearance" [params.contact.flange_clearance] unit(M) min(0.0),
-            "Lateral clearance delta before the flange touches";
-        parameter "creep_law" integer() range(0.0, 1.0)
-            access(|v| f64::from(v.params.contact.creep_law as i32),
-                   |v, x| v.params.contact.creep_law = CreepLaw::from_number(x as i32).unwrap_or_default()),
-            "Creep law: 0 = linear, eq. (1) (the paper); 1 = saturated, Johnson-Vermeulen on \
-             each wheel with normal load Q/2: T = chi*Q*xi*phi(u)/u, u = chi*Q*|xi|/(mu*Q/2), \
-             phi = u - u^2/3 + u^3/27 below u = 3 and 1 above";
-    }
+    from 80 { contact_parameters!("" params) }
     from 90 {
         output "flange_force" get(|v| v.outputs().flange_force) unit(FORCE)
             jacobian(|j| j.flange_force) uses("flange_stiffness flange_clearance"),
