@@ -26,6 +26,47 @@ pub const BOGIE_SWITCH_LEN: usize = 2 * wheelset::SWITCH_LEN;
 pub const FRONT: usize = 0;
 pub const REAR: usize = wheelset::STATE_LEN;
 pub const FRAME: usize = 2 * wheelset::STATE_LEN;
+/// The knowns of [`BogieGradient`] after the states: the speed, then the track alignment
+/// (`y`, `yd`) under the front and under the rear wheelset.
+pub const SPEED: usize = BOGIE_LEN;
+pub const FRONT_TRACK_Y: usize = BOGIE_LEN + 1;
+pub const REAR_TRACK_Y: usize = BOGIE_LEN + 3;
+pub const BOGIE_KNOWNS: usize = BOGIE_LEN + 5;
+
+/// Partial derivatives of one quantity with respect to the bogie states, `v` and the track
+/// under each wheelset (`[front y, yd]`, `[rear y, yd]`).
+pub type BogieGradient = [f64; BOGIE_KNOWNS];
+
+/// The rows of one wheelset's outputs in [`BogieJacobian`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WheelsetRows {
+    /// The lateral wheel-rail force `Y = 2*Ty`.
+    pub lateral_force: BogieGradient,
+    pub flange_force: BogieGradient,
+    /// The reactions of its primary suspension on the frame.
+    pub frame_force_y: BogieGradient,
+    pub frame_moment_z: BogieGradient,
+}
+
+impl Default for WheelsetRows {
+    fn default() -> Self {
+        WheelsetRows {
+            lateral_force: [0.0; BOGIE_KNOWNS],
+            flange_force: [0.0; BOGIE_KNOWNS],
+            frame_force_y: [0.0; BOGIE_KNOWNS],
+            frame_moment_z: [0.0; BOGIE_KNOWNS],
+        }
+    }
+}
+
+/// The analytical Jacobian of the bogie's right-hand side and of its wheelsets' outputs.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BogieJacobian {
+    pub derivatives: [BogieGradient; BOGIE_LEN],
+    pub front: WheelsetRows,
+    pub rear: WheelsetRows,
+}
+
 /// Mechanical states (the energies left out): the size of the linearisation.
 pub const MECHANICAL_LEN: usize = 12;
 
@@ -46,7 +87,9 @@ pub const BOGIE_NOMINALS: [f64; BOGIE_LEN] = {
 /// a sampled alignment, [`Bogie::derivatives_on_track`] takes the track under each wheelset).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Bogie {
-    pub wheelset: WheelsetParams,
+    /// The wheelsets at `+a` and at `-a`.
+    pub front: WheelsetParams,
+    pub rear: WheelsetParams,
     pub frame: FrameParams,
     /// Forward speed [m/s], > 0.
     pub v: f64,
@@ -63,8 +106,31 @@ impl Position {
 }
 
 impl Bogie {
+    /// Two equal wheelsets.
     pub fn new(wheelset: WheelsetParams, frame: FrameParams, v: f64) -> Bogie {
-        Bogie { wheelset, frame, v }
+        Bogie::with_wheelsets(wheelset, wheelset, frame, v)
+    }
+
+    pub fn with_wheelsets(
+        front: WheelsetParams,
+        rear: WheelsetParams,
+        frame: FrameParams,
+        v: f64,
+    ) -> Bogie {
+        Bogie {
+            front,
+            rear,
+            frame,
+            v,
+        }
+    }
+
+    /// The parameters of the wheelset at `at`.
+    pub fn wheelset_params(&self, at: Position) -> &WheelsetParams {
+        match at {
+            Position::Front => &self.front,
+            Position::Rear => &self.rear,
+        }
     }
 
     /// Both wheelsets starting from `init`, the frame centred and at rest.
@@ -98,7 +164,11 @@ impl Bogie {
 
     /// The wheelset model at one position, with the frame motion there as its input.
     pub fn wheelset_at(&self, x: &[f64; BOGIE_LEN], at: Position) -> Wheelset {
-        Wheelset::new(self.wheelset, self.frame_motion_at(x, at), self.v)
+        Wheelset::new(
+            *self.wheelset_params(at),
+            self.frame_motion_at(x, at),
+            self.v,
+        )
     }
 
     /// The state of one wheelset.
@@ -167,9 +237,9 @@ impl Bogie {
     /// Kinetic plus potential energy of the three bodies and all springs [J]. With no creep
     /// (`chi = 0`) this plus the three dissipated energies stays constant.
     pub fn mechanical_energy(&self, x: &[f64; BOGIE_LEN]) -> f64 {
-        let p = &self.wheelset;
         let mut energy = self.bare_frame().mechanical_energy(&Self::frame_state(x));
         for at in [Position::Front, Position::Rear] {
+            let p = self.wheelset_params(at);
             let w = Self::wheelset_state(x, at);
             let s = self.wheelset_at(x, at).strokes(&w);
             // Two springs per direction: 2 * (1/2) k s^2.
@@ -184,8 +254,25 @@ impl Bogie {
     /// Analytical Jacobian of [`Bogie::derivatives`] with respect to the bogie states, by the
     /// chain rule through each wheelset's [`Wheelset::jacobian`] (straight track).
     pub fn jacobian(&self, x: &[f64; BOGIE_LEN]) -> SMatrix<f64, BOGIE_LEN, BOGIE_LEN> {
+        let full = self.jacobian_on_track(x, TrackInput::default(), TrackInput::default());
+        SMatrix::from_fn(|i, k| full.derivatives[i][k])
+    }
+
+    /// The analytical Jacobian of the right-hand side and of each wheelset's outputs with
+    /// respect to the bogie states and the inputs `v` and the track under each wheelset
+    /// ([`BogieGradient`]), by the chain rule through each wheelset's [`Wheelset::jacobian`].
+    pub fn jacobian_on_track(
+        &self,
+        x: &[f64; BOGIE_LEN],
+        track_front: TrackInput,
+        track_rear: TrackInput,
+    ) -> BogieJacobian {
         let a = self.frame.semi_wheelbase;
-        let mut jac = SMatrix::<f64, BOGIE_LEN, BOGIE_LEN>::zeros();
+        let mut jac = BogieJacobian {
+            derivatives: [[0.0; BOGIE_KNOWNS]; BOGIE_LEN],
+            front: WheelsetRows::default(),
+            rear: WheelsetRows::default(),
+        };
         // The frame's own rows (by its states), and by its inputs the reactions, which the
         // chain rule below takes through the wheelsets.
         let frame = self
@@ -193,31 +280,36 @@ impl Bogie {
             .jacobian(&Self::frame_state(x))
             .derivatives;
         for (i, row) in frame.iter().enumerate() {
-            for k in 0..FRAME_LEN {
-                jac[(FRAME + i, FRAME + k)] = row[k];
-            }
+            jac.derivatives[FRAME + i][FRAME..FRAME + FRAME_LEN].copy_from_slice(&row[..FRAME_LEN]);
         }
-        for at in [Position::Front, Position::Rear] {
+        for (at, track) in [(Position::Front, track_front), (Position::Rear, track_rear)] {
             let arm = at.sign() * a;
             let o = at.offset();
-            let wj = self
-                .wheelset_at(x, at)
-                .jacobian(&Self::wheelset_state(x, at));
-            // A wheelset gradient over [own states, frame inputs, v] as a bogie row.
-            let bogie_row = |g: &Gradient| -> [f64; BOGIE_LEN] {
-                let mut row = [0.0; BOGIE_LEN];
+            let mut ws = self.wheelset_at(x, at);
+            ws.track = track;
+            let wj = ws.jacobian(&Self::wheelset_state(x, at));
+            let track_column = match at {
+                Position::Front => FRONT_TRACK_Y,
+                Position::Rear => REAR_TRACK_Y,
+            };
+            // A wheelset gradient over [own states, frame inputs, v, track] as a bogie row.
+            let bogie_row = |g: &Gradient| -> BogieGradient {
+                let mut row = [0.0; BOGIE_KNOWNS];
                 row[o..o + wheelset::STATE_LEN].copy_from_slice(&g[..wheelset::STATE_LEN]);
                 // frame_y = y_f + arm*psi_f, frame_yd = yd_f + arm*psid_f.
                 row[FRAME + YF] += g[FRAME_Y];
                 row[FRAME + YDF] += g[FRAME_YD];
                 row[FRAME + PSIF] += arm * g[FRAME_Y] + g[FRAME_PSI];
                 row[FRAME + PSIDF] += arm * g[FRAME_YD] + g[FRAME_PSID];
+                row[SPEED] += g[wheelset::SPEED];
+                row[track_column] += g[wheelset::TRACK_Y];
+                row[track_column + 1] += g[wheelset::TRACK_YD];
                 row
             };
             for (i, g) in wj.derivatives.iter().enumerate() {
                 let row = bogie_row(g);
                 for (k, value) in row.iter().enumerate() {
-                    jac[(o + i, k)] += value;
+                    jac.derivatives[o + i][k] += value;
                 }
             }
             let force = bogie_row(&wj.frame_force_y);
@@ -227,10 +319,20 @@ impl Bogie {
                 Position::Rear => (REAR_FORCE_Y, REAR_MOMENT_Z),
             };
             for (i, row) in frame.iter().enumerate() {
-                for k in 0..BOGIE_LEN {
-                    jac[(FRAME + i, k)] +=
+                for k in 0..BOGIE_KNOWNS {
+                    jac.derivatives[FRAME + i][k] +=
                         row[force_input] * force[k] + row[moment_input] * moment[k];
                 }
+            }
+            let rows = WheelsetRows {
+                lateral_force: bogie_row(&wj.ty.map(|g| 2.0 * g)),
+                flange_force: bogie_row(&wj.flange_force),
+                frame_force_y: force,
+                frame_moment_z: moment,
+            };
+            match at {
+                Position::Front => jac.front = rows,
+                Position::Rear => jac.rear = rows,
             }
         }
         jac
@@ -554,6 +656,90 @@ mod tests {
                     (jac[(i, k)] - fd).abs() <= 1e-5 * scale,
                     "d f{i}/d x{k}: {} vs {fd}",
                     jac[(i, k)]
+                );
+            }
+        }
+    }
+
+    /// The columns of the speed and of each wheelset's track, with different wheelsets
+    /// (saturated creep and a flange in contact at the front), against central differences.
+    #[test]
+    fn jacobian_in_the_inputs_matches_finite_differences() {
+        let mut front = WheelsetParams::default();
+        front.contact.creep_law = crate::model::CreepLaw::Saturated;
+        front.contact.flange_stiffness = 1.823e7;
+        front.contact.flange_clearance = 1e-3;
+        let rear = WheelsetParams {
+            chi: 250.0,
+            ..WheelsetParams::default()
+        };
+        let bogie = Bogie::with_wheelsets(front, rear, FrameParams::default(), 70.0);
+        let x = [
+            0.003, 0.04, 0.001, 0.03, 1.0, -0.002, -0.03, -0.0015, -0.02, 2.0, 0.0005, 0.01,
+            -0.0002, 0.004, 0.5,
+        ];
+        let tracks = [0.0004, -0.02, -0.0003, 0.01];
+        let f = |v: f64, t: [f64; 4]| {
+            let b = Bogie { v, ..bogie };
+            let (tf, tr) = (
+                TrackInput { y: t[0], yd: t[1] },
+                TrackInput { y: t[2], yd: t[3] },
+            );
+            let mut out = b.derivatives_on_track(&x, tf, tr).to_vec();
+            for (at, track) in [(Position::Front, tf), (Position::Rear, tr)] {
+                let mut ws = b.wheelset_at(&x, at);
+                ws.track = track;
+                let o = ws.outputs(&Bogie::wheelset_state(&x, at));
+                out.extend([
+                    o.lateral_force,
+                    o.flange_force,
+                    o.frame_force_y,
+                    o.frame_moment_z,
+                ]);
+            }
+            out
+        };
+        let jac = bogie.jacobian_on_track(
+            &x,
+            TrackInput {
+                y: tracks[0],
+                yd: tracks[1],
+            },
+            TrackInput {
+                y: tracks[2],
+                yd: tracks[3],
+            },
+        );
+        let rows: Vec<&BogieGradient> = jac
+            .derivatives
+            .iter()
+            .chain([&jac.front, &jac.rear].into_iter().flat_map(|r| {
+                [
+                    &r.lateral_force,
+                    &r.flange_force,
+                    &r.frame_force_y,
+                    &r.frame_moment_z,
+                ]
+            }))
+            .collect();
+        for k in SPEED..BOGIE_KNOWNS {
+            let (mut vp, mut vm, mut tp, mut tm) = (70.0, 70.0, tracks, tracks);
+            let h = if k == SPEED { 1e-5 } else { 1e-8 };
+            if k == SPEED {
+                vp += h;
+                vm -= h;
+            } else {
+                tp[k - FRONT_TRACK_Y] += h;
+                tm[k - FRONT_TRACK_Y] -= h;
+            }
+            let (up, down) = (f(vp, tp), f(vm, tm));
+            for (i, row) in rows.iter().enumerate() {
+                let fd = (up[i] - down[i]) / (2.0 * h);
+                let scale = fd.abs().max(row[k].abs()).max(1e-6);
+                assert!(
+                    (row[k] - fd).abs() <= 1e-5 * scale,
+                    "row {i}, known {k}: {} vs {fd}",
+                    row[k]
                 );
             }
         }
