@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# Builds the release libraries and assembles the two FMUs of the workspace, in two editions:
+# Builds the release libraries and assembles the three FMUs of the workspace, in two editions:
 #   build/WheelsetHunting.fmu  (fmus/wheelset)      the wheelset of the paper       FMI 2.0
 #   build/BogieFrame.fmu       (fmus/bogie_frame)   the bogie frame for two wheelsets
-#   build/fmi3/WheelsetHunting.fmu, build/fmi3/BogieFrame.fmu                       FMI 3.0
+#   build/BogieHunting.fmu     (fmus/bogie_hunting) the whole bogie as one unit
+#   build/fmi3/*.fmu           the same three                                       FMI 3.0
 # FMI 2.0: modelDescription.xml, model.png (its icon), documentation/index.html and the binaries
 #   binaries/linux64/<modelIdentifier>.so
 #   binaries/win64/<modelIdentifier>.dll          (MinGW, statically linked: imports system DLLs only)
@@ -59,7 +60,7 @@ for platform in "${PLATFORMS[@]}"; do
         # Windows DLL keeps std's unused code and imports ProcessPrng from
         # bcryptprimitives.dll, which wine 8 lacks.
         CARGO_ENCODED_RUSTFLAGS=$flags CARGO_PROFILE_RELEASE_LTO=thin \
-            cargo build --release --quiet --target "$target" -p wheelset_hunting_fmu -p bogie_frame_fmu
+            cargo build --release --quiet --target "$target" -p wheelset_hunting_fmu -p bogie_frame_fmu -p bogie_hunting_fmu
         built+=("$platform")
     else
         echo "note: no $folder binaries (run scripts/setup_cross.sh for the $target toolchain)"
@@ -151,7 +152,8 @@ PY
 for platform in "${built[@]}"; do
     read -r folder target pattern strip <<<"$platform"
     folders+=("$folder")
-    for pair in "WheelsetHunting wheelset_hunting_fmu" "BogieFrame bogie_frame_fmu"; do
+    for pair in "WheelsetHunting wheelset_hunting_fmu" "BogieFrame bogie_frame_fmu" \
+        "BogieHunting bogie_hunting_fmu"; do
         read -r model_identifier crate <<<"$pair"
         # shellcheck disable=SC2059
         local_dir=$target_dir/$target/release
@@ -164,6 +166,7 @@ done
 for edition in 2 3; do
     package "$edition" WheelsetHunting
     package "$edition" BogieFrame
+    package "$edition" BogieHunting
 done
 
 # The digests, for a user to check that a .fmu is the one built from a commit, and the commit

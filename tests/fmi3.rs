@@ -524,6 +524,7 @@ fn every_function_in_every_state<M: FmuModel>() {
 fn every_fmi3_function_in_every_state_returns_what_the_standard_demands() {
     every_function_in_every_state::<wheelset::Values>();
     every_function_in_every_state::<frame::Values>();
+    every_function_in_every_state::<wheelset_hunting::fmi2::bogie::Values>();
 }
 
 #[test]

@@ -9,7 +9,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use wheelset_hunting::fmi2::model_description::model_description;
-use wheelset_hunting::fmi2::{frame, wheelset};
+use wheelset_hunting::fmi2::{bogie, frame, wheelset};
 
 fn repo() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
@@ -97,6 +97,10 @@ fn model_descriptions_are_current() {
         &repo().join("modelDescription/BogieFrame/modelDescription.xml"),
         &model_description::<frame::Values>(),
     );
+    check_current(
+        &repo().join("modelDescription/BogieHunting/modelDescription.xml"),
+        &model_description::<bogie::Values>(),
+    );
 }
 
 #[test]
@@ -119,6 +123,10 @@ fn fmi3_descriptions_and_terminals_are_current() {
         &dir.join("BogieFrame/terminalsAndIcons.xml"),
         &terminals_and_icons::<frame::Values>(),
     );
+    check_current(
+        &dir.join("BogieHunting/modelDescription.xml"),
+        &model_description::<bogie::Values>(),
+    );
 }
 
 /// The same value references in both editions: a master's connections carry over.
@@ -133,6 +141,10 @@ fn both_editions_share_the_value_references() {
         (
             model_description::<frame::Values>(),
             fmi3::<frame::Values>(),
+        ),
+        (
+            model_description::<bogie::Values>(),
+            fmi3::<bogie::Values>(),
         ),
     ] {
         let mut in_three = references(&three);

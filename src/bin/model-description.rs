@@ -4,7 +4,7 @@
 //! `scripts/build_fmu.sh`).
 //!
 //! ```text
-//! model-description [WheelsetHunting|BogieFrame] [html|png|fmi3|terminals]
+//! model-description [WheelsetHunting|BogieFrame|BogieHunting] [html|png|fmi3|terminals]
 //! ```
 //! With `SOURCE_DATE_EPOCH` set (scripts/build_fmu.sh sets it to the commit's time), the
 //! descriptions carry it as `generationDateAndTime`.
@@ -12,7 +12,7 @@
 use std::io::Write;
 
 use wheelset_hunting::fmi2::model::FmuModel;
-use wheelset_hunting::fmi2::{documentation, frame, icon, model_description, wheelset};
+use wheelset_hunting::fmi2::{bogie, documentation, frame, icon, model_description, wheelset};
 use wheelset_hunting::fmi3;
 
 fn print<M: FmuModel>(what: Option<&str>) {
@@ -49,9 +49,10 @@ fn main() {
     match args.first().map(String::as_str) {
         None | Some("WheelsetHunting") => print::<wheelset::Values>(what.as_deref()),
         Some("BogieFrame") => print::<frame::Values>(what.as_deref()),
+        Some("BogieHunting") => print::<bogie::Values>(what.as_deref()),
         Some(other) => {
             eprintln!(
-                "usage: model-description [WheelsetHunting|BogieFrame] [html|png|fmi3|terminals]  (unknown model {other:?})"
+                "usage: model-description [WheelsetHunting|BogieFrame|BogieHunting] [html|png|fmi3|terminals]  (unknown model {other:?})"
             );
             std::process::exit(2);
         }

@@ -3,6 +3,7 @@
 //! [`wheelset`] and [`frame`] are the two models' variable tables and adapters.
 
 pub mod api;
+pub mod bogie;
 pub mod documentation;
 pub mod fmu_state;
 pub mod frame;

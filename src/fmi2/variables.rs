@@ -709,9 +709,15 @@ mod tests {
     }
 
     #[test]
-    fn both_tables_are_consistent() {
+    fn every_table_is_consistent() {
         table_is_consistent::<wheelset::Values>();
         table_is_consistent::<frame::Values>();
+        table_is_consistent::<crate::fmi2::bogie::Values>();
+    }
+
+    #[test]
+    fn initial_dependencies_of_the_bogie_hold_by_perturbation() {
+        initial_dependencies_hold(&[crate::fmi2::bogie::Values::generic_point()]);
     }
 
     /// The wheelset at its generic point, and with dampers whose nonlinear term enters the

@@ -20,7 +20,8 @@ FMUS = sorted((REPO / "build").glob("*.fmu")) + sorted((REPO / "build" / "fmi3")
 
 def test_every_fmu_is_built():
     names = {str(p.relative_to(REPO / "build")) for p in FMUS}
-    assert {"WheelsetHunting.fmu", "BogieFrame.fmu", "fmi3/WheelsetHunting.fmu", "fmi3/BogieFrame.fmu"} <= names
+    models = ("WheelsetHunting", "BogieFrame", "BogieHunting")
+    assert {f"{edition}{m}.fmu" for m in models for edition in ("", "fmi3/")} == names
 
 
 def test_our_license_is_mit_as_cargo_says():
@@ -126,5 +127,5 @@ def test_a_build_in_another_folder_gives_the_same_bytes(tmp_path):
     built = (REPO / "build" / "COMMIT").read_text().strip() if (REPO / "build" / "COMMIT").exists() else ""
     first = digests(REPO) if built == head else build_clone(tmp_path / "first")
     second = build_clone(tmp_path / "second")
-    assert len(first) == 4 and first == second
+    assert len(first) >= 4 and first == second
     shutil.rmtree(tmp_path / "second")

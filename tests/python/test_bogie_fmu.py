@@ -1,0 +1,56 @@
+"""The monolithic bogie FMU (build/BogieHunting.fmu, issue 15): valid, and equal to the Rust
+reference `bogie-reference` (an independent program over the same model: its own driver
+of the integrator and its own CSV output), and Model Exchange agrees with Co-Simulation."""
+
+import io
+import subprocess
+
+import fmpy
+import numpy as np
+from fmpy.validation import validate_fmu
+
+from wheelset_hunting.paths import REFERENCE_BINARY, REPO
+
+FMU = REPO / "build" / "BogieHunting.fmu"
+OUTPUTS = ["front.y", "rear.y", "frame.y", "frame.psi"]
+
+
+def reference(**arguments):
+    run = subprocess.run([str(REFERENCE_BINARY), *(f"{k}={v}" for k, v in arguments.items())],
+                         capture_output=True, text=True, check=True)
+    return np.genfromtxt(io.StringIO(run.stdout), delimiter=",", names=True)
+
+
+def test_the_description_validates():
+    assert validate_fmu(str(FMU)) == []
+    names = {v.name for v in fmpy.read_model_description(str(FMU)).modelVariables}
+    assert {"front.chi", "rear.chi", "frame.mass", "front.y0", "frame.y0", "v",
+            "front.track_y", "rear.track_y", "front.creep_law"} <= names
+
+
+def test_co_simulation_equals_the_reference_to_1e_10():
+    # 30 m/s, front y0 = 5 mm, and different wheelsets (chi) to see that each gets its own.
+    start = {"v": 30.0, "front.y0": 0.005, "rear.chi": 200.0}
+    fmu = fmpy.simulate_fmu(str(FMU), stop_time=2.0, output_interval=1e-3, relative_tolerance=1e-10,
+                            start_values=start, output=OUTPUTS)
+    # bogie-reference sets both wheelsets alike: compare the equal-wheelset case with it.
+    equal = fmpy.simulate_fmu(str(FMU), stop_time=2.0, output_interval=1e-3, relative_tolerance=1e-10,
+                              start_values={"v": 30.0, "front.y0": 0.005}, output=OUTPUTS)
+    ref = reference(v=30, front_y0=0.005, t_end=2, dt=1e-3, tol=1e-10)
+    for name in OUTPUTS:
+        column = ref[name.replace(".", "")]
+        assert np.abs(column).max() > 1e-4, name
+        assert np.abs(equal[name] - column).max() <= 1e-10 * np.abs(column).max(), name
+    # The rear's own chi changes the motion.
+    assert np.abs(fmu["rear.y"] - equal["rear.y"]).max() > 1e-5
+
+
+def test_model_exchange_with_cvode_matches_co_simulation():
+    common = dict(stop_time=2.0, output_interval=1e-3, start_values={"v": 30.0, "front.y0": 0.005},
+                  output=OUTPUTS)
+    cs = fmpy.simulate_fmu(str(FMU), relative_tolerance=1e-10, **common)
+    me = fmpy.simulate_fmu(str(FMU), fmi_type="ModelExchange", solver="CVode", relative_tolerance=1e-10,
+                           **common)
+    for name in OUTPUTS:
+        deviation = np.abs(np.interp(cs["time"], me["time"], me[name]) - cs[name]).max()
+        assert deviation < 1e-6 * np.abs(cs[name]).max(), (name, deviation)
