@@ -54,3 +54,18 @@ def test_model_exchange_with_cvode_matches_co_simulation():
     for name in OUTPUTS:
         deviation = np.abs(np.interp(cs["time"], me["time"], me[name]) - cs[name]).max()
         assert deviation < 1e-6 * np.abs(cs[name]).max(), (name, deviation)
+
+
+def test_on_an_immovable_frame_each_wheelset_is_the_single_wheelset_fmu(fmu_path):
+    """A frame so heavy and so stiffly held that it does not move: each wheelset of the
+    bogie FMU follows the wheelset FMU on its fixed frame (a different FMU, the paper's
+    unit), from 5 mm at the front and -3 mm at the rear, at 300 km/h."""
+    immovable = {f"frame.{k}": 1e14 for k in ("mass", "yaw_inertia", "ky2", "kx2", "cy2", "cx2")}
+    common = dict(stop_time=3.0, output_interval=1e-2, relative_tolerance=1e-10)
+    bogie = fmpy.simulate_fmu(str(FMU), start_values={"v": 83.33, "front.y0": 0.005, "rear.y0": -0.003,
+                                                      **immovable},
+                              output=["front.y", "rear.y"], **common)
+    for name, y0 in (("front.y", 0.005), ("rear.y", -0.003)):
+        alone = fmpy.simulate_fmu(fmu_path, start_values={"v": 83.33, "y0": y0}, output=["y"], **common)
+        assert np.abs(alone["y"]).max() > 1e-3
+        assert np.abs(bogie[name] - alone["y"]).max() < 1e-8, name
