@@ -69,3 +69,48 @@ def test_on_an_immovable_frame_each_wheelset_is_the_single_wheelset_fmu(fmu_path
         alone = fmpy.simulate_fmu(fmu_path, start_values={"v": 83.33, "y0": y0}, output=["y"], **common)
         assert np.abs(alone["y"]).max() > 1e-3
         assert np.abs(bogie[name] - alone["y"]).max() < 1e-8, name
+
+
+def test_over_a_track_fed_two_semi_wheelbases_apart_it_equals_the_reference(tmp_path):
+    """The track inputs: an alignment sampled every 1 ms (a 4 m wave of 1 mm) fed to the front wheelset and, 2a/v later, to the rear one, each as a ramp
+    over every 1 ms step (fmi2SetRealInputDerivatives: the linear interpolation of the
+    samples); `bogie-reference` reads the same samples and delays them itself. At 25 m/s,
+    2a/v = 0.1 s is a whole number of steps, so the ramps are exactly its interpolation."""
+    from wheelset_hunting.fmu import instantiate
+
+    h, t_end, v = 1e-3, 1.0, 25.0
+    time = np.arange(0.0, t_end + h / 2, h)
+    omega = 2 * np.pi * v / 4.0
+    track_y = 1e-3 * np.sin(omega * time)  # from 0: the rear's track starts without a jump
+    track_yd = 1e-3 * omega * np.cos(omega * time)
+    csv = tmp_path / "track.csv"
+    np.savetxt(csv, np.column_stack([time, track_y, track_yd]), delimiter=",",
+               header="time,track_y,track_yd", comments="")
+    ref = reference(v=v, front_y0=0.0, t_end=t_end, dt=h, tol=1e-10, track=csv)
+    a = float(next(var.start for var in fmpy.read_model_description(str(FMU)).modelVariables
+                   if var.name == "frame.a"))
+    delay = int(round(2 * a / v / h))
+    assert abs(delay * h - 2 * a / v) < 1e-12
+
+    def sample(values, k):  # zero before the track begins, held after its end
+        return 0.0 if k < 0 else values[min(k, len(values) - 1)]
+
+    fmu = instantiate(FMU, "track", {"v": v, "front.y0": 0.0}, tolerance=1e-10)
+    names = ["front.track_y", "front.track_yd", "rear.track_y", "rear.track_yd"]
+    got = [fmu.get(OUTPUTS)]
+    try:
+        for k in range(len(time) - 1):
+            now = [sample(track_y, k), sample(track_yd, k),
+                   sample(track_y, k - delay), sample(track_yd, k - delay)]
+            then = [sample(track_y, k + 1), sample(track_yd, k + 1),
+                    sample(track_y, k + 1 - delay), sample(track_yd, k + 1 - delay)]
+            fmu.set(names, now, rates=[(b - c) / h for b, c in zip(then, now)])
+            fmu.step(k * h, h)
+            got.append(fmu.get(OUTPUTS))
+    finally:
+        fmu.free()
+    got = np.array(got)
+    for i, name in enumerate(OUTPUTS):
+        column = ref[name.replace(".", "")]
+        assert np.abs(column).max() > 1e-4, name
+        assert np.abs(got[:, i] - column).max() <= 1e-8 * np.abs(column).max(), name
