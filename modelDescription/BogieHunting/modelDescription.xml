@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="BogieHunting" guid="{0820b5a6-a14e-044e-39c9-b3af8706f550}" description="Bogie of two wheelsets (the paper&apos;s, with their dampers and contact options) on a frame with secondary suspension, as one unit: the reference for co-simulations of the wheelset and frame FMUs" version="0.1.0" generationTool="wheelset_hunting 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="12">
+<fmiModelDescription fmiVersion="2.0" modelName="BogieHunting" guid="{a82fde1c-c3f4-ba69-17eb-2a7074b62854}" description="Bogie of two wheelsets (the paper&apos;s, with their dampers and contact options) on a frame with secondary suspension, as one unit: the reference for co-simulations of the wheelset and frame FMUs" version="0.1.0" generationTool="wheelset_hunting 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="12">
   <ModelExchange modelIdentifier="BogieHunting" completedIntegratorStepNotNeeded="true" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="BogieHunting" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -342,24 +342,24 @@
       <Real unit="rad/s" displayUnit="mrad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 69 -->
-    <ScalarVariable name="v" valueReference="85" description="Forward speed of the bogie (must be &gt; 0)" causality="input" variability="continuous">
-      <Real unit="m/s" displayUnit="km/h" min="0.0" start="30.0"/>
+    <ScalarVariable name="front.track_y" valueReference="85" description="Lateral alignment of the track under the front wheelset" causality="input" variability="continuous">
+      <Real unit="m" displayUnit="mm" start="0.0"/>
     </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="front.track_y" valueReference="86" description="Lateral alignment of the track under the front wheelset" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" start="0.0"/>
+    <ScalarVariable name="front.track_yd" valueReference="86" description="Time rate of front.track_y" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="mm/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="front.track_yd" valueReference="87" description="Time rate of front.track_y" causality="input" variability="continuous">
-      <Real unit="m/s" displayUnit="mm/s" start="0.0"/>
-    </ScalarVariable>
-    <!-- index 72 -->
-    <ScalarVariable name="rear.track_y" valueReference="88" description="Lateral alignment of the track under the rear wheelset (the front one&apos;s 2a/v earlier on one alignment)" causality="input" variability="continuous">
+    <ScalarVariable name="rear.track_y" valueReference="87" description="Lateral alignment of the track under the rear wheelset (the front one&apos;s 2a/v earlier on one alignment)" causality="input" variability="continuous">
       <Real unit="m" displayUnit="mm" start="0.0"/>
     </ScalarVariable>
-    <!-- index 73 -->
-    <ScalarVariable name="rear.track_yd" valueReference="89" description="Time rate of rear.track_y" causality="input" variability="continuous">
+    <!-- index 72 -->
+    <ScalarVariable name="rear.track_yd" valueReference="88" description="Time rate of rear.track_y" causality="input" variability="continuous">
       <Real unit="m/s" displayUnit="mm/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 73 -->
+    <ScalarVariable name="v" valueReference="89" description="Forward speed of the bogie (must be &gt; 0)" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="km/h" min="0.0" start="30.0"/>
     </ScalarVariable>
     <!-- index 74 -->
     <ScalarVariable name="front.y" valueReference="100" description="Lateral displacement of the front wheelset" causality="output" variability="continuous">
@@ -553,15 +553,15 @@
       <Unknown index="76" dependencies="76" dependenciesKind="dependent"/>
       <Unknown index="77" dependencies="77" dependenciesKind="dependent"/>
       <Unknown index="78" dependencies="78" dependenciesKind="dependent"/>
-      <Unknown index="79" dependencies="69 70 74 75 76 77" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="80" dependencies="70 74" dependenciesKind="dependent dependent"/>
+      <Unknown index="79" dependencies="69 73 74 75 76 77" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="80" dependencies="69 74" dependenciesKind="dependent dependent"/>
       <Unknown index="81" dependencies="81" dependenciesKind="dependent"/>
       <Unknown index="82" dependencies="82" dependenciesKind="dependent"/>
       <Unknown index="83" dependencies="83" dependenciesKind="dependent"/>
       <Unknown index="84" dependencies="84" dependenciesKind="dependent"/>
       <Unknown index="85" dependencies="85" dependenciesKind="dependent"/>
-      <Unknown index="86" dependencies="69 72 81 82 83 84" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="87" dependencies="72 81" dependenciesKind="dependent dependent"/>
+      <Unknown index="86" dependencies="71 73 81 82 83 84" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="87" dependencies="71 81" dependenciesKind="dependent dependent"/>
       <Unknown index="88" dependencies="88" dependenciesKind="dependent"/>
       <Unknown index="89" dependencies="89" dependenciesKind="dependent"/>
       <Unknown index="90" dependencies="90" dependenciesKind="dependent"/>
@@ -570,14 +570,14 @@
     </Outputs>
     <Derivatives>
       <Unknown index="93" dependencies="75" dependenciesKind="dependent"/>
-      <Unknown index="94" dependencies="69 70 74 75 76 77 88 89 90 91" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="94" dependencies="69 73 74 75 76 77 88 89 90 91" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="95" dependencies="77" dependenciesKind="dependent"/>
-      <Unknown index="96" dependencies="69 70 74 75 76 77 90 91" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="96" dependencies="69 73 74 75 76 77 90 91" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="97" dependencies="74 75 76 77 88 89 90 91" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="98" dependencies="82" dependenciesKind="dependent"/>
-      <Unknown index="99" dependencies="69 72 81 82 83 84 88 89 90 91" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="99" dependencies="71 73 81 82 83 84 88 89 90 91" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="100" dependencies="84" dependenciesKind="dependent"/>
-      <Unknown index="101" dependencies="69 72 81 82 83 84 90 91" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="101" dependencies="71 73 81 82 83 84 90 91" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="102" dependencies="81 82 83 84 88 89 90 91" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="103" dependencies="89" dependenciesKind="dependent"/>
       <Unknown index="104" dependencies="74 75 81 82 88 89 90 91" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
@@ -591,29 +591,29 @@
       <Unknown index="76" dependencies="59" dependenciesKind="dependent"/>
       <Unknown index="77" dependencies="60" dependenciesKind="dependent"/>
       <Unknown index="78" dependencies="" dependenciesKind=""/>
-      <Unknown index="79" dependencies="4 5 6 7 8 21 24 57 58 59 60 69 70" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="80" dependencies="22 23 57 70" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="79" dependencies="4 5 6 7 8 21 24 57 58 59 60 69 73" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="80" dependencies="22 23 57 69" dependenciesKind="dependent dependent dependent dependent"/>
       <Unknown index="81" dependencies="61" dependenciesKind="dependent"/>
       <Unknown index="82" dependencies="62" dependenciesKind="dependent"/>
       <Unknown index="83" dependencies="63" dependenciesKind="dependent"/>
       <Unknown index="84" dependencies="64" dependenciesKind="dependent"/>
       <Unknown index="85" dependencies="" dependenciesKind=""/>
-      <Unknown index="86" dependencies="28 29 30 31 32 45 48 61 62 63 64 69 72" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="87" dependencies="46 47 61 72" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="86" dependencies="28 29 30 31 32 45 48 61 62 63 64 71 73" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="87" dependencies="46 47 61 71" dependenciesKind="dependent dependent dependent dependent"/>
       <Unknown index="88" dependencies="65" dependenciesKind="dependent"/>
       <Unknown index="89" dependencies="66" dependenciesKind="dependent"/>
       <Unknown index="90" dependencies="67" dependenciesKind="dependent"/>
       <Unknown index="91" dependencies="68" dependenciesKind="dependent"/>
       <Unknown index="92" dependencies="" dependenciesKind=""/>
       <Unknown index="93" dependencies="58" dependenciesKind="dependent"/>
-      <Unknown index="94" dependencies="1 4 5 6 7 8 10 16 17 18 19 20 21 22 23 24 51 57 58 59 60 65 66 67 68 69 70" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="94" dependencies="1 4 5 6 7 8 10 16 17 18 19 20 21 22 23 24 51 57 58 59 60 65 66 67 68 69 73" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="95" dependencies="60" dependenciesKind="dependent"/>
-      <Unknown index="96" dependencies="2 3 4 5 6 7 8 9 11 12 13 14 15 21 24 57 58 59 60 67 68 69 70" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="96" dependencies="2 3 4 5 6 7 8 9 11 12 13 14 15 21 24 57 58 59 60 67 68 69 73" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="97" dependencies="3 11 12 13 14 15 16 17 18 19 20 51 57 58 59 60 65 66 67 68" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="98" dependencies="62" dependenciesKind="dependent"/>
-      <Unknown index="99" dependencies="25 28 29 30 31 32 34 40 41 42 43 44 45 46 47 48 51 61 62 63 64 65 66 67 68 69 72" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="99" dependencies="25 28 29 30 31 32 34 40 41 42 43 44 45 46 47 48 51 61 62 63 64 65 66 67 68 71 73" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="100" dependencies="64" dependenciesKind="dependent"/>
-      <Unknown index="101" dependencies="26 27 28 29 30 31 32 33 35 36 37 38 39 45 48 61 62 63 64 67 68 69 72" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="101" dependencies="26 27 28 29 30 31 32 33 35 36 37 38 39 45 48 61 62 63 64 67 68 71 73" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="102" dependencies="27 35 36 37 38 39 40 41 42 43 44 51 61 62 63 64 65 66 67 68" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="103" dependencies="66" dependenciesKind="dependent"/>
       <Unknown index="104" dependencies="10 16 17 18 19 20 34 40 41 42 43 44 49 51 52 53 57 58 61 62 65 66 67 68" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>

@@ -232,7 +232,6 @@ variables::table! {
     from 74 { start_values!("rear." rear_init REAR) }
     from 78 { start_values!("frame." frame_init FRAME) }
     from 85 {
-        input "v" [v] unit(SPEED) positive(), "Forward speed of the bogie (must be > 0)";
         input "front.track_y" [front_track.y] unit(M),
             "Lateral alignment of the track under the front wheelset";
         input "front.track_yd" [front_track.yd] unit(M_S), "Time rate of front.track_y";
@@ -240,6 +239,7 @@ variables::table! {
             "Lateral alignment of the track under the rear wheelset (the front one's 2a/v \
              earlier on one alignment)";
         input "rear.track_yd" [rear_track.yd] unit(M_S), "Time rate of rear.track_y";
+        input "v" [v] unit(SPEED) positive(), "Forward speed of the bogie (must be > 0)";
     }
     from 100 {
         output "front.y" get(|v| v.x[FRONT]) unit(M) state(FRONT) jacobian(|_| state_row(FRONT)),

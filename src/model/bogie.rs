@@ -26,15 +26,16 @@ pub const BOGIE_SWITCH_LEN: usize = 2 * wheelset::SWITCH_LEN;
 pub const FRONT: usize = 0;
 pub const REAR: usize = wheelset::STATE_LEN;
 pub const FRAME: usize = 2 * wheelset::STATE_LEN;
-/// The knowns of [`BogieGradient`] after the states: the speed, then the track alignment
-/// (`y`, `yd`) under the front and under the rear wheelset.
-pub const SPEED: usize = BOGIE_LEN;
-pub const FRONT_TRACK_Y: usize = BOGIE_LEN + 1;
-pub const REAR_TRACK_Y: usize = BOGIE_LEN + 3;
+/// The knowns of [`BogieGradient`] after the states: the track alignment (`y`, `yd`) under
+/// the front and under the rear wheelset, then the speed (the order of the bogie FMU's
+/// inputs).
+pub const FRONT_TRACK_Y: usize = BOGIE_LEN;
+pub const REAR_TRACK_Y: usize = BOGIE_LEN + 2;
+pub const SPEED: usize = BOGIE_LEN + 4;
 pub const BOGIE_KNOWNS: usize = BOGIE_LEN + 5;
 
-/// Partial derivatives of one quantity with respect to the bogie states, `v` and the track
-/// under each wheelset (`[front y, yd]`, `[rear y, yd]`).
+/// Partial derivatives of one quantity with respect to the bogie states, the track under
+/// each wheelset (`[front y, yd]`, `[rear y, yd]`) and `v`.
 pub type BogieGradient = [f64; BOGIE_KNOWNS];
 
 /// The rows of one wheelset's outputs in [`BogieJacobian`].
@@ -722,7 +723,7 @@ mod tests {
                 ]
             }))
             .collect();
-        for k in SPEED..BOGIE_KNOWNS {
+        for k in BOGIE_LEN..BOGIE_KNOWNS {
             let (mut vp, mut vm, mut tp, mut tm) = (70.0, 70.0, tracks, tracks);
             let h = if k == SPEED { 1e-5 } else { 1e-8 };
             if k == SPEED {

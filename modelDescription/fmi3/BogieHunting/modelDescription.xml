@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="BogieHunting" instantiationToken="{0820b5a6-a14e-044e-39c9-b3af8706f550}" description="Bogie of two wheelsets (the paper&apos;s, with their dampers and contact options) on a frame with secondary suspension, as one unit: the reference for co-simulations of the wheelset and frame FMUs" version="0.1.0" generationTool="wheelset_hunting 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="BogieHunting" instantiationToken="{a82fde1c-c3f4-ba69-17eb-2a7074b62854}" description="Bogie of two wheelsets (the paper&apos;s, with their dampers and contact options) on a frame with secondary suspension, as one unit: the reference for co-simulations of the wheelset and frame FMUs" version="0.1.0" generationTool="wheelset_hunting 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="BogieHunting" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" needsCompletedIntegratorStep="false"/>
   <CoSimulation modelIdentifier="BogieHunting" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" hasEventMode="false"/>
   <UnitDefinitions>
@@ -138,11 +138,11 @@
     <Float64 name="frame.yd0" valueReference="79" description="Start value of the lateral velocity yd" causality="parameter" variability="fixed" unit="m/s" displayUnit="mm/s" start="0.0"/>
     <Float64 name="frame.psi0" valueReference="80" description="Start value of the yaw angle psi" causality="parameter" variability="fixed" unit="rad" displayUnit="mrad" start="0.0"/>
     <Float64 name="frame.psid0" valueReference="81" description="Start value of the yaw rate psid" causality="parameter" variability="fixed" unit="rad/s" displayUnit="mrad/s" start="0.0"/>
-    <Float64 name="v" valueReference="85" description="Forward speed of the bogie (must be &gt; 0)" causality="input" variability="continuous" unit="m/s" displayUnit="km/h" min="0.0" start="30.0"/>
-    <Float64 name="front.track_y" valueReference="86" description="Lateral alignment of the track under the front wheelset" causality="input" variability="continuous" unit="m" displayUnit="mm" start="0.0"/>
-    <Float64 name="front.track_yd" valueReference="87" description="Time rate of front.track_y" causality="input" variability="continuous" unit="m/s" displayUnit="mm/s" start="0.0"/>
-    <Float64 name="rear.track_y" valueReference="88" description="Lateral alignment of the track under the rear wheelset (the front one&apos;s 2a/v earlier on one alignment)" causality="input" variability="continuous" unit="m" displayUnit="mm" start="0.0"/>
-    <Float64 name="rear.track_yd" valueReference="89" description="Time rate of rear.track_y" causality="input" variability="continuous" unit="m/s" displayUnit="mm/s" start="0.0"/>
+    <Float64 name="front.track_y" valueReference="85" description="Lateral alignment of the track under the front wheelset" causality="input" variability="continuous" unit="m" displayUnit="mm" start="0.0"/>
+    <Float64 name="front.track_yd" valueReference="86" description="Time rate of front.track_y" causality="input" variability="continuous" unit="m/s" displayUnit="mm/s" start="0.0"/>
+    <Float64 name="rear.track_y" valueReference="87" description="Lateral alignment of the track under the rear wheelset (the front one&apos;s 2a/v earlier on one alignment)" causality="input" variability="continuous" unit="m" displayUnit="mm" start="0.0"/>
+    <Float64 name="rear.track_yd" valueReference="88" description="Time rate of rear.track_y" causality="input" variability="continuous" unit="m/s" displayUnit="mm/s" start="0.0"/>
+    <Float64 name="v" valueReference="89" description="Forward speed of the bogie (must be &gt; 0)" causality="input" variability="continuous" unit="m/s" displayUnit="km/h" min="0.0" start="30.0"/>
     <Float64 name="front.y" valueReference="100" description="Lateral displacement of the front wheelset" causality="output" variability="continuous" unit="m" displayUnit="mm"/>
     <Float64 name="front.yd" valueReference="101" description="Lateral velocity of the front wheelset" causality="output" variability="continuous" unit="m/s" displayUnit="mm/s"/>
     <Float64 name="front.psi" valueReference="102" description="Yaw angle of the front wheelset" causality="output" variability="continuous" unit="rad" displayUnit="mrad"/>
@@ -196,29 +196,29 @@
     <Output valueReference="102" dependencies="102" dependenciesKind="dependent"/>
     <Output valueReference="103" dependencies="103" dependenciesKind="dependent"/>
     <Output valueReference="104" dependencies="104" dependenciesKind="dependent"/>
-    <Output valueReference="105" dependencies="85 86 100 101 102 103" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="106" dependencies="86 100" dependenciesKind="dependent dependent"/>
+    <Output valueReference="105" dependencies="85 89 100 101 102 103" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="106" dependencies="85 100" dependenciesKind="dependent dependent"/>
     <Output valueReference="107" dependencies="107" dependenciesKind="dependent"/>
     <Output valueReference="108" dependencies="108" dependenciesKind="dependent"/>
     <Output valueReference="109" dependencies="109" dependenciesKind="dependent"/>
     <Output valueReference="110" dependencies="110" dependenciesKind="dependent"/>
     <Output valueReference="111" dependencies="111" dependenciesKind="dependent"/>
-    <Output valueReference="112" dependencies="85 88 107 108 109 110" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="113" dependencies="88 107" dependenciesKind="dependent dependent"/>
+    <Output valueReference="112" dependencies="87 89 107 108 109 110" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="113" dependencies="87 107" dependenciesKind="dependent dependent"/>
     <Output valueReference="114" dependencies="114" dependenciesKind="dependent"/>
     <Output valueReference="115" dependencies="115" dependenciesKind="dependent"/>
     <Output valueReference="116" dependencies="116" dependenciesKind="dependent"/>
     <Output valueReference="117" dependencies="117" dependenciesKind="dependent"/>
     <Output valueReference="118" dependencies="118" dependenciesKind="dependent"/>
     <ContinuousStateDerivative valueReference="140" dependencies="101" dependenciesKind="dependent"/>
-    <ContinuousStateDerivative valueReference="141" dependencies="85 86 100 101 102 103 114 115 116 117" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="141" dependencies="85 89 100 101 102 103 114 115 116 117" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <ContinuousStateDerivative valueReference="142" dependencies="103" dependenciesKind="dependent"/>
-    <ContinuousStateDerivative valueReference="143" dependencies="85 86 100 101 102 103 116 117" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="143" dependencies="85 89 100 101 102 103 116 117" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <ContinuousStateDerivative valueReference="144" dependencies="100 101 102 103 114 115 116 117" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <ContinuousStateDerivative valueReference="145" dependencies="108" dependenciesKind="dependent"/>
-    <ContinuousStateDerivative valueReference="146" dependencies="85 88 107 108 109 110 114 115 116 117" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="146" dependencies="87 89 107 108 109 110 114 115 116 117" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <ContinuousStateDerivative valueReference="147" dependencies="110" dependenciesKind="dependent"/>
-    <ContinuousStateDerivative valueReference="148" dependencies="85 88 107 108 109 110 116 117" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="148" dependencies="87 89 107 108 109 110 116 117" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <ContinuousStateDerivative valueReference="149" dependencies="107 108 109 110 114 115 116 117" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <ContinuousStateDerivative valueReference="150" dependencies="115" dependenciesKind="dependent"/>
     <ContinuousStateDerivative valueReference="151" dependencies="100 101 107 108 114 115 116 117" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
@@ -230,29 +230,29 @@
     <InitialUnknown valueReference="102" dependencies="72" dependenciesKind="dependent"/>
     <InitialUnknown valueReference="103" dependencies="73" dependenciesKind="dependent"/>
     <InitialUnknown valueReference="104" dependencies="" dependenciesKind=""/>
-    <InitialUnknown valueReference="105" dependencies="3 4 5 6 7 20 23 70 71 72 73 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <InitialUnknown valueReference="106" dependencies="21 22 70 86" dependenciesKind="dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="105" dependencies="3 4 5 6 7 20 23 70 71 72 73 85 89" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="106" dependencies="21 22 70 85" dependenciesKind="dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="107" dependencies="74" dependenciesKind="dependent"/>
     <InitialUnknown valueReference="108" dependencies="75" dependenciesKind="dependent"/>
     <InitialUnknown valueReference="109" dependencies="76" dependenciesKind="dependent"/>
     <InitialUnknown valueReference="110" dependencies="77" dependenciesKind="dependent"/>
     <InitialUnknown valueReference="111" dependencies="" dependenciesKind=""/>
-    <InitialUnknown valueReference="112" dependencies="33 34 35 36 37 50 53 74 75 76 77 85 88" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <InitialUnknown valueReference="113" dependencies="51 52 74 88" dependenciesKind="dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="112" dependencies="33 34 35 36 37 50 53 74 75 76 77 87 89" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="113" dependencies="51 52 74 87" dependenciesKind="dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="114" dependencies="78" dependenciesKind="dependent"/>
     <InitialUnknown valueReference="115" dependencies="79" dependenciesKind="dependent"/>
     <InitialUnknown valueReference="116" dependencies="80" dependenciesKind="dependent"/>
     <InitialUnknown valueReference="117" dependencies="81" dependenciesKind="dependent"/>
     <InitialUnknown valueReference="118" dependencies="" dependenciesKind=""/>
     <InitialUnknown valueReference="140" dependencies="71" dependenciesKind="dependent"/>
-    <InitialUnknown valueReference="141" dependencies="0 3 4 5 6 7 9 15 16 17 18 19 20 21 22 23 62 70 71 72 73 78 79 80 81 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="141" dependencies="0 3 4 5 6 7 9 15 16 17 18 19 20 21 22 23 62 70 71 72 73 78 79 80 81 85 89" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="142" dependencies="73" dependenciesKind="dependent"/>
-    <InitialUnknown valueReference="143" dependencies="1 2 3 4 5 6 7 8 10 11 12 13 14 20 23 70 71 72 73 80 81 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="143" dependencies="1 2 3 4 5 6 7 8 10 11 12 13 14 20 23 70 71 72 73 80 81 85 89" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="144" dependencies="2 10 11 12 13 14 15 16 17 18 19 62 70 71 72 73 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="145" dependencies="75" dependenciesKind="dependent"/>
-    <InitialUnknown valueReference="146" dependencies="30 33 34 35 36 37 39 45 46 47 48 49 50 51 52 53 62 74 75 76 77 78 79 80 81 85 88" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="146" dependencies="30 33 34 35 36 37 39 45 46 47 48 49 50 51 52 53 62 74 75 76 77 78 79 80 81 87 89" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="147" dependencies="77" dependenciesKind="dependent"/>
-    <InitialUnknown valueReference="148" dependencies="31 32 33 34 35 36 37 38 40 41 42 43 44 50 53 74 75 76 77 80 81 85 88" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="148" dependencies="31 32 33 34 35 36 37 38 40 41 42 43 44 50 53 74 75 76 77 80 81 87 89" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="149" dependencies="32 40 41 42 43 44 45 46 47 48 49 62 74 75 76 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="150" dependencies="79" dependenciesKind="dependent"/>
     <InitialUnknown valueReference="151" dependencies="9 15 16 17 18 19 39 45 46 47 48 49 60 62 63 64 70 71 74 75 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
