@@ -7,7 +7,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::frame::frame_parameters;
+use super::frame::{frame_parameters, start_state as frame_start_state, CENTRED};
 use super::model::{self, FmuModel, Integrator, ModelInfo};
 use super::variables::{self, start_values, units::*, Variable};
 use super::wheelset::{contact_parameters, wheelset_parameters};
@@ -17,7 +17,7 @@ use crate::model::bogie::{
     FRAME, FRONT, REAR,
 };
 use crate::model::frame::FrameParams;
-use crate::model::{InitialState, TrackInput, WheelsetParams};
+use crate::model::{unit, InitialState, TrackInput, WheelsetParams};
 
 /// Everything a variable of the bogie reads or writes.
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -59,13 +59,6 @@ impl Default for Values {
     }
 }
 
-const CENTRED: InitialState = InitialState {
-    y0: 0.0,
-    yd0: 0.0,
-    psi0: 0.0,
-    psid0: 0.0,
-};
-
 /// The start state: both wheelsets and the frame at their start values, nothing dissipated.
 fn start_state(
     front: &InitialState,
@@ -73,7 +66,7 @@ fn start_state(
     frame: &InitialState,
 ) -> [f64; BOGIE_LEN] {
     let mut x = Bogie::initial_state(front, rear);
-    x[FRAME..FRAME + 4].copy_from_slice(&[frame.y0, frame.yd0, frame.psi0, frame.psid0]);
+    x[FRAME..].copy_from_slice(&frame_start_state(frame));
     x
 }
 
@@ -124,13 +117,6 @@ impl Values {
         };
         ws.outputs(&Bogie::wheelset_state(&self.x, at))
     }
-}
-
-/// The unit row of bogie state `k`.
-fn state_row(k: usize) -> BogieGradient {
-    let mut row = [0.0; crate::model::bogie::BOGIE_KNOWNS];
-    row[k] = 1.0;
-    row
 }
 
 impl FmuModel for Values {
@@ -242,16 +228,16 @@ variables::table! {
         input "v" [v] unit(SPEED) positive(), "Forward speed of the bogie (must be > 0)";
     }
     from 100 {
-        output "front.y" get(|v| v.x[FRONT]) unit(M) state(FRONT) jacobian(|_| state_row(FRONT)),
+        output "front.y" get(|v| v.x[FRONT]) unit(M) state(FRONT) jacobian(|_| unit(FRONT)),
             "Lateral displacement of the front wheelset";
         output "front.yd" get(|v| v.x[FRONT + 1]) unit(M_S) state(FRONT + 1)
-            jacobian(|_| state_row(FRONT + 1)), "Lateral velocity of the front wheelset";
+            jacobian(|_| unit(FRONT + 1)), "Lateral velocity of the front wheelset";
         output "front.psi" get(|v| v.x[FRONT + 2]) unit(RAD) state(FRONT + 2)
-            jacobian(|_| state_row(FRONT + 2)), "Yaw angle of the front wheelset";
+            jacobian(|_| unit(FRONT + 2)), "Yaw angle of the front wheelset";
         output "front.psid" get(|v| v.x[FRONT + 3]) unit(RAD_S) state(FRONT + 3)
-            jacobian(|_| state_row(FRONT + 3)), "Yaw rate of the front wheelset";
+            jacobian(|_| unit(FRONT + 3)), "Yaw rate of the front wheelset";
         output "front.E_diss" get(|v| v.x[FRONT + 4]) unit(J) state(FRONT + 4)
-            jacobian(|_| state_row(FRONT + 4)),
+            jacobian(|_| unit(FRONT + 4)),
             "Energy dissipated by the front wheelset's dampers";
         output "front.Y" get(|v| v.wheelset_outputs(Position::Front).lateral_force)
             unit(FORCE) jacobian(|j| j.front.lateral_force)
@@ -261,16 +247,16 @@ variables::table! {
             unit(FORCE) jacobian(|j| j.front.flange_force)
             uses("front.flange_stiffness front.flange_clearance"),
             "Flange force on the front wheelset";
-        output "rear.y" get(|v| v.x[REAR]) unit(M) state(REAR) jacobian(|_| state_row(REAR)),
+        output "rear.y" get(|v| v.x[REAR]) unit(M) state(REAR) jacobian(|_| unit(REAR)),
             "Lateral displacement of the rear wheelset";
         output "rear.yd" get(|v| v.x[REAR + 1]) unit(M_S) state(REAR + 1)
-            jacobian(|_| state_row(REAR + 1)), "Lateral velocity of the rear wheelset";
+            jacobian(|_| unit(REAR + 1)), "Lateral velocity of the rear wheelset";
         output "rear.psi" get(|v| v.x[REAR + 2]) unit(RAD) state(REAR + 2)
-            jacobian(|_| state_row(REAR + 2)), "Yaw angle of the rear wheelset";
+            jacobian(|_| unit(REAR + 2)), "Yaw angle of the rear wheelset";
         output "rear.psid" get(|v| v.x[REAR + 3]) unit(RAD_S) state(REAR + 3)
-            jacobian(|_| state_row(REAR + 3)), "Yaw rate of the rear wheelset";
+            jacobian(|_| unit(REAR + 3)), "Yaw rate of the rear wheelset";
         output "rear.E_diss" get(|v| v.x[REAR + 4]) unit(J) state(REAR + 4)
-            jacobian(|_| state_row(REAR + 4)),
+            jacobian(|_| unit(REAR + 4)),
             "Energy dissipated by the rear wheelset's dampers";
         output "rear.Y" get(|v| v.wheelset_outputs(Position::Rear).lateral_force)
             unit(FORCE) jacobian(|j| j.rear.lateral_force)
@@ -280,16 +266,16 @@ variables::table! {
             unit(FORCE) jacobian(|j| j.rear.flange_force)
             uses("rear.flange_stiffness rear.flange_clearance"),
             "Flange force on the rear wheelset";
-        output "frame.y" get(|v| v.x[FRAME]) unit(M) state(FRAME) jacobian(|_| state_row(FRAME)),
+        output "frame.y" get(|v| v.x[FRAME]) unit(M) state(FRAME) jacobian(|_| unit(FRAME)),
             "Lateral displacement of the frame centre";
         output "frame.yd" get(|v| v.x[FRAME + 1]) unit(M_S) state(FRAME + 1)
-            jacobian(|_| state_row(FRAME + 1)), "Lateral velocity of the frame centre";
+            jacobian(|_| unit(FRAME + 1)), "Lateral velocity of the frame centre";
         output "frame.psi" get(|v| v.x[FRAME + 2]) unit(RAD) state(FRAME + 2)
-            jacobian(|_| state_row(FRAME + 2)), "Yaw angle of the frame";
+            jacobian(|_| unit(FRAME + 2)), "Yaw angle of the frame";
         output "frame.psid" get(|v| v.x[FRAME + 3]) unit(RAD_S) state(FRAME + 3)
-            jacobian(|_| state_row(FRAME + 3)), "Yaw rate of the frame";
+            jacobian(|_| unit(FRAME + 3)), "Yaw rate of the frame";
         output "frame.E_diss" get(|v| v.x[FRAME + 4]) unit(J) state(FRAME + 4)
-            jacobian(|_| state_row(FRAME + 4)),
+            jacobian(|_| unit(FRAME + 4)),
             "Energy dissipated in the secondary dampers";
     }
     from 140 {

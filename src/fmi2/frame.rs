@@ -23,7 +23,8 @@ pub struct Values {
     pub x: [f64; FRAME_LEN],
 }
 
-const CENTRED: InitialState = InitialState {
+/// The frame centred and at rest: its start values unless set (also the bogie FMU's).
+pub(crate) const CENTRED: InitialState = InitialState {
     y0: 0.0,
     yd0: 0.0,
     psi0: 0.0,
@@ -42,7 +43,8 @@ impl Default for Values {
     }
 }
 
-fn start_state(init: &InitialState) -> [f64; FRAME_LEN] {
+/// The frame's state at its start values, nothing dissipated.
+pub(crate) fn start_state(init: &InitialState) -> [f64; FRAME_LEN] {
     [init.y0, init.yd0, init.psi0, init.psid0, 0.0]
 }
 
