@@ -22,7 +22,6 @@ from pathlib import Path
 
 import fmpy
 import numpy as np
-from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import FMU2Slave
 
 TOLERANCE = 1e-8
@@ -265,39 +264,64 @@ class Fmu:
         values = self.get(outputs)
         return {"time": np.array([self.time]), **{n: np.array([x]) for n, x in zip(outputs, values)}}
 
+    def _raw_functions(self):
+        """fmi2DoStep and fmi2GetReal as bare ctypes function pointers of their own (fmpy's
+        attributes go through a Python wrapper that checks and logs every call), taking the
+        output buffer as an address so that the values land in a numpy array in place."""
+        if not hasattr(self, "_raw"):
+            dll = self.slave.dll
+            do_step = dll._FuncPtr(("fmi2DoStep", dll))
+            do_step.argtypes = [ctypes.c_void_p, ctypes.c_double, ctypes.c_double, ctypes.c_int]
+            do_step.restype = ctypes.c_int
+            get_real = dll._FuncPtr(("fmi2GetReal", dll))
+            get_real.argtypes = [ctypes.c_void_p, ctypes.c_void_p, ctypes.c_size_t, ctypes.c_void_p]
+            get_real.restype = ctypes.c_int
+            self._raw = do_step, get_real
+        return self._raw
+
     def advance(self, t_end: float, step: float, outputs: list[str], record: bool = True,
                 abort_above: float | None = None) -> dict:
-        """Steps from the current time to `t_end` with direct ctypes calls (no per-call
-        checks of fmpy's wrappers); returns the outputs after each step (or only at `t_end`
-        if not `record`), and `aborted` if |y| passed `abort_above` or the state stopped
-        being finite (the FMU then refuses the step)."""
-        s = self.slave
+        """Steps from the current time to `t_end` with bare ctypes calls (no per-call checks
+        of fmpy's wrappers); returns the outputs after each step (or only at `t_end` if not
+        `record`), and `aborted` if |y| passed `abort_above` or the state stopped being
+        finite (the FMU then refuses the step: a status above fmi2Warning).
+
+        `outputs` may name any Real variable, also locals such as `der(yd)`. The values go
+        straight from fmi2GetReal into the rows of a preallocated array; per step Python only
+        calls the FMU and, with `abort_above`, compares |y| with it."""
+        do_step, get_real = self._raw_functions()
+        component = self.slave.component
         n_out = len(outputs)
-        vr = (ctypes.c_uint * n_out)(*[self.refs[n] for n in outputs])
-        buffer = (ctypes.c_double * n_out)()
-        y_index = outputs.index("y") if abort_above is not None else -1
-        rows, times = [], []
-        aborted = False
-        try:
-            for _ in range(int(round((t_end - self.time) / step))):
-                s.fmi2DoStep(s.component, self.time, step, 1)
-                self.time += step
-                if record:
-                    s.fmi2GetReal(s.component, vr, n_out, buffer)
-                    rows.append(tuple(buffer))
-                    times.append(self.time)
-                    if y_index >= 0 and abs(buffer[y_index]) > abort_above:
-                        aborted = True
-                        break
-        except FMICallException:
-            aborted = True
-        if not record and not aborted:
-            s.fmi2GetReal(s.component, vr, n_out, buffer)
-            rows.append(tuple(buffer))
-            times.append(self.time)
-        data = np.array(rows).reshape(-1, n_out)
+        refs = (ctypes.c_uint * n_out)(*[self.refs[n] for n in outputs])
+        n_steps = int(round((t_end - self.time) / step))
+        data = np.empty((max(n_steps, 1) if record else 1, n_out))
+        address, row = data.ctypes.data, 8 * n_out
+        flat = memoryview(data).cast("B").cast("d")
+        y_at = outputs.index("y") if abort_above is not None else -1
+        t0, t, done, aborted = self.time, self.time, 0, False
+        for k in range(n_steps):
+            if do_step(component, t, step, 1) > 1:
+                aborted = True
+                break
+            t += step
+            done = k + 1
+            if record:
+                get_real(component, refs, n_out, address + k * row)
+                if y_at >= 0 and abs(flat[k * n_out + y_at]) > abort_above:
+                    aborted = True
+                    break
+        self.time = t
+        if record:
+            data = data[:done]
+            # The same sums as the stepping loop's, one after the other (cumsum is sequential).
+            times = np.cumsum(np.concatenate([[t0], np.full(done, step)]))[1:]
+        elif not aborted:
+            get_real(component, refs, n_out, address)
+            times = np.array([t])
+        else:
+            data, times = data[:0], np.empty(0)
         result = {name: data[:, i] for i, name in enumerate(outputs)}
-        result["time"] = np.array(times)
+        result["time"] = times
         result["aborted"] = aborted
         return result
 
