@@ -1,75 +1,88 @@
 #!/usr/bin/env python3
-"""Benchmark of the hunting study: wall time of the full reproduction of the paper and of the
-critical-speed map (15 chi x 4 damper laws: linear, power alpha=1, power alpha=0,
-displacement-dependent), serially in this process and on a dask LocalCluster, with the
-number of simulations per second. Every run starts from an empty cache, so nothing is reused.
+"""Benchmark of the hunting study (issue 13): wall time of the whole reproduction of the paper
+(`scripts/study.py --out DIR` as a process of its own: imports, cluster, tasks, tables,
+figures, report) and of the 60-point damper map (15 chi x 4 damper laws: linear, power
+alpha=1, power alpha=0, displacement-dependent; the cluster's start-up included and also
+stated apart), each from an empty cache, the median of `--repeat` runs; and the peak memory
+(max RSS) of each study worker after the map.
 
-  .venv/bin/python scripts/study_benchmark.py [--workers 2] [--skip-serial]
+With `--keep DIR` the CSVs of the last runs stay in DIR/paper and DIR/map; `--baseline DIR`
+compares them with those of an earlier `--keep` (critical speeds to 0.01 m/s, amplitudes and
+forces to 1e-4 relative: `wheelset_hunting.study.compare`) and fails if any is over.
+
+  .venv/bin/python scripts/study_benchmark.py [--workers 2] [--repeat 3] [--keep DIR] [--baseline DIR]
 """
 
 from __future__ import annotations
 
 import argparse
 import shutil
+import statistics
+import subprocess
+import sys
 import tempfile
 import time
 from pathlib import Path
 
 import numpy as np
 
-import wheelset_hunting.fmu as fmu_module
 from wheelset_hunting.paths import WHEELSET_FMU
 from wheelset_hunting.study import analysis as an
-from wheelset_hunting.study import paper
-from wheelset_hunting.study import reproduction
+from wheelset_hunting.study import compare, paper
+from wheelset_hunting.study.reproduction import map_critical
 from wheelset_hunting.study.runner import Runner
 
 MAP_LAWS = ["linear", "power", "power_alpha0", "displacement"]
+STUDY = Path(__file__).resolve().parent / "study.py"
 
 
-class CountingModel(fmu_module.Fmu):
-    """Counts the simulations (every start of the FMU instance is one run) of the serial
-    runs, which use this process's instance; the dask runs execute the same tasks."""
-
-    runs = 0
-
-    def start(self, values, tolerance=fmu_module.TOLERANCE):
-        CountingModel.runs += 1
-        super().start(values, tolerance)
-
-
-fmu_module.Fmu = CountingModel
+def map_points():
+    return [(law, float(chi)) for law in MAP_LAWS for chi in np.linspace(50, 400, 15)]
 
 
 def map_specs():
-    chis = np.linspace(50, 400, 15)
     s = an.Settings().as_dict()
-    return [{"values": paper.law_values(law, chi), "settings": s} for law in MAP_LAWS for chi in chis]
+    return [{"values": paper.law_values(law, chi), "settings": s} for law, chi in map_points()]
 
 
-def time_map(scheduler, workers, fmu):
+def peak_rss_mb() -> float:
+    """This process's peak resident memory [MB] (run on each worker)."""
+    import resource
+
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+
+
+def time_map(workers, fmu, keep: Path | None):
+    """(wall with the cluster's start-up, wall of the tasks alone, peak RSS of each worker)."""
     cache = Path(tempfile.mkdtemp())
-    runner = Runner(fmu, cache, scheduler, workers, progress=False)
+    start = time.perf_counter()
+    runner = Runner(fmu, cache, "local", workers, progress=False)
     try:
-        if scheduler != "serial":
-            runner.map("history", [{"values": paper.law_values("linear", 100), "v": 60.0,
-                                    "ic": an.PAPER_IC, "t_end": 0.1, "step": 0.01}])  # start-up
-        start = time.perf_counter()
-        runner.map("critical", map_specs())
-        return time.perf_counter() - start
+        runner._connect()
+        ready = time.perf_counter()
+        results = map_critical(runner, map_specs(), "map")
+        done = time.perf_counter()
+        memory = sorted(runner.client.run(peak_rss_mb).values())
     finally:
         runner.close()
         shutil.rmtree(cache, ignore_errors=True)
+    if keep:
+        (keep / "map").mkdir(parents=True, exist_ok=True)
+        compare.map_table(map_points(), results).to_csv(keep / "map" / "map.csv", index=False)
+    return done - start, done - ready, memory
 
 
-def time_reproduction(scheduler, workers, fmu):
-    """The whole of `study.py --out DIR` (cluster start-up included), empty cache."""
+def time_paper(workers, fmu, keep: Path | None):
+    """`scripts/study.py --out DIR` as a new process, empty cache: its wall time."""
     out = Path(tempfile.mkdtemp())
-    options = reproduction.Options(out=out, scheduler=scheduler, workers=workers,
-                                   no_progress=True, fmu=fmu)
     start = time.perf_counter()
-    reproduction.reproduce(options)
+    subprocess.run([sys.executable, str(STUDY), "--out", str(out), "--workers", str(workers),
+                    "--fmu", str(fmu), "--no-progress"], check=True, stdout=subprocess.DEVNULL)
     wall = time.perf_counter() - start
+    if keep:
+        (keep / "paper").mkdir(parents=True, exist_ok=True)
+        for csv in out.glob("*.csv"):
+            shutil.copy(csv, keep / "paper" / csv.name)
     shutil.rmtree(out, ignore_errors=True)
     return wall
 
@@ -77,26 +90,47 @@ def time_reproduction(scheduler, workers, fmu):
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--workers", type=int, default=2)
+    parser.add_argument("--repeat", type=int, default=1, help="runs of each, side by side (median)")
     parser.add_argument("--fmu", type=Path, default=WHEELSET_FMU)
+    parser.add_argument("--keep", type=Path, default=None, help="keep the CSVs of the last runs here")
+    parser.add_argument("--baseline", type=Path, default=None,
+                        help="a --keep folder of an earlier run to compare with")
+    parser.add_argument("--skip-paper", action="store_true")
+    parser.add_argument("--skip-map", action="store_true")
     args = parser.parse_args()
-    results = {}
-    for scheduler, workers in (("serial", 1), ("local", args.workers)):
-        CountingModel.runs = 0
-        t_map = time_map(scheduler, workers, args.fmu)
-        runs_map = CountingModel.runs
-        CountingModel.runs = 0
-        t_all = time_reproduction(scheduler, workers, args.fmu)
-        runs_all = CountingModel.runs
-        results[scheduler] = (t_all, t_map, runs_all, runs_map)
-    n_all, n_map = results["serial"][2], results["serial"][3]
-    print(f"map: {len(map_specs())} points (15 chi x {len(MAP_LAWS)} laws: {', '.join(MAP_LAWS)}), "
-          f"{n_map} simulations; reproduction: {n_all} simulations")
-    for scheduler, (t_all, t_map, _, _) in results.items():
-        label = "serial" if scheduler == "serial" else f"dask, {args.workers} workers"
-        print(f"{label:>16}: reproduction {t_all:6.1f} s ({n_all / t_all:5.0f} sim/s) | "
-              f"map {t_map:6.1f} s ({n_map / t_map:5.0f} sim/s)")
-    s, d = results["serial"], results["local"]
-    print(f"speed-up with {args.workers} workers: reproduction x{s[0] / d[0]:.2f}, map x{s[1] / d[1]:.2f}")
+    keep = args.keep or (Path(tempfile.mkdtemp()) if args.baseline else None)
+    papers, maps, tasks_only, memory = [], [], [], []
+    for _ in range(args.repeat):  # alternating, so that a change of the machine's load hits both
+        if not args.skip_paper:
+            papers.append(time_paper(args.workers, args.fmu, keep))
+        if not args.skip_map:
+            wall, alone, rss = time_map(args.workers, args.fmu, keep)
+            maps.append(wall)
+            tasks_only.append(alone)
+            memory = rss
+
+    def stats(walls):
+        return f"median {statistics.median(walls):6.1f} s (runs: {', '.join(f'{w:.1f}' for w in walls)})"
+
+    print(f"{args.workers} dask workers, empty cache, {args.fmu}")
+    if papers:
+        print(f"paper (study.py --out DIR, 15 chi): {stats(papers)}")
+    if maps:
+        print(f"map ({len(map_specs())} points: 15 chi x {', '.join(MAP_LAWS)}): {stats(maps)}; "
+              f"tasks alone (cluster up) {stats(tasks_only)}")
+        print("peak memory (max RSS) of each study worker after the map: "
+              + ", ".join(f"{m:.0f} MB" for m in memory))
+    if args.baseline:
+        deviations = compare.compare_dirs(keep / "paper", args.baseline / "paper")
+        deviations += compare.compare_dirs(keep / "map", args.baseline / "map")
+        for d in deviations:
+            print(d)
+        for kind in ("speed", "amplitude"):
+            worst = max((d for d in deviations if d.kind == kind), key=lambda d: d.worst, default=None)
+            if worst:
+                print(f"worst {kind}: {worst}")
+        if not all(d.ok for d in deviations):
+            sys.exit("deviations over the tolerance")
 
 
 if __name__ == "__main__":

@@ -135,3 +135,25 @@ def assert_same(a, b, path="result"):
         assert isinstance(b, float) and math.isnan(b), path
     else:
         assert a == b, (path, a, b)
+
+
+@pytest.mark.parametrize("law, chi, v", [("displacement", 100.0, 83.33), ("power_alpha0", 50.0, 120.0),
+                                         ("displacement", 400.0, 140.0), ("power", 400.0, 150.0)])
+def test_chunk_peaks_agree_with_dense_sampling(model, law, chi, v):
+    """The amplitudes of y and psi that decide the study's runs (refined peaks of one 1 s
+    chunk sampled at `sample_step`, 10 ms) against the largest |y| and |psi| of the same
+    second sampled every 0.1 ms with no interpolation (off the true peak by at most
+    (pi*f*dt)^2/2 = 6e-6 at 11 Hz), within the study's 1e-4. The cases span the hunting
+    frequencies of the study (5.5 to 11 Hz) and amplitudes from 1 mm to 0.6 m. (The parabola
+    through the samples of Y is not held to this: it overshoots Y's sharp peaks by up to 3%,
+    `Settings.sample_step`.)"""
+    values, start = {"chi": chi, **LAWS[law]}, an.PAPER_IC
+    chunks = an.WheelsetFmu(model).chunks(values, v, start, 6.0, SETTINGS)
+    chunk = [c for c in chunks][5]
+    amps = an.chunk_amplitudes(chunk, SETTINGS)
+    model.start({**values, **start, "v": v})
+    model.advance(5.0, 1e-3, ["y"], record=False)
+    dense = model.advance(6.0, 1e-4, ["y", "psi"])
+    assert chunk.time[0] == pytest.approx(5.01) and chunk.time[-1] == pytest.approx(6.0)
+    assert amps.y == pytest.approx(np.abs(dense["y"]).max(), rel=1e-4)
+    assert amps.psi == pytest.approx(np.abs(dense["psi"]).max(), rel=1e-4)

@@ -37,8 +37,13 @@ class Settings:
     changed setting never returns a stale result."""
 
     sample_step: float = 0.01
-    """Communication step where y is recorded [s]: ~17 samples per hunting cycle, enough
-    with the parabolic peak refinement; results do not depend on it beyond the tolerance."""
+    """Communication step where y is recorded [s]: ~9 to 18 samples per hunting cycle (5.5 to
+    11 Hz). The Hermite peaks of y and psi (with their rates) are then within 1e-4 of 0.1 ms
+    sampling on the cycles of tests/python/test_study.py (2e-4 on a 0.4 m cycle of the
+    power law, chi = 400, at 100 m/s); the parabola through the samples of Y overshoots its
+    sharp peaks by up to 3% (Y bends where the dampers switch). A coarser step would save
+    little: the FMU's own integration is 80-90% of a run's time and falls by only 2-25% at
+    20-50 ms."""
     window_a: tuple = (2.0, 4.0)
     """First window of the growth-rate measurement [s] (the other modes, damped at more
     than 70 1/s, are gone by then)."""

@@ -84,11 +84,29 @@ def make_runner(args):
 
 # --- the reproduction ---------------------------------------------------------------------------
 
+def critical_cost(spec: dict) -> float:
+    """A rough relative cost of a `critical` task: a linear law is one bisection of short runs
+    (~0.2 s), a nonlinear law two sweeps and four limit searches that take longer the larger
+    chi (~2 s at chi = 50 to ~8 s at 400 for the power law)."""
+    values = spec["values"]
+    return 0.0 if an.is_linear_law(values) else float(values["chi"])
+
+
+def map_critical(runner: Runner, specs: list[dict], label: str) -> list:
+    """`runner.map("critical", specs)`, submitted costliest first, so that no worker is left
+    with a long task while the other has nothing to do; the results in the order of `specs`."""
+    order = sorted(range(len(specs)), key=lambda i: -critical_cost(specs[i]))
+    results = [None] * len(specs)
+    for i, result in zip(order, runner.map("critical", [specs[i] for i in order], label)):
+        results[i] = result
+    return results
+
+
 def run_all(runner: Runner, chis, settings: an.Settings):
     """Every task of the reproduction, in two stages; returns the raw results."""
     fig_chi = sorted(set(chis) | set(paper.FIGURE_CHI) | {200.0})
     keys, specs = paper.critical_specs(fig_chi, settings)
-    crit = dict(zip(keys, runner.map("critical", specs, "critical speeds")))
+    crit = dict(zip(keys, map_critical(runner, specs, "critical speeds")))
     histories, cycles = paper.stage_two_specs(crit, chis, settings)
     h_keys = list(histories)
     h_res = dict(zip(h_keys, runner.map("history", [histories[k] for k in h_keys], "time histories")))
@@ -245,7 +263,7 @@ def parameter_map(args):
     runner = make_runner(args)
     start = time.perf_counter()
     try:
-        results = runner.map("critical", specs, "map")
+        results = map_critical(runner, specs, "map")
     finally:
         runner.close()
     for row, r in zip(rows, results):
