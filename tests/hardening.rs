@@ -147,7 +147,11 @@ fn defect3_forged_states_with_a_valid_checksum_are_refused_and_change_nothing() 
     let mut good_state = fmu.get_state();
     let before = snapshot(&fmu);
     type Forgery = fn(&mut Simulation<Model>);
-    let forgeries: [(&str, Forgery); 12] = [
+    assert!(
+        good.solver.0.ahead().is_some(),
+        "the steps end inside a kept step"
+    );
+    let forgeries: [(&str, Forgery); 15] = [
         ("EventMode in Co-Simulation", |s| s.state = State::EventMode),
         ("ContinuousTimeMode in Co-Simulation", |s| {
             s.state = State::ContinuousTimeMode
@@ -163,14 +167,14 @@ fn defect3_forged_states_with_a_valid_checksum_are_refused_and_change_nothing() 
             s.state = State::Instantiated
         }),
         ("more switching points than steps", |s| {
-            s.solver.stats.switching_points = s.solver.stats.accepted + 1
+            s.solver.0.stats_mut().switching_points = s.solver.0.stats_mut().accepted + 1
         }),
         ("counters near overflow", |s| {
-            s.solver.stats.evaluations = u64::MAX;
-            s.solver.stats.accepted = u64::MAX - 1
+            s.solver.0.stats_mut().evaluations = u64::MAX;
+            s.solver.0.stats_mut().accepted = u64::MAX - 1
         }),
         ("fewer evaluations than steps", |s| {
-            s.solver.stats.evaluations = 0
+            s.solver.0.stats_mut().evaluations = 0
         }),
         ("terminated without a failed step", |s| {
             s.wants_to_terminate = true
@@ -180,6 +184,16 @@ fn defect3_forged_states_with_a_valid_checksum_are_refused_and_change_nothing() 
         }),
         ("a pending step status", |s| {
             s.last_step_status = fmi2Pending
+        }),
+        ("a kept step that ends elsewhere", |s| {
+            let kept = s.solver.0.ahead_mut().unwrap();
+            kept.t_out = 0.5 * (kept.t_out + kept.t1)
+        }),
+        ("a kept step from other states", |s| {
+            s.solver.0.ahead_mut().unwrap().x_out[0] += 1e-9
+        }),
+        ("a kept step that is not finite", |s| {
+            s.solver.0.ahead_mut().unwrap().dense.c[2][1] = f64::NAN
         }),
     ];
     for (what, forge) in forgeries {

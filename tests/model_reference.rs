@@ -334,7 +334,7 @@ fn a_shifted_track_translates_the_motion() {
     );
     let rate_only = Fmu::started(1e-10, 1.0, &[("track_yd", 0.05)]);
     let names = ["y", "psi", "Tx", "Ty", "frame_force_y", "E_diss"];
-    let mut worst: f64 = 0.0;
+    let mut runs = (vec![], vec![]);
     let mut t = 0.0;
     for _ in 0..200 {
         for fmu in [&centred, &shifted, &rate_only] {
@@ -349,13 +349,24 @@ fn a_shifted_track_translates_the_motion() {
         b[0] -= d;
         let c = rate_only.get_many(&names);
         for i in 0..names.len() {
-            // The shifted state changes the error control's scale: equal to the integration
-            // error (tolerance 1e-10), not to the last bit.
-            let scale = 1e-8 * (1.0 + a[i].abs());
-            worst = worst.max((a[i] - b[i]).abs() / scale);
             assert_eq!(a[i], c[i], "{} with track_yd", names[i]);
         }
+        runs.0.push(a);
+        runs.1.push(b);
     }
-    assert!(worst < 1.0, "shifted run off by {worst} x 1e-8");
+    // The shifted state changes the error control's scale: equal to the integration error
+    // (tolerance 1e-10), relative to each signal's largest value, not to the last bit.
+    for i in 0..names.len() {
+        let peak = runs.0.iter().map(|a| a[i].abs()).fold(0.0, f64::max);
+        let worst = (runs.0.iter().zip(&runs.1))
+            .map(|(a, b)| (a[i] - b[i]).abs())
+            .fold(0.0, f64::max);
+        assert!(
+            worst < 1e-8 * peak,
+            "{}: shifted run off by {:.2e} of its peak",
+            names[i],
+            worst / peak
+        );
+    }
     assert!(centred.get("E_diss") > 1.0);
 }

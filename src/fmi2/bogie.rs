@@ -365,7 +365,7 @@ mod tests {
 
     /// The FMU's integration, one communication step after another as `fmi2DoStep` does it,
     /// against the model's own `Bogie::simulate` (the code of `bogie-reference`): the
-    /// default bogie at 30 m/s, front y0 = 5 mm, 2 s at 1 ms, tolerance 1e-10.
+    /// default bogie at 30 m/s, front y0 = 5 mm, 2 s at 1 ms, tolerance 1e-10, stop time 2 s.
     #[test]
     fn the_fmu_integrates_the_bogie_reference() {
         let mut values = Values::default();
@@ -379,7 +379,7 @@ mod tests {
         let rates = [0.0; 5];
         for (k, expected) in reference.iter().enumerate().skip(1) {
             values
-                .integrate(&mut solver, &mut t, k as f64 * 1e-3, &rates)
+                .integrate(&mut solver, &mut t, k as f64 * 1e-3, &rates, 2.0)
                 .unwrap();
             for (a, b) in values.x.iter().zip(expected) {
                 assert!(

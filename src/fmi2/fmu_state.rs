@@ -21,7 +21,7 @@ use crate::integrator::Statistics;
 
 const MAGIC: &[u8; 8] = b"WHSTATE\0";
 /// Bumped whenever [`Snapshot`] changes.
-pub const FORMAT_VERSION: u32 = 3;
+pub const FORMAT_VERSION: u32 = 4;
 const GUID_LEN: usize = 38;
 const HEADER_LEN: usize = 8 + 4 + GUID_LEN + 4;
 const CHECKSUM_LEN: usize = 16;
@@ -113,6 +113,9 @@ struct Snapshot<M: FmuModel> {
     tolerance: f64,
     next_step: f64,
     stats: [u64; 4],
+    /// The integrator step kept beyond the last communication point
+    /// (`StepAhead::to_numbers`).
+    ahead: Option<Vec<f64>>,
     last_step_status: u8,
     wants_to_terminate: bool,
     input_rates: Vec<f64>,
@@ -152,6 +155,7 @@ impl<M: FmuModel> From<&Simulation<M>> for Snapshot<M> {
             tolerance: sim.tolerance,
             next_step: sim.solver.next_step(),
             stats: [s.accepted, s.rejected, s.switching_points, s.evaluations],
+            ahead: sim.solver.ahead(),
             last_step_status: code(&STATUSES, &sim.last_step_status),
             wants_to_terminate: sim.wants_to_terminate,
             input_rates: sim.input_rates.clone(),
@@ -196,7 +200,7 @@ impl<M: FmuModel> Snapshot<M> {
             evaluations,
         };
         let mut solver = M::solver(self.tolerance);
-        solver.resume(self.next_step, statistics);
+        solver.resume(self.next_step, statistics, self.ahead.as_deref())?;
         let sim = Simulation {
             kind: decode(&KINDS, self.kind, "interface")?,
             state: decode(&State::ALL, self.state, "state")?,
@@ -260,6 +264,15 @@ impl<M: FmuModel> Simulation<M> {
                 return Err(format!(
                     "stop time {stop} s outside [start time {} s, time {} s]",
                     self.start_time, self.time
+                ));
+            }
+        }
+        if let Some((t_out, x_out)) = self.solver.ahead_end() {
+            if !co_simulation || t_out != self.time || x_out != self.values.state() {
+                return Err(format!(
+                    "the kept integrator step ends at t = {t_out} s, not at the state's time \
+                     {} s and states",
+                    self.time
                 ));
             }
         }

@@ -442,6 +442,7 @@ impl<M: FmuModel> Instance<M> {
         let before_start = matches!(state, State::Instantiated | State::InitializationMode);
         let mut candidate = self.sim.values.clone();
         let mut parameter_changed = false;
+        let mut changed = false;
         for (vr, value) in references.iter().zip(values) {
             let var = self.typed::<T>(*vr)?;
             let value = &value.to_f64();
@@ -464,6 +465,7 @@ impl<M: FmuModel> Instance<M> {
                 )));
             }
             var.check_range(*value).map_err(Failure::rejected)?;
+            changed |= (var.get)(&candidate).to_bits() != value.to_bits();
             setter(&mut candidate, *value);
             parameter_changed |= var.causality == Causality::Parameter;
         }
@@ -475,6 +477,12 @@ impl<M: FmuModel> Instance<M> {
             candidate.restart_state();
         }
         self.sim.values = candidate;
+        // A step kept beyond the last communication point was taken with the old values; a
+        // master that sets the same values again (every step, for inputs that do not move)
+        // changes nothing, and the next step goes on from it.
+        if changed {
+            self.sim.solver.forget_ahead();
+        }
         Ok(fmi2Status::fmi2OK)
     }
 
@@ -507,9 +515,12 @@ impl<M: FmuModel> Instance<M> {
         let sim = &mut self.sim;
         let before = sim.solver.statistics();
         let mut t = sim.time;
-        let result = sim
-            .values
-            .integrate(&mut sim.solver, &mut t, target, &sim.input_rates);
+        // The last internal step may go past the target, up to the stop time, and is kept
+        // for the next step (see Instance::set for when it is forgotten).
+        let horizon = sim.stop_time.unwrap_or(f64::INFINITY);
+        let result =
+            sim.values
+                .integrate(&mut sim.solver, &mut t, target, &sim.input_rates, horizon);
         sim.input_rates.fill(0.0);
         sim.time = if result.is_ok() { target } else { t };
         if self.logger.enabled(Category::Integrator) {

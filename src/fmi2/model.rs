@@ -10,7 +10,7 @@ use serde::de::DeserializeOwned;
 use serde::Serialize;
 
 use super::variables::{inputs, Variable};
-use crate::integrator::{Dopri5, IntegrationError, OdeSystem, Statistics};
+use crate::integrator::{self, IntegrationError, OdeSystem, Statistics, StepAhead};
 use crate::model::InitialState;
 
 /// The texts and numbers of `modelDescription.xml` and of the documentation that are not in
@@ -111,15 +111,18 @@ pub trait FmuModel: Clone + Debug + Default + Serialize + DeserializeOwned + 'st
     }
     /// Integrates the states from `*t` to `target` with the inputs ramped from their current
     /// values at `rates` (one per input, all 0 for inputs held constant), and leaves the
-    /// inputs at their value at the end. On failure `*t` is where the integration stopped.
+    /// inputs at their value at the end. Held inputs let the last step go on to `horizon`
+    /// and be kept for the next call ([`Solver::advance`]). On failure `*t` is where the
+    /// integration stopped.
     fn integrate(
         &mut self,
         solver: &mut Self::Solver,
         t: &mut f64,
         target: f64,
         rates: &[f64],
+        horizon: f64,
     ) -> Result<(), IntegrationError> {
-        solver.advance(self, t, target, rates)
+        solver.advance(self, t, target, rates, horizon)
     }
 }
 
@@ -159,11 +162,25 @@ pub const GENERIC_START: InitialState = InitialState {
 pub trait Solver<M>: Clone + Debug {
     /// Relative tolerance `rel_tol`; absolute tolerances `rel_tol` times the nominals.
     fn scaled(rel_tol: f64, nominals: &[f64]) -> Self;
+    /// The pair in use, for the log.
+    fn name(&self) -> &'static str;
     fn statistics(&self) -> Statistics;
     /// The step size the next call starts with.
     fn next_step(&self) -> f64;
-    /// Continues with a step size and statistics from an FMU state.
-    fn resume(&mut self, next_step: f64, statistics: Statistics);
+    /// The step kept beyond the last communication point, as numbers
+    /// ([`StepAhead::to_numbers`]), for a serialized FMU state.
+    fn ahead(&self) -> Option<Vec<f64>>;
+    /// Where the kept step says the last call stopped: `(time, states)`.
+    fn ahead_end(&self) -> Option<(f64, Vec<f64>)>;
+    /// Continues with a step size, statistics and kept step from an FMU state.
+    fn resume(
+        &mut self,
+        next_step: f64,
+        statistics: Statistics,
+        ahead: Option<&[f64]>,
+    ) -> Result<(), String>;
+    /// Forgets the kept step: a value changed, the next step starts from the current state.
+    fn forget_ahead(&mut self);
     /// [`FmuModel::integrate`].
     fn advance(
         &mut self,
@@ -171,27 +188,15 @@ pub trait Solver<M>: Clone + Debug {
         t: &mut f64,
         target: f64,
         rates: &[f64],
+        horizon: f64,
     ) -> Result<(), IntegrationError>;
 }
 
-/// Dormand-Prince 5(4) for a model of `N` states and `S` switching functions (the switching
-/// count is part of the type so that one implementation serves every model).
+/// The integrator of [`crate::integrator`] (the pair picked from the tolerance) for a model
+/// of `N` states and `S` switching functions (the switching count is part of the type so that
+/// one implementation serves every model).
 #[derive(Clone, Debug)]
-pub struct Integrator<const N: usize, const S: usize>(pub Dopri5<N>);
-
-impl<const N: usize, const S: usize> std::ops::Deref for Integrator<N, S> {
-    type Target = Dopri5<N>;
-
-    fn deref(&self) -> &Dopri5<N> {
-        &self.0
-    }
-}
-
-impl<const N: usize, const S: usize> std::ops::DerefMut for Integrator<N, S> {
-    fn deref_mut(&mut self) -> &mut Dopri5<N> {
-        &mut self.0
-    }
-}
+pub struct Integrator<const N: usize, const S: usize>(pub integrator::Integrator<N>);
 
 /// A model whose inputs change linearly in time from `t0`: `u(t) = u(t0) + rate*(t - t0)`,
 /// each input through its row of the table. A master that knows the slope of its signals
@@ -236,23 +241,48 @@ where
     M::System: OdeSystem<N, S>,
 {
     fn scaled(rel_tol: f64, nominals: &[f64]) -> Self {
-        Integrator(Dopri5::scaled(
+        Integrator(integrator::Integrator::scaled(
             rel_tol,
             nominals.try_into().expect("one nominal per state"),
         ))
     }
 
+    fn name(&self) -> &'static str {
+        self.0.name()
+    }
+
     fn statistics(&self) -> Statistics {
-        self.0.stats
+        self.0.stats()
     }
 
     fn next_step(&self) -> f64 {
-        self.0.next_step
+        self.0.next_step()
     }
 
-    fn resume(&mut self, next_step: f64, statistics: Statistics) {
-        self.0.next_step = next_step;
-        self.0.stats = statistics;
+    fn ahead(&self) -> Option<Vec<f64>> {
+        self.0.ahead().map(StepAhead::to_numbers)
+    }
+
+    fn ahead_end(&self) -> Option<(f64, Vec<f64>)> {
+        self.0.ahead().map(|a| (a.t_out, a.x_out.to_vec()))
+    }
+
+    fn resume(
+        &mut self,
+        next_step: f64,
+        statistics: Statistics,
+        ahead: Option<&[f64]>,
+    ) -> Result<(), String> {
+        let ahead = ahead.map(StepAhead::from_numbers).transpose()?;
+        if ahead.is_some_and(|kept| kept.dense.len != self.0.dense_len()) {
+            return Err("kept integrator step of the other pair".into());
+        }
+        self.0.resume(next_step, statistics, ahead);
+        Ok(())
+    }
+
+    fn forget_ahead(&mut self) {
+        self.0.forget_ahead();
     }
 
     fn advance(
@@ -261,11 +291,13 @@ where
         t: &mut f64,
         target: f64,
         rates: &[f64],
+        horizon: f64,
     ) -> Result<(), IntegrationError> {
         let mut x: [f64; N] = values.state().try_into().expect("N states");
         let result = if rates.iter().all(|&r| r == 0.0) {
-            self.0.integrate(&values.system(), t, &mut x, target)
+            self.0.advance(&values.system(), t, &mut x, target, horizon)
         } else {
+            // The ramp ends at the target: nothing beyond it is kept, nor used.
             let start = values.clone();
             let ramp = Ramp {
                 start: &start,
@@ -297,7 +329,9 @@ mod tests {
             rates[k] = 2.0;
             let mut solver = M::solver(1e-8);
             let mut t = 1.0;
-            values.integrate(&mut solver, &mut t, 1.5, &rates).unwrap();
+            values
+                .integrate(&mut solver, &mut t, 1.5, &rates, f64::INFINITY)
+                .unwrap();
             assert_eq!(t, 1.5);
             for (j, input) in inputs::<M>().enumerate() {
                 let moved = if j == k { 1.0 } else { 0.0 };
@@ -324,8 +358,8 @@ mod tests {
             t0: 0.25,
             rates: &zero,
         };
-        let run = |system: &dyn Fn(&mut Dopri5<5>, &mut f64, &mut [f64; 5])| {
-            let mut solver = Dopri5::scaled(1e-8, &crate::model::wheelset::NOMINALS);
+        let run = |system: &dyn Fn(&mut integrator::Dopri5<5>, &mut f64, &mut [f64; 5])| {
+            let mut solver = integrator::Dopri5::scaled(1e-8, &crate::model::wheelset::NOMINALS);
             let (mut t, mut x) = (0.25, values.x);
             system(&mut solver, &mut t, &mut x);
             x

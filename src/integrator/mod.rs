@@ -642,6 +642,22 @@ impl<const N: usize> Integrator<N> {
         each_pair!(self, s => s.next_step)
     }
 
+    pub fn stats_mut(&mut self) -> &mut Statistics {
+        each_pair!(self, s => &mut s.stats)
+    }
+
+    pub fn ahead_mut(&mut self) -> Option<&mut StepAhead<N>> {
+        each_pair!(self, s => s.ahead.as_mut())
+    }
+
+    /// How many coefficients the pair's dense output has.
+    pub fn dense_len(&self) -> usize {
+        match self {
+            Integrator::Dopri5(_) => 4,
+            Integrator::Dop853(_) => 7,
+        }
+    }
+
     pub fn ahead(&self) -> Option<&StepAhead<N>> {
         each_pair!(self, s => s.ahead.as_ref())
     }

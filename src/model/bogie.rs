@@ -16,7 +16,7 @@ pub use super::frame::{
 };
 use super::wheelset::{self, Gradient, FRAME_PSI, FRAME_PSID, FRAME_Y, FRAME_YD, NOMINALS};
 use super::{FrameMotion, InitialState, TrackInput, Wheelset, WheelsetParams};
-use crate::integrator::{Dopri5, IntegrationError, OdeSystem};
+use crate::integrator::{IntegrationError, Integrator, OdeSystem};
 
 /// Bogie states: front wheelset (5), rear wheelset (5), frame (5).
 pub const BOGIE_LEN: usize = 2 * wheelset::STATE_LEN + FRAME_LEN;
@@ -450,14 +450,15 @@ fn simulate<S: OdeSystem<BOGIE_LEN, BOGIE_SWITCH_LEN>>(
     rel_tol: f64,
     mut sample: impl FnMut(f64, &[f64; BOGIE_LEN]),
 ) -> Result<[f64; BOGIE_LEN], IntegrationError> {
-    let mut solver = Dopri5::scaled(rel_tol, &BOGIE_NOMINALS);
+    // The FMU's integrator: the pair for the tolerance, steps across the samples.
+    let mut solver = Integrator::scaled(rel_tol, &BOGIE_NOMINALS);
     let mut x = x0;
     let mut t = 0.0;
     sample(t, &x);
     let steps = (t_end / dt).round() as u64;
     for k in 1..=steps {
         let t_next = k as f64 * dt;
-        solver.integrate(system, &mut t, &mut x, t_next)?;
+        solver.advance(system, &mut t, &mut x, t_next, t_end)?;
         sample(t, &x);
     }
     Ok(x)
@@ -545,7 +546,7 @@ mod tests {
             .unwrap();
         for (at, got) in [(Position::Front, &front), (Position::Rear, &rear)] {
             let alone = Wheelset::new(params, FrameMotion::default(), 83.33);
-            let mut solver = Dopri5::scaled(TIGHT, &NOMINALS);
+            let mut solver = crate::integrator::Dopri5::scaled(TIGHT, &NOMINALS);
             let mut x = Bogie::wheelset_state(&x0, at);
             let mut t = 0.0;
             let mut worst: f64 = 0.0;
@@ -790,11 +791,13 @@ mod tests {
             let mut solver = Values::solver(TIGHT);
             let mut t = 0.0;
             let held = vec![0.0; inputs::<Values>().count()];
-            values.integrate(&mut solver, &mut t, start, &held).unwrap();
+            values
+                .integrate(&mut solver, &mut t, start, &held, t_end)
+                .unwrap();
             let mut rates = held.clone();
             rates[input_index(by_name("track_y").unwrap()).unwrap()] = slope;
             values
-                .integrate(&mut solver, &mut t, t_end, &rates)
+                .integrate(&mut solver, &mut t, t_end, &rates, t_end)
                 .unwrap();
             values.x
         };

@@ -352,7 +352,7 @@ impl Session {
     /// Steps the integrator of this instance took so far.
     fn integrator_steps(&self) -> u64 {
         guard::inspect::<Model, _>(self.fmu.c, |instance| {
-            let stats = instance.sim.solver.stats;
+            let stats = instance.sim.solver.0.stats();
             stats.accepted + stats.rejected
         })
         .expect("a live instance")
