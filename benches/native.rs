@@ -7,7 +7,7 @@ use std::time::Instant;
 use wheelset_hunting::fmi2::model_description;
 use wheelset_hunting::fmi2::types::*;
 use wheelset_hunting::fmi2::wheelset::Values;
-use wheelset_hunting::integrator::{Dopri5, Tolerances};
+use wheelset_hunting::integrator::{Dop853, Dopri5, Integrator};
 use wheelset_hunting::model::wheelset::NOMINALS;
 use wheelset_hunting::model::{FrameMotion, InitialState, Wheelset, WheelsetParams};
 
@@ -81,25 +81,52 @@ fn main() {
         rhs / evaluations as f64 * 1e9,
         evaluations as f64 / rhs / 1e6
     );
-    // Integrator steps per second on the model alone (no FMI layer), 20 s in one call.
-    let mut step_rates = vec![];
-    let mut steps = 0;
-    for _ in 0..5 {
-        let mut solver = Dopri5::new(Tolerances {
-            rel_tol: 1e-8,
-            abs_tol: NOMINALS.map(|n| n * 1e-8),
-        });
+    // Each pair on the model alone (no FMI layer), 20 s in one call: the evaluations and the
+    // error at the end against a run at 1e-13, by tolerance. Where DOP853 needs fewer
+    // evaluations for the same error is where `Integrator::DOP853_BELOW` puts the switch.
+    let run = |rel_tol: f64, eighth: bool| {
+        let mut solver = if eighth {
+            Integrator::Dop853(Dop853::scaled(rel_tol, &NOMINALS))
+        } else {
+            Integrator::Dopri5(Dopri5::scaled(rel_tol, &NOMINALS))
+        };
         let (mut t, mut x) = (0.0, Wheelset::initial_state(&InitialState::default()));
         let start = Instant::now();
         solver.integrate(&ws, &mut t, &mut x, 20.0).unwrap();
-        let elapsed = start.elapsed().as_secs_f64();
-        steps = solver.stats.accepted + solver.stats.rejected;
-        step_rates.push(steps as f64 / elapsed);
+        (start.elapsed().as_secs_f64(), solver.stats(), x)
+    };
+    let exact = run(1e-13, true).2;
+    println!("pair on the default case, 20 s in one call: evaluations, error of y(20) / max|y|:");
+    for rel_tol in [1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-10] {
+        let line: Vec<String> = [false, true]
+            .iter()
+            .map(|&eighth| {
+                let (_, stats, x) = run(rel_tol, eighth);
+                format!(
+                    "{}: {:6} evaluations ({} steps, {} rejected, {} switching points), error {:.1e}",
+                    if eighth { "DOP853" } else { "Dopri5" },
+                    stats.evaluations,
+                    stats.accepted,
+                    stats.rejected,
+                    stats.switching_points,
+                    (x[0] - exact[0]).abs() / 0.005
+                )
+            })
+            .collect();
+        println!("  tolerance {rel_tol:.0e}: {}", line.join("; "));
     }
-    println!(
-        "native integrator on the default case: {steps} steps for 20 s, {:.2} M steps/s, median of 5",
-        median(step_rates) / 1e6
-    );
+    for eighth in [false, true] {
+        let runs: Vec<_> = (0..5).map(|_| run(1e-8, eighth)).collect();
+        let steps = runs[0].1.accepted + runs[0].1.rejected;
+        let rate = median(runs.iter().map(|r| steps as f64 / r.0).collect());
+        println!(
+            "native {} on the default case at 1e-8: {steps} steps for 20 s, {:.2} M steps/s, \
+             {:.0} us for the run, median of 5",
+            if eighth { "DOP853" } else { "Dopri5" },
+            rate / 1e6,
+            steps as f64 / rate * 1e6
+        );
+    }
     for step in [1e-3, 1e-2] {
         let runs: Vec<(f64, usize)> = (0..7).map(|_| run_fmu(step, 20.0)).collect();
         let n = runs[0].1;

@@ -491,16 +491,19 @@ impl<const N: usize, P: RungeKuttaPair> EmbeddedRk<N, P> {
             }
             let remaining = t_end - *t;
             let reach = horizon.max(t_end) - *t;
-            // Stretch a step by up to 1% rather than leave a sliver before t_end; go past
-            // t_end only towards the horizon, and then up to it at most.
-            let (mut h, mut lands) = if h_proposed < remaining * 0.99 {
+            // Past t_end the steps are those the error control asks for, whatever the
+            // communication points: only the horizon bounds them. Ending at t_end, stretch
+            // a step by up to 1% rather than leave a sliver before it.
+            let (mut h, mut lands) = if reach > remaining {
+                if h_proposed >= reach * 0.99 {
+                    (reach, Some(horizon))
+                } else {
+                    (h_proposed, None)
+                }
+            } else if h_proposed < remaining * 0.99 {
                 (h_proposed, None)
-            } else if h_proposed <= remaining || reach <= remaining {
-                (remaining, Some(t_end))
-            } else if h_proposed >= reach * 0.99 {
-                (reach, Some(horizon))
             } else {
-                (h_proposed, None)
+                (remaining, Some(t_end))
             };
             // The smallest step that still moves the time: it depends on where the step
             // starts, never on how far the call is asked to go.

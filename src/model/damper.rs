@@ -4,6 +4,18 @@ use serde::{Deserialize, Serialize};
 
 use super::sgn;
 
+/// `base^exponent` for `base >= 0`, the exponents the paper uses (1, 2) without `powf`,
+/// which costs more than the rest of the right-hand side.
+fn power(base: f64, exponent: f64) -> f64 {
+    if exponent == 1.0 {
+        base
+    } else if exponent == 2.0 {
+        base * base
+    } else {
+        base.powf(exponent)
+    }
+}
+
 /// Coefficients of eq. (4):
 /// `F(x, xd) = c*xd + a*|x|^alpha * (1 + eps*sgn(x*xd)) * |xd|^beta * sgn(xd)`,
 /// where `x` is the damper stroke and `xd` its rate.
@@ -62,8 +74,8 @@ impl DamperLaw {
             return viscous;
         }
         // powf(0, 0) = 1, so alpha = 0 gives the pure power law of eq. (6) at any stroke.
-        let shape = x.abs().powf(self.alpha) * (1.0 + self.eps * sgn(x * xd));
-        viscous + self.a * shape * xd.abs().powf(self.beta) * sgn(xd)
+        let shape = power(x.abs(), self.alpha) * (1.0 + self.eps * sgn(x * xd));
+        viscous + self.a * shape * power(xd.abs(), self.beta) * sgn(xd)
     }
 
     /// Partial derivatives `(dF/dx, dF/dxd)` of eq. (4) on the smooth piece containing

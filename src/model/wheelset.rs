@@ -187,23 +187,22 @@ impl Wheelset {
         let s = self.strokes(x);
         let smooth_y = self.params.damper_y.a == 0.0;
         let smooth_x = self.params.damper_x.a == 0.0;
-        let pick = |smooth: bool, value: f64| if smooth { 1.0 } else { value };
+        // A constant 1 where nothing switches (computed only where something can).
+        let pick = |smooth: bool, value: &dyn Fn() -> f64| if smooth { 1.0 } else { value() };
         let c = &self.params.contact;
         [
-            pick(smooth_y, s.lateral),
-            pick(smooth_y, s.lateral_rate),
-            pick(smooth_x, s.longitudinal),
-            pick(smooth_x, s.longitudinal_rate),
+            pick(smooth_y, &|| s.lateral),
+            pick(smooth_y, &|| s.lateral_rate),
+            pick(smooth_x, &|| s.longitudinal),
+            pick(smooth_x, &|| s.longitudinal_rate),
             // The flange's kink: |y_r| = delta.
-            pick(
-                c.flange_stiffness == 0.0,
-                (x[Y] - self.track.y).abs() - c.flange_clearance,
-            ),
+            pick(c.flange_stiffness == 0.0, &|| {
+                (x[Y] - self.track.y).abs() - c.flange_clearance
+            }),
             // The end of the cubic: u = 3.
-            pick(
-                c.creep_law == CreepLaw::Linear,
-                self.saturation_ratio(x) - 3.0,
-            ),
+            pick(c.creep_law == CreepLaw::Linear, &|| {
+                self.saturation_ratio(x) - 3.0
+            }),
         ]
     }
 }
