@@ -45,6 +45,16 @@ def map_specs():
     return [{"values": paper.law_values(law, chi), "settings": s} for law, chi in map_points()]
 
 
+def cpu_seconds() -> float:
+    """User + system time of this process and of its children that ended (the study.py
+    process and the dask workers with it): the work, which a loaded machine spreads over a
+    longer wall time."""
+    import resource
+
+    own, children = resource.getrusage(resource.RUSAGE_SELF), resource.getrusage(resource.RUSAGE_CHILDREN)
+    return own.ru_utime + own.ru_stime + children.ru_utime + children.ru_stime
+
+
 def peak_rss_mb() -> float:
     """This process's peak resident memory [MB] (run on each worker)."""
     import resource
@@ -53,8 +63,10 @@ def peak_rss_mb() -> float:
 
 
 def time_map(workers, fmu, keep: Path | None):
-    """(wall with the cluster's start-up, wall of the tasks alone, peak RSS of each worker)."""
+    """(wall with the cluster's start-up, wall of the tasks alone, peak RSS of each worker,
+    CPU seconds)."""
     cache = Path(tempfile.mkdtemp())
+    cpu = cpu_seconds()
     start = time.perf_counter()
     runner = Runner(fmu, cache, "local", workers, progress=False)
     try:
@@ -66,25 +78,28 @@ def time_map(workers, fmu, keep: Path | None):
     finally:
         runner.close()
         shutil.rmtree(cache, ignore_errors=True)
+    cpu = cpu_seconds() - cpu
     if keep:
         (keep / "map").mkdir(parents=True, exist_ok=True)
         compare.map_table(map_points(), results).to_csv(keep / "map" / "map.csv", index=False)
-    return done - start, done - ready, memory
+    return done - start, done - ready, memory, cpu
 
 
 def time_paper(workers, fmu, keep: Path | None):
-    """`scripts/study.py --out DIR` as a new process, empty cache: its wall time."""
+    """`scripts/study.py --out DIR` as a new process, empty cache: its wall time and CPU
+    seconds."""
     out = Path(tempfile.mkdtemp())
+    cpu = cpu_seconds()
     start = time.perf_counter()
     subprocess.run([sys.executable, str(STUDY), "--out", str(out), "--workers", str(workers),
                     "--fmu", str(fmu), "--no-progress"], check=True, stdout=subprocess.DEVNULL)
-    wall = time.perf_counter() - start
+    wall, cpu = time.perf_counter() - start, cpu_seconds() - cpu
     if keep:
         (keep / "paper").mkdir(parents=True, exist_ok=True)
         for csv in out.glob("*.csv"):
             shutil.copy(csv, keep / "paper" / csv.name)
     shutil.rmtree(out, ignore_errors=True)
-    return wall
+    return wall, cpu
 
 
 def main():
@@ -99,25 +114,29 @@ def main():
     parser.add_argument("--skip-map", action="store_true")
     args = parser.parse_args()
     keep = args.keep or (Path(tempfile.mkdtemp()) if args.baseline else None)
-    papers, maps, tasks_only, memory = [], [], [], []
+    papers, maps, tasks_only, memory, cpu_paper, cpu_map = [], [], [], [], [], []
     for _ in range(args.repeat):  # alternating, so that a change of the machine's load hits both
         if not args.skip_paper:
-            papers.append(time_paper(args.workers, args.fmu, keep))
+            wall, cpu = time_paper(args.workers, args.fmu, keep)
+            papers.append(wall)
+            cpu_paper.append(cpu)
         if not args.skip_map:
-            wall, alone, rss = time_map(args.workers, args.fmu, keep)
+            wall, alone, rss, cpu = time_map(args.workers, args.fmu, keep)
             maps.append(wall)
+            cpu_map.append(cpu)
             tasks_only.append(alone)
             memory = rss
 
     def stats(walls):
         return f"median {statistics.median(walls):6.1f} s (runs: {', '.join(f'{w:.1f}' for w in walls)})"
 
-    print(f"{args.workers} dask workers, empty cache, {args.fmu}")
+    print(f"{args.workers} dask workers, empty cache, {args.fmu}, load average at the end "
+          f"{Path('/proc/loadavg').read_text().split()[0]}")
     if papers:
-        print(f"paper (study.py --out DIR, 15 chi): {stats(papers)}")
+        print(f"paper (study.py --out DIR, 15 chi): {stats(papers)}; CPU {stats(cpu_paper)}")
     if maps:
         print(f"map ({len(map_specs())} points: 15 chi x {', '.join(MAP_LAWS)}): {stats(maps)}; "
-              f"tasks alone (cluster up) {stats(tasks_only)}")
+              f"tasks alone (cluster up) {stats(tasks_only)}; CPU {stats(cpu_map)}")
         print("peak memory (max RSS) of each study worker after the map: "
               + ", ".join(f"{m:.0f} MB" for m in memory))
     if args.baseline:
