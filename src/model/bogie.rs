@@ -359,7 +359,8 @@ impl Bogie {
     }
 
     /// Integrates from `x` at tolerance `rel_tol` and calls `sample(t, x)` every `dt` from 0
-    /// to `t_end` (both included), on a straight and perfect track.
+    /// to `t_end` (both included), on a straight and perfect track. The integrator steps
+    /// across the samples, as the FMU steps across communication points.
     pub fn simulate(
         &self,
         x0: [f64; BOGIE_LEN],
@@ -368,7 +369,7 @@ impl Bogie {
         rel_tol: f64,
         sample: impl FnMut(f64, &[f64; BOGIE_LEN]),
     ) -> Result<[f64; BOGIE_LEN], IntegrationError> {
-        simulate(self, x0, t_end, dt, rel_tol, sample)
+        simulate(self, x0, t_end, dt, rel_tol, t_end, sample)
     }
 }
 
@@ -394,7 +395,15 @@ impl BogieOnTrack<'_> {
         rel_tol: f64,
         sample: impl FnMut(f64, &[f64; BOGIE_LEN]),
     ) -> Result<[f64; BOGIE_LEN], IntegrationError> {
-        simulate(self, x0, t_end, dt, rel_tol, sample)
+        // The interpolated track has a kink at each of its samples: no step crosses a sample
+        // (those of the track are the output's in every use, as in the FMU's input ramps).
+        // Without samples the track is straight, and the steps go across as the FMU's do.
+        let horizon = if self.track.time.is_empty() {
+            t_end
+        } else {
+            0.0
+        };
+        simulate(self, x0, t_end, dt, rel_tol, horizon, sample)
     }
 }
 
@@ -441,13 +450,15 @@ impl SampledTrack {
     }
 }
 
-/// Integrates `system` from `x0` at tolerance `rel_tol`, sampling every `dt` up to `t_end`.
+/// Integrates `system` from `x0` at tolerance `rel_tol`, sampling every `dt` up to `t_end`,
+/// with steps that may go past a sample up to `horizon` (0: every sample ends a step).
 fn simulate<S: OdeSystem<BOGIE_LEN, BOGIE_SWITCH_LEN>>(
     system: &S,
     x0: [f64; BOGIE_LEN],
     t_end: f64,
     dt: f64,
     rel_tol: f64,
+    horizon: f64,
     mut sample: impl FnMut(f64, &[f64; BOGIE_LEN]),
 ) -> Result<[f64; BOGIE_LEN], IntegrationError> {
     // The FMU's integrator: the pair for the tolerance, steps across the samples.
@@ -458,7 +469,7 @@ fn simulate<S: OdeSystem<BOGIE_LEN, BOGIE_SWITCH_LEN>>(
     let steps = (t_end / dt).round() as u64;
     for k in 1..=steps {
         let t_next = k as f64 * dt;
-        solver.advance(system, &mut t, &mut x, t_next, t_end)?;
+        solver.advance(system, &mut t, &mut x, t_next, horizon)?;
         sample(t, &x);
     }
     Ok(x)
