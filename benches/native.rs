@@ -92,24 +92,32 @@ fn main() {
         };
         let (mut t, mut x) = (0.0, Wheelset::initial_state(&InitialState::default()));
         let start = Instant::now();
-        solver.integrate(&ws, &mut t, &mut x, 20.0).unwrap();
+        for k in 1..=20_000 {
+            solver
+                .advance(&ws, &mut t, &mut x, k as f64 * 1e-3, 20.0)
+                .unwrap();
+        }
         (start.elapsed().as_secs_f64(), solver.stats(), x)
     };
     let exact = run(1e-13, true).2;
-    println!("pair on the default case, 20 s in one call: evaluations, error of y(20) / max|y|:");
-    for rel_tol in [1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-10] {
+    println!(
+        "pair on the default case, 20 s at 1 ms communication points stepped across: \
+         evaluations, error of y(20) / max|y| against DOP853 at 1e-13, time of the run:"
+    );
+    for rel_tol in [1e-4, 1e-6, 1e-8, 1e-9, 1e-10, 1e-11, 1e-12] {
         let line: Vec<String> = [false, true]
             .iter()
             .map(|&eighth| {
-                let (_, stats, x) = run(rel_tol, eighth);
+                let (time, stats, x) = run(rel_tol, eighth);
                 format!(
-                    "{}: {:6} evaluations ({} steps, {} rejected, {} switching points), error {:.1e}",
+                    "{}: {:6} evaluations ({} steps, {} rejected, {} switching points), error {:.1e}, {:.1} ms",
                     if eighth { "DOP853" } else { "Dopri5" },
                     stats.evaluations,
                     stats.accepted,
                     stats.rejected,
                     stats.switching_points,
-                    (x[0] - exact[0]).abs() / 0.005
+                    (x[0] - exact[0]).abs() / 0.005,
+                    time * 1e3
                 )
             })
             .collect();

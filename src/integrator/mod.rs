@@ -598,8 +598,8 @@ impl<const N: usize, P: RungeKuttaPair> EmbeddedRk<N, P> {
     }
 }
 
-/// The pair for a tolerance: Dopri5 down to [`Integrator::DOP853_BELOW`], DOP853 for tighter
-/// ones, where its higher order needs fewer evaluations for the same accuracy.
+/// The pair for a tolerance: Dopri5 above [`Integrator::DOP853_BELOW`], DOP853 from there
+/// down, where its higher order needs fewer evaluations for the same accuracy.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Integrator<const N: usize> {
     Dopri5(Dopri5<N>),
@@ -617,9 +617,13 @@ macro_rules! each_pair {
 }
 
 impl<const N: usize> Integrator<N> {
-    /// Relative tolerances from this one down are DOP853's (see `benches/native.rs`, which
-    /// prints the evaluations of both pairs on the default case against the tolerance).
-    pub const DOP853_BELOW: f64 = 1e-6;
+    /// Relative tolerances from this one down are DOP853's. Measured on the default case at
+    /// 1 ms communication points (`cargo bench --bench native` prints the table): the kinks
+    /// and the |x|^1.1 of the paper's damper law cost either pair small steps at every
+    /// crossing, which the order does not shorten, so DOP853 is as fast as Dopri5 for the
+    /// same error only from 1e-11 (at 1e-11 both take the same time, DOP853 with 2.3 times
+    /// less error; at 1e-8 Dopri5 takes 0.65 of DOP853's time for twice its error).
+    pub const DOP853_BELOW: f64 = 1e-11;
 
     /// [`EmbeddedRk::scaled`] with the pair for `rel_tol`.
     pub fn scaled(rel_tol: f64, nominals: &[f64; N]) -> Self {
@@ -884,7 +888,7 @@ mod tests {
     /// fewer steps than ending a step at each, and calls inside a kept step cost nothing.
     #[test]
     fn communication_points_inside_steps_are_interpolated() {
-        for rel in [1e-5, 1e-9] {
+        for rel in [1e-5, 1e-12] {
             let mut solver = Integrator::scaled(rel, &[1.0, 1.0]);
             let points = across(&mut solver, &Oscillator, [1.0, 0.0], 1e-3, 10.0);
             let worst = points
@@ -955,7 +959,7 @@ mod tests {
     /// at every communication point.
     #[test]
     fn kinks_are_located_across_communication_points() {
-        for rel in [1e-5, 1e-9] {
+        for rel in [1e-5, 1e-12] {
             let mut solver = Integrator::scaled(rel, &[1.0]);
             let points = across(&mut solver, &Kink, [1.0], 0.01, 3.0);
             for (k, x) in points.iter().enumerate() {
@@ -970,17 +974,9 @@ mod tests {
     /// The pair follows the tolerance.
     #[test]
     fn tight_tolerances_get_the_eighth_order_pair() {
-        assert_eq!(
-            Integrator::scaled(1e-8, &[1.0]).name(),
-            DormandPrince853::NAME
-        );
-        assert_eq!(
-            Integrator::scaled(1e-6, &[1.0]).name(),
-            DormandPrince853::NAME
-        );
-        assert_eq!(
-            Integrator::scaled(1e-5, &[1.0]).name(),
-            DormandPrince54::NAME
-        );
+        let name = |tol| Integrator::scaled(tol, &[1.0]).name();
+        assert_eq!(name(1e-12), DormandPrince853::NAME);
+        assert_eq!(name(1e-11), DormandPrince853::NAME);
+        assert_eq!(name(1e-10), DormandPrince54::NAME);
     }
 }
