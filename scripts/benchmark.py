@@ -1,57 +1,33 @@
 #!/usr/bin/env python3
-"""Speed figures, measured side by side in one run:
+"""Speed figures of the default case (20 s, 300 km/h, chi = 100, tolerance 1e-8, y read at
+every communication step), measured side by side in one run, medians of --repeat runs:
 
-1. native: `cargo bench --bench native` (right-hand side, integrator steps/s, the default case
-   through the C API);
-2. the default case (20 s, 1 ms communication steps, tolerance 1e-8) through fmpy;
-3. the same equations written in Python and integrated by scipy's solve_ivp (RK45, same
-   tolerances, output every 1 ms): what a user would write instead of the FMU;
+1. native: `cargo bench --bench native` (right-hand side, both integrator pairs against the
+   tolerance, the default case through the C API inside one process);
+2. whole process against whole process: the C master benches/c/default_case.c (dlopen, 20,000
+   fmi2DoStep of 1 ms) against scipy's solve_ivp DOP853 at rtol 1e-8 with the same equations in
+   Python (`python -m wheelset_hunting.benchmark scipy`), the runs interleaved; and the floor
+   of the C master: the same process with no step;
+3. in one process: fmpy's FMU2Slave at 10 ms communication steps (instantiate to free) beside
+   the same scipy run;
 4. the C-ABI fuzzer (tests/fuzz.rs) for --fuzz-calls random calls (default 1,000,000).
 
-Prints medians and the ratio. Usage: scripts/benchmark.py [--repeat N]
+Usage: scripts/benchmark.py [--repeat N] [--fuzz-calls N]
 """
 
 import argparse
 import os
-import re
 import statistics
 import subprocess
+import sys
+import tempfile
 import time
 from pathlib import Path
 
 import fmpy
-import numpy as np
-from scipy.integrate import solve_ivp
 
-from wheelset_hunting.fmu import start_values
+from wheelset_hunting.benchmark import fmpy_default_case, scipy_default_case
 from wheelset_hunting.paths import REPO, WHEELSET_FMU
-from wheelset_hunting.signals import amplitude
-
-NOMINALS = np.array([1e-3, 1e-2, 1e-3, 1e-2])
-
-
-def right_hand_side(fmu):
-    """Eq. (3) with the FMU's default parameters (the paper's, both dampers of the default
-    law alike), written in Python."""
-    p = start_values(fmu)
-    m0, i0z, b, e, r, lam, q = (p[n] for n in ("m0", "I0z", "b", "e", "r", "lambda", "Q"))
-    chi, kx, ky, v = p["chi"], p["kx"], p["ky"], p["v"]
-    c, a, alpha, beta, eps = (p[f"damper_y.{n}"] for n in ("c", "a", "alpha", "beta", "eps"))
-
-    def damper(x, xd):
-        return c * xd + a * abs(x) ** alpha * (1 + eps * np.sign(x * xd)) * abs(xd) ** beta * np.sign(xd)
-
-    def rhs(t, s):
-        y, yd, psi, psid = s
-        ty = chi * q * (yd / v - psi)
-        tx = chi * q * (lam / r * y + e / v * psid)
-        fy = damper(y, yd)
-        fx = damper(b * psi, b * psid)
-        return [yd, -(2 * ty + 2 * ky * y + 2 * fy) / m0, psid,
-                -(2 * e * tx + 2 * b * (kx * b * psi + fx)) / i0z]
-
-    initial = [p["y0"], p["yd0"], p["psi0"], p["psid0"]]
-    return rhs, initial
 
 
 def timed(function, repeat):
@@ -61,6 +37,14 @@ def timed(function, repeat):
         result = function()
         times.append(time.perf_counter() - start)
     return statistics.median(times), result
+
+
+def c_master(folder: Path) -> Path:
+    """benches/c/default_case.c compiled (gcc -O2) into `folder`."""
+    exe = folder / "default_case"
+    subprocess.run(["cc", "-O2", "-I", str(REPO / "include"), str(REPO / "benches/c/default_case.c"),
+                    "-o", str(exe), "-ldl"], check=True)
+    return exe
 
 
 def main():
@@ -74,25 +58,39 @@ def main():
     native = subprocess.run(["cargo", "bench", "--quiet", "--bench", "native"], cwd=REPO, check=True,
                             capture_output=True, text=True).stdout
     print(native, end="")
-    match = re.search(r"0\.001 s communication steps: ([0-9.]+) ms", native)
-    native_time = float(match.group(1)) / 1e3
 
-    t_eval = np.linspace(0.0, 20.0, 20001)
-    fmpy_time, r = timed(lambda: fmpy.simulate_fmu(str(args.fmu), stop_time=20.0, output_interval=1e-3,
-                                                    output=["y"]), args.repeat)
-    scipy_repeat = max(1, args.repeat // 2)
-    rhs, initial = right_hand_side(args.fmu)
-    scipy_time, sol = timed(lambda: solve_ivp(rhs, (0.0, 20.0), initial, method="RK45",
-                                              rtol=1e-8, atol=1e-8 * NOMINALS, t_eval=t_eval), scipy_repeat)
-    amp_fmu = amplitude(r["y"][r["time"] >= 15.0])
-    amp_scipy = amplitude(sol.y[0][t_eval >= 15.0])
-    print("== default case: 20 s, 1 ms output, tolerance 1e-8")
-    print(f"fmpy simulate_fmu (FMU, Co-Simulation): {fmpy_time * 1e3:8.1f} ms  median of {args.repeat}")
-    print(f"scipy solve_ivp RK45 (Python rhs):      {scipy_time * 1e3:8.1f} ms  median of {scipy_repeat}"
-          f"  ({sol.nfev} rhs evaluations)")
-    print(f"ratio scipy / fmpy+FMU: {scipy_time / fmpy_time:.1f}x;"
-          f" scipy / FMU called natively: {scipy_time / native_time:.0f}x")
-    print(f"same physics: steady amplitude of y {amp_fmu * 1e3:.6f} mm (FMU) vs {amp_scipy * 1e3:.6f} mm (scipy)")
+    description = fmpy.read_model_description(str(args.fmu))
+    y_ref = next(v.valueReference for v in description.modelVariables if v.name == "y")
+    with tempfile.TemporaryDirectory() as tmp:
+        folder = Path(fmpy.extract(str(args.fmu), unzipdir=os.path.join(tmp, "fmu")))
+        library = folder / "binaries" / "linux64" / f"{description.coSimulation.modelIdentifier}.so"
+        exe = c_master(Path(tmp))
+        master = [str(exe), str(library), description.guid, str(y_ref), "20"]
+        python = [sys.executable, "-m", "wheelset_hunting.benchmark", "scipy", str(args.fmu)]
+        runs = {"c": [], "floor": [], "scipy": []}
+        outputs = {}
+        for _ in range(args.repeat):  # interleaved, so that a load on the machine hits both
+            for key, command in (("c", master + ["20000"]), ("floor", master + ["0"]), ("scipy", python)):
+                start = time.perf_counter()
+                outputs[key] = subprocess.run(command, check=True, capture_output=True, text=True).stdout
+                runs[key].append(time.perf_counter() - start)
+        c_time, floor, scipy_time = (statistics.median(runs[k]) for k in ("c", "floor", "scipy"))
+        y_c = float(outputs["c"])
+        y_scipy, nfev = float(outputs["scipy"].split()[0]), int(outputs["scipy"].split()[1])
+        print(f"== whole process, default case at 1 ms communication steps, medians of {args.repeat}")
+        print(f"C master through the C API (20,000 fmi2DoStep): {c_time * 1e3:9.1f} ms")
+        print(f"  of which process, dlopen, instantiate, free:  {floor * 1e3:9.1f} ms")
+        print(f"scipy solve_ivp DOP853 rtol 1e-8 (Python rhs): {scipy_time * 1e3:9.1f} ms ({nfev} evaluations)")
+        print(f"ratio C master / scipy: {c_time / scipy_time:.5f} (1/{scipy_time / c_time:.0f}; target 1/1000)")
+        print(f"same physics: y(20) = {y_c:.9e} m (FMU) and {y_scipy:.9e} m (scipy)")
+
+        scipy_in_process, _ = timed(lambda: scipy_default_case(args.fmu), max(1, args.repeat // 2))
+        fmpy_time, y_fmpy = timed(lambda: fmpy_default_case(folder, description, 1e-2), args.repeat)
+        print("== in one process: fmpy FMU2Slave at 10 ms steps, instantiate to free, y read every step")
+        print(f"fmpy + FMU:  {fmpy_time * 1e3:9.2f} ms, {fmpy_time / 2000 * 1e6:.1f} us per step and read")
+        print(f"scipy:       {scipy_in_process * 1e3:9.1f} ms")
+        print(f"ratio fmpy / scipy: {fmpy_time / scipy_in_process:.5f} "
+              f"(1/{scipy_in_process / fmpy_time:.0f}; target 1/250)")
 
     if args.fuzz_calls:
         print(f"== fuzzer: {args.fuzz_calls} random C-ABI calls", flush=True)

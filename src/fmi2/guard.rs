@@ -67,7 +67,9 @@ fn thread_token() -> usize {
 macro_rules! entry_point {
     () => {{
         fn here() {}
-        $crate::fmi2::guard::function_name(std::any::type_name_of_val(&here))
+        // Found once per entry point: the search costs more than some calls it names.
+        static NAME: std::sync::OnceLock<&'static str> = std::sync::OnceLock::new();
+        *NAME.get_or_init(|| $crate::fmi2::guard::function_name(std::any::type_name_of_val(&here)))
     }};
 }
 pub(crate) use entry_point;

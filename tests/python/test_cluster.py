@@ -18,7 +18,7 @@ this project: scheduler and workers (`dask scheduler`, `dask worker`) run in a m
 namespace of their own, where the checkout is covered by an empty tmpfs with only the
 virtualenv bound back at its path (it lives inside the checkout here; on a cluster it is any
 Python with requirements.txt), and where /tmp is the host's own folder. So a worker cannot
-import the study's code from scripts/ (the path the editable install puts on sys.path does
+import the study's code from scripts/ (the folder the editable install puts on the import path does
 not exist there), nor read build/, the client's FMU or any file of this test: the code can
 only come from the zip the Runner uploads (client.upload_file), the FMU only from the bytes
 it scatters. The test asserts this on the workers themselves (client.run):
@@ -27,7 +27,7 @@ one FMU the worker's tasks ran was extracted by model_from_bytes into the host's
 under the digest of the client's FMU; the checkout's scripts/ and build/, the client's FMU
 and the test's folder do not exist there; and each worker executed tasks.
 
-The study is the reproduction as `scripts/study.py --chi 100,200 --sweep-step 10 --top-speed
+The study is the reproduction as `scripts/study.py --chi 50,100 --sweep-step 10 --top-speed
 100 --scheduler ADDRESS` runs it (reproduction.run_all through the Runner, which study.py
 hands --scheduler unchanged; every kind of task, 10 rows of critical speeds), and the tables
 study.py writes from its results, without the figures and the report (their rendering would
@@ -75,7 +75,7 @@ PORT = 8786
 """The scheduler's port: dask's default, free since the scheduler has a namespace to itself."""
 VENV = Path(sys.prefix)
 """The Python environment the hosts run (this test's own)."""
-CHI = [100.0, 200.0]
+CHI = [50.0, 100.0]  # the cheapest two: the power law costs more with chi
 SWEEP_STEP = 10.0
 TOP_SPEED = 100.0
 """A small but whole reproduction (every kind of task, 10 rows of critical speeds): the
