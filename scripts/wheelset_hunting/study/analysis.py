@@ -200,15 +200,24 @@ def window_amplitude(time, y, yd, window):
         return float(np.mean(np.log(a_peak))), float(np.mean(t_peak))
 
 
+NOISE_FLOOR = 1e-8
+"""An amplitude of y [m] below which a run has decayed: a thousand times the integrators'
+absolute tolerance on y (nominal 1 mm times the tolerance 1e-8). Below it the integration
+error sets the amplitude, not the motion, and its growth rate means nothing: an integrator
+whose steps are no longer bounded by the communication points takes, at such amplitudes,
+steps up to its stability limit, and its noise stays at the tolerance instead of decaying."""
+
+
 def growth_rate(sim: Simulator, values: dict, v: float, s: Settings) -> float:
     """Growth rate [1/s] of the y amplitude between two windows of a run from the paper's
-    initial condition; +inf if y passed `cap` first (far above the critical speed)."""
+    initial condition; +inf if y passed `cap` first (far above the critical speed), -inf if
+    it decayed below the NOISE_FLOOR."""
     run = sim.windows(values, v, sim.lateral_start(PAPER_Y0), s)
     if run is None:
         return math.inf
     log_a, t_a = window_amplitude(run.time, run.y, run.yd, s.window_a)
     log_b, t_b = window_amplitude(run.time, run.y, run.yd, s.window_b)
-    if np.isneginf(log_b):
+    if np.isneginf(log_b) or log_b < math.log(NOISE_FLOOR):
         return -math.inf
     return (log_b - log_a) / (t_b - t_a)
 
