@@ -67,8 +67,8 @@ def test_a_schema_violation_is_caught(fmu_path, tmp_path):
 @pytest.mark.parametrize("ssv", ["inline", "files"])
 def test_libcosim_applies_the_parameter_bindings(fmu_path, tmp_path, ssv):
     """Wheelsets alone (no frame, fixed frame inputs 0): libcosim sets the bound speed v (an
-    input) and y0 of each instance before initialisation, so the front wheelset moves exactly
-    as fmpy's simulate_fmu with those start values, and the rear one (y0 bound to 0, the FMU's
+    input) and y0 of each instance before initialisation, so the front wheelset moves as fmpy's
+    simulate_fmu with those start values, and the rear one (y0 bound to 0, the FMU's
     default is 5 mm) stays centred."""
     import fmpy
 
@@ -79,7 +79,12 @@ def test_libcosim_applies_the_parameter_bindings(fmu_path, tmp_path, ssv):
     alone = fmpy.simulate_fmu(fmu_path, start_values={"v": V, "y0": 0.004}, stop_time=1.0,
                               output_interval=1e-3, output=["y"])
     assert np.allclose(run["time"], alone["time"], rtol=0, atol=1e-12)
-    assert np.abs(run["front.y"] - alone["y"]).max() < 1e-12 * 0.004
+    # Equal but for the last internal step: fmpy's stop time bounds it, libcosim sets none
+    # (the FMU's steps may go past a communication point up to the stop time), and those
+    # two last steps agree to the integration tolerance (1e-8).
+    deviation = np.abs(run["front.y"] - alone["y"])
+    assert deviation[:-10].max() < 1e-12 * 0.004
+    assert deviation.max() < 1e-8 * 0.004
     assert np.all(run["rear.y"] == 0.0)
 
 

@@ -144,18 +144,23 @@ def kill_groups(procs: list[subprocess.Popen], grace: float = 5.0):
 
 def host_script(host_dir: Path) -> str:
     """Shell lines run inside a host's own mount namespace before its dask process: the
-    checkout covered, the venv bound back, /tmp the host's own."""
+    checkout covered, /tmp the host's own, the venv bound back at its path. The venv and the
+    host's /tmp are first held on a tmpfs at /mnt (private to the namespace, like every mount
+    here), so that the order works wherever the checkout is, also under /tmp."""
     q = shlex.quote
-    lines = ["set -e"]
-    inside = VENV.is_relative_to(REPO)
-    if inside:
-        lines.append(f"mount --bind {q(str(VENV))} {q(str(host_dir / 'venv'))}")
-    lines.append(f"mount -t tmpfs -o mode=755,size=1m no-checkout {q(str(REPO))}")
-    if inside:
-        lines += [f"mkdir -p {q(str(VENV))}",
-                  f"mount --bind {q(str(host_dir / 'venv'))} {q(str(VENV))}"]
-    lines += [f"mount --bind {q(str(host_dir / 'tmp'))} /tmp", "cd /tmp", 'exec "$@"']
-    return "\n".join(lines)
+    return "\n".join([
+        "set -e",
+        "mount -t tmpfs -o mode=755,size=1m hold /mnt",
+        "mkdir /mnt/venv /mnt/tmp",
+        f"mount --bind {q(str(VENV))} /mnt/venv",
+        f"mount --bind {q(str(host_dir / 'tmp'))} /mnt/tmp",
+        f"mount -t tmpfs -o mode=755,size=1m no-checkout {q(str(REPO))}",
+        "mount --bind /mnt/tmp /tmp",
+        f"mkdir -p {q(str(VENV))}",
+        f"mount --bind /mnt/venv {q(str(VENV))}",
+        "cd /tmp",
+        'exec "$@"',
+    ])
 
 
 @dataclass
