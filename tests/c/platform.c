@@ -4,8 +4,8 @@
  * tests/python/test_platforms.py, which compares the outputs of the platforms.
  *
  * usage: platform LIBRARY GUID OUTPUT_VR OUT [START_VR START_VALUE]
- *   1. The default case: 20 s at 1 ms communication steps, tolerance 1e-8 (with the start
- *      value set first, if given); OUTPUT_VR is read after every step and written to OUT,
+ *   1. The default case: 20 s at 1 ms communication steps, tolerance 1e-8, stop time 20 s
+ *      (with the start value set first, if given); OUTPUT_VR is read after every step and written to OUT,
  *      one value per line, with 17 significant digits (exact round trip).
  *   2. Three cycles of instantiate, 1 s of steps, fmi2GetFMUstate, 1 s more, fmi2SetFMUstate,
  *      the same second again (it must repeat bit for bit), the state serialized and
@@ -54,7 +54,7 @@ static fmi2Component start(void) {
                                         fmi2False, fmi2False);
     if (!c) return NULL;
     int bad = have_start && p_fmi2SetReal(c, &start_vr, 1, &start_value) != fmi2OK;
-    bad |= p_fmi2SetupExperiment(c, fmi2True, 1e-8, 0.0, fmi2False, 0.0) != fmi2OK;
+    bad |= p_fmi2SetupExperiment(c, fmi2True, 1e-8, 0.0, fmi2True, 20.0) != fmi2OK;
     bad |= p_fmi2EnterInitializationMode(c) != fmi2OK;
     bad |= p_fmi2ExitInitializationMode(c) != fmi2OK;
     if (bad) { p_fmi2FreeInstance(c); return NULL; }

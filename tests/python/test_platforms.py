@@ -118,13 +118,19 @@ def test_every_platform_gives_the_linux64_results(model, harnesses, tmp_path):
         difference = np.max(np.abs(y - reference))
         print(f"{model} {platform}: max |y - y_linux64| = {difference:.3g} m, "
               f"bit for bit: {bool(np.array_equal(y, reference))}")
-        assert difference <= 1e-12, platform
+        assert difference <= PLATFORM_BOUND, platform
 
 
 # Where the FMI 3.0 master's y(t) equals the native FMI 2.0 master's bit for bit. The win64
-# binaries (FMI 2.0 and 3.0 alike) differ from linux64 in the last bits, within 1e-12 (measured:
-# max |dy| = 1.04e-14 m over the 20000 steps); there only the 1e-12 bound is asserted.
+# binaries (FMI 2.0 and 3.0 alike) use MinGW's libm, whose pow differs from glibc's in the last
+# bit for some arguments. The integrator's steps are not reset at communication points, so one
+# last-bit difference can flip a discrete decision (a step accepted or not, where a switching
+# point's bisection ends), after which the two runs differ by the integration error: measured
+# max |dy| = 1.56e-9 m over the 20000 steps (tolerance 1e-8, y from 5 mm; before the steps went
+# across communication points it was 1.04e-14 m). Linux and aarch64 share glibc: bit for bit.
 BIT_FOR_BIT = {"linux64": True, "win64": False, "aarch64-linux": True}
+PLATFORM_BOUND = 5e-9
+"""[m]: 1e-6 of the 5 mm start, a few times the integration error at tolerance 1e-8."""
 
 
 def test_fmi3_edition_on_every_platform_gives_the_fmi2_results(harnesses, harnesses3, tmp_path):
@@ -164,7 +170,7 @@ def test_fmi3_edition_on_every_platform_gives_the_fmi2_results(harnesses, harnes
         same = bool(np.array_equal(y, reference))
         print(f"FMI 3.0 {model} {FMI3_FOLDERS[platform]}: max |y - y_fmi2_linux64| = "
               f"{difference:.3g} m, bit for bit: {same}")
-        assert difference <= 1e-12, platform
+        assert difference <= PLATFORM_BOUND, platform
         assert same or not BIT_FOR_BIT[platform], platform
         # The logger: the wrong token's refusal printed, nothing else logged.
         refused = re.search(r"^wrong token: NULL, (\d+) log messages$", stdout, re.M)
