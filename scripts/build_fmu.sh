@@ -19,6 +19,8 @@
 # and every zip entry's time are the commit's (SOURCE_DATE_EPOCH, if set, wins), entries are
 # in sorted order with fixed permissions, and the Windows DLL's time stamp is the commit's.
 # build/SHA256SUMS lists each .fmu's digest.
+#
+# FMUS="WheelsetHunting ..." builds only those (all three by default).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 if [ -z "${SOURCE_DATE_EPOCH:-}" ]; then
@@ -26,6 +28,15 @@ if [ -z "${SOURCE_DATE_EPOCH:-}" ]; then
 fi
 export SOURCE_DATE_EPOCH
 target_dir=${CARGO_TARGET_DIR:-target}
+# modelIdentifier and crate of each FMU to build.
+declare -A CRATES=([WheelsetHunting]=wheelset_hunting_fmu [BogieFrame]=bogie_frame_fmu
+    [BogieHunting]=bogie_hunting_fmu)
+read -r -a models <<<"${FMUS:-WheelsetHunting BogieFrame BogieHunting}"
+packages=()
+for model_identifier in "${models[@]}"; do
+    [ -n "${CRATES[$model_identifier]:-}" ] || { echo "unknown FMU $model_identifier" >&2; exit 2; }
+    packages+=(-p "${CRATES[$model_identifier]}")
+done
 
 # shellcheck source=scripts/rustflags.sh
 . scripts/rustflags.sh
@@ -60,7 +71,7 @@ for platform in "${PLATFORMS[@]}"; do
         # Windows DLL keeps std's unused code and imports ProcessPrng from
         # bcryptprimitives.dll, which wine 8 lacks.
         CARGO_ENCODED_RUSTFLAGS=$flags CARGO_PROFILE_RELEASE_LTO=thin \
-            cargo build --release --quiet --target "$target" -p wheelset_hunting_fmu -p bogie_frame_fmu -p bogie_hunting_fmu
+            cargo build --release --quiet --target "$target" "${packages[@]}"
         built+=("$platform")
     else
         echo "note: no $folder binaries (run scripts/setup_cross.sh for the $target toolchain)"
@@ -152,9 +163,8 @@ PY
 for platform in "${built[@]}"; do
     read -r folder target pattern strip <<<"$platform"
     folders+=("$folder")
-    for pair in "WheelsetHunting wheelset_hunting_fmu" "BogieFrame bogie_frame_fmu" \
-        "BogieHunting bogie_hunting_fmu"; do
-        read -r model_identifier crate <<<"$pair"
+    for model_identifier in "${models[@]}"; do
+        crate=${CRATES[$model_identifier]}
         # shellcheck disable=SC2059
         local_dir=$target_dir/$target/release
         [ "$target" = - ] && local_dir=$target_dir/release
@@ -164,9 +174,9 @@ for platform in "${built[@]}"; do
 done
 
 for edition in 2 3; do
-    package "$edition" WheelsetHunting
-    package "$edition" BogieFrame
-    package "$edition" BogieHunting
+    for model_identifier in "${models[@]}"; do
+        package "$edition" "$model_identifier"
+    done
 done
 
 # The digests, for a user to check that a .fmu is the one built from a commit, and the commit

@@ -108,24 +108,30 @@ def digests(folder: Path) -> dict[str, str]:
     return {name: digest for digest, name in (line.split() for line in lines if line)}
 
 
+SAMPLE = "WheelsetHunting"
+"""The FMU that the second build makes (both editions, three platforms): the others are built
+by the same script from the same flags, and each more costs a minute of linking."""
+
+
 def build_clone(folder: Path) -> dict[str, str]:
-    """The commit, cloned into `folder` and built there with the compiled dependencies of
-    this checkout (as a second checkout on one machine would; our own crates are compiled
-    again, from the other folder): the digests of its .fmu files."""
+    """The commit, cloned into `folder` and built there (the SAMPLE FMU) with the compiled
+    dependencies of this checkout (as a second checkout on one machine would; our own
+    crates are compiled again, from the other folder): the digests of its .fmu files."""
     subprocess.run(["git", "clone", "-q", str(REPO), str(folder)], check=True)
-    env = {**os.environ, "CARGO_TARGET_DIR": str(REPO / "target")}
+    env = {**os.environ, "CARGO_TARGET_DIR": str(REPO / "target"), "FMUS": SAMPLE}
     subprocess.run(["scripts/build_fmu.sh"], cwd=folder, env=env, check=True, capture_output=True)
     return digests(folder)
 
 
 def test_a_build_in_another_folder_gives_the_same_bytes(tmp_path):
-    """Two builds of the commit in two folders give the same sha256 for every .fmu. The
-    first is this checkout's own build when it was made from exactly the commit (as in CI:
-    build/COMMIT), otherwise a second clone's."""
+    """Two builds of the commit in two folders give the same sha256 for the SAMPLE FMU in
+    both editions. The first is this checkout's own build when it was made from exactly the
+    commit (as in CI: build/COMMIT), otherwise a second clone's."""
     head = subprocess.run(["git", "rev-parse", "HEAD"], cwd=REPO, capture_output=True, text=True,
                           check=True).stdout.strip()
     built = (REPO / "build" / "COMMIT").read_text().strip() if (REPO / "build" / "COMMIT").exists() else ""
     first = digests(REPO) if built == head else build_clone(tmp_path / "first")
     second = build_clone(tmp_path / "second")
-    assert len(first) >= 4 and first == second
+    assert sorted(second) == [f"{SAMPLE}.fmu", f"fmi3/{SAMPLE}.fmu"]
+    assert {name: first[name] for name in second} == second
     shutil.rmtree(tmp_path / "second")
