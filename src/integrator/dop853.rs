@@ -294,6 +294,7 @@ impl RungeKuttaPair for DormandPrince853 {
     const MAX_FACTOR: f64 = 6.0;
     const STAGES: usize = 12;
     const DENSE_STAGES: usize = 3;
+    const DENSE_LEN: usize = 7;
     type Stages<const N: usize> = [[f64; N]; 16];
 
     fn zero_stages<const N: usize>() -> [[f64; N]; 16] {
@@ -339,7 +340,7 @@ impl RungeKuttaPair for DormandPrince853 {
     ) -> Dense<N> {
         let f0 = &k[0];
         let f1 = &k[12];
-        let mut dense = Dense::new(*x0, 7);
+        let mut dense = Dense::new(*x0, Self::DENSE_LEN);
         for i in 0..N {
             let dx = x1[i] - x0[i];
             dense.c[0][i] = dx;

@@ -70,6 +70,7 @@ impl RungeKuttaPair for DormandPrince54 {
     const MAX_FACTOR: f64 = 5.0;
     const STAGES: usize = 6;
     const DENSE_STAGES: usize = 0;
+    const DENSE_LEN: usize = 4;
     type Stages<const N: usize> = [[f64; N]; 7];
 
     fn zero_stages<const N: usize>() -> [[f64; N]; 7] {
@@ -100,7 +101,7 @@ impl RungeKuttaPair for DormandPrince54 {
         x0: &[f64; N],
         x1: &[f64; N],
     ) -> Dense<N> {
-        let mut dense = Dense::new(*x0, 4);
+        let mut dense = Dense::new(*x0, Self::DENSE_LEN);
         for i in 0..N {
             let dx = x1[i] - x0[i];
             let bspl = h * k[0][i] - dx;

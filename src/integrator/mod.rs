@@ -94,6 +94,8 @@ pub trait RungeKuttaPair: Copy + std::fmt::Debug + Default + PartialEq + 'static
     const MAX_FACTOR: f64;
     const STAGES: usize;
     const DENSE_STAGES: usize;
+    /// Coefficients of its [`Dense`] output (at most [`DENSE_MAX`]).
+    const DENSE_LEN: usize;
     /// Room for every stage: `STAGES + 1 + DENSE_STAGES` vectors.
     type Stages<const N: usize>: Copy + std::fmt::Debug + AsRef<[[f64; N]]> + AsMut<[[f64; N]]>;
 
@@ -212,8 +214,9 @@ impl<const N: usize> StepAhead<N> {
             return bad("too short, or not finite");
         }
         let (t0, t1, t_out, len) = (numbers[0], numbers[1], numbers[2], numbers[3]);
-        if !(len == 4.0 || len == 7.0) {
-            return bad("the dense output has neither 4 nor 7 coefficients");
+        let pairs = [DormandPrince54::DENSE_LEN, DormandPrince853::DENSE_LEN];
+        if !pairs.iter().any(|&n| n as f64 == len) {
+            return bad("the dense output has the length of neither pair");
         }
         let len = len as usize;
         if numbers.len() != 4 + N * (len + 4) {
@@ -660,8 +663,8 @@ impl<const N: usize> Integrator<N> {
     /// How many coefficients the pair's dense output has.
     pub fn dense_len(&self) -> usize {
         match self {
-            Integrator::Dopri5(_) => 4,
-            Integrator::Dop853(_) => 7,
+            Integrator::Dopri5(_) => DormandPrince54::DENSE_LEN,
+            Integrator::Dop853(_) => DormandPrince853::DENSE_LEN,
         }
     }
 

@@ -276,7 +276,7 @@ def study_tables(scheduler: str, out: Path, fmu: Path):
     (reproduction.run_all through the Runner), and the tables it writes from that: its CSVs
     and critical_speeds.parquet. Not the figures and the report, whose rendering would cost
     as much time as the tasks and holds no number of the tables."""
-    from wheelset_hunting.study import paper, reproduction
+    from wheelset_hunting.study import reproduction
     from wheelset_hunting.study.runner import Runner
 
     options = reproduction.Options(out=out, chi=CHI, fmu=fmu, sweep_step=SWEEP_STEP,
@@ -287,10 +287,7 @@ def study_tables(scheduler: str, out: Path, fmu: Path):
     finally:
         runner.close()
     out.mkdir(parents=True)
-    reproduction.write_tables(out, raw, CHI)
-    paper.spectra_table(raw["histories"], raw["h_res"], reproduction.runner_starts(options)) \
-        .to_csv(out / "spectra.csv", index=False)
-    reproduction.harmonic_table(raw["harmonic"]).to_csv(out / "harmonic_stroke.csv", index=False)
+    reproduction.write_tables(out, raw, CHI, reproduction.runner_starts(options))
     return raw, runner
 
 

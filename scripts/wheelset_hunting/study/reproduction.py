@@ -131,7 +131,9 @@ def harmonic_table(results):
     return pd.DataFrame(rows)
 
 
-def write_tables(out, raw, chis):
+def write_tables(out, raw, chis, starts):
+    """Every table of the reproduction into `out` (CSV and Parquet), from the results `raw`
+    of run_all; `starts`: the FMU's start values (runner_starts)."""
     crit = raw["crit"]
     table = paper.critical_table(crit, chis)
     paper.write_critical_csv(table, out / "critical_speed.csv")
@@ -145,7 +147,11 @@ def write_tables(out, raw, chis):
     margins.to_csv(out / "margins_300kmh.csv", index=False)
     cycles = paper.cycles_table(raw["cycles"], crit)
     cycles.to_csv(out / "energy_per_cycle.csv", index=False)
-    return table, full, margins, cycles
+    spectra = paper.spectra_table(raw["histories"], raw["h_res"], starts)
+    spectra.to_csv(out / "spectra.csv", index=False)
+    harmonic = harmonic_table(raw["harmonic"])
+    harmonic.to_csv(out / "harmonic_stroke.csv", index=False)
+    return table, full, margins, cycles, spectra, harmonic
 
 
 def make_figures(out, raw, settings, cycles, margins, table):
@@ -184,11 +190,8 @@ def reproduce(args):
         raw = run_all(runner, chis, settings)
     finally:
         runner.close()
-    table, full, margins, cycles = write_tables(args.out, raw, chis)
-    spectra = paper.spectra_table(raw["histories"], raw["h_res"], runner_starts(args))
-    spectra.to_csv(args.out / "spectra.csv", index=False)
-    harmonic = harmonic_table(raw["harmonic"])
-    harmonic.to_csv(args.out / "harmonic_stroke.csv", index=False)
+    table, full, margins, cycles, spectra, harmonic = write_tables(args.out, raw, chis,
+                                                                   runner_starts(args))
     figs = make_figures(args.out, raw, settings, cycles, margins, full)
     wall = time.perf_counter() - start
     crit = raw["crit"]
