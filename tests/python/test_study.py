@@ -2,6 +2,7 @@
 does not come from the study's own earlier output."""
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -37,6 +38,44 @@ def test_linear_law_critical_speed_by_simulation_matches_eigenvalues(model, law,
     assert result.sigma_lo < 0 < result.sigma_hi
     # The eigenvalue reference solved a second time, in numpy from eq. (3).
     assert an.python_critical_speed({**model.starts, **values}) == pytest.approx(v_linear, rel=1e-9)
+
+
+@pytest.mark.parametrize("law, chi", [("none", 100.0), ("linear", 50.0), ("linear", 400.0)])
+def test_bisection_guided_by_the_eigenvalues_is_the_same_bisection(model, law, chi):
+    """Guided by v_linear, the bisection decides the midpoints far from it without a run and
+    verifies the final bracket: the same bracket, v_sim and growth rates as the bisection
+    from the whole [20, 150] m/s, in far fewer runs; a wrong guess falls back to it."""
+    values = {"chi": chi, **LAWS[law]}
+    sim = an.WheelsetFmu(model)
+    full = an.critical_speed_bisection(sim, values, SETTINGS)
+    guided = an.critical_speed_bisection(sim, values, SETTINGS,
+                                         guess=model.calculated(values)["v_crit_linear"])
+    wrong = an.critical_speed_bisection(sim, values, SETTINGS, guess=full.v_sim + 1.0)
+    for other in (guided, wrong):
+        assert replace(other, runs=full.runs) == full
+    assert guided.runs <= 6 < full.runs
+    assert wrong.runs > full.runs
+
+
+def test_limit_speeds_need_the_up_branch_only_to_its_limits(model):
+    """The limit speeds of a nonlinear law from an up branch stopped past both limits, and
+    with the second branch refined only while it can still be the lower one, are those of
+    the whole diagram with both branches refined in full."""
+    s = an.Settings(sweep_low=56.0, sweep_high=100.0, sweep_step=4.0)
+    values = {"chi": 100.0, **LAWS["power_alpha0"]}  # limits at 70.7 and 87.1 m/s
+    spec = {"values": values, "settings": s.as_dict()}
+    short = tasks.critical(model, spec)
+    whole = tasks.critical(model, {**spec, "bifurcation": True})
+    assert len(short["up"]) < len(whole["up"])
+    assert short["up"] == whole["up"][:len(short["up"])]
+    assert short["down"] == whole["down"]
+    sim = an.WheelsetFmu(model)
+    branches = {d: [an.Point(**p) for p in whole[d]] for d in ("up", "down")}
+    for key, limit, name in (("amplitude_y", s.amplitude_limit, "v_amplitude_limit"),
+                             ("max_Y", s.force_limit, "v_force_limit")):
+        each = [an.limit_speed(sim, values, b, key, limit, s).v for b in branches.values()]
+        assert short[name] == whole[name] == min(each) < math.inf, (name, each)
+    assert short["at_300"] == whole["at_300"]
 
 
 CHIS = np.linspace(50, 400, 15)

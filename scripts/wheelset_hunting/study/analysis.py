@@ -13,7 +13,7 @@ import itertools
 import math
 from contextlib import closing
 from dataclasses import asdict, dataclass
-from typing import Iterator, Protocol
+from typing import Callable, Iterator, Protocol
 
 import numpy as np
 
@@ -53,6 +53,10 @@ class Settings:
     bisection_high: float = 150.0
     bisection_tol: float = 0.01
     """Width of the final speed bracket of the bisection [m/s]."""
+    bisection_margin: float = 0.05
+    """Around an estimate of the critical speed, the half-width [m/s] within which the
+    bisection runs its midpoints (`critical_speed_bisection`'s guess); the simulated and the
+    eigenvalue critical speeds of the paper's linear laws differ by at most 0.004 m/s."""
     chunk: float = 1.0
     """Length of the chunks whose amplitudes decide that the motion is steady [s]."""
     rtol: float = 1e-3
@@ -235,30 +239,53 @@ class Bisection:
     """The zero of sigma interpolated in the final bracket (finer than the bisection)."""
 
 
-def critical_speed_bisection(sim: Simulator, values: dict, s: Settings) -> Bisection:
+def critical_speed_bisection(sim: Simulator, values: dict, s: Settings,
+                              guess: float | None = None) -> Bisection:
     """The paper's critical speed: the speed at which the amplitude of y neither grows nor
     decays, by bisection on the sign of the growth rate to a bracket of `bisection_tol`.
 
     Returns v_sim = inf if the motion still decays at `bisection_high`, nan if it grows
     already at `bisection_low`.
+
+    `guess`: an estimate of the zero of the growth rate (the eigenvalue critical speed, for a
+    law whose small-motion growth rate is the linear one). Midpoints farther than
+    `s.bisection_margin` from it are decided by the guess without a run; the ends of the
+    final bracket are then run (if they were not), and if their signs do not bracket the zero
+    the bisection starts again without the guess. The growth rate changes sign once, so a
+    verified bracket holds the same decisions as the bisection without the guess: the same
+    bracket, v_sim and sigmas, in a third of the runs.
     """
     lo, hi = s.bisection_low, s.bisection_high
-    sigma_lo, sigma_hi = growth_rate(sim, values, lo, s), growth_rate(sim, values, hi, s)
-    runs = 2
-    if sigma_hi < 0:
-        return Bisection(math.inf, [lo, hi], runs, sigma_hi=sigma_hi)
-    if sigma_lo > 0:
-        return Bisection(math.nan, [lo, hi], runs, sigma_lo=sigma_lo)
+    guided = guess is not None and lo < guess < hi
+    known = {}  # speed -> growth rate, of the runs made
+
+    def sigma(v):
+        if v not in known:
+            known[v] = growth_rate(sim, values, v, s)
+        return known[v]
+
+    if not guided:
+        if sigma(hi) < 0:
+            return Bisection(math.inf, [lo, hi], len(known), sigma_hi=known[hi])
+        if sigma(lo) > 0:
+            return Bisection(math.nan, [lo, hi], len(known), sigma_lo=known[lo])
     while hi - lo > s.bisection_tol:
         mid = 0.5 * (lo + hi)
-        sigma = growth_rate(sim, values, mid, s)
-        runs += 1
-        if sigma > 0:
-            hi, sigma_hi = mid, sigma
+        if guided and abs(mid - guess) > s.bisection_margin:
+            grows = mid > guess
         else:
-            lo, sigma_lo = mid, sigma
+            grows = sigma(mid) > 0
+        if grows:
+            hi = mid
+        else:
+            lo = mid
+    sigma_lo, sigma_hi = sigma(lo), sigma(hi)
+    if guided and not sigma_lo <= 0 < sigma_hi:
+        again = critical_speed_bisection(sim, values, s)
+        again.runs += len(known)
+        return again
     interpolated = lo - sigma_lo * (hi - lo) / (sigma_hi - sigma_lo)
-    return Bisection(0.5 * (lo + hi), [lo, hi], runs, sigma_lo, sigma_hi, interpolated)
+    return Bisection(0.5 * (lo + hi), [lo, hi], len(known), sigma_lo, sigma_hi, interpolated)
 
 
 # --- steady limit cycles ---------------------------------------------------------------------
@@ -288,10 +315,15 @@ def chunk_amplitudes(chunk: Chunk, s: Settings) -> Amplitudes:
     """|peak| of y, psi (Hermite, with their rates) and Y (parabola) in one chunk, the largest
     over the wheelsets (the extreme sample if there is no peak, as in a monotonic decay). Of
     psi and Y the largest peak; of y the largest or, with `s.envelope`, the geometric mean."""
-    found = [Amplitudes(_amplitude(chunk.time, w["y"], w["yd"], s.envelope),
-                        _amplitude(chunk.time, w["psi"], w["psid"], False),
-                        _amplitude(chunk.time, w["Y"], None, False)) for w in chunk.wheelsets]
-    return Amplitudes(*(max(getattr(a, n) for a in found) for n in ("y", "psi", "Y")))
+    return Amplitudes(chunk_amplitude_y(chunk, s),
+                      max(_amplitude(chunk.time, w["psi"], w["psid"], False) for w in chunk.wheelsets),
+                      max(_amplitude(chunk.time, w["Y"], None, False) for w in chunk.wheelsets))
+
+
+def chunk_amplitude_y(chunk: Chunk, s: Settings) -> float:
+    """The amplitude of y of `chunk_amplitudes` alone: what the decisions read on every
+    chunk (psi and Y are wanted of the last chunk only)."""
+    return max(_amplitude(chunk.time, w["y"], w["yd"], s.envelope) for w in chunk.wheelsets)
 
 
 def _changes(history, spacing):
@@ -417,9 +449,8 @@ def settle(sim: Simulator, values: dict, v: float, ic: dict, s: Settings,
             if chunk.aborted:
                 status = "unbounded"
                 break
-            amps = chunk_amplitudes(chunk, s)
-            history.append(amps.y)
-            last = (chunk, amps)
+            history.append(chunk_amplitude_y(chunk, s))
+            last = chunk
             verdict = classify(history, linear_law, s)
             if verdict:
                 status = verdict
@@ -428,7 +459,7 @@ def settle(sim: Simulator, values: dict, v: float, ic: dict, s: Settings,
         return Point(v, status, t, len(history), math.inf, math.inf, math.inf, math.nan, None), history
     if status == "equilibrium" or last is None:
         return Point(v, status, t, len(history), 0.0, 0.0, 0.0, math.nan, None), history
-    chunk, amps = last
+    chunk, amps = last, chunk_amplitudes(last, s)
     point = Point(v, status, t, len(history), amps.y, amps.psi, amps.Y,
                   frequency(chunk.time, chunk.wheelsets[0]["y"]), chunk.state)
     if status == "unconverged":
@@ -444,7 +475,8 @@ def sweep_speeds(s: Settings):
     return [s.sweep_low + i * s.sweep_step for i in range(n + 1)]
 
 
-def sweep(sim: Simulator, values: dict, s: Settings, direction: str) -> list[Point]:
+def sweep(sim: Simulator, values: dict, s: Settings, direction: str,
+          until: Callable[[list[Point]], bool] | None = None) -> list[Point]:
     """Quasi-static sweep of the speed, each point starting from the previous point's final
     state (continuation), to follow one branch of limit cycles.
 
@@ -452,6 +484,9 @@ def sweep(sim: Simulator, values: dict, s: Settings, direction: str) -> list[Poi
     or diverged: the branch that small disturbances reach. Downward: from the paper's 5 mm at
     the top speed, restarted from 5 mm after a decay or divergence: the branch that large
     disturbances reach. Where the two differ there is hysteresis.
+
+    `until`: the sweep stops once it holds for the points so far (the limit speeds need a
+    branch only up to its first point over both limits, `crossed_limits`).
     """
     speeds = sweep_speeds(s)
     restart = sim.lateral_start(s.seed if direction == "up" else PAPER_Y0)
@@ -463,8 +498,19 @@ def sweep(sim: Simulator, values: dict, s: Settings, direction: str) -> list[Poi
         point = steady_state(sim, values, v, ic, s, linear_law)
         point.start = ic
         points.append(point)
+        if until is not None and until(points):
+            break
         ic = point.state if point.state else restart
     return points
+
+
+def crossed_limits(s: Settings):
+    """For `sweep(until=...)`: a branch has passed both limits, the amplitude and the force
+    (as `limit_speed` reads its grid points), so its limit speeds need no higher speed."""
+    def crossed(points):
+        return (any(p.value("amplitude_y") > s.amplitude_limit for p in points)
+                and any(p.value("max_Y") > s.force_limit for p in points))
+    return crossed
 
 
 def exceeds(sim: Simulator, values: dict, v: float, ic: dict, key: str, limit: float,
@@ -479,11 +525,10 @@ def exceeds(sim: Simulator, values: dict, v: float, ic: dict, key: str, limit: f
         for chunk in chunks:
             if chunk.aborted:
                 return True, True
-            amps = chunk_amplitudes(chunk, s)
             # The trend is read on y (Hermite peaks, ~5e-5 accurate) also for the force
             # limit: along the slow dynamics |Y| grows and decays with the amplitude of y.
-            history.append(amps.y)
-            values_of_key.append(amps.Y if key == "max_Y" else amps.y)
+            history.append(chunk_amplitude_y(chunk, s))
+            values_of_key.append(chunk_amplitudes(chunk, s).Y if key == "max_Y" else history[-1])
             if len(history) < s.transient_chunks + 3:
                 continue  # the first chunk holds the transient from the start
             a, d = history[-1], history[-1] - history[-2]
@@ -516,8 +561,28 @@ class LimitSpeed:
     undecided: int = 0
 
 
+def _below(hopf_speed: float | None):
+    """Whether a speed is below the Hopf point (never, if there is none)."""
+    return lambda v: hopf_speed is not None and v < hopf_speed
+
+
+def _limit_bracket(ordered: list[Point], key: str, limit: float, below_hopf):
+    """(i, below): the first grid point of a branch (sorted by speed) over the limit and the
+    grid point below it that brackets the crossing; None if none is over."""
+    over = [i for i, p in enumerate(ordered)
+            if (p.settled_cycle(limit) if below_hopf(p.v) else p.value(key) > limit)]
+    if not over:
+        return None
+    i = over[0]
+    # Below: the highest grid point reliably under the limit (settled or at the centre); an
+    # unconverged point just below may still be on its way up.
+    settled_below = [j for j in range(i) if ordered[j].status != "unconverged"]
+    return i, (max(settled_below) if settled_below else i - 1)
+
+
 def limit_speed(sim: Simulator, values: dict, branch: list[Point], key: str, limit: float,
-                s: Settings, hopf_speed: float | None = None) -> LimitSpeed:
+                s: Settings, hopf_speed: float | None = None,
+                lowest: float = math.inf) -> LimitSpeed:
     """Lowest speed of a branch where `key` (amplitude_y or max_Y) exceeds `limit`: the first
     grid point over the limit, then a bisection between it and the grid point below, each run
     starting on the limit (`start_on_limit`), decided by `exceeds` for the amplitude and by a
@@ -528,28 +593,24 @@ def limit_speed(sim: Simulator, values: dict, branch: list[Point], key: str, lim
     only if it settled on a cycle over the limit (`Point.settled_cycle`), and a bisection
     speed the trend says is under the limit is tried once more, continued from the branch's
     cycle over the limit.
+
+    `lowest`: a limit speed already found on another branch. Once the bracket lies at or above
+    it this branch's speed cannot be the lower one: the bisection stops there and `v` is the
+    bracket's lower end, a lower bound (`lowest_limit_speed`).
     """
     ordered = sorted(branch, key=lambda p: p.v)
-
-    def below_hopf(v):
-        return hopf_speed is not None and v < hopf_speed
-
-    over = [i for i, p in enumerate(ordered)
-            if (p.settled_cycle(limit) if below_hopf(p.v) else p.value(key) > limit)]
-    if not over:
+    below_hopf = _below(hopf_speed)
+    bracket = _limit_bracket(ordered, key, limit, below_hopf)
+    if bracket is None:
         return LimitSpeed(math.inf, f"not exceeded up to {s.sweep_high:g} m/s")
-    i = over[0]
+    i, below = bracket
     if i == 0:
         return LimitSpeed(ordered[0].v, f"exceeded already at the lowest speed {ordered[0].v:g} m/s")
-    # Below: the highest grid point reliably under the limit (settled or at the centre); an
-    # unconverged point just below may still be on its way up.
-    below = max(j for j in range(i) if ordered[j].status != "unconverged") if any(
-        ordered[j].status != "unconverged" for j in range(i)) else i - 1
     lo, hi = ordered[below].v, ordered[i].v
     start = start_on_limit(sim, ordered, i, key, limit, s)
     branch_start = ordered[i].state
     runs = undecided = 0
-    while hi - lo > s.limit_tol:
+    while hi - lo > s.limit_tol and lo < lowest:
         mid = 0.5 * (lo + hi)
         if key == "amplitude_y":
             over_mid, decided = exceeds(sim, values, mid, start, key, limit, s)
@@ -569,7 +630,29 @@ def limit_speed(sim: Simulator, values: dict, branch: list[Point], key: str, lim
             lo = mid
     how = f"grid {s.sweep_step:g} m/s, bisection to {s.limit_tol:g} m/s ({runs} runs"
     how += f", {undecided} decided by extrapolation at {s.t_max:g} s)" if undecided else ")"
+    if hi - lo > s.limit_tol:
+        return LimitSpeed(lo, f"at least {lo:g} m/s, not below the other branch's {lowest:g} m/s; "
+                          + how, runs, undecided)
     return LimitSpeed(0.5 * (lo + hi), how, runs, undecided)
+
+
+def lowest_limit_speed(sim: Simulator, values: dict, branches: dict[str, list[Point]], key: str,
+                       limit: float, s: Settings,
+                       hopf_speed: float | None = None) -> tuple[float, dict[str, LimitSpeed]]:
+    """The lowest speed over the limit on any of the branches (`limit_speed` on each), and
+    each branch's. The branch whose grid bracket is lowest goes first; the others are refined
+    only while they can still be lower (the same lowest speed, in fewer runs: a branch with no
+    hysteresis against the first one usually stops after its first run)."""
+    def grid_low(name):
+        ordered = sorted(branches[name], key=lambda p: p.v)
+        found = _limit_bracket(ordered, key, limit, _below(hopf_speed))
+        return math.inf if found is None else ordered[found[1] if found[0] else 0].v
+
+    found, lowest = {}, math.inf
+    for name in sorted(branches, key=grid_low):
+        found[name] = limit_speed(sim, values, branches[name], key, limit, s, hopf_speed, lowest)
+        lowest = min(lowest, found[name].v)
+    return lowest, {name: found[name] for name in branches}
 
 
 # --- coexisting motions: the nonlinear critical speed and the unstable cycle ---------------

@@ -36,9 +36,10 @@ HARMONIC_STROKE = {"y0": 0.002, "omega": 2 * math.pi * 6.0}
 
 
 def critical_specs(chis, settings: an.Settings):
-    """One `critical` task per law and chi."""
+    """One `critical` task per law and chi, with the whole bifurcation diagram."""
     keys = [(law, float(chi)) for law in LAW_ORDER for chi in chis]
-    specs = [{"values": law_values(law, chi), "settings": settings.as_dict()} for law, chi in keys]
+    specs = [{"values": law_values(law, chi), "settings": settings.as_dict(), "bifurcation": True}
+             for law, chi in keys]
     return keys, specs
 
 

@@ -103,7 +103,9 @@ Limits: amplitude of y {s.amplitude_limit * 1e3:g} mm (flange clearance), force
   σ = ln(A_B/A_A)/(t_B − t_A), with A the geometric mean of the parabola-refined |y| peaks in
   the windows {s.window_a} s and {s.window_b} s and t the mean time of those peaks (exact for
   A e^(σt) sin(ωt)). Bisection on the sign of σ from [{s.bisection_low:g}, {s.bisection_high:g}] m/s until the
-  bracket is ≤ {s.bisection_tol:g} m/s; v_sim is the bracket's midpoint (16 runs per value). For a
+  bracket is ≤ {s.bisection_tol:g} m/s; v_sim is the bracket's midpoint. Midpoints more than
+  {s.bisection_margin:g} m/s from v_linear are decided by it without a run, and the final bracket is
+  verified by runs (the same bracket as from the whole interval, in 4-5 runs instead of 16). For a
   nonlinear law every speed above the Hopf point has a constant amplitude, so this definition
   does not apply and the cell is empty.
 * **v_amplitude_limit, v_force_limit**: the lowest speed at which the steady amplitude of y

@@ -5,7 +5,9 @@ from __future__ import annotations
 
 import argparse
 import math
+import multiprocessing
 import time
+from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -154,29 +156,47 @@ def write_tables(out, raw, chis, starts):
     return table, full, margins, cycles, spectra, harmonic
 
 
-def make_figures(out, raw, settings, cycles, margins, table):
+def make_figures(out, raw, settings, cycles, margins, table, processes=1):
+    """Every figure of the reproduction, by kind (the file names, for the report; a list for
+    the kinds of several figures), rendered by `processes` processes."""
     crit, hist, res = raw["crit"], raw["histories"], raw["h_res"]
-    figs = {"time": [], "spectra": [], "bifurcation": []}
+    jobs = []  # (kind, function, args)
     for number, law in zip((4, 5, 6, "6b"), ("none", "linear", "power", "power_alpha0")):
         names = ("below", "at", "above")
-        figs["time"].append(fg.time_histories(
+        jobs.append(("time", fg.time_histories, (
             out, number, law, {n: res[("time", law, n)] for n in names},
-            {n: hist[("time", law, n)] for n in names}))
-    figs["time"].append(fg.displacement_at_300(
-        out, {chi: res[("time", "displacement", chi)] for chi in paper.FIGURE_CHI}))
+            {n: hist[("time", law, n)] for n in names})))
+    jobs.append(("time", fg.displacement_at_300, (
+        out, {chi: res[("time", "displacement", chi)] for chi in paper.FIGURE_CHI})))
     for number, law in zip((8, 9, 10, "10b", 11), ("none", "linear", "power", "power_alpha0", "displacement")):
-        figs["spectra"].append(fg.spectra(
+        jobs.append(("spectra", fg.spectra, (
             out, number, law, {c: res[("spectrum", law, c)] for c in paper.FIGURE_CHI},
-            {c: hist[("spectrum", law, c)] for c in paper.FIGURE_CHI}))
-    figs["phase"] = fg.phase_planes(out, {law: res[("phase", law, paper.HISTORY_CHI)]
-                                          for law in ("linear", "power_alpha0", "displacement")})
-    figs["loops"] = fg.loops(out, raw["cycles"], ["linear", "power", "power_alpha0", "displacement"])
-    figs["energy"] = fg.energy(out, cycles)
-    figs["critical"] = fg.critical_speeds(out, table)
-    figs["force"] = fg.forces(out, cycles, margins)
+            {c: hist[("spectrum", law, c)] for c in paper.FIGURE_CHI})))
+    jobs.append(("phase", fg.phase_planes, (out, {law: res[("phase", law, paper.HISTORY_CHI)]
+                                                  for law in ("linear", "power_alpha0", "displacement")})))
+    jobs.append(("loops", fg.loops, (out, raw["cycles"], ["linear", "power", "power_alpha0", "displacement"])))
+    jobs.append(("energy", fg.energy, (out, cycles)))
+    jobs.append(("critical", fg.critical_speeds, (out, table)))
+    jobs.append(("force", fg.forces, (out, cycles, margins)))
     for law in ("power", "power_alpha0", "displacement"):
-        figs["bifurcation"].append(fg.bifurcation(out, crit, law, settings))
+        jobs.append(("bifurcation", fg.bifurcation, (out, crit, law, settings)))
+    figs = {"time": [], "spectra": [], "bifurcation": []}
+    for (kind, _, _), name in zip(jobs, render([job[1:] for job in jobs], processes)):
+        if isinstance(figs.get(kind), list):
+            figs[kind].append(name)
+        else:
+            figs[kind] = name
     return figs
+
+
+def render(calls, processes: int) -> list:
+    """The results of the (function, args) `calls`, in order, from a pool of `processes`
+    forked processes (matplotlib draws one figure at a time, ~1 s each; forked, they start
+    with it imported), or in this process if 1."""
+    if processes < 2 or "fork" not in multiprocessing.get_all_start_methods():
+        return [function(*args) for function, args in calls]
+    with ProcessPoolExecutor(processes, mp_context=multiprocessing.get_context("fork")) as pool:
+        return [f.result() for f in [pool.submit(function, *args) for function, args in calls]]
 
 
 def reproduce(args):
@@ -192,7 +212,7 @@ def reproduce(args):
         runner.close()
     table, full, margins, cycles, spectra, harmonic = write_tables(args.out, raw, chis,
                                                                    runner_starts(args))
-    figs = make_figures(args.out, raw, settings, cycles, margins, full)
+    figs = make_figures(args.out, raw, settings, cycles, margins, full, max(args.workers, 1))
     wall = time.perf_counter() - start
     crit = raw["crit"]
     lin = [r for r in full.itertuples() if r.law in ("none", "linear") and math.isfinite(r.v_sim)]

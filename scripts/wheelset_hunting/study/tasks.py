@@ -38,10 +38,13 @@ def critical(model: Model, spec: dict) -> dict:
       where the centred position loses stability, the Hopf point).
     - v_formula8, v_formula8_approx: eq. (8), only where it applies (undamped linearisation).
     - v_python: the same eigenvalue problem solved in Python from eq. (3), as a cross-check.
-    - linear laws: v_sim by bisection on the growth rate; the steady amplitude is 0 below it
-      and unbounded above, so the amplitude and force limits are reached exactly there.
+    - linear laws: v_sim by bisection on the growth rate, guided by v_linear (their growth
+      rate is the linear one); the steady amplitude is 0 below it and unbounded above, so the
+      amplitude and force limits are reached exactly there.
     - nonlinear laws: the bifurcation diagram swept up and down; the lowest speed on either
-      branch where the amplitude of y, or the largest |Y|, exceeds its limit.
+      branch where the amplitude of y, or the largest |Y|, exceeds its limit. The up branch
+      stops past both limits (all the limit speeds need) unless `spec["bifurcation"]` asks
+      for the whole diagram (the paper's figures and bifurcation.csv).
     - the steady motion at 300 km/h from the paper's initial condition (the margins).
     """
     s = an.Settings.from_dict(spec["settings"])
@@ -59,7 +62,7 @@ def critical(model: Model, spec: dict) -> dict:
         "linear_law": an.is_linear_law(values),
     }
     if out["linear_law"]:
-        bisection = an.critical_speed_bisection(sim, values, s)
+        bisection = an.critical_speed_bisection(sim, values, s, guess=out["v_linear"])
         v_sim = bisection.v_sim
         out.update(v_sim=v_sim, bisection=asdict(bisection),
                    v_amplitude_limit=v_sim, v_force_limit=v_sim,
@@ -67,19 +70,18 @@ def critical(model: Model, spec: dict) -> dict:
         if math.isfinite(v_sim):
             out["frequency_linear_hz"] = an.hunting_mode(params, v_sim)[1]
     else:
-        up = an.sweep(sim, values, s, "up")
+        up = an.sweep(sim, values, s, "up",
+                      until=None if spec.get("bifurcation") else an.crossed_limits(s))
         down = an.sweep(sim, values, s, "down")
-        limits = {}
+        limits, lowest = {}, {}
         for key, limit, name in (("amplitude_y", s.amplitude_limit, "amplitude"),
                                  ("max_Y", s.force_limit, "force")):
-            for direction, branch in (("up", up), ("down", down)):
-                limits[f"{name}_{direction}"] = asdict(an.limit_speed(sim, values, branch, key,
-                                                                      limit, s))
+            lowest[name], by_branch = an.lowest_limit_speed(sim, values, {"up": up, "down": down},
+                                                            key, limit, s)
+            limits.update({f"{name}_{d}": asdict(found) for d, found in by_branch.items()})
         out.update(
             v_sim=None, up=[asdict(p) for p in up], down=[asdict(p) for p in down],
-            limits=limits,
-            v_amplitude_limit=min(limits["amplitude_up"]["v"], limits["amplitude_down"]["v"]),
-            v_force_limit=min(limits["force_up"]["v"], limits["force_down"]["v"]),
+            limits=limits, v_amplitude_limit=lowest["amplitude"], v_force_limit=lowest["force"],
             limit_how="lowest speed over the limit on the up or down branch",
         )
     out["at_300"] = asdict(an.steady_state(sim, values, V_300, an.PAPER_IC, s))
