@@ -81,9 +81,10 @@ fn main() {
         rhs / evaluations as f64 * 1e9,
         evaluations as f64 / rhs / 1e6
     );
-    // Each pair on the model alone (no FMI layer), 20 s in one call: the evaluations and the
-    // error at the end against a run at 1e-13, by tolerance. Where DOP853 needs fewer
-    // evaluations for the same error is where `Integrator::DOP853_BELOW` puts the switch.
+    // Each pair on the model alone (no FMI layer), 20 s stepped across 1 ms communication
+    // points: the evaluations, the largest error of y over those points against DOP853 at
+    // 1e-13, and the time (median of 3), by tolerance. Where DOP853 reaches an error with
+    // fewer evaluations and less time is where `Integrator::DOP853_BELOW` puts the switch.
     let run = |rel_tol: f64, eighth: bool| {
         let mut solver = if eighth {
             Integrator::Dop853(Dop853::scaled(rel_tol, &NOMINALS))
@@ -91,49 +92,46 @@ fn main() {
             Integrator::Dopri5(Dopri5::scaled(rel_tol, &NOMINALS))
         };
         let (mut t, mut x) = (0.0, Wheelset::initial_state(&InitialState::default()));
+        let mut y = Vec::with_capacity(20_000);
         let start = Instant::now();
         for k in 1..=20_000 {
             solver
                 .advance(&ws, &mut t, &mut x, k as f64 * 1e-3, 20.0)
                 .unwrap();
+            y.push(x[0]);
         }
-        (start.elapsed().as_secs_f64(), solver.stats(), x)
+        (start.elapsed().as_secs_f64(), solver.stats(), y)
     };
     let exact = run(1e-13, true).2;
     println!(
         "pair on the default case, 20 s at 1 ms communication points stepped across: \
-         evaluations, error of y(20) / max|y| against DOP853 at 1e-13, time of the run:"
+         evaluations, max |y - y_exact| over the points (DOP853 at 1e-13), time (median of 3):"
     );
     for rel_tol in [1e-4, 1e-6, 1e-8, 1e-9, 1e-10, 1e-11, 1e-12] {
         let line: Vec<String> = [false, true]
             .iter()
             .map(|&eighth| {
-                let (time, stats, x) = run(rel_tol, eighth);
+                let runs: Vec<_> = (0..3).map(|_| run(rel_tol, eighth)).collect();
+                let (_, stats, y) = &runs[0];
+                let error = y
+                    .iter()
+                    .zip(&exact)
+                    .map(|(a, b)| (a - b).abs())
+                    .fold(0.0, f64::max);
                 format!(
-                    "{}: {:6} evaluations ({} steps, {} rejected, {} switching points), error {:.1e}, {:.1} ms",
+                    "{}: {:6} evaluations ({} steps, {} rejected, {} switching points), \
+                     error {:.1e} m, {:.1} ms",
                     if eighth { "DOP853" } else { "Dopri5" },
                     stats.evaluations,
                     stats.accepted,
                     stats.rejected,
                     stats.switching_points,
-                    (x[0] - exact[0]).abs() / 0.005,
-                    time * 1e3
+                    error,
+                    median(runs.iter().map(|r| r.0).collect()) * 1e3
                 )
             })
             .collect();
         println!("  tolerance {rel_tol:.0e}: {}", line.join("; "));
-    }
-    for eighth in [false, true] {
-        let runs: Vec<_> = (0..5).map(|_| run(1e-8, eighth)).collect();
-        let steps = runs[0].1.accepted + runs[0].1.rejected;
-        let rate = median(runs.iter().map(|r| steps as f64 / r.0).collect());
-        println!(
-            "native {} on the default case at 1e-8: {steps} steps for 20 s, {:.2} M steps/s, \
-             {:.0} us for the run, median of 5",
-            if eighth { "DOP853" } else { "Dopri5" },
-            rate / 1e6,
-            steps as f64 / rate * 1e6
-        );
     }
     for step in [1e-3, 1e-2] {
         let runs: Vec<(f64, usize)> = (0..7).map(|_| run_fmu(step, 20.0)).collect();

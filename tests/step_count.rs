@@ -12,10 +12,13 @@ use common::Fmu;
 use wheelset_hunting::fmi2::guard;
 use wheelset_hunting::fmi2::types::fmi2Status;
 
-/// Measured on 2026-12-16 (Dopri5, steps across communication points): 25,129 accepted and
-/// 942 rejected steps, 1,980 switching points, 168,356 evaluations.
-const STEPS: f64 = 26_071.0;
-const EVALUATIONS: f64 = 168_356.0;
+/// Measured on 2026-12-16 (Dopri5, steps across communication points, a short first step
+/// after a switching point where the damper law starts with |x|^1.1 (`AFTER_SWITCH`), the
+/// powers skipped where eq. 4's asymmetry factor is 0): 20,145 accepted and 876 rejected
+/// steps, 1,711 switching points, 136,439 evaluations. (Before: 26,071 steps and 168,356
+/// evaluations, growing after every switching point from the step shortened to it.)
+const STEPS: f64 = 21_021.0;
+const EVALUATIONS: f64 = 136_439.0;
 
 #[test]
 fn the_default_case_takes_the_measured_number_of_steps() {

@@ -87,6 +87,10 @@ impl OdeSystem<BOGIE_LEN, BOGIE_SWITCH_LEN> for BogieOnInputs {
     fn switching(&self, _t: f64, x: &[f64; BOGIE_LEN]) -> [f64; BOGIE_SWITCH_LEN] {
         self.bogie.switching(x)
     }
+
+    fn starts_fractional_power(&self, j: usize) -> bool {
+        self.bogie.starts_fractional_power(j)
+    }
 }
 
 impl Values {

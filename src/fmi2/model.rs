@@ -234,6 +234,10 @@ where
     fn switching(&self, t: f64, x: &[f64; N]) -> [f64; S] {
         self.at(t).switching(t, x)
     }
+
+    fn starts_fractional_power(&self, j: usize) -> bool {
+        self.start.system().starts_fractional_power(j)
+    }
 }
 
 impl<M: FmuModel, const N: usize, const S: usize> Solver<M> for Integrator<N, S>

@@ -25,6 +25,13 @@ pub trait OdeSystem<const N: usize, const M: usize> {
     fn derivatives(&self, t: f64, x: &[f64; N]) -> [f64; N];
     /// Functions whose zeros are the points where `derivatives` is not smooth.
     fn switching(&self, t: f64, x: &[f64; N]) -> [f64; M];
+    /// Whether the piece of `derivatives` after a zero of switching function `j` may start
+    /// with a fractional power of the time since the point (like |x|^1.1 after a zero
+    /// stroke, eq. 4): then the integrator restarts with a short step ([`AFTER_SWITCH`]).
+    /// A kink of integer order (a jump in a derivative) needs no restart.
+    fn starts_fractional_power(&self, _j: usize) -> bool {
+        true
+    }
 }
 
 /// Accuracy settings: a step is accepted when the RMS over the states of
@@ -72,6 +79,20 @@ pub struct Statistics {
     pub switching_points: u64,
     pub evaluations: u64,
 }
+
+/// After a switching point where the new piece starts with a fractional power
+/// ([`OdeSystem::starts_fractional_power`]), the first step is this fraction of the one the
+/// error control proposed at the point; it grows from there by up to the pair's `MAX_FACTOR`
+/// a step. The embedded estimate of a step from such a point sees a small part of its error:
+/// for s^1.1 (the |x|^1.1 of eq. 4 after a zero stroke) both solutions of Dopri5 integrate it
+/// with almost the same error, and the estimate is 1/18 of the true one. It holds again for
+/// steps no longer than a few times the time since the point. A first step of 3% has
+/// 0.03^2.1 = 6e-4 of a full step's error there. Measured on the default case at 1e-8 (max
+/// |y| error on 1 ms points against DOP853 at 1e-13) with the other rules it replaced:
+/// growing from the step shortened to the point (whose error is tiny) took some ten steps
+/// after every point, 168,356 evaluations for 8.3e-9 m; going on with the full step after
+/// every point, 141,038 evaluations for 1.3e-7 m.
+pub const AFTER_SWITCH: f64 = 0.03;
 
 /// Upper bound on the steps of one [`EmbeddedRk::advance`] call, so that no call hangs.
 pub const MAX_STEPS_PER_CALL: u64 = 1_000_000;
@@ -390,8 +411,13 @@ impl<const N: usize, P: RungeKuttaPair> EmbeddedRk<N, P> {
         dense
     }
 
-    /// Fraction of the step just past the earliest sign change of a switching function, or
-    /// `None` if none changes sign. Bisection on the dense output, to 1e-12 of the step.
+    /// The factor on the step size after an accepted step with this error.
+    fn growth(error_norm: f64) -> f64 {
+        (0.9 * error_norm.max(1e-10).powf(-P::EXPONENT)).clamp(P::MIN_FACTOR, P::MAX_FACTOR)
+    }
+
+    /// Fraction of the step just past the earliest sign change of a switching function, and
+    /// which function it is, or `None` if none changes sign. Bisection on the dense output, to 1e-12 of the step.
     fn first_switch<const M: usize, S: OdeSystem<N, M>>(
         &mut self,
         sys: &S,
@@ -399,15 +425,15 @@ impl<const N: usize, P: RungeKuttaPair> EmbeddedRk<N, P> {
         g0: &[f64; M],
         g1: &[f64; M],
         trial: &mut Trial<N, P>,
-    ) -> Option<f64> {
+    ) -> Option<(f64, usize)> {
         let changes = |j: usize| g0[j] != 0.0 && g0[j].signum() != g1[j].signum();
         if !(0..M).any(changes) {
             return None;
         }
         let dense = self.dense(sys, t, x, h, trial);
-        let mut earliest: Option<f64> = None;
+        let mut earliest: Option<(f64, usize)> = None;
         for j in (0..M).filter(|&j| changes(j)) {
-            let (mut lo, mut hi) = (0.0_f64, earliest.unwrap_or(1.0));
+            let (mut lo, mut hi) = (0.0_f64, earliest.map_or(1.0, |(theta, _)| theta));
             let side = |theta: f64| {
                 let g = sys.switching(t + theta * h, &dense.at(theta))[j];
                 g != 0.0 && g.signum() == g0[j].signum()
@@ -424,7 +450,7 @@ impl<const N: usize, P: RungeKuttaPair> EmbeddedRk<N, P> {
                     hi = mid;
                 }
             }
-            earliest = Some(hi);
+            earliest = Some((hi, j));
         }
         earliest
     }
@@ -514,18 +540,39 @@ impl<const N: usize, P: RungeKuttaPair> EmbeddedRk<N, P> {
             let mut trial = self.attempt(sys, *t, x, &k1, h);
             let mut g1 = sys.switching(*t + h, &trial.x_new);
             let mut switched = false;
+            // After a switching point: the step the error control proposed before shortening
+            // the step to it, and whether the new piece starts with a fractional power.
+            let (mut unshortened, mut fractional) = (0.0, false);
             if trial.error_norm.is_finite() {
-                if let Some(theta) = self.first_switch(sys, (*t, x, h), &g0, &g1, &mut trial) {
+                if let Some((theta, j)) = self.first_switch(sys, (*t, x, h), &g0, &g1, &mut trial) {
                     let h_switch = theta * h;
                     if h_switch > h_min && h_switch < h * (1.0 - 1e-9) {
                         // End the step just past the switching point, so that every step
                         // sees a smooth right-hand side. The estimate comes from the dense
                         // output; if it is off, the next step finds the point again.
+                        unshortened = h * Self::growth(trial.error_norm).min(1.0);
                         h = h_switch;
                         lands = None;
                         trial = self.attempt(sys, *t, x, &k1, h);
                         g1 = sys.switching(*t + h, &trial.x_new);
                         switched = true;
+                        // Restart short only once past the point: a step that ends a hair
+                        // before it meets it again at the start of the next.
+                        fractional =
+                            sys.starts_fractional_power(j) && g1[j].signum() != g0[j].signum();
+                    } else if h_switch <= h_min {
+                        // The step starts on the switching point, within rounding: its first
+                        // stage belongs to the new piece. Taken on the old one, where the
+                        // right-hand side jumps, it would be off by the jump over the whole
+                        // step (b1 * h * jump), and the error estimate would not see it.
+                        let past: [f64; N] = std::array::from_fn(|i| x[i] + 2.0 * h_min * k1[i]);
+                        let k_new = sys.derivatives(*t, &past);
+                        self.stats.evaluations += 1;
+                        if k_new != k1 && k_new.iter().all(|v| v.is_finite()) {
+                            k1 = k_new;
+                            trial = self.attempt(sys, *t, x, &k1, h);
+                            g1 = sys.switching(*t + h, &trial.x_new);
+                        }
                     }
                 }
             }
@@ -553,14 +600,18 @@ impl<const N: usize, P: RungeKuttaPair> EmbeddedRk<N, P> {
                 continue;
             }
             // Step size for the next step from this step's error (no growth after a rejection).
-            let growth = (0.9 * trial.error_norm.max(1e-10).powf(-P::EXPONENT))
-                .clamp(P::MIN_FACTOR, P::MAX_FACTOR);
+            // A step that ends at a switching point is short by the point, not by its error:
+            // the next one may be as long as the step before the point would have been,
+            // except after a fractional power (AFTER_SWITCH).
+            let growth = Self::growth(trial.error_norm);
             let next = (h * if last_rejected {
                 growth.min(1.0)
             } else {
                 growth
             })
-            .min(self.max_step);
+            .max(unshortened)
+                * if fractional { AFTER_SWITCH } else { 1.0 };
+            let next = next.min(self.max_step);
             if switched {
                 self.stats.switching_points += 1;
             }
@@ -621,11 +672,14 @@ macro_rules! each_pair {
 
 impl<const N: usize> Integrator<N> {
     /// Relative tolerances from this one down are DOP853's. Measured on the default case at
-    /// 1 ms communication points (`cargo bench --bench native` prints the table): the kinks
-    /// and the |x|^1.1 of the paper's damper law cost either pair small steps at every
-    /// crossing, which the order does not shorten, so DOP853 is as fast as Dopri5 for the
-    /// same error only from 1e-11 (at 1e-11 both take the same time, DOP853 with 2.3 times
-    /// less error; at 1e-8 Dopri5 takes 0.65 of DOP853's time for twice its error).
+    /// 1 ms communication points (`cargo bench --bench native` prints the table, with the
+    /// largest error of y over the points): the kinks and the |x|^1.1 of the paper's damper
+    /// law cost either pair small steps at every crossing, which the order does not shorten,
+    /// so DOP853 needs as few evaluations as Dopri5 for the same error only from about 1e-11
+    /// (there: 334,289 evaluations for 1.7e-11 m against Dopri5's 310,850 for 4.2e-11 m at
+    /// 1e-10 and 460,974 for 5.5e-12 m at 1e-11; at 1e-12 DOP853 takes 401,222 for 1.3e-12 m,
+    /// Dopri5 703,886 for 4.1e-13 m). At the default 1e-8 Dopri5 reaches 2.5e-9 m with
+    /// 136,346 evaluations, DOP853 2.7e-10 m with 189,956.
     pub const DOP853_BELOW: f64 = 1e-11;
 
     /// [`EmbeddedRk::scaled`] with the pair for `rel_tol`.
@@ -810,6 +864,39 @@ mod tests {
         dense_output_order::<DormandPrince853>(7);
     }
 
+    /// An oscillator (x0, x1) = (cos t, -sin t), and x2' = (t - 1)^1.1 from t = 1, 0 before:
+    /// a right-hand side that starts with a fractional power at its switching point, as the
+    /// damper law of eq. (4) after a zero stroke, while the oscillator bounds the steps.
+    struct Onset;
+    impl OdeSystem<3, 1> for Onset {
+        fn derivatives(&self, t: f64, x: &[f64; 3]) -> [f64; 3] {
+            [x[1], -x[0], (t - 1.0).max(0.0).powf(1.1)]
+        }
+        fn switching(&self, t: f64, _x: &[f64; 3]) -> [f64; 1] {
+            [t - 1.0]
+        }
+    }
+
+    /// After the switching point the first step is short (`AFTER_SWITCH`), so the embedded
+    /// estimate, which sees about 1/18 of the error of a step from the point, is not trusted
+    /// with a long one: the solution meets the tolerance at every point.
+    #[test]
+    fn a_fractional_power_after_a_switching_point_meets_the_tolerance() {
+        for rel in [1e-6, 1e-8, 1e-10, 1e-12] {
+            let mut solver = Integrator::scaled(rel, &[1.0; 3]);
+            let points = across(&mut solver, &Onset, [1.0, 0.0, 0.0], 0.01, 3.0);
+            let worst = points
+                .iter()
+                .enumerate()
+                .map(|(k, x)| {
+                    let t = (k + 1) as f64 * 0.01;
+                    (x[2] - (t - 1.0).max(0.0).powf(2.1) / 2.1).abs()
+                })
+                .fold(0.0, f64::max);
+            assert!(worst < 10.0 * rel, "{}: error {worst:e}", solver.name());
+        }
+    }
+
     /// x' = -1 while x > 0, -2 below: a kink at x = 0, reached at t = 1 from x = 1.
     struct Kink;
     impl OdeSystem<1, 1> for Kink {
@@ -968,7 +1055,12 @@ mod tests {
             for (k, x) in points.iter().enumerate() {
                 let t = (k + 1) as f64 * 0.01;
                 let exact = if t <= 1.0 { 1.0 - t } else { -2.0 * (t - 1.0) };
-                assert!((x[0] - exact).abs() < 1e-9, "{}: t = {t}", solver.name());
+                assert!(
+                    (x[0] - exact).abs() < 1e-9,
+                    "{}: t = {t} x {} exact {exact}",
+                    solver.name(),
+                    x[0]
+                );
             }
             assert!(solver.stats().switching_points >= 1);
         }

@@ -235,6 +235,17 @@ impl Bogie {
         })
     }
 
+    /// [`OdeSystem::starts_fractional_power`] for [`Bogie::switching`]: the front wheelset's
+    /// functions, then the rear's.
+    pub fn starts_fractional_power(&self, j: usize) -> bool {
+        let (at, j) = if j < wheelset::SWITCH_LEN {
+            (Position::Front, j)
+        } else {
+            (Position::Rear, j - wheelset::SWITCH_LEN)
+        };
+        wheelset::starts_fractional_power(self.wheelset_params(at), j)
+    }
+
     /// Kinetic plus potential energy of the three bodies and all springs [J]. With no creep
     /// (`chi = 0`) this plus the three dissipated energies stays constant.
     pub fn mechanical_energy(&self, x: &[f64; BOGIE_LEN]) -> f64 {
@@ -416,6 +427,10 @@ impl OdeSystem<BOGIE_LEN, BOGIE_SWITCH_LEN> for BogieOnTrack<'_> {
     fn switching(&self, _t: f64, x: &[f64; BOGIE_LEN]) -> [f64; BOGIE_SWITCH_LEN] {
         self.bogie.switching(x)
     }
+
+    fn starts_fractional_power(&self, j: usize) -> bool {
+        self.bogie.starts_fractional_power(j)
+    }
 }
 
 /// A track alignment sampled in time at the front wheelset (`time, track_y, track_yd`, as
@@ -503,6 +518,10 @@ impl OdeSystem<BOGIE_LEN, BOGIE_SWITCH_LEN> for Bogie {
 
     fn switching(&self, _t: f64, x: &[f64; BOGIE_LEN]) -> [f64; BOGIE_SWITCH_LEN] {
         Bogie::switching(self, x)
+    }
+
+    fn starts_fractional_power(&self, j: usize) -> bool {
+        Bogie::starts_fractional_power(self, j)
     }
 }
 

@@ -73,8 +73,14 @@ impl DamperLaw {
         if self.a == 0.0 || xd == 0.0 {
             return viscous;
         }
+        let asymmetry = 1.0 + self.eps * sgn(x * xd);
+        if asymmetry == 0.0 {
+            // eps = 1 towards the centre (the paper's law half of the time): no powers to
+            // take, and they cost more than the rest of the right-hand side.
+            return viscous;
+        }
         // powf(0, 0) = 1, so alpha = 0 gives the pure power law of eq. (6) at any stroke.
-        let shape = power(x.abs(), self.alpha) * (1.0 + self.eps * sgn(x * xd));
+        let shape = power(x.abs(), self.alpha) * asymmetry;
         viscous + self.a * shape * power(xd.abs(), self.beta) * sgn(xd)
     }
 

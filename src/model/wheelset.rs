@@ -351,6 +351,26 @@ impl OdeSystem<STATE_LEN, SWITCH_LEN> for Wheelset {
     fn switching(&self, _t: f64, x: &[f64; STATE_LEN]) -> [f64; SWITCH_LEN] {
         Wheelset::switching(self, x)
     }
+
+    fn starts_fractional_power(&self, j: usize) -> bool {
+        starts_fractional_power(&self.params, j)
+    }
+}
+
+/// Whether the right-hand side after a zero of switching function `j` (of
+/// [`Wheelset::switching`]) starts with a fractional power: eq. (4) goes on as |x|^alpha
+/// after a zero stroke and as |xd|^beta after a zero rate; the flange and the saturation
+/// only kink.
+pub fn starts_fractional_power(params: &WheelsetParams, j: usize) -> bool {
+    let fractional = |exponent: f64| exponent.fract() != 0.0;
+    let (y, x) = (&params.damper_y, &params.damper_x);
+    match j {
+        0 => fractional(y.alpha),
+        1 => fractional(y.beta),
+        2 => fractional(x.alpha),
+        3 => fractional(x.beta),
+        _ => false,
+    }
 }
 
 #[cfg(test)]
