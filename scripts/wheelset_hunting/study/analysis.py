@@ -641,8 +641,9 @@ def lowest_limit_speed(sim: Simulator, values: dict, branches: dict[str, list[Po
                        hopf_speed: float | None = None) -> tuple[float, dict[str, LimitSpeed]]:
     """The lowest speed over the limit on any of the branches (`limit_speed` on each), and
     each branch's. The branch whose grid bracket is lowest goes first; the others are refined
-    only while they can still be lower (the same lowest speed, in fewer runs: a branch with no
-    hysteresis against the first one usually stops after its first run)."""
+    only while they can still be lower: the same lowest speed, in fewer runs where the
+    branches differ (a bracket above the first branch's speed costs no run, a bisection that
+    passes above it stops there); branches that agree are both refined in full."""
     def grid_low(name):
         ordered = sorted(branches[name], key=lambda p: p.v)
         found = _limit_bracket(ordered, key, limit, _below(hopf_speed))
