@@ -484,16 +484,19 @@ impl<const N: usize, P: RungeKuttaPair> EmbeddedRk<N, P> {
         t_end: f64,
         horizon: f64,
     ) -> Result<(), IntegrationError> {
+        let continues = |kept: &StepAhead<N>| kept.t_out == *t && kept.x_out == *x;
+        // Inside the kept step: its dense output, updated in place (no copy of the step).
+        if let Some(kept) = self.ahead.as_mut().filter(|kept| continues(kept)) {
+            if t_end < kept.t1 {
+                *x = kept.at(t_end);
+                *t = t_end;
+                kept.t_out = t_end;
+                kept.x_out = *x;
+                return Ok(());
+            }
+        }
         let mut k1 = match self.ahead.take() {
-            Some(mut kept) if kept.t_out == *t && kept.x_out == *x => {
-                if t_end < kept.t1 {
-                    *x = kept.at(t_end);
-                    *t = t_end;
-                    kept.t_out = t_end;
-                    kept.x_out = *x;
-                    self.ahead = Some(kept);
-                    return Ok(());
-                }
+            Some(kept) if continues(&kept) => {
                 *t = kept.t1;
                 *x = kept.x1;
                 kept.f1
