@@ -417,7 +417,8 @@ impl<const N: usize, P: RungeKuttaPair> EmbeddedRk<N, P> {
     }
 
     /// Fraction of the step just past the earliest sign change of a switching function, and
-    /// which function it is, or `None` if none changes sign. Bisection on the dense output, to 1e-12 of the step.
+    /// which function it is, or `None` if none changes sign. Bisection on the dense output,
+    /// to 1e-12 of the step.
     fn first_switch<const M: usize, S: OdeSystem<N, M>>(
         &mut self,
         sys: &S,
@@ -607,13 +608,15 @@ impl<const N: usize, P: RungeKuttaPair> EmbeddedRk<N, P> {
             // the next one may be as long as the step before the point would have been,
             // except after a fractional power (AFTER_SWITCH).
             let growth = Self::growth(trial.error_norm);
-            let next = (h * if last_rejected {
+            let mut next = (h * if last_rejected {
                 growth.min(1.0)
             } else {
                 growth
             })
-            .max(unshortened)
-                * if fractional { AFTER_SWITCH } else { 1.0 };
+            .max(unshortened);
+            if fractional {
+                next *= AFTER_SWITCH;
+            }
             let next = next.min(self.max_step);
             if switched {
                 self.stats.switching_points += 1;
@@ -679,10 +682,10 @@ impl<const N: usize> Integrator<N> {
     /// largest error of y over the points): the kinks and the |x|^1.1 of the paper's damper
     /// law cost either pair small steps at every crossing, which the order does not shorten,
     /// so DOP853 needs as few evaluations as Dopri5 for the same error only from about 1e-11
-    /// (there: 334,289 evaluations for 1.7e-11 m against Dopri5's 310,850 for 4.2e-11 m at
-    /// 1e-10 and 460,974 for 5.5e-12 m at 1e-11; at 1e-12 DOP853 takes 401,222 for 1.3e-12 m,
-    /// Dopri5 703,886 for 4.1e-13 m). At the default 1e-8 Dopri5 reaches 2.5e-9 m with
-    /// 136,346 evaluations, DOP853 2.7e-10 m with 189,956.
+    /// (there: 313,055 evaluations for 2.7e-11 m against Dopri5's 299,204 for 3.7e-11 m at
+    /// 1e-10 and 454,697 for 5.2e-12 m at 1e-11; at 1e-12 DOP853 takes 400,583 for 1.6e-12 m,
+    /// Dopri5 697,070 for 6.5e-13 m). At the default 1e-8 Dopri5 reaches 2.8e-9 m with
+    /// 136,439 evaluations, DOP853 8.9e-10 m with 168,770.
     pub const DOP853_BELOW: f64 = 1e-11;
 
     /// [`EmbeddedRk::scaled`] with the pair for `rel_tol`.

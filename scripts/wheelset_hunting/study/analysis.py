@@ -527,8 +527,13 @@ def exceeds(sim: Simulator, values: dict, v: float, ic: dict, key: str, limit: f
                 return True, True
             # The trend is read on y (Hermite peaks, ~5e-5 accurate) also for the force
             # limit: along the slow dynamics |Y| grows and decays with the amplitude of y.
-            history.append(chunk_amplitude_y(chunk, s))
-            values_of_key.append(chunk_amplitudes(chunk, s).Y if key == "max_Y" else history[-1])
+            if key == "max_Y":
+                amps = chunk_amplitudes(chunk, s)
+                history.append(amps.y)
+                values_of_key.append(amps.Y)
+            else:
+                history.append(chunk_amplitude_y(chunk, s))
+                values_of_key.append(history[-1])
             if len(history) < s.transient_chunks + 3:
                 continue  # the first chunk holds the transient from the start
             a, d = history[-1], history[-1] - history[-2]
