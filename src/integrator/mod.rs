@@ -161,16 +161,22 @@ impl<const N: usize> Dense<N> {
 
     /// The interpolated state at fraction `theta` of the step.
     pub fn at(&self, theta: f64) -> [f64; N] {
+        // Loops over the coefficients outside, the components inside: the same sums, which
+        // the compiler vectorises (as `array::from_fn` of the nested loop it did not; it is
+        // called at every communication point and in every search for a switching point).
         let s = 1.0 - theta;
-        std::array::from_fn(|i| {
-            let mut v = self.c[self.len - 1][i];
-            for k in (0..self.len - 1).rev() {
-                // Coefficient k + 2 (1-based) is multiplied by theta when odd, by 1-theta when even.
-                let w = if k % 2 == 0 { s } else { theta };
-                v = self.c[k][i] + w * v;
+        let mut v = self.c[self.len - 1];
+        for k in (0..self.len - 1).rev() {
+            // Coefficient k + 2 (1-based) is multiplied by theta when odd, by 1-theta when even.
+            let w = if k % 2 == 0 { s } else { theta };
+            for (v, c) in v.iter_mut().zip(&self.c[k]) {
+                *v = c + w * *v;
             }
-            self.x0[i] + theta * v
-        })
+        }
+        for (v, x0) in v.iter_mut().zip(&self.x0) {
+            *v = x0 + theta * *v;
+        }
+        v
     }
 }
 
@@ -284,8 +290,20 @@ pub type Dopri5<const N: usize> = EmbeddedRk<N, DormandPrince54>;
 pub type Dop853<const N: usize> = EmbeddedRk<N, DormandPrince853>;
 
 /// `x + h * sum_j a_j k_j`.
+///
+/// Plain loops: the same sums as an iterator's `sum` (from -0.0, in order of j), but the
+/// compiler left `std::array::from_fn` over a nested iterator as a call per stage (5% of a
+/// study run in `perf`).
 fn combine<const N: usize>(x: &[f64; N], h: f64, a: &[f64], k: &[[f64; N]]) -> [f64; N] {
-    std::array::from_fn(|i| x[i] + h * a.iter().zip(k).map(|(a, kj)| a * kj[i]).sum::<f64>())
+    let mut out = [0.0; N];
+    for i in 0..N {
+        let mut sum = -0.0;
+        for (a, kj) in a.iter().zip(k) {
+            sum += a * kj[i];
+        }
+        out[i] = x[i] + h * sum;
+    }
+    out
 }
 
 impl<const N: usize, P: RungeKuttaPair> EmbeddedRk<N, P> {
