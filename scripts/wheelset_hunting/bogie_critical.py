@@ -79,10 +79,8 @@ Q = start_values(WHEELSET_FMU)["Q"]
 """Axle load of the model: the wheelset FMU's default, which is the binary's."""
 CHIS = (50.0, 100.0, 200.0, 300.0, 400.0)
 STUDY_LAWS = ("linear", "displacement")
-TOL = 1e-8
-"""Relative tolerance of the reference's integrator."""
-
 SETTINGS = an.Settings(
+    tolerance=1e-8,  # of the reference's integrator
     sample_step=0.005,  # the output interval: ~70 samples per cycle of the ~3 Hz hunting
     # Late windows: at chi = 400 the bogie has a second mode at nearly the hunting frequency
     # (18.5 against 18.6 rad/s) damped at only 0.76 1/s, whose beat biases earlier windows.
@@ -138,7 +136,7 @@ class BogieReference:
         return {"front_y0": y0}
 
     def _start(self, values, v, start, t_end, s) -> subprocess.Popen:
-        args = {**values, "v": float(v), "t_end": float(t_end), "dt": s.sample_step, "tol": TOL,
+        args = {**values, "v": float(v), "t_end": float(t_end), "dt": s.sample_step, "tol": s.tolerance,
                 "front_y0": 0.0, **start}
         return subprocess.Popen([str(BINARY), *arguments(args)], stdout=subprocess.PIPE,
                                 stderr=subprocess.PIPE, text=True)

@@ -240,13 +240,14 @@ class Fmu:
 
     # -- runs, for the study --------------------------------------------------------------
     def run(self, values: dict[str, float], segments: list[Segment], outputs: list[str],
-            abort_above: float | None = None) -> dict[str, np.ndarray]:
+            abort_above: float | None = None,
+            tolerance: float = TOLERANCE) -> dict[str, np.ndarray]:
         """Simulates from t = 0 through `segments`; returns the recorded outputs and `time`.
 
         `abort_above`: stop early once |y| exceeds it (an unbounded linear motion would
         otherwise overflow); the result then has `aborted` = True.
         """
-        self.start(values)
+        self.start(values, tolerance)
         parts = [self.sample(outputs)]
         aborted = False
         for seg in segments:

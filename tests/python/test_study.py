@@ -12,7 +12,7 @@ from wheelset_hunting.fmu import model_from_path
 from wheelset_hunting.laws import LAWS
 from wheelset_hunting.signals import energy_per_cycle, energy_per_cycle_eq7
 from wheelset_hunting.study import analysis as an
-from wheelset_hunting.study import tasks
+from wheelset_hunting.study import compare, paper, tasks
 from wheelset_hunting.study.runner import Runner
 
 SETTINGS = an.Settings()
@@ -76,6 +76,25 @@ def test_limit_speeds_need_the_up_branch_only_to_its_limits(model):
         each = [an.limit_speed(sim, values, b, key, limit, s).v for b in branches.values()]
         assert short[name] == whole[name] == min(each) < math.inf, (name, each)
     assert short["at_300"] == whole["at_300"]
+
+
+@pytest.mark.parametrize("law, chi", [("power", 250.0), ("displacement", 300.0)])
+def test_the_study_tolerance_keeps_its_results_within_their_stated_tolerances(model, law, chi):
+    """The study integrates at `Settings.tolerance`. Against the same task at 1e-10, a
+    reference a thousand times tighter, its critical and limit speeds stay within 0.01 m/s
+    and its 300 km/h amplitude and force within 1e-4 (the study's stated tolerances). The
+    cases are the map's costliest (power law) and the force limit that 1e-6 moves by 0.03 m/s
+    (displacement law, chi = 300)."""
+    spec = {"values": paper.law_values(law, chi), "settings": SETTINGS.as_dict()}
+    study = tasks.critical(model, spec)
+    reference = tasks.critical(model, {**spec, "settings": {**spec["settings"], "tolerance": 1e-10}})
+    assert SETTINGS.tolerance > 1e-9
+    assert math.isfinite(reference["v_force_limit"])
+    for name in ("v_amplitude_limit", "v_force_limit"):  # inf: never over the limit
+        assert study[name] == reference[name] or abs(study[name] - reference[name]) <= compare.SPEED_TOL, name
+    for name in ("amplitude_y", "max_Y"):
+        ref = reference["at_300"][name]
+        assert ref > 0 and abs(study["at_300"][name] - ref) <= compare.AMPLITUDE_TOL * ref, name
 
 
 CHIS = np.linspace(50, 400, 15)

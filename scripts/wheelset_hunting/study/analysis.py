@@ -42,8 +42,14 @@ class Settings:
     sampling on the cycles of tests/python/test_study.py (2e-4 on a 0.4 m cycle of the
     power law, chi = 400, at 100 m/s); the parabola through the samples of Y overshoots its
     sharp peaks by up to 3% (Y bends where the dampers switch). A coarser step would save
-    little: the FMU's own integration is 80-90% of a run's time and falls by only 2-25% at
-    20-50 ms."""
+    little and move max_Y: the FMU's own integration is ~70% of a run's time (1.8 of 2.55 ms
+    per simulated second, displacement law, chi = 250, 80 m/s; the rest is the two ctypes
+    calls of each step, ~2.5 us each), and a run takes 16% less at 20 ms."""
+    tolerance: float = 1e-7
+    """Relative tolerance of the integrator in every run (fmi2SetupExperiment). Checked
+    against 1e-10 on the 60-point map of scripts/study_benchmark.py: every critical and
+    limit speed the same and the 300 km/h amplitudes and forces within 1.4e-6, in 0.61 of
+    the time; 1e-6 moves a force limit by 0.03 m/s, over the study's 0.01 m/s."""
     window_a: tuple = (2.0, 4.0)
     """First window of the growth-rate measurement [s] (the other modes, damped at more
     than 70 1/s, are gone by then)."""
@@ -164,7 +170,7 @@ class WheelsetFmu:
 
     def chunks(self, values, v, start, t_end, s):
         model = self.model
-        model.start({**values, **start, "v": v})
+        model.start({**values, **start, "v": v}, s.tolerance)
         while model.time < t_end - 1e-9:
             part = model.advance(model.time + s.chunk, s.sample_step, STEADY_OUTPUTS, True, s.cap)
             if part["aborted"]:
@@ -178,7 +184,7 @@ class WheelsetFmu:
         segments = [Segment(a0, a0, False), Segment(a1, h), Segment(b0, b0 - a1, False),
                     Segment(b1, h)]
         run = self.model.run({**values, **start, "v": v}, segments, ["y", "yd"],
-                             abort_above=s.cap)
+                             abort_above=s.cap, tolerance=s.tolerance)
         return None if run["aborted"] else Record(run["time"], run["y"], run["yd"])
 
 
@@ -205,8 +211,8 @@ def window_amplitude(time, y, yd, window):
 
 
 NOISE_FLOOR = 1e-8
-"""An amplitude of y [m] below which a run has decayed: a thousand times the integrators'
-absolute tolerance on y (nominal 1 mm times the tolerance 1e-8). Below it the integration
+"""An amplitude of y [m] below which a run has decayed: a hundred times the integrator's
+absolute tolerance on y in the study (nominal 1 mm times `Settings.tolerance`, 1e-7). Below it the integration
 error sets the amplitude, not the motion, and its growth rate means nothing: an integrator
 whose steps are no longer bounded by the communication points takes, at such amplitudes,
 steps up to its stability limit, and its noise stays at the tolerance instead of decaying."""

@@ -54,7 +54,8 @@ def contact_settings(args) -> an.Settings:
       other modes before a trend is read.
     """
     return an.Settings(sweep_high=args.top_speed, sweep_step=args.sweep_step, sample_step=0.005,
-                       chunk=1.0, t_max=40.0, sweep_low=30.0, limit_tol=0.05, transient_chunks=1)
+                       chunk=1.0, t_max=40.0, sweep_low=30.0, limit_tol=0.05, transient_chunks=1,
+                       tolerance=TOLERANCE)  # the FMU's: the study's 1e-7 was checked on linear creep only
 
 
 def contact_values(args) -> dict:
@@ -206,7 +207,7 @@ def contact_study(args):
     ctx = {"table": table, "bifurcation": bif, "figures": figures, "contact": contact,
            "creep_law": creep_law, "settings": settings, "laws": laws, "chis": chis,
            "out_name": args.out.name, "fmu_name": args.fmu.name, "digest": runner.digest,
-           "tolerance": TOLERANCE, "wall": wall, "computed": runner.computed,
+           "tolerance": settings.tolerance, "wall": wall, "computed": runner.computed,
            "from_cache": runner.from_cache, "large_start": LARGE_START,
            "unstable_tol": UNSTABLE_REL_TOL, "csv_header": CSV_HEADER,
            "where": (f"{args.workers} dask workers (LocalCluster)" if args.scheduler == "local"

@@ -114,7 +114,7 @@ def cycle(model: Model, spec: dict) -> dict:
     span = (n_cycles + 1.2) / settled.frequency
     names = ["y", "yd", "psi", "psid", "Y", "Fy", "Fx", "E_diss"]
     run = model.run({**values, **settled.state, "v": spec["v"]},
-                    [Segment(round(span / fine) * fine, fine)], names)
+                    [Segment(round(span / fine) * fine, fine)], names, tolerance=s.tolerance)
     t = run["time"]
     starts = an.whole_cycles(t, run["y"])
     if len(starts) < 2:
