@@ -81,7 +81,7 @@ def test_limit_speeds_need_the_up_branch_only_to_its_limits(model):
 @pytest.mark.parametrize("law, chi", [("power", 250.0), ("displacement", 300.0)])
 def test_the_study_tolerance_keeps_its_results_within_their_stated_tolerances(model, law, chi):
     """The study integrates at `Settings.tolerance`. Against the same task at 1e-10, a
-    reference a thousand times tighter, its critical and limit speeds stay within 0.01 m/s
+    reference a hundred times tighter, its critical and limit speeds stay within 0.01 m/s
     and its 300 km/h amplitude and force within 1e-4 (the study's stated tolerances). The
     cases are the map's costliest (power law) and the force limit that 1e-6 moves by 0.03 m/s
     (displacement law, chi = 300)."""

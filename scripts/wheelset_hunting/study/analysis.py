@@ -17,6 +17,7 @@ from typing import Callable, Iterator, Protocol
 
 import numpy as np
 
+from wheelset_hunting.fmu import TOLERANCE
 from wheelset_hunting.fmu import Fmu as Model
 from wheelset_hunting.fmu import Segment
 from wheelset_hunting.laws import PAPER_Y0
@@ -45,11 +46,14 @@ class Settings:
     little and move max_Y: the FMU's own integration is ~70% of a run's time (1.8 of 2.55 ms
     per simulated second, displacement law, chi = 250, 80 m/s; the rest is the two ctypes
     calls of each step, ~2.5 us each), and a run takes 16% less at 20 ms."""
-    tolerance: float = 1e-7
-    """Relative tolerance of the integrator in every run (fmi2SetupExperiment). Checked
-    against 1e-10 on the 60-point map of scripts/study_benchmark.py: every critical and
-    limit speed the same and the 300 km/h amplitudes and forces within 1.4e-6, in 0.61 of
-    the time; 1e-6 moves a force limit by 0.03 m/s, over the study's 0.01 m/s."""
+    tolerance: float = TOLERANCE
+    """Relative tolerance of the integrator in every run (fmi2SetupExperiment), the FMU's
+    default 1e-8. 1e-7 was measured and not taken: on the 60-point map of
+    scripts/study_benchmark.py every speed stayed the same and the 300 km/h amplitudes and
+    forces within 1.4e-6 of a run at 1e-10, in 0.86 of the serial time; but the whole paper
+    took longer (70.9 s against 54.5 s on 2 workers) and its energy-per-cycle table lost a
+    row (the linear law's neutral cycle at chi = 325). 1e-6 moves a force limit by 0.03 m/s,
+    over the study's 0.01 m/s."""
     window_a: tuple = (2.0, 4.0)
     """First window of the growth-rate measurement [s] (the other modes, damped at more
     than 70 1/s, are gone by then)."""
@@ -211,8 +215,8 @@ def window_amplitude(time, y, yd, window):
 
 
 NOISE_FLOOR = 1e-8
-"""An amplitude of y [m] below which a run has decayed: a hundred times the integrator's
-absolute tolerance on y in the study (nominal 1 mm times `Settings.tolerance`, 1e-7). Below it the integration
+"""An amplitude of y [m] below which a run has decayed: a thousand times the integrator's
+absolute tolerance on y (nominal 1 mm times `Settings.tolerance`, 1e-8). Below it the integration
 error sets the amplitude, not the motion, and its growth rate means nothing: an integrator
 whose steps are no longer bounded by the communication points takes, at such amplitudes,
 steps up to its stability limit, and its noise stays at the tolerance instead of decaying."""

@@ -13,7 +13,7 @@ import time
 
 import pandas as pd
 
-from wheelset_hunting.fmu import TOLERANCE, start_values
+from wheelset_hunting.fmu import start_values
 from wheelset_hunting.laws import LAWS, law_values
 from wheelset_hunting.study import analysis as an
 from wheelset_hunting.study import figures as fg
@@ -54,8 +54,7 @@ def contact_settings(args) -> an.Settings:
       other modes before a trend is read.
     """
     return an.Settings(sweep_high=args.top_speed, sweep_step=args.sweep_step, sample_step=0.005,
-                       chunk=1.0, t_max=40.0, sweep_low=30.0, limit_tol=0.05, transient_chunks=1,
-                       tolerance=TOLERANCE)  # the FMU's: the study's 1e-7 was checked on linear creep only
+                       chunk=1.0, t_max=40.0, sweep_low=30.0, limit_tol=0.05, transient_chunks=1)
 
 
 def contact_values(args) -> dict:
