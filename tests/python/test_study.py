@@ -97,6 +97,44 @@ def test_the_study_tolerance_keeps_its_results_within_their_stated_tolerances(mo
         assert ref > 0 and abs(study["at_300"][name] - ref) <= compare.AMPLITUDE_TOL * ref, name
 
 
+class CountingSimulator:
+    """A simulator that counts the chunks it has run."""
+
+    def __init__(self, sim):
+        self.sim, self.chunks_run = sim, 0
+
+    def lateral_start(self, y0):
+        return self.sim.lateral_start(y0)
+
+    def chunks(self, *args):
+        for chunk in self.sim.chunks(*args):
+            self.chunks_run += 1
+            yield chunk
+
+
+def test_the_force_limit_runs_decide_as_a_full_settling_does(model):
+    """Around a force-limit crossing (power law, chi = 250, near 61.34 m/s, where the cycles
+    settle slowly), from the bisection's start on the limit: `steady_force_exceeds` decides
+    every speed as the value of max_Y of a full `steady_state` does, in fewer chunks."""
+    s = SETTINGS
+    values = paper.law_values("power", 250.0)
+    sim = an.WheelsetFmu(model)
+    ordered = sorted(an.sweep(sim, values, replace(s, sweep_low=58.0, sweep_high=64.0), "down"),
+                     key=lambda p: p.v)
+    i = next(k for k, p in enumerate(ordered) if p.max_Y > s.force_limit)
+    start = an.start_on_limit(sim, ordered, i, "max_Y", s.force_limit, s)
+    early, full = CountingSimulator(sim), CountingSimulator(sim)
+    decisions = []
+    for v in (61.0, 61.25, 61.3125, 61.375, 61.5, 62.0):
+        over, decided = an.steady_force_exceeds(early, values, v, start, s.force_limit, s)
+        point = an.steady_state(full, values, v, start, s)
+        assert over == (point.value("max_Y") > s.force_limit), (v, point)
+        assert decided or point.status == "unconverged", v
+        decisions.append(over)
+    assert decisions[0] is False and decisions[-1] is True
+    assert early.chunks_run < 0.6 * full.chunks_run, (early.chunks_run, full.chunks_run)
+
+
 CHIS = np.linspace(50, 400, 15)
 
 

@@ -50,10 +50,10 @@ class Settings:
     """Relative tolerance of the integrator in every run (fmi2SetupExperiment), the FMU's
     default 1e-8. 1e-7 was measured and not taken: on the 60-point map of
     scripts/study_benchmark.py every speed stayed the same and the 300 km/h amplitudes and
-    forces within 1.4e-6 of a run at 1e-10, in 0.86 of the serial time; but the whole paper
-    took longer (70.9 s against 54.5 s on 2 workers) and its energy-per-cycle table lost a
-    row (the linear law's neutral cycle at chi = 325). 1e-6 moves a force limit by 0.03 m/s,
-    over the study's 0.01 m/s."""
+    forces within 1.4e-6 of a run at 1e-10, in 0.86 of the serial time; but the paper's
+    energy-per-cycle table lost a row (the linear law's neutral cycle at chi = 325), and the
+    whole paper was no faster in the one pair of runs made (the machine's speed varied by
+    half within the hour). 1e-6 moves a force limit by 0.03 m/s, over the study's 0.01 m/s."""
     window_a: tuple = (2.0, 4.0)
     """First window of the growth-rate measurement [s] (the other modes, damped at more
     than 70 1/s, are gone by then)."""
@@ -89,6 +89,11 @@ class Settings:
     """Width of the bracket to which each limit-speed crossing is refined [m/s]."""
     amplitude_limit: float = 0.005
     force_limit: float = 35e3
+    force_margin: float = 0.02
+    """How far (relative) beyond the force limit a chunk's largest |Y| must lie, with the
+    amplitude of y still moving away from the limit, for a run of the force-limit bisection
+    to be decided before it settles (`steady_force_exceeds`). The chunk-to-chunk spread of the
+    parabola peaks of Y on settled cycles is up to 3.4e-3 (power law, chi = 250, 70 m/s)."""
     cycle_amplitude: float = 1e-4
     """Smallest amplitude [m] that counts as a hunting limit cycle (v_cycle of the bogie)."""
     trend: float = 1e-4
@@ -554,6 +559,37 @@ def exceeds(sim: Simulator, values: dict, v: float, ic: dict, key: str, limit: f
     return values_of_key[-1] > limit, False
 
 
+def steady_force_exceeds(sim: Simulator, values: dict, v: float, ic: dict, limit: float,
+                         s: Settings) -> tuple[bool, bool]:
+    """Whether the steady largest |Y| at speed v from `ic` exceeds `limit`: (exceeds,
+    decided), the decision of `steady_state(...).value("max_Y") > limit` (decided unless
+    unconverged at `t_max`), made sooner where it is clear. Past the first chunks (held as
+    transient, as in `exceeds`), a chunk whose |Y| lies `s.force_margin` beyond the limit
+    while the amplitude of y still moves away from it decides: along the one-dimensional
+    slow dynamics |Y| goes on away from the limit to its steady value. A run near the
+    crossing stays within the margin and settles as before."""
+    history, linear_law, amps = [], is_linear_law(values), None
+    with closing(sim.chunks(values, v, ic, s.t_max, s)) as chunks:
+        for chunk in chunks:
+            if chunk.aborted:
+                return True, True
+            amps = chunk_amplitudes(chunk, s)
+            history.append(amps.y)
+            verdict = classify(history, linear_law, s)
+            if verdict is not None:
+                return (verdict == "unbounded" or (verdict == "steady" and amps.Y > limit)), True
+            if len(history) >= s.transient_chunks + 3:
+                away = history[-1] - history[-2]
+                if amps.Y > limit * (1 + s.force_margin) and away > 0:
+                    return True, True
+                if amps.Y < limit * (1 - s.force_margin) and away < 0:
+                    return False, True
+    if amps is None:
+        return False, False
+    ratio = aitken_ratio(history, s.aitken_spacing)  # unconverged: where y is heading
+    return amps.Y * (ratio if ratio is not None else 1.0) > limit, False
+
+
 def start_on_limit(sim: Simulator, ordered, i, key, limit, s: Settings) -> dict:
     """A start state on the limit: the state of the grid point below the limit (or, if it has
     none, the one over it) scaled so that its `key` equals the limit, the nearest cycle shape;
@@ -634,9 +670,8 @@ def limit_speed(sim: Simulator, values: dict, branch: list[Point], key: str, lim
                 over_mid, decided = point.settled_cycle(limit), True
         else:
             # |Y| does not follow the amplitude of y closely enough from a scaled start for
-            # the trend test: settle fully (quick, the start is near the final cycle).
-            point = steady_state(sim, values, mid, start, s)
-            over_mid, decided = point.value(key) > limit, point.status != "unconverged"
+            # the trend test: settle, or go until |Y| is clearly past the limit.
+            over_mid, decided = steady_force_exceeds(sim, values, mid, start, limit, s)
         runs += 1
         undecided += not decided
         if over_mid:
