@@ -11,6 +11,7 @@ own instances, each in its own extracted folder, removed again by `free`.
 
 from __future__ import annotations
 
+import atexit
 import ctypes
 import hashlib
 import os
@@ -67,7 +68,8 @@ def fmu_digest(data: bytes) -> str:
 
 
 def model_from_bytes(data: bytes) -> "Fmu":
-    """The process-wide instance for these FMU bytes: extracted and loaded on first use only."""
+    """The process-wide instance for these FMU bytes: extracted and loaded on first use only,
+    freed and its folder removed when the process exits (`_free_models`)."""
     key = fmu_digest(data)
     if key not in _MODELS:
         folder = Path(tempfile.gettempdir()) / f"wheelset-fmu-{key}-{os.getpid()}"
@@ -77,8 +79,21 @@ def model_from_bytes(data: bytes) -> "Fmu":
             archive.write_bytes(data)
             fmpy.extract(str(archive), unzipdir=str(folder))
             archive.unlink()
-        _MODELS[key] = Fmu(folder, "study", quiet=True)
+        if not _MODELS:
+            atexit.register(_free_models)
+        _MODELS[key] = Fmu(folder, "study", quiet=True, owns_folder=True)
     return _MODELS[key]
+
+
+def _free_models():
+    """Frees the process-wide instances and removes their folders (a process killed
+    outright leaves its folder in the temporary directory)."""
+    while _MODELS:
+        _, model = _MODELS.popitem()
+        try:
+            model.free()
+        except Exception:  # at exit: never mask the process's own status
+            shutil.rmtree(model.folder, ignore_errors=True)
 
 
 def model_from_path(path) -> "Fmu":

@@ -2,7 +2,10 @@
 does not come from the study's own earlier output."""
 
 import math
+import subprocess
+import sys
 from dataclasses import replace
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -253,3 +256,16 @@ def test_chunk_peaks_agree_with_dense_sampling(model, law, chi, v):
     assert chunk.time[0] == pytest.approx(5.01) and chunk.time[-1] == pytest.approx(6.0)
     assert amps.y == pytest.approx(np.abs(dense["y"]).max(), rel=1e-4)
     assert amps.psi == pytest.approx(np.abs(dense["psi"]).max(), rel=1e-4)
+
+
+def test_the_process_wide_model_leaves_no_folder_behind(fmu_path):
+    """The study's model of a process (each dask worker's) is extracted into the temporary
+    directory on first use; at exit it is freed and its folder removed."""
+    code = ("import sys; from wheelset_hunting.fmu import model_from_path; "
+            "m = model_from_path(sys.argv[1]); m.start({}); m.advance(0.1, 0.01, ['y']); "
+            "print(m.folder)")
+    run = subprocess.run([sys.executable, "-c", code, fmu_path], capture_output=True, text=True,
+                         check=True)
+    folder = Path(run.stdout.strip())
+    assert folder.name.startswith("wheelset-fmu-"), run.stdout
+    assert not folder.exists(), folder

@@ -22,7 +22,7 @@ from pathlib import Path
 from wheelset_hunting.fmu import fmu_digest, model_from_bytes
 from wheelset_hunting.study.tasks import TASKS, execute
 
-CODE_VERSION = "11"
+CODE_VERSION = "12"
 """Bumped whenever a task's algorithm changes, so that old cache entries are not reused."""
 
 PACKAGE = Path(__file__).resolve().parent.parent
@@ -95,12 +95,13 @@ class Runner:
             self.client = Client(self.cluster)
         else:
             self.client = Client(self.scheduler)
-            self.client.upload_file(str(self._code_zip()))
+            with tempfile.TemporaryDirectory() as folder:  # uploaded at once, then removed
+                self.client.upload_file(str(self._code_zip(Path(folder))))
         self._fmu_future = self.client.scatter(self.fmu, broadcast=True, hash=False)
 
-    def _code_zip(self) -> Path:
-        """The package as a zip, for workers that do not share this file system."""
-        target = Path(tempfile.mkdtemp()) / "wheelset_hunting_code.zip"
+    def _code_zip(self, folder: Path) -> Path:
+        """The package as a zip in `folder`, for workers that do not share this file system."""
+        target = folder / "wheelset_hunting_code.zip"
         with zipfile.ZipFile(target, "w") as z:
             for f in sorted(PACKAGE.rglob("*.py")):
                 z.write(f, f"{PACKAGE.name}/{f.relative_to(PACKAGE)}")
