@@ -118,7 +118,9 @@ Limits: amplitude of y {s.amplitude_limit * 1e3:g} mm (flange clearance), force
   bisection run starts *on the limit* (the cycle of the grid point below, scaled so that its
   amplitude, or its |Y|, equals the limit): for the amplitude the sign of the trend of the y
   amplitude decides (the slow amplitude dynamics is one-dimensional, so the steady amplitude
-  lies above the limit exactly when it grows there); for the force the run is settled. A
+  lies above the limit exactly when it grows there); for the force the run is settled, or
+  stopped once |Y| lies {s.force_margin * 100:g}% beyond the limit with the amplitude still
+  moving away from it. A
   steady amplitude is the largest refined |y| peak (cubic Hermite with yd) in a {s.chunk:g} s chunk once it changes by
   less than {s.rtol:g} (relative) between chunks and the Aitken-extrapolated remaining change is
   also below {s.rtol:g}; runs stop at {s.t_max:g} s otherwise (marked `unconverged`). Linear laws:
