@@ -44,6 +44,7 @@ import numpy as np
 
 from wheelset_hunting import bogie_cosim, topology
 from wheelset_hunting.coupling import BOGIE_SPEED
+from wheelset_hunting.fmu import INTEGER_TYPES
 from wheelset_hunting.laws import PAPER_Y0
 from wheelset_hunting.paths import FRAME_FMU as DEFAULT_FRAME
 from wheelset_hunting.paths import OUT
@@ -99,15 +100,22 @@ def parameter_sets(v=BOGIE_SPEED, front_y0=PAPER_Y0, rear_y0=0.0, wheelset=None,
     }
 
 
-def _parameter_set_element(parent, name, values):
-    """<ssv:ParameterSet> under parent (an inline ssd:ParameterValues, or None for a .ssv)."""
+def _parameter_set_element(parent, name, values, integers=frozenset()):
+    """<ssv:ParameterSet> under parent (an inline ssd:ParameterValues, or None for a .ssv);
+    the names in `integers` as ssv:Integer (a master sets an Integer variable only from an
+    Integer value), the others as ssv:Real."""
     attrib = {"version": "1.0", "name": name}
     pset = (ET.Element(_q("ssv", "ParameterSet"), attrib) if parent is None
             else _sub(parent, "ssv", "ParameterSet", **attrib))
     params = _sub(pset, "ssv", "Parameters")
     for pname, value in values.items():
         p = _sub(params, "ssv", "Parameter", name=pname)
-        _sub(p, "ssv", "Real", value=_fmt(value))
+        if pname in integers:
+            if float(value) != int(value):
+                raise ValueError(f"{name}.{pname} is an Integer variable, got {value!r}")
+            _sub(p, "ssv", "Integer", value=int(value))
+        else:
+            _sub(p, "ssv", "Real", value=_fmt(value))
     return pset
 
 
@@ -116,9 +124,12 @@ def _xml_bytes(root):
     return ET.tostring(root, encoding="UTF-8", xml_declaration=True)
 
 
-def system_structure(step=1e-3, t_end=2.0, with_frame=True, ssv="inline", **values):
-    """The SystemStructure.ssd (bytes) and the .ssv files {archive path: bytes} it refers to."""
+def system_structure(step=1e-3, t_end=2.0, with_frame=True, ssv="inline", integers=None,
+                     **values):
+    """The SystemStructure.ssd (bytes) and the .ssv files {archive path: bytes} it refers to.
+    `integers`: {component: names of its Integer variables} (`integer_variables`)."""
     sets = parameter_sets(**values)
+    integers = integers or {}
     root = ET.Element(_q("ssd", "SystemStructureDescription"),
                       {"version": "1.0", "name": "Bogie",
                        "generationTool": "wheelset_hunting scripts/bogie_ssp.py"})
@@ -146,12 +157,14 @@ def system_structure(step=1e-3, t_end=2.0, with_frame=True, ssv="inline", **valu
         bindings = _sub(comp, "ssd", "ParameterBindings")
         if ssv == "inline":
             binding = _sub(bindings, "ssd", "ParameterBinding")
-            _parameter_set_element(_sub(binding, "ssd", "ParameterValues"), name, sets[name])
+            _parameter_set_element(_sub(binding, "ssd", "ParameterValues"), name, sets[name],
+                                   integers.get(name, frozenset()))
         elif ssv == "files":
             path = f"resources/{name}.ssv"
             _sub(bindings, "ssd", "ParameterBinding", type="application/x-ssp-parameter-set",
                  source=path)
-            ssv_files[path] = _xml_bytes(_parameter_set_element(None, name, sets[name]))
+            ssv_files[path] = _xml_bytes(_parameter_set_element(
+                None, name, sets[name], integers.get(name, frozenset())))
         else:
             raise ValueError(f"ssv must be 'inline' or 'files', not {ssv!r}")
     if with_frame:
@@ -166,6 +179,18 @@ def system_structure(step=1e-3, t_end=2.0, with_frame=True, ssv="inline", **valu
     _sub(_sub(annotation, "osp", "Algorithm"), "osp", "FixedStepAlgorithm",
          baseStepSize=_fmt(step))
     return _xml_bytes(root), ssv_files
+
+
+def integer_variables(wheelset_fmu, frame_fmu) -> dict[str, set[str]]:
+    """{component: names of its FMU's Integer (and Enumeration) variables}."""
+    from fmpy import read_model_description
+
+    fmus = topology.fmu_files(wheelset_fmu, frame_fmu)
+    if frame_fmu is None:
+        del fmus[topology.FRAME]
+    return {comp: {v.name for v in read_model_description(str(fmu), validate=False).modelVariables
+                   if v.type in INTEGER_TYPES}
+            for comp, fmu in fmus.items()}
 
 
 def check_against_fmus(wheelset_fmu, frame_fmu, sets):
@@ -212,7 +237,8 @@ def write_ssp(path=DEFAULT_SSP, wheelset_fmu=DEFAULT_WHEELSET, frame_fmu=DEFAULT
     check_against_fmus(wheelset_fmu, frame_fmu, parameter_sets(**values))
     path.parent.mkdir(parents=True, exist_ok=True)
     ssd, ssv_files = system_structure(step=step, t_end=t_end, with_frame=frame_fmu is not None,
-                                      ssv=ssv, **values)
+                                      ssv=ssv, integers=integer_variables(wheelset_fmu, frame_fmu),
+                                      **values)
     with zipfile.ZipFile(path, "w", zipfile.ZIP_DEFLATED) as z:
         z.writestr("SystemStructure.ssd", ssd)
         z.write(wheelset_fmu, "resources/WheelsetHunting.fmu")

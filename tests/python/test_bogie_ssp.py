@@ -130,3 +130,27 @@ def test_a_binding_the_fmu_does_not_have_is_refused(fmu_path, tmp_path):
     """libcosim would only log a warning for it and run with the FMU's default."""
     with pytest.raises(ValueError, match="front.chii bound"):
         bs.write_ssp(tmp_path / "typo.ssp", fmu_path, None, wheelset={"chii": 200.0})
+
+
+def test_an_integer_parameter_is_bound_as_an_integer(fmu_path, tmp_path):
+    """creep_law is an Integer variable: bound as ssv:Integer, libcosim applies it (the front
+    wheelset then moves as fmpy's simulate_fmu with saturated creep, apart from the last
+    internal step as above, and not as with linear creep), and a value that is not whole is
+    refused."""
+    import fmpy
+
+    path = bs.write_ssp(tmp_path / "saturated.ssp", fmu_path, None, v=V, front_y0=0.004,
+                        wheelset={"creep_law": 1})
+    with zipfile.ZipFile(path) as z:
+        ssd = z.read("SystemStructure.ssd").decode()
+    assert '<ssv:Parameter name="creep_law">\n' in ssd and '<ssv:Integer value="1"' in ssd
+    bs.validate(path)
+    run = bs.run_libcosim(path, 1.0, 1e-3, signals={"front.y": bs.SIGNALS["front.y"]})
+    runs = {law: fmpy.simulate_fmu(fmu_path, start_values={"v": V, "y0": 0.004, "creep_law": law},
+                                   stop_time=1.0, output_interval=1e-3, output=["y"])["y"]
+            for law in (0, 1)}
+    saturated = np.abs(run["front.y"] - runs[1])[:-10].max()
+    assert saturated < 1e-12 * 0.004
+    assert np.abs(run["front.y"] - runs[0]).max() > 1e3 * saturated + 1e-9
+    with pytest.raises(ValueError, match="front.creep_law is an Integer"):
+        bs.write_ssp(tmp_path / "half.ssp", fmu_path, None, wheelset={"creep_law": 1.5})
