@@ -1,5 +1,5 @@
 //! Writes the seed corpus of the coverage-guided fuzzers (tests/fuzz): genuine serialized
-//! states of both models in several states, for `deserialize_state`, and a few call
+//! states of the three models in several states, for `deserialize_state`, and a few call
 //! sequences that reach deep into a run, for `call_sequences`.
 //!
 //! usage: fuzz-seeds DIR   (writes DIR/deserialize_state/* and DIR/call_sequences/*)
@@ -13,7 +13,7 @@ use wheelset_hunting::fmi2::guard;
 use wheelset_hunting::fmi2::model::FmuModel;
 use wheelset_hunting::fmi2::model_description::guid;
 use wheelset_hunting::fmi2::types::*;
-use wheelset_hunting::fmi2::{frame, wheelset};
+use wheelset_hunting::fmi2::{bogie, frame, wheelset};
 
 /// Serialized states of model `M` after `steps` steps (none: before initialization; Model
 /// Exchange: initialized, no steps).
@@ -56,12 +56,13 @@ fn main() {
     let calls_dir = dir.join("call_sequences");
     std::fs::create_dir_all(&states_dir).unwrap();
     std::fs::create_dir_all(&calls_dir).unwrap();
-    // deserialize_state: flags byte (model, interface, sealed) + bytes.
+    // deserialize_state: flags byte (model bits 0 and 3, interface, sealed) + bytes.
     for (kind_bit, kind) in [(0u8, fmi2CoSimulation), (2, fmi2ModelExchange)] {
         for (tag, steps) in [("new", None), ("run", Some(3))] {
             for (model, bytes) in [
                 (0u8, states::<wheelset::Values>(kind, steps)),
                 (1, states::<frame::Values>(kind, steps)),
+                (8, states::<bogie::Values>(kind, steps)),
             ] {
                 let sealed = [&[model | kind_bit | 4][..], payload(&bytes).unwrap()].concat();
                 let whole = [&[model | kind_bit][..], &bytes[..]].concat();
@@ -90,6 +91,9 @@ fn main() {
     two.extend_from_slice(&[0, 1, 0, 0, 32, 1, 1, 0]); // a frame instance beside it
     two.extend_from_slice(&run[4..]);
     write(&calls_dir, "wheelset_and_frame", &two);
+    let mut bogie = run.to_vec();
+    bogie[1] = 2; // the same calls on a monolithic bogie instance
+    write(&calls_dir, "bogie_run_and_states", &bogie);
     let me: &[u8] = &[
         0, 0, 1, 0, 3, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 4, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0,
         0, 0, 0, 0, 23, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 2, 25, 0, 0, 5, 0, 0, 0, 0,

@@ -1,5 +1,5 @@
-//! Target (b): an interpreter of call sequences over the whole C API of both FMUs in one
-//! process, in both standards (an instance made by the FMI 3.0 functions gets FMI 2.0 calls
+//! Target (b): an interpreter of call sequences over the whole C API of the three FMUs in
+//! one process, in both standards (an instance made by the FMI 3.0 functions gets FMI 2.0 calls
 //! too, which must refuse it, and the other way round). Each byte group is one call: which function, on which of up to four instances
 //! (of either model, either interface, or one already freed), with which model's function
 //! (a wheelset call on a frame instance is a foreign pointer), and arguments that cross
@@ -19,6 +19,7 @@ use wheelset_hunting::fmi2::types::*;
 use wheelset_hunting::fmi3::types::fmi3Status;
 use wheelset_hunting_fuzz::{
     check, deserialize_into, dispatch, dispatch3, instantiate, instantiate3, Bytes, CALL_BACK_INTO,
+    MODELS,
 };
 
 struct Session {
@@ -36,9 +37,9 @@ impl Session {
             return None;
         }
         let (model, c, _, _) = self.instances[input.below(self.instances.len())];
-        // Mostly the instance's own model; sometimes the other one's function.
+        // Mostly the instance's own model; sometimes another one's function.
         let model = if input.below(8) == 0 {
-            1 - model
+            (model + 1 + input.below(MODELS as usize - 1) as u8) % MODELS
         } else {
             model
         };
@@ -77,7 +78,7 @@ impl Session {
         let op = input.byte();
         if op.is_multiple_of(32) || self.instances.is_empty() {
             if self.instances.len() < 4 {
-                let model = input.byte() & 1;
+                let model = input.byte() % MODELS;
                 let kind = if input.byte() & 1 == 0 {
                     fmi2CoSimulation
                 } else {

@@ -1,8 +1,9 @@
-//! What both fuzz targets share: the two models behind one dispatch, a logger that checks
+//! What both fuzz targets share: the three models behind one dispatch, a logger that checks
 //! how the FMU calls it, and a reader of the fuzzer's bytes.
 //!
-//! Both FMUs' code runs in one process, as in every bogie co-simulation: the generic
-//! functions of `wheelset_hunting::fmi2::api` are what each library's exports forward to.
+//! The three FMUs' code runs in one process, as the wheelset and frame FMUs do in every
+//! bogie co-simulation: the generic functions of `wheelset_hunting::fmi2::api` are what each
+//! library's exports forward to.
 #![allow(clippy::missing_safety_doc)]
 
 use std::ffi::{c_char, c_void, CStr, CString};
@@ -10,18 +11,24 @@ use std::sync::atomic::{AtomicPtr, Ordering};
 
 use wheelset_hunting::fmi2::model_description::guid;
 use wheelset_hunting::fmi2::types::*;
-use wheelset_hunting::fmi2::{frame, wheelset};
+use wheelset_hunting::fmi2::{bogie, frame, wheelset};
 
 pub type Wheelset = wheelset::Values;
 pub type Frame = frame::Values;
+pub type Bogie = bogie::Values;
 
-/// Calls `api::$function` for the model numbered `$model` (0: wheelset, else the frame).
+/// The number of models behind [`dispatch!`].
+pub const MODELS: u8 = 3;
+
+/// Calls `api::$function` for the model numbered `$model` (0: wheelset, 1: bogie frame,
+/// else the monolithic bogie).
 #[macro_export]
 macro_rules! dispatch {
     ($model:expr, $function:ident($($arg:expr),* $(,)?)) => {
         match $model {
             0 => wheelset_hunting::fmi2::api::$function::<$crate::Wheelset>($($arg),*),
-            _ => wheelset_hunting::fmi2::api::$function::<$crate::Frame>($($arg),*),
+            1 => wheelset_hunting::fmi2::api::$function::<$crate::Frame>($($arg),*),
+            _ => wheelset_hunting::fmi2::api::$function::<$crate::Bogie>($($arg),*),
         }
     };
 }
@@ -32,7 +39,8 @@ macro_rules! dispatch3 {
     ($model:expr, $function:ident($($arg:expr),* $(,)?)) => {
         match $model {
             0 => wheelset_hunting::fmi3::api::$function::<$crate::Wheelset>($($arg),*),
-            _ => wheelset_hunting::fmi3::api::$function::<$crate::Frame>($($arg),*),
+            1 => wheelset_hunting::fmi3::api::$function::<$crate::Frame>($($arg),*),
+            _ => wheelset_hunting::fmi3::api::$function::<$crate::Bogie>($($arg),*),
         }
     };
 }
@@ -86,15 +94,20 @@ unsafe extern "C" fn checking_logger3(
     assert_ne!(status, wheelset_hunting::fmi3::types::fmi3Status::fmi3Fatal);
 }
 
-/// A new instance of model `model` (0 or 1) and interface `kind`, made by the FMI 3.0
-/// functions.
-pub fn instantiate3(model: u8, kind: fmi2Type, logging: bool) -> fmi2Component {
-    let token = CString::new(if model == 0 {
-        guid::<Wheelset>()
-    } else {
-        guid::<Frame>()
+/// The GUID (FMI 3.0: instantiation token) of model `model`.
+fn model_guid(model: u8) -> CString {
+    CString::new(match model {
+        0 => guid::<Wheelset>(),
+        1 => guid::<Frame>(),
+        _ => guid::<Bogie>(),
     })
-    .unwrap();
+    .unwrap()
+}
+
+/// A new instance of model `model` (below [`MODELS`]) and interface `kind`, made by the
+/// FMI 3.0 functions.
+pub fn instantiate3(model: u8, kind: fmi2Type, logging: bool) -> fmi2Component {
+    let token = model_guid(model);
     let (name, null) = (c"fuzz3".as_ptr(), std::ptr::null_mut());
     let c = unsafe {
         if kind == fmi2CoSimulation {
@@ -148,14 +161,9 @@ pub fn callbacks() -> fmi2CallbackFunctions {
     }
 }
 
-/// A new instance of model `model` (0 or 1) and interface `kind`.
+/// A new instance of model `model` (below [`MODELS`]) and interface `kind`.
 pub fn instantiate(model: u8, kind: fmi2Type, logging: bool) -> fmi2Component {
-    let guid = CString::new(if model == 0 {
-        guid::<Wheelset>()
-    } else {
-        guid::<Frame>()
-    })
-    .unwrap();
+    let guid = model_guid(model);
     let callbacks = callbacks();
     let c = unsafe {
         dispatch!(
