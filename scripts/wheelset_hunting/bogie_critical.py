@@ -136,8 +136,8 @@ class BogieReference:
         return {"front_y0": y0}
 
     def _start(self, values, v, start, t_end, s) -> subprocess.Popen:
-        args = {**values, "v": float(v), "t_end": float(t_end), "dt": s.sample_step, "tol": s.tolerance,
-                "front_y0": 0.0, **start}
+        args = {**values, "v": float(v), "t_end": float(t_end), "dt": s.sample_step,
+                "tol": s.tolerance, "front_y0": 0.0, **start}
         return subprocess.Popen([str(BINARY), *arguments(args)], stdout=subprocess.PIPE,
                                 stderr=subprocess.PIPE, text=True)
 
