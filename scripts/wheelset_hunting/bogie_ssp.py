@@ -181,44 +181,44 @@ def system_structure(step=1e-3, t_end=2.0, with_frame=True, ssv="inline", intege
     return _xml_bytes(root), ssv_files
 
 
-def integer_variables(wheelset_fmu, frame_fmu) -> dict[str, set[str]]:
-    """{component: names of its FMU's Integer (and Enumeration) variables}."""
+def fmu_variables(wheelset_fmu, frame_fmu) -> dict[str, dict]:
+    """{component: {name: variable}} of the FMUs the bogie is built from (no frame if
+    `frame_fmu` is None), each modelDescription read once."""
     from fmpy import read_model_description
 
     fmus = topology.fmu_files(wheelset_fmu, frame_fmu)
     if frame_fmu is None:
         del fmus[topology.FRAME]
-    return {comp: {v.name for v in read_model_description(str(fmu), validate=False).modelVariables
-                   if v.type in INTEGER_TYPES}
-            for comp, fmu in fmus.items()}
+    described = {comp: read_model_description(str(fmu), validate=False)
+                 for comp, fmu in fmus.items()}
+    return {comp: {v.name: v for v in md.modelVariables} for comp, md in described.items()}
 
 
-def check_against_fmus(wheelset_fmu, frame_fmu, sets):
+def integer_variables(variables) -> dict[str, set[str]]:
+    """{component: names of its Integer (and Enumeration) variables}, of `fmu_variables`."""
+    return {comp: {name for name, v in vs.items() if v.type in INTEGER_TYPES}
+            for comp, vs in variables.items()}
+
+
+def check_against_fmus(variables, sets):
     """Raises ValueError unless every connector and every bound name is a variable of its FMU
-    with a fitting causality: libcosim only logs a warning for a binding it cannot apply
-    ("SSP parameter set front: ... No such variable") and runs on."""
-    from fmpy import read_model_description
-
-    fmus = topology.fmu_files(wheelset_fmu, frame_fmu)
-    if frame_fmu is None:
-        del fmus[topology.FRAME]
-    causality = {}
-    for comp, fmu in fmus.items():
-        md = read_model_description(str(fmu), validate=False)
-        causality[comp] = {v.name: v.causality for v in md.modelVariables}
+    (`variables`: `fmu_variables`) with a fitting causality: libcosim only logs a warning for
+    a binding it cannot apply ("SSP parameter set front: ... No such variable") and runs on."""
+    causality = {comp: {name: v.causality for name, v in vs.items()}
+                 for comp, vs in variables.items()}
     problems = []
     for comp, values in sets.items():
-        for name in values if comp in fmus else ():
+        for name in values if comp in causality else ():
             if causality[comp].get(name) not in ("parameter", "input"):
                 problems.append(f"{comp}.{name} bound but is {causality[comp].get(name)}")
-    for c in connections(frame_fmu is not None):
+    for c in connections(topology.FRAME in causality):
         if causality[c.source].get(c.output) != "output":
             problems.append(f"{c.source}.{c.output} starts a connection but is "
                             f"{causality[c.source].get(c.output)}")
         if causality[c.target].get(c.input) != "input":
             problems.append(f"{c.target}.{c.input} ends a connection but is "
                             f"{causality[c.target].get(c.input)}")
-    for comp in fmus:
+    for comp in causality:
         for name in WHEELSET_OBSERVED if comp != topology.FRAME else FRAME_OUTPUTS:
             if causality[comp].get(name) != "output":
                 problems.append(f"{comp}.{name} observed but is {causality[comp].get(name)}")
@@ -234,11 +234,11 @@ def write_ssp(path=DEFAULT_SSP, wheelset_fmu=DEFAULT_WHEELSET, frame_fmu=DEFAULT
     path = Path(path)
     values = dict(v=v, front_y0=front_y0, rear_y0=rear_y0, wheelset=wheelset, frame=frame,
                   frame_fmu=frame_fmu or DEFAULT_FRAME)
-    check_against_fmus(wheelset_fmu, frame_fmu, parameter_sets(**values))
+    variables = fmu_variables(wheelset_fmu, frame_fmu)
+    check_against_fmus(variables, parameter_sets(**values))
     path.parent.mkdir(parents=True, exist_ok=True)
     ssd, ssv_files = system_structure(step=step, t_end=t_end, with_frame=frame_fmu is not None,
-                                      ssv=ssv, integers=integer_variables(wheelset_fmu, frame_fmu),
-                                      **values)
+                                      ssv=ssv, integers=integer_variables(variables), **values)
     with zipfile.ZipFile(path, "w", zipfile.ZIP_DEFLATED) as z:
         z.writestr("SystemStructure.ssd", ssd)
         z.write(wheelset_fmu, "resources/WheelsetHunting.fmu")

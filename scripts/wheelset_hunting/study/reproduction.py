@@ -221,7 +221,8 @@ def reproduce(args):
         "spectra": spectra, "harmonic": harmonic, "figs": figs, "laws": LAWS,
         "table_chi": [c for c in (50.0, 100.0, 200.0, 400.0)],
         "out_name": args.out.name, "fmu_name": args.fmu.name, "digest": runner.digest,
-        "tolerance": settings.tolerance, "time_history_tolerance": TOLERANCE, "wall": wall, "n_runs": runner.computed + runner.from_cache,
+        "tolerance": settings.tolerance, "time_history_tolerance": TOLERANCE, "wall": wall,
+        "n_runs": runner.computed + runner.from_cache,
         "where": (f"{args.workers} dask workers (LocalCluster)" if args.scheduler == "local"
                   else args.scheduler) + (f", {runner.from_cache} tasks from the cache" if runner.from_cache else ""),
         "force_how": force_how(args),
