@@ -332,7 +332,13 @@ def chunk_amplitudes(chunk: Chunk, s: Settings) -> Amplitudes:
     psi and Y the largest peak; of y the largest or, with `s.envelope`, the geometric mean."""
     return Amplitudes(chunk_amplitude_y(chunk, s),
                       max(_amplitude(chunk.time, w["psi"], w["psid"], False) for w in chunk.wheelsets),
-                      max(_amplitude(chunk.time, w["Y"], None, False) for w in chunk.wheelsets))
+                      chunk_max_Y(chunk))
+
+
+def chunk_max_Y(chunk: Chunk) -> float:
+    """The largest |Y| of `chunk_amplitudes` alone (what the force-limit runs read on every
+    chunk)."""
+    return max(_amplitude(chunk.time, w["Y"], None, False) for w in chunk.wheelsets)
 
 
 def chunk_amplitude_y(chunk: Chunk, s: Settings) -> float:
@@ -409,7 +415,8 @@ def aitken_ratio(history, spacing: int = 1):
 @dataclass
 class Point:
     """The motion at one speed: settled (`steady`), decayed to the centre (`equilibrium`),
-    diverged (`unbounded`) or still drifting at t_max (`unconverged`)."""
+    diverged (`unbounded`), still drifting at t_max (`unconverged`), or stopped by the
+    caller's test of `settle` (`clear`)."""
 
     v: float
     status: str
@@ -452,8 +459,12 @@ def steady_state(sim: Simulator, values: dict, v: float, ic: dict, s: Settings,
 
 
 def settle(sim: Simulator, values: dict, v: float, ic: dict, s: Settings,
-           linear_law: bool | None = None) -> tuple[Point, list]:
-    """`steady_state`, and the chunk amplitudes of y it was decided on."""
+           linear_law: bool | None = None,
+           clear: Callable[[list, Chunk], bool] | None = None) -> tuple[Point, list]:
+    """`steady_state`, and the chunk amplitudes of y it was decided on.
+
+    `clear(history, chunk)`, asked after each chunk that `classify` leaves open: True stops
+    the run there with status `clear` (the caller's question is answered by that chunk)."""
     if linear_law is None:
         linear_law = is_linear_law(values)
     history, last = [], None
@@ -467,6 +478,8 @@ def settle(sim: Simulator, values: dict, v: float, ic: dict, s: Settings,
             history.append(chunk_amplitude_y(chunk, s))
             last = chunk
             verdict = classify(history, linear_law, s)
+            if verdict is None and clear is not None and clear(history, chunk):
+                verdict = "clear"
             if verdict:
                 status = verdict
                 break
@@ -568,26 +581,15 @@ def steady_force_exceeds(sim: Simulator, values: dict, v: float, ic: dict, limit
     while the amplitude of y still moves away from it decides: along the one-dimensional
     slow dynamics |Y| goes on away from the limit to its steady value. A run near the
     crossing stays within the margin and settles as before."""
-    history, linear_law, amps = [], is_linear_law(values), None
-    with closing(sim.chunks(values, v, ic, s.t_max, s)) as chunks:
-        for chunk in chunks:
-            if chunk.aborted:
-                return True, True
-            amps = chunk_amplitudes(chunk, s)
-            history.append(amps.y)
-            verdict = classify(history, linear_law, s)
-            if verdict is not None:
-                return (verdict == "unbounded" or (verdict == "steady" and amps.Y > limit)), True
-            if len(history) >= s.transient_chunks + 3:
-                away = history[-1] - history[-2]
-                if amps.Y > limit * (1 + s.force_margin) and away > 0:
-                    return True, True
-                if amps.Y < limit * (1 - s.force_margin) and away < 0:
-                    return False, True
-    if amps is None:
-        return False, False
-    ratio = aitken_ratio(history, s.aitken_spacing)  # unconverged: where y is heading
-    return amps.Y * (ratio if ratio is not None else 1.0) > limit, False
+    def clear(history, chunk):
+        if len(history) < s.transient_chunks + 3:
+            return False
+        away, max_Y = history[-1] - history[-2], chunk_max_Y(chunk)
+        return ((max_Y > limit * (1 + s.force_margin) and away > 0)
+                or (max_Y < limit * (1 - s.force_margin) and away < 0))
+
+    point, _ = settle(sim, values, v, ic, s, clear=clear)
+    return point.value("max_Y") > limit, point.status != "unconverged"
 
 
 def start_on_limit(sim: Simulator, ordered, i, key, limit, s: Settings) -> dict:
