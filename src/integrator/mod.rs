@@ -503,10 +503,14 @@ impl<const N: usize, P: RungeKuttaPair> EmbeddedRk<N, P> {
         t_end: f64,
         horizon: f64,
     ) -> Result<(), IntegrationError> {
-        let continues = |kept: &StepAhead<N>| kept.t_out == *t && kept.x_out == *x;
+        // Whether this call goes on from the kept step: nothing was set since the last one.
+        let continues = self
+            .ahead
+            .as_ref()
+            .is_some_and(|kept| kept.t_out == *t && kept.x_out == *x);
         // Inside the kept step: its dense output, updated in place (no copy of the step).
-        if let Some(kept) = self.ahead.as_mut().filter(|kept| continues(kept)) {
-            if t_end < kept.t1 {
+        if continues {
+            if let Some(kept) = self.ahead.as_mut().filter(|kept| t_end < kept.t1) {
                 *x = kept.at(t_end);
                 *t = t_end;
                 kept.t_out = t_end;
@@ -515,7 +519,7 @@ impl<const N: usize, P: RungeKuttaPair> EmbeddedRk<N, P> {
             }
         }
         let mut k1 = match self.ahead.take() {
-            Some(kept) if continues(&kept) => {
+            Some(kept) if continues => {
                 *t = kept.t1;
                 *x = kept.x1;
                 kept.f1
