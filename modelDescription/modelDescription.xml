@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="WheelsetHunting" guid="{8144cc97-d5a2-f685-e3bf-efb82f41babd}" description="Railway wheelset with elastic joints and linear or nonlinear (displacement-dependent) anti-hunting dampers; linear creep forces (the paper), or saturated creep and flange contact as options" version="0.1.0" generationTool="wheelset_hunting 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="6">
+<fmiModelDescription fmiVersion="2.0" modelName="WheelsetHunting" guid="{b63d892e-8034-6f03-6a9c-1ccdd03b7ccf}" description="Railway wheelset with elastic joints and linear or nonlinear (displacement-dependent) anti-hunting dampers; linear creep forces (the paper), or saturated creep and flange contact as options" version="0.1.0" generationTool="wheelset_hunting 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="6">
   <ModelExchange modelIdentifier="WheelsetHunting" completedIntegratorStepNotNeeded="true" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="WheelsetHunting" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -31,6 +31,10 @@
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
       <DisplayUnit name="kN" factor="0.001"/>
+    </Unit>
+    <Unit name="N/s">
+      <BaseUnit kg="1" m="1" s="-3"/>
+      <DisplayUnit name="kN/s" factor="0.001"/>
     </Unit>
     <Unit name="N.m">
       <BaseUnit kg="1" m="2" s="-2"/>
@@ -320,6 +324,10 @@
     <!-- index 63 -->
     <ScalarVariable name="flange_force" valueReference="90" description="Lateral force of the flange on the wheelset: -k0*(|y_r| - delta)*sgn(y_r) beyond the clearance, y_r = y - track_y" causality="output" variability="continuous">
       <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 64 -->
+    <ScalarVariable name="Y_rate" valueReference="91" description="Time derivative of Y with the inputs held (fmi2GetRealOutputDerivatives of Y when no input rate is set), read with Y to place its peaks between samples" causality="local" variability="continuous">
+      <Real unit="N/s" displayUnit="kN/s"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

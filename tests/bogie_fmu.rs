@@ -58,3 +58,37 @@ fn restoring_a_state_repeats_a_hunting_run_bit_for_bit() {
         "the front reaches its flange"
     );
 }
+
+/// `front.Y_rate` and `rear.Y_rate` are the time derivatives of `front.Y` and `rear.Y`: their
+/// central differences in time, on a hunting run with the front wheelset on its flange
+/// under saturated creep (the rear on linear creep).
+#[test]
+fn the_rates_of_the_wheelset_forces_are_their_central_differences_in_time() {
+    let fmu = Fmu::started(
+        1e-12,
+        1.0,
+        &[
+            ("v", 40.0),
+            ("front.y0", 0.005),
+            ("front.creep_law", 1.0),
+            ("front.flange_stiffness", 1.823e7),
+            ("front.flange_clearance", 2e-3),
+        ],
+    );
+    fmu.run(1e-3, 5, |_, _| {});
+    assert_ne!(fmu.get("front.flange_force"), 0.0, "on the flange");
+    let (t, dt) = (5e-3, 1e-5);
+    let before = fmu.get_many(&["front.Y", "rear.Y"]);
+    assert_eq!(fmu.step(t, dt), fmi2OK);
+    let rates = fmu.get_many(&["front.Y_rate", "rear.Y_rate"]);
+    assert_eq!(fmu.step(t + dt, dt), fmi2OK);
+    let after = fmu.get_many(&["front.Y", "rear.Y"]);
+    for k in 0..2 {
+        let numeric = (after[k] - before[k]) / (2.0 * dt);
+        assert!(
+            (numeric - rates[k]).abs() <= 1e-4 * numeric.abs() && numeric.abs() > 1e3,
+            "wheelset {k}: rate {}, central difference {numeric}",
+            rates[k]
+        );
+    }
+}

@@ -247,3 +247,38 @@ fn output_derivatives_match_central_differences_in_time() {
         );
     }
 }
+
+/// The local `Y_rate`, read in the same `fmi2GetReal` as Y, is Y's output derivative: the
+/// central difference of Y in time, and the same number as `fmi2GetRealOutputDerivatives`
+/// (no input rate set). Checked on the paper's motion and on saturated creep in flange
+/// contact (y0 = 8 mm, clearance 2 mm), where Y is no longer linear in the states.
+#[test]
+fn the_rate_of_y_is_its_central_difference_in_time() {
+    let contact = [&CONTACT_OPTIONS[..], &[("y0", 8e-3)]].concat();
+    for options in [&[][..], &contact[..]] {
+        let fmu = Fmu::started(1e-12, 5.0, options);
+        let dt = 1e-5;
+        // 1 ms steps to 0.1 s (on the flange: to 10 ms, while y still presses on it).
+        let until = if options.is_empty() { 100 } else { 10 };
+        fmu.run(1e-3, until, |_, _| {});
+        let t = until as f64 * 1e-3;
+        assert_eq!(fmu.get("flange_force") != 0.0, !options.is_empty());
+        let before = fmu.get("Y");
+        assert_eq!(fmu.step(t, dt), fmi2OK);
+        let [y, rate] = fmu.get_many(&["Y", "Y_rate"])[..] else {
+            unreachable!()
+        };
+        let mut derivative = 0.0;
+        let status =
+            unsafe { fmi2GetRealOutputDerivatives(fmu.c, &vr("Y"), 1, &1, &mut derivative) };
+        assert_eq!(status, fmi2OK);
+        assert_eq!(rate, derivative);
+        assert_eq!(fmu.step(t + dt, dt), fmi2OK);
+        let numeric = (fmu.get("Y") - before) / (2.0 * dt);
+        assert!(
+            (numeric - rate).abs() <= 1e-4 * numeric.abs(),
+            "dY/dt: Y_rate {rate}, central difference {numeric} (Y = {y}, {options:?})"
+        );
+        assert!(numeric.abs() > 1e3, "Y moves: {numeric} N/s");
+    }
+}

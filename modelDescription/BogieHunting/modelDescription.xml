@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="BogieHunting" guid="{a82fde1c-c3f4-ba69-17eb-2a7074b62854}" description="Bogie of two wheelsets (the paper&apos;s, with their dampers and contact options) on a frame with secondary suspension, as one unit: the reference for co-simulations of the wheelset and frame FMUs" version="0.1.0" generationTool="wheelset_hunting 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="12">
+<fmiModelDescription fmiVersion="2.0" modelName="BogieHunting" guid="{ca35818f-8471-7ef0-624b-67eef0297c0b}" description="Bogie of two wheelsets (the paper&apos;s, with their dampers and contact options) on a frame with secondary suspension, as one unit: the reference for co-simulations of the wheelset and frame FMUs" version="0.1.0" generationTool="wheelset_hunting 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="12">
   <ModelExchange modelIdentifier="BogieHunting" completedIntegratorStepNotNeeded="true" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="BogieHunting" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -31,6 +31,10 @@
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
       <DisplayUnit name="kN" factor="0.001"/>
+    </Unit>
+    <Unit name="N/s">
+      <BaseUnit kg="1" m="1" s="-3"/>
+      <DisplayUnit name="kN/s" factor="0.001"/>
     </Unit>
     <Unit name="N.m">
       <BaseUnit kg="1" m="2" s="-2"/>
@@ -544,6 +548,14 @@
     <!-- index 119 -->
     <ScalarVariable name="switching.rear.saturation" valueReference="181" description="Event indicator 5 of the rear wheelset (as the wheelset FMU&apos;s switching.saturation)" causality="local" variability="continuous">
       <Real/>
+    </ScalarVariable>
+    <!-- index 120 -->
+    <ScalarVariable name="front.Y_rate" valueReference="190" description="Time derivative of front.Y with the inputs held (as the wheelset FMU&apos;s Y_rate)" causality="local" variability="continuous">
+      <Real unit="N/s" displayUnit="kN/s"/>
+    </ScalarVariable>
+    <!-- index 121 -->
+    <ScalarVariable name="rear.Y_rate" valueReference="191" description="Time derivative of rear.Y with the inputs held (as the wheelset FMU&apos;s Y_rate)" causality="local" variability="continuous">
+      <Real unit="N/s" displayUnit="kN/s"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="WheelsetHunting" instantiationToken="{8144cc97-d5a2-f685-e3bf-efb82f41babd}" description="Railway wheelset with elastic joints and linear or nonlinear (displacement-dependent) anti-hunting dampers; linear creep forces (the paper), or saturated creep and flange contact as options" version="0.1.0" generationTool="wheelset_hunting 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="WheelsetHunting" instantiationToken="{b63d892e-8034-6f03-6a9c-1ccdd03b7ccf}" description="Railway wheelset with elastic joints and linear or nonlinear (displacement-dependent) anti-hunting dampers; linear creep forces (the paper), or saturated creep and flange contact as options" version="0.1.0" generationTool="wheelset_hunting 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="WheelsetHunting" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" needsCompletedIntegratorStep="false"/>
   <CoSimulation modelIdentifier="WheelsetHunting" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" hasEventMode="false"/>
   <UnitDefinitions>
@@ -31,6 +31,10 @@
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
       <DisplayUnit name="kN" factor="0.001"/>
+    </Unit>
+    <Unit name="N/s">
+      <BaseUnit kg="1" m="1" s="-3"/>
+      <DisplayUnit name="kN/s" factor="0.001"/>
     </Unit>
     <Unit name="N.m">
       <BaseUnit kg="1" m="2" s="-2"/>
@@ -133,6 +137,7 @@
     <Float64 name="flange_clearance" valueReference="82" description="Lateral clearance delta before the flange touches" causality="parameter" variability="fixed" unit="m" displayUnit="mm" min="0.0" start="0.0091"/>
     <Int32 name="creep_law" valueReference="83" description="Creep law: 0 = linear, eq. (1) (the paper); 1 = saturated, Johnson-Vermeulen on each wheel with normal load Q/2: T = chi*Q*xi*phi(u)/u, u = chi*Q*|xi|/(mu*Q/2), phi = u - u^2/3 + u^3/27 below u = 3 and 1 above" causality="parameter" variability="fixed" min="0" max="1" start="0"/>
     <Float64 name="flange_force" valueReference="90" description="Lateral force of the flange on the wheelset: -k0*(|y_r| - delta)*sgn(y_r) beyond the clearance, y_r = y - track_y" causality="output" variability="continuous" unit="N" displayUnit="kN"/>
+    <Float64 name="Y_rate" valueReference="91" description="Time derivative of Y with the inputs held (fmi2GetRealOutputDerivatives of Y when no input rate is set), read with Y to place its peaks between samples" causality="local" variability="continuous" unit="N/s" displayUnit="kN/s"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="40" dependencies="40" dependenciesKind="dependent"/>

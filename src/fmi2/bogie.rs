@@ -355,6 +355,12 @@ variables::table! {
         local "switching.rear.saturation" get(|v| v.bogie().switching(&v.x)[11]) indicator(11),
             "Event indicator 5 of the rear wheelset (as the wheelset FMU's switching.saturation)";
     }
+    from 190 {
+        local "front.Y_rate" get(|v| v.rate_with_inputs_held(|j| j.front.lateral_force))
+            unit(FORCE_RATE), "Time derivative of front.Y with the inputs held (as the wheelset FMU's Y_rate)";
+        local "rear.Y_rate" get(|v| v.rate_with_inputs_held(|j| j.rear.lateral_force))
+            unit(FORCE_RATE), "Time derivative of rear.Y with the inputs held (as the wheelset FMU's Y_rate)";
+    }
 }
 
 /// Every variable of the bogie, in the order of `ModelVariables`.

@@ -5,7 +5,7 @@ use std::sync::Arc;
 
 use super::fmu_state::SavedStates;
 use super::logging::{Category, Logger};
-use super::model::{FmuModel, Solver};
+use super::model::{along, FmuModel, Solver};
 use super::model_description::DEFAULT_TOLERANCE;
 use super::types::fmi2Status;
 use super::variables::{
@@ -658,12 +658,7 @@ impl<M: FmuModel> Instance<M> {
                     var.name
                 )));
             }
-            *value = row
-                .as_ref()
-                .iter()
-                .zip(&direction)
-                .map(|(a, b)| a * b)
-                .sum();
+            *value = along(row.as_ref(), &direction);
         }
         Ok(fmi2Status::fmi2OK)
     }

@@ -9,7 +9,7 @@ use std::sync::OnceLock;
 use serde::de::DeserializeOwned;
 use serde::Serialize;
 
-use super::variables::{inputs, Variable};
+use super::variables::{inputs, JacobianRow, Variable};
 use crate::integrator::{self, IntegrationError, OdeSystem, Statistics, StepAhead};
 use crate::model::InitialState;
 
@@ -124,6 +124,23 @@ pub trait FmuModel: Clone + Debug + Default + Serialize + DeserializeOwned + 'st
     ) -> Result<(), IntegrationError> {
         solver.advance(self, t, target, rates, horizon)
     }
+
+    /// The time derivative of an output, given by its Jacobian row `row`, along the motion
+    /// with the inputs held: the row times the state derivatives. It is what
+    /// `fmi2GetRealOutputDerivatives` returns when no input rate is set, offered also as a
+    /// variable so that a master reads it with the output in one `fmi2GetReal` (to place
+    /// the output's peaks between its samples, as the study does with Y).
+    fn rate_with_inputs_held(&self, row: JacobianRow<Self>) -> f64 {
+        let mut derivatives = vec![0.0; self.state().len()];
+        self.derivatives(&mut derivatives);
+        along(row(&self.jacobian()).as_ref(), &derivatives)
+    }
+}
+
+/// `row * direction`, over the first `direction.len()` columns of the row (the states, then
+/// the inputs): a directional derivative.
+pub fn along(row: &[f64], direction: &[f64]) -> f64 {
+    row.iter().zip(direction).map(|(a, b)| a * b).sum()
 }
 
 /// The items of an [`FmuModel`] impl that every model writes the same way: its table

@@ -62,6 +62,11 @@ const UNITS: &[UnitDefinition] = &[
         display: &[("kN", 1e-3)],
     },
     UnitDefinition {
+        name: "N/s",
+        exponents: [1, 1, -3, 0],
+        display: &[("kN/s", 1e-3)],
+    },
+    UnitDefinition {
         name: "N.m",
         exponents: [1, 2, -2, 0],
         display: &[("kN.m", 1e-3)],

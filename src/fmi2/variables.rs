@@ -332,6 +332,7 @@ pub mod units {
     pub const KG_M2: Unit = Some(("kg.m2", ""));
     pub const M: Unit = Some(("m", "mm"));
     pub const FORCE: Unit = Some(("N", "kN"));
+    pub const FORCE_RATE: Unit = Some(("N/s", "kN/s"));
     pub const STIFFNESS: Unit = Some(("N/m", "kN/mm"));
     pub const DAMPING: Unit = Some(("N.s/m", ""));
     pub const DIMENSIONLESS: Unit = None;

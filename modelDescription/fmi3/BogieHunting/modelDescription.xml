@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="BogieHunting" instantiationToken="{a82fde1c-c3f4-ba69-17eb-2a7074b62854}" description="Bogie of two wheelsets (the paper&apos;s, with their dampers and contact options) on a frame with secondary suspension, as one unit: the reference for co-simulations of the wheelset and frame FMUs" version="0.1.0" generationTool="wheelset_hunting 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="BogieHunting" instantiationToken="{ca35818f-8471-7ef0-624b-67eef0297c0b}" description="Bogie of two wheelsets (the paper&apos;s, with their dampers and contact options) on a frame with secondary suspension, as one unit: the reference for co-simulations of the wheelset and frame FMUs" version="0.1.0" generationTool="wheelset_hunting 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="BogieHunting" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" needsCompletedIntegratorStep="false"/>
   <CoSimulation modelIdentifier="BogieHunting" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" hasEventMode="false"/>
   <UnitDefinitions>
@@ -31,6 +31,10 @@
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
       <DisplayUnit name="kN" factor="0.001"/>
+    </Unit>
+    <Unit name="N/s">
+      <BaseUnit kg="1" m="1" s="-3"/>
+      <DisplayUnit name="kN/s" factor="0.001"/>
     </Unit>
     <Unit name="N.m">
       <BaseUnit kg="1" m="2" s="-2"/>
@@ -189,6 +193,8 @@
     <Float64 name="switching.rear.damper_x_rate" valueReference="179" description="Event indicator 3 of the rear wheelset (as the wheelset FMU&apos;s switching.damper_x_rate)" causality="local" variability="continuous" unit="m/s" displayUnit="mm/s"/>
     <Float64 name="switching.rear.flange" valueReference="180" description="Event indicator 4 of the rear wheelset (as the wheelset FMU&apos;s switching.flange)" causality="local" variability="continuous" unit="m" displayUnit="mm"/>
     <Float64 name="switching.rear.saturation" valueReference="181" description="Event indicator 5 of the rear wheelset (as the wheelset FMU&apos;s switching.saturation)" causality="local" variability="continuous"/>
+    <Float64 name="front.Y_rate" valueReference="190" description="Time derivative of front.Y with the inputs held (as the wheelset FMU&apos;s Y_rate)" causality="local" variability="continuous" unit="N/s" displayUnit="kN/s"/>
+    <Float64 name="rear.Y_rate" valueReference="191" description="Time derivative of rear.Y with the inputs held (as the wheelset FMU&apos;s Y_rate)" causality="local" variability="continuous" unit="N/s" displayUnit="kN/s"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="100" dependencies="100" dependenciesKind="dependent"/>
