@@ -13,7 +13,7 @@ from scipy.integrate import quad
 
 from wheelset_hunting.fmu import model_from_path
 from wheelset_hunting.laws import LAWS
-from wheelset_hunting.signals import energy_per_cycle, energy_per_cycle_eq7
+from wheelset_hunting.signals import energy_per_cycle, energy_per_cycle_eq7, peaks_hermite
 from wheelset_hunting.study import analysis as an
 from wheelset_hunting.study import compare, paper, tasks
 from wheelset_hunting.study.runner import Runner
@@ -239,23 +239,42 @@ def assert_same(a, b, path="result"):
 @pytest.mark.parametrize("law, chi, v", [("displacement", 100.0, 83.33), ("power_alpha0", 50.0, 120.0),
                                          ("displacement", 400.0, 140.0), ("power", 400.0, 150.0)])
 def test_chunk_peaks_agree_with_dense_sampling(model, law, chi, v):
-    """The amplitudes of y and psi that decide the study's runs (refined peaks of one 1 s
-    chunk sampled at `sample_step`, 10 ms) against the largest |y| and |psi| of the same
-    second sampled every 0.1 ms with no interpolation (off the true peak by at most
-    (pi*f*dt)^2/2 = 6e-6 at 11 Hz), within the study's 1e-4. The cases span the hunting
-    frequencies of the study (5.5 to 11 Hz) and amplitudes from 1 mm to 0.6 m. (The parabola
-    through the samples of Y is not held to this: it overshoots Y's sharp peaks by up to 3%,
-    `Settings.sample_step`.)"""
+    """The amplitudes of y, psi and Y that decide the study's runs (Hermite peaks of one 1 s
+    chunk sampled at `sample_step`, 10 ms, with the rates yd, psid, Y_rate) against the
+    largest |y|, |psi| and |Y| of the same second sampled every 0.1 ms with no interpolation
+    (off a smooth peak by at most (pi*f*dt)^2/2 = 6e-6 at 11 Hz), within the study's 1e-4;
+    Y within 2e-4: where the dampers switch near its peak (displacement law, chi = 400,
+    140 m/s) the cubic is 1.1e-4 off. A parabola through the samples of Y alone fails three
+    of the four cases (2.4e-2, 2.2e-3 and 2.6e-2 off). The cases span the hunting
+    frequencies of the study (5.5 to 11 Hz) and amplitudes from 1 mm to 0.6 m."""
     values, start = {"chi": chi, **LAWS[law]}, an.PAPER_IC
     chunks = an.WheelsetFmu(model).chunks(values, v, start, 6.0, SETTINGS)
     chunk = [c for c in chunks][5]
     amps = an.chunk_amplitudes(chunk, SETTINGS)
     model.start({**values, **start, "v": v})
     model.advance(5.0, 1e-3, ["y"], record=False)
-    dense = model.advance(6.0, 1e-4, ["y", "psi"])
+    dense = model.advance(6.0, 1e-4, ["y", "psi", "Y"])
     assert chunk.time[0] == pytest.approx(5.01) and chunk.time[-1] == pytest.approx(6.0)
     assert amps.y == pytest.approx(np.abs(dense["y"]).max(), rel=1e-4)
     assert amps.psi == pytest.approx(np.abs(dense["psi"]).max(), rel=1e-4)
+    assert amps.Y == pytest.approx(np.abs(dense["Y"]).max(), rel=2e-4)
+
+
+def test_the_largest_Y_holds_a_spike_between_two_samples(model):
+    """On the settled cycle of the displacement law at chi = 200, 124 m/s, Y spikes between
+    two 10 ms samples whose rates have one sign: the Hermite cubic alone misses that peak
+    (over 1e-3 low against 0.1 ms sampling), and the chunk's largest |Y| (cubic peaks and
+    samples) is within 2e-4."""
+    values, v = paper.law_values("displacement", 200.0), 124.0
+    sim = an.WheelsetFmu(model)
+    point = an.steady_state(sim, values, v, an.PAPER_IC, SETTINGS)
+    assert point.status == "steady"
+    chunk = next(iter(sim.chunks(values, v, point.state, 1.0, SETTINGS)))
+    model.start({**values, **point.state, "v": v})
+    dense = np.abs(model.advance(1.0, 1e-4, ["Y"])["Y"]).max()
+    cubic = max(peaks_hermite(chunk.time, w["Y"], w["Y_rate"])[1].max() for w in chunk.wheelsets)
+    assert cubic < dense * (1 - 1e-3)
+    assert an.chunk_max_Y(chunk) == pytest.approx(dense, rel=2e-4)
 
 
 def test_the_process_wide_model_leaves_no_folder_behind(fmu_path):

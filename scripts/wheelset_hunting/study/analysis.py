@@ -28,7 +28,7 @@ PAPER_IC = {"y0": PAPER_Y0, "yd0": 0.0, "psi0": 0.0, "psid0": 0.0}
 SECOND_IC = {"y0": 0.005, "yd0": 0.05, "psi0": 0.005, "psid0": 0.05}
 """The initial conditions of Fig. 12."""
 STATE = ["y", "yd", "psi", "psid"]
-STEADY_OUTPUTS = ["y", "yd", "psi", "psid", "Y"]
+STEADY_OUTPUTS = ["y", "yd", "psi", "psid", "Y", "Y_rate"]
 
 
 @dataclass(frozen=True)
@@ -39,13 +39,13 @@ class Settings:
 
     sample_step: float = 0.01
     """Communication step where y is recorded [s]: ~9 to 18 samples per hunting cycle (5.5 to
-    11 Hz). The Hermite peaks of y and psi (with their rates) are then within 1e-4 of 0.1 ms
-    sampling on the cycles of tests/python/test_study.py (2e-4 on a 0.4 m cycle of the
-    power law, chi = 400, at 100 m/s); the parabola through the samples of Y overshoots its
-    sharp peaks by up to 3% (Y bends where the dampers switch). A coarser step would save
-    little and move max_Y: the FMU's own integration is ~70% of a run's time (1.8 of 2.55 ms
-    per simulated second, displacement law, chi = 250, 80 m/s; the rest is the two ctypes
-    calls of each step, ~2.5 us each), and a run takes 16% less at 20 ms."""
+    11 Hz). The Hermite peaks of y, psi and Y (with their rates yd, psid, Y_rate) are then
+    within 1e-4 of 0.1 ms sampling on the cycles of tests/python/test_study.py (2e-4 on a
+    0.4 m cycle of the power law, chi = 400, at 100 m/s); a parabola through the samples of
+    Y alone would overshoot its sharp peaks by up to 2.6% (Y bends where the dampers
+    switch). A coarser step would save little: the FMU's own integration is ~70% of a run's
+    time (1.8 of 2.55 ms per simulated second, displacement law, chi = 250, 80 m/s; the rest
+    is the two ctypes calls of each step, ~2.5 us each), and a run takes 16% less at 20 ms."""
     tolerance: float = TOLERANCE
     """Relative tolerance of the integrator in every run (fmi2SetupExperiment), the FMU's
     default 1e-8. 1e-7 was measured and not taken: on the 60-point map of
@@ -92,8 +92,9 @@ class Settings:
     force_margin: float = 0.02
     """How far (relative) beyond the force limit a chunk's largest |Y| must lie, with the
     amplitude of y still moving away from the limit, for a run of the force-limit bisection
-    to be decided before it settles (`steady_force_exceeds`). The chunk-to-chunk spread of the
-    parabola peaks of Y on settled cycles is up to 3.4e-3 (power law, chi = 250, 70 m/s)."""
+    to be decided before it settles (`steady_force_exceeds`). On settled cycles the chunks'
+    largest |Y| spread by 2.2e-4 (Hermite peaks; 3.0e-3 for a parabola through the samples;
+    power law, chi = 250, 70 m/s)."""
     cycle_amplitude: float = 1e-4
     """Smallest amplitude [m] that counts as a hunting limit cycle (v_cycle of the bogie)."""
     trend: float = 1e-4
@@ -327,7 +328,7 @@ def _amplitude(time, signal, rate, mean_of_peaks: bool) -> float:
 
 
 def chunk_amplitudes(chunk: Chunk, s: Settings) -> Amplitudes:
-    """|peak| of y, psi (Hermite, with their rates) and Y (parabola) in one chunk, the largest
+    """|peak| of y, psi and Y (Hermite, with their rates) in one chunk, the largest
     over the wheelsets (the extreme sample if there is no peak, as in a monotonic decay). Of
     psi and Y the largest peak; of y the largest or, with `s.envelope`, the geometric mean."""
     return Amplitudes(chunk_amplitude_y(chunk, s),
@@ -337,8 +338,16 @@ def chunk_amplitudes(chunk: Chunk, s: Settings) -> Amplitudes:
 
 def chunk_max_Y(chunk: Chunk) -> float:
     """The largest |Y| of `chunk_amplitudes` alone (what the force-limit runs read on every
-    chunk)."""
-    return max(_amplitude(chunk.time, w["Y"], None, False) for w in chunk.wheelsets)
+    chunk): the larger of the Hermite peaks (with `Y_rate`) and the samples. At high speed Y
+    can spike between two samples whose rates have one sign, a peak the cubic misses but
+    the samples bound from below (displacement law, chi = 200, 124 m/s: the cubic alone
+    1.5e-3 low, with the samples 1.5e-4). A simulator that records no `Y_rate` (the bogie
+    reference of bogie_critical) gets the parabola through the samples."""
+    def largest(w):
+        rate = w.get("Y_rate")
+        refined = _amplitude(chunk.time, w["Y"], rate, False)
+        return refined if rate is None else max(refined, float(np.abs(w["Y"]).max()))
+    return max(largest(w) for w in chunk.wheelsets)
 
 
 def chunk_amplitude_y(chunk: Chunk, s: Settings) -> float:

@@ -120,9 +120,9 @@ Limits: amplitude of y {s.amplitude_limit * 1e3:g} mm (flange clearance), force
   amplitude decides (the slow amplitude dynamics is one-dimensional, so the steady amplitude
   lies above the limit exactly when it grows there); for the force the run is settled, or
   stopped once |Y| lies {s.force_margin * 100:g}% beyond the limit with the amplitude still
-  moving away from it. A
-  steady amplitude is the largest refined |y| peak (cubic Hermite with yd) in a {s.chunk:g} s chunk once it changes by
-  less than {s.rtol:g} (relative) between chunks and the Aitken-extrapolated remaining change is
+  moving away from it. A steady amplitude is the largest refined |y| peak (cubic Hermite
+  with yd; |Y| likewise with the FMU's Y_rate) in a {s.chunk:g} s chunk once it changes by less
+  than {s.rtol:g} (relative) between chunks and the Aitken-extrapolated remaining change is
   also below {s.rtol:g}; runs stop at {s.t_max:g} s otherwise (marked `unconverged`). Linear laws:
   the steady amplitude is 0 below v_sim and unbounded above, so both limits are v_sim. `inf`:
   not exceeded up to {s.sweep_high:g} m/s.

@@ -22,7 +22,7 @@ from pathlib import Path
 from wheelset_hunting.fmu import fmu_digest, model_from_bytes
 from wheelset_hunting.study.tasks import TASKS, execute
 
-CODE_VERSION = "12"
+CODE_VERSION = "13"
 """Bumped whenever a task's algorithm changes, so that old cache entries are not reused."""
 
 PACKAGE = Path(__file__).resolve().parent.parent
