@@ -98,14 +98,18 @@ impl DamperLaw {
             return (0.0, self.c + at_rest_slope);
         }
         let g = 1.0 + self.eps * sgn(x * xd);
-        let rate = xd.abs().powf(self.beta);
+        let rate = power(xd.abs(), self.beta);
         let d_dx = if x == 0.0 || self.alpha == 0.0 {
             0.0
         } else {
-            self.a * self.alpha * x.abs().powf(self.alpha - 1.0) * sgn(x) * g * rate * sgn(xd)
+            self.a * self.alpha * power(x.abs(), self.alpha - 1.0) * sgn(x) * g * rate * sgn(xd)
         };
         let d_dxd = self.c
-            + self.a * x.abs().powf(self.alpha) * g * self.beta * xd.abs().powf(self.beta - 1.0);
+            + self.a
+                * power(x.abs(), self.alpha)
+                * g
+                * self.beta
+                * power(xd.abs(), self.beta - 1.0);
         (d_dx, d_dxd)
     }
 

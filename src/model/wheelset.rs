@@ -237,8 +237,17 @@ pub struct Jacobian {
     pub flange_force: Gradient,
 }
 
+/// `sum of c * g` over `terms`, each entry summed in the order of the terms from -0.0 (as
+/// `Iterator::sum`). A plain loop: `array::from_fn` over an iterator stayed a call per
+/// entry, and this is most of the Jacobian's cost.
 fn combine(terms: &[(f64, &Gradient)]) -> Gradient {
-    std::array::from_fn(|k| terms.iter().map(|(c, g)| c * g[k]).sum())
+    let mut sum = [-0.0; KNOWNS];
+    for (c, g) in terms {
+        for (s, g) in sum.iter_mut().zip(g.iter()) {
+            *s += c * g;
+        }
+    }
+    sum
 }
 
 impl Wheelset {
