@@ -355,7 +355,7 @@ variables::table! {
         output "Ty" get(|v| v.outputs().creep.ty) unit(FORCE) jacobian(|j| j.ty) uses("e r lambda Q chi creep_law mu"),
             "Lateral creep force on one wheel, eq. (1)";
         output "Y" get(|v| v.outputs().lateral_force) unit(FORCE)
-            jacobian(lateral_force) uses("e r lambda Q chi creep_law mu"),
+            jacobian(Jacobian::lateral_force) uses("e r lambda Q chi creep_law mu"),
             "Total lateral wheel-rail force of the wheelset, 2*Ty";
         output "Fx" get(|v| v.outputs().fx) unit(FORCE) jacobian(|j| j.fx) uses("b damper_x.*"),
             "Force of one longitudinal damper, eq. (4), stroke b*(psi - frame_psi)";
@@ -424,13 +424,8 @@ variables::table! {
             jacobian(|j| j.flange_force) uses("flange_stiffness flange_clearance"),
             "Lateral force of the flange on the wheelset: -k0*(|y_r| - delta)*sgn(y_r) beyond \
              the clearance, y_r = y - track_y";
-        local "Y_rate" get(|v| v.rate_with_inputs_held(lateral_force)) unit(FORCE_RATE),
+        local "Y_rate" get(|v| v.rate_with_inputs_held(Jacobian::lateral_force)) unit(FORCE_RATE),
             "Time derivative of Y with the inputs held (fmi2GetRealOutputDerivatives of Y when \
              no input rate is set), read with Y to place its peaks between samples";
     }
-}
-
-/// The Jacobian row of Y = 2*Ty.
-fn lateral_force(j: &Jacobian) -> Gradient {
-    j.ty.map(|g| 2.0 * g)
 }

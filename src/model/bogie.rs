@@ -337,7 +337,7 @@ impl Bogie {
                 }
             }
             let rows = WheelsetRows {
-                lateral_force: bogie_row(&wj.ty.map(|g| 2.0 * g)),
+                lateral_force: bogie_row(&wj.lateral_force()),
                 flange_force: bogie_row(&wj.flange_force),
                 frame_force_y: force,
                 frame_moment_z: moment,

@@ -237,6 +237,13 @@ pub struct Jacobian {
     pub flange_force: Gradient,
 }
 
+impl Jacobian {
+    /// The row of the lateral wheel-rail force of the wheelset, Y = 2*Ty.
+    pub fn lateral_force(&self) -> Gradient {
+        self.ty.map(|g| 2.0 * g)
+    }
+}
+
 /// `sum of c * g` over `terms`, each entry summed in the order of the terms from -0.0 (as
 /// `Iterator::sum`). A plain loop: `array::from_fn` over an iterator stayed a call per
 /// entry, and this is most of the Jacobian's cost.
