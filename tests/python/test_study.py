@@ -277,6 +277,27 @@ def test_the_largest_Y_holds_a_spike_between_two_samples(model):
     assert an.chunk_max_Y(chunk) == pytest.approx(dense, rel=2e-4)
 
 
+def test_the_force_limit_speed_splits_plain_runs_at_the_limit(model):
+    """The study's force-limit speed against an independent measure: plain runs sampled every
+    1 ms (no peak refinement), continued 20 s from the settled cycle, have their largest |Y|
+    under 35 kN 0.02 m/s below the limit speed and over it 0.02 m/s above (power law,
+    alpha = 0, chi = 100, where |Y| grows by ~1.9 kN per m/s). The parabola's overshoot put
+    this speed 0.047 m/s too low."""
+    s = SETTINGS
+    values = {"chi": 100.0, **LAWS["power_alpha0"]}
+    v_limit = tasks.critical(model, {"values": values, "settings": s.as_dict()})["v_force_limit"]
+    assert 80.0 < v_limit < 95.0
+    sim = an.WheelsetFmu(model)
+    for dv in (-0.02, 0.02):
+        v = v_limit + dv
+        point = an.steady_state(sim, values, v, an.PAPER_IC, s)
+        assert point.status == "steady"
+        model.start({**values, **point.state, "v": v})
+        model.advance(20.0, 1e-3, ["y"], record=False)
+        largest = np.abs(model.advance(22.0, 1e-3, ["Y"])["Y"]).max()
+        assert (largest > s.force_limit) == (dv > 0), (v, largest)
+
+
 def test_the_process_wide_model_leaves_no_folder_behind(fmu_path):
     """The study's model of a process (each dask worker's) is extracted into the temporary
     directory on first use; at exit it is freed and its folder removed."""
