@@ -550,35 +550,33 @@ def crossed_limits(s: Settings):
     return crossed
 
 
-def exceeds(sim: Simulator, values: dict, v: float, ic: dict, key: str, limit: float,
+def past_transient(history, s: Settings) -> bool:
+    """Whether a run from a start on a limit has chunks enough, past those held as transient,
+    for its trend to be read (`exceeds`, `steady_force_exceeds`)."""
+    return len(history) >= s.transient_chunks + 3
+
+
+def exceeds(sim: Simulator, values: dict, v: float, ic: dict, limit: float,
             s: Settings) -> tuple[bool, bool]:
-    """Whether the steady value of `key` (amplitude_y or max_Y) at speed v exceeds `limit`,
-    from a start on the limit: the slow amplitude dynamics is one-dimensional, so the steady
-    value lies above the limit if and only if the amplitude grows there. Decided as soon as
-    the trend between chunks is clear (or the motion has settled). Returns (exceeds,
-    decided); undecided at `t_max`: the side of the last value."""
-    history, values_of_key = [], []
+    """Whether the steady amplitude of y at speed v exceeds `limit`, from a start on the
+    limit: the slow amplitude dynamics is one-dimensional, so the steady amplitude lies above
+    the limit if and only if the amplitude grows there. Decided as soon as the trend between
+    chunks is clear (or the motion has settled). Returns (exceeds, decided); undecided at
+    `t_max`: the side of the last value. (The force limit has `steady_force_exceeds`.)"""
+    history = []
     with closing(sim.chunks(values, v, ic, s.t_max, s)) as chunks:
         for chunk in chunks:
             if chunk.aborted:
                 return True, True
-            # The trend is read on y (Hermite peaks, ~5e-5 accurate) also for the force
-            # limit: along the slow dynamics |Y| grows and decays with the amplitude of y.
-            if key == "max_Y":
-                amps = chunk_amplitudes(chunk, s)
-                history.append(amps.y)
-                values_of_key.append(amps.Y)
-            else:
-                history.append(chunk_amplitude_y(chunk, s))
-                values_of_key.append(history[-1])
-            if len(history) < s.transient_chunks + 3:
+            history.append(chunk_amplitude_y(chunk, s))
+            if not past_transient(history, s):
                 continue  # the first chunk holds the transient from the start
             a, d = history[-1], history[-1] - history[-2]
             if abs(d) > s.trend * a:
                 return d > 0, True
             if settled(history, s):
-                return values_of_key[-1] > limit, True
-    return values_of_key[-1] > limit, False
+                return history[-1] > limit, True
+    return history[-1] > limit, False
 
 
 def steady_force_exceeds(sim: Simulator, values: dict, v: float, ic: dict, limit: float,
@@ -591,7 +589,7 @@ def steady_force_exceeds(sim: Simulator, values: dict, v: float, ic: dict, limit
     slow dynamics |Y| goes on away from the limit to its steady value. A run near the
     crossing stays within the margin and settles as before."""
     def clear(history, chunk):
-        if len(history) < s.transient_chunks + 3:
+        if not past_transient(history, s):
             return False
         away, max_Y = history[-1] - history[-2], chunk_max_Y(chunk)
         return ((max_Y > limit * (1 + s.force_margin) and away > 0)
@@ -675,7 +673,7 @@ def limit_speed(sim: Simulator, values: dict, branch: list[Point], key: str, lim
     while hi - lo > s.limit_tol and lo < lowest:
         mid = 0.5 * (lo + hi)
         if key == "amplitude_y":
-            over_mid, decided = exceeds(sim, values, mid, start, key, limit, s)
+            over_mid, decided = exceeds(sim, values, mid, start, limit, s)
             if not over_mid and below_hopf(mid) and branch_start:
                 point = steady_state(sim, values, mid, branch_start, s)
                 over_mid, decided = point.settled_cycle(limit), True
@@ -852,7 +850,7 @@ def unstable_cycle(sim: Simulator, values: dict, v: float, cycle_state: dict,
     while hi - lo > rel_tol * hi and runs < 40:
         mid = 0.5 * (lo + hi)
         start = {name: x * (mid / cycle_amplitude) for name, x in cycle_state.items()}
-        grows, decided = exceeds(sim, values, v, start, "amplitude_y", mid, s)
+        grows, decided = exceeds(sim, values, v, start, mid, s)
         runs += 1
         undecided += not decided
         if grows:
