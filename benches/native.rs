@@ -4,23 +4,18 @@
 
 use std::time::Instant;
 
-use wheelset_hunting::fmi2::model_description;
 use wheelset_hunting::fmi2::types::*;
-use wheelset_hunting::fmi2::wheelset::Values;
+use wheelset_hunting::fmus::wheelset::Values;
 use wheelset_hunting::integrator::{Dop853, Dopri5, Integrator};
 use wheelset_hunting::model::wheelset::NOMINALS;
 use wheelset_hunting::model::{FrameMotion, InitialState, Wheelset, WheelsetParams};
 
-/// The wheelset FMU's exported functions, compiled into the benchmark.
-mod exports {
-    #![allow(non_snake_case, dead_code)]
-    type Model = wheelset_hunting::fmi2::wheelset::Values;
-    include!("../src/fmi2/exports.rs");
-}
-use exports::*;
+// The wheelset FMU's exported functions, compiled into the benchmark.
+wheelset_hunting::export_fmi2!(wheelset_hunting::fmus::wheelset::Values);
+use fmi2::*;
 
 fn guid() -> &'static str {
-    model_description::guid::<Values>()
+    <Values as wheelset_hunting::fmi::model::FmuModel>::guid()
 }
 
 fn median(mut v: Vec<f64>) -> f64 {

@@ -10,8 +10,6 @@ cd "$(dirname "$0")/.."
 # shellcheck source=scripts/rustflags.sh
 . scripts/rustflags.sh
 cargo fmt --all --check
-# The entry points are include!d by the FMU crates, so cargo fmt does not reach them.
-rustfmt --check --edition 2021 src/fmi2/exports.rs src/fmi3/exports.rs
 cargo fmt --manifest-path tests/fuzz/Cargo.toml --check
 cargo clippy --workspace --all-targets --quiet -- -D warnings
 cargo test --release --workspace

@@ -3,11 +3,11 @@
 //! `bogie-reference` are checked in `src/fmi2/bogie.rs` and tests/python/test_bogie_fmu.py.
 
 /// The model under test (see `common`).
-type Model = wheelset_hunting::fmi2::bogie::Values;
+type Model = wheelset_hunting::fmus::bogie::Values;
 mod common;
 mod state_tables;
 
-use common::exports::*;
+use common::fmi2::*;
 use common::Fmu;
 use wheelset_hunting::fmi2::types::fmi2Status::*;
 

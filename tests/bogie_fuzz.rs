@@ -2,7 +2,7 @@
 //! `FUZZ_SEED`), alone in its test binary: the driver counts every allocation of the process.
 
 /// The model under test (see `common`).
-type Model = wheelset_hunting::fmi2::bogie::Values;
+type Model = wheelset_hunting::fmus::bogie::Values;
 mod common;
 mod fuzzing;
 

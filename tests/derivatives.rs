@@ -3,10 +3,10 @@
 //! finely stepped reference, and the output derivatives against differences in time.
 
 /// The model under test (see `common`).
-type Model = wheelset_hunting::fmi2::wheelset::Values;
+type Model = wheelset_hunting::fmus::wheelset::Values;
 mod common;
 
-use common::exports::*;
+use common::fmi2::*;
 use common::{vr, Fmu, CONTACT_OPTIONS};
 use wheelset_hunting::fmi2::types::fmi2Status::*;
 use wheelset_hunting::fmi2::types::*;

@@ -2,12 +2,12 @@
 //! setters, error reporting through the logger and independent instances.
 
 /// The model under test (see `common`).
-type Model = wheelset_hunting::fmi2::wheelset::Values;
+type Model = wheelset_hunting::fmus::wheelset::Values;
 mod common;
 
 use std::ffi::CString;
 
-use common::exports::*;
+use common::fmi2::*;
 use common::{guid, vr, Fmu};
 use wheelset_hunting::fmi2::types::fmi2Status::*;
 use wheelset_hunting::fmi2::types::*;

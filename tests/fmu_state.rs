@@ -2,10 +2,10 @@
 //! and damaged or foreign bytes are rejected with a message.
 
 /// The model under test (see `common`).
-type Model = wheelset_hunting::fmi2::wheelset::Values;
+type Model = wheelset_hunting::fmus::wheelset::Values;
 mod common;
 
-use common::exports::*;
+use common::fmi2::*;
 use common::{Fmu, CONTACT_OPTIONS};
 use wheelset_hunting::fmi2::types::fmi2Status::*;
 

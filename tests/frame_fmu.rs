@@ -4,21 +4,22 @@
 //! (state machine, FMU states, fuzzing) is shared with the wheelset and tested there.
 
 /// The model under test (see `common`).
-type Model = wheelset_hunting::fmi2::frame::Values;
+type Model = wheelset_hunting::fmus::frame::Values;
 mod common;
 mod state_tables;
 
 use std::ffi::{c_char, CString};
 use std::sync::Mutex;
 
-use common::exports::*;
+use common::fmi2::*;
 use common::{recording_callbacks, vr, Fmu, Log};
-use wheelset_hunting::fmi2::fmu_state::serialize;
-use wheelset_hunting::fmi2::instance::{Kind, Simulation};
-use wheelset_hunting::fmi2::model_description::guid;
+use wheelset_hunting::fmi::base::Kind;
+use wheelset_hunting::fmi::fmu_state::serialize;
+use wheelset_hunting::fmi::simulation::Simulation;
+
 use wheelset_hunting::fmi2::types::fmi2Status::*;
 use wheelset_hunting::fmi2::types::*;
-use wheelset_hunting::fmi2::wheelset;
+use wheelset_hunting::fmus::wheelset;
 
 // The defaults of the frame (README, "bogie"), restated here: the closed forms use these.
 const MASS: f64 = 2600.0;
@@ -264,7 +265,8 @@ fn bad_calls_are_refused_with_a_message_and_leave_the_instance_usable() {
     // The wheelset's GUID is not the frame's: a master that pairs them gets no instance.
     let log: Box<Log> = Box::new(Mutex::new(Vec::new()));
     let callbacks = recording_callbacks(&log);
-    let wrong = CString::new(guid::<wheelset::Values>()).unwrap();
+    let wrong =
+        CString::new(<wheelset::Values as wheelset_hunting::fmi::model::FmuModel>::guid()).unwrap();
     let c = unsafe {
         fmi2Instantiate(
             c"x".as_ptr(),

@@ -1,7 +1,7 @@
 //! The bogie-frame FMU under the seeded random driver of `fuzzing` (`FUZZ_CALLS`, `FUZZ_SEED`).
 
 /// The model under test (see `common`).
-type Model = wheelset_hunting::fmi2::frame::Values;
+type Model = wheelset_hunting::fmus::frame::Values;
 mod common;
 mod fuzzing;
 

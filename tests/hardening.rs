@@ -4,20 +4,21 @@
 //! FMU libraries loaded in one process: tests/c/hostile.c, tests/python/test_memory.py.)
 
 /// The model under test (see `common`).
-type Model = wheelset_hunting::fmi2::wheelset::Values;
+type Model = wheelset_hunting::fmus::wheelset::Values;
 mod common;
 
 use std::ffi::{c_char, c_void, CString};
 use std::sync::atomic::{AtomicI32, AtomicPtr, AtomicUsize, Ordering};
 
-use common::exports::*;
+use common::fmi2::*;
 use common::{vr, Fmu};
+use wheelset_hunting::fmi::base::{Kind, State, Status};
+use wheelset_hunting::fmi::fmu_state::serialize;
+use wheelset_hunting::fmi::guard;
+use wheelset_hunting::fmi::simulation::{Simulation, MAX_TOLERANCE, MIN_TOLERANCE};
 use wheelset_hunting::fmi2::api;
-use wheelset_hunting::fmi2::fmu_state::serialize;
-use wheelset_hunting::fmi2::frame;
-use wheelset_hunting::fmi2::guard;
-use wheelset_hunting::fmi2::instance::{Kind, Simulation, State, MAX_TOLERANCE, MIN_TOLERANCE};
-use wheelset_hunting::fmi2::model_description::guid;
+use wheelset_hunting::fmus::frame;
+
 use wheelset_hunting::fmi2::types::fmi2Status::*;
 use wheelset_hunting::fmi2::types::*;
 
@@ -25,7 +26,8 @@ use wheelset_hunting::fmi2::types::*;
 /// wheelset's in one binary; the exports only forward to these functions).
 fn frame_instance() -> fmi2Component {
     let name = c"frame";
-    let guid = CString::new(guid::<frame::Values>()).unwrap();
+    let guid =
+        CString::new(<frame::Values as wheelset_hunting::fmi::model::FmuModel>::guid()).unwrap();
     let callbacks = fmi2CallbackFunctions::SILENT;
     unsafe {
         let c = api::fmi2Instantiate::<frame::Values>(
@@ -54,7 +56,7 @@ fn snapshot(fmu: &Fmu) -> Vec<u8> {
 }
 
 #[test]
-fn defect1_a_state_of_the_other_model_is_refused_unread() {
+fn a_state_of_the_other_model_is_refused_unread() {
     let wheelset = Fmu::started(1e-8, 10.0, &[]);
     let frame = frame_instance();
     let mut state: fmi2FMUstate = std::ptr::null_mut();
@@ -99,7 +101,7 @@ fn defect1_a_state_of_the_other_model_is_refused_unread() {
 }
 
 #[test]
-fn defect1_a_copied_handle_is_refused_after_the_free() {
+fn a_copied_handle_is_refused_after_the_free() {
     let fmu = Fmu::started(1e-8, 10.0, &[]);
     let mut state = fmu.get_state();
     let copy = state;
@@ -121,7 +123,7 @@ fn defect1_a_copied_handle_is_refused_after_the_free() {
 }
 
 #[test]
-fn defect2_free_instance_frees_the_states_the_master_kept() {
+fn free_instance_frees_the_states_the_master_kept() {
     let fmu = Fmu::started(1e-8, 10.0, &[]);
     let states: Vec<_> = (0..5).map(|_| fmu.get_state()).collect();
     let bytes = fmu.serialize(states[0]);
@@ -142,7 +144,7 @@ fn stepped_simulation() -> (Fmu, Simulation<Model>) {
 }
 
 #[test]
-fn defect3_forged_states_with_a_valid_checksum_are_refused_and_change_nothing() {
+fn forged_states_with_a_valid_checksum_are_refused_and_change_nothing() {
     let (fmu, good) = stepped_simulation();
     let mut good_state = fmu.get_state();
     let before = snapshot(&fmu);
@@ -182,8 +184,8 @@ fn defect3_forged_states_with_a_valid_checksum_are_refused_and_change_nothing() 
         ("StepFailed without a failed step", |s| {
             s.state = State::StepFailed
         }),
-        ("a pending step status", |s| {
-            s.last_step_status = fmi2Pending
+        ("a fatal step status", |s| {
+            s.last_step_status = Status::Fatal
         }),
         ("a kept step that ends elsewhere", |s| {
             let kept = s.solver.0.ahead_mut().unwrap();
@@ -232,7 +234,7 @@ fn defect3_forged_states_with_a_valid_checksum_are_refused_and_change_nothing() 
 }
 
 #[test]
-fn defect4_a_ramp_that_would_leave_its_range_refuses_the_step() {
+fn a_ramp_that_would_leave_its_range_refuses_the_step() {
     let fmu = Fmu::started(1e-8, 10.0, &[]);
     assert_eq!(fmu.set("v", 1.0), fmi2OK);
     let (v, order, rate) = (vr("v"), 1, -2.0);
@@ -260,7 +262,7 @@ fn defect4_a_ramp_that_would_leave_its_range_refuses_the_step() {
 }
 
 #[test]
-fn defect5_a_step_that_is_only_too_long_is_discarded_but_not_terminal() {
+fn a_step_that_is_only_too_long_is_discarded_but_not_terminal() {
     let fmu = Fmu::started(1e-8, 1e7, &[]);
     let mut saved = fmu.get_state();
     assert_eq!(fmu.step(0.0, 1e6), fmi2Discard);
@@ -288,7 +290,7 @@ fn defect5_a_step_that_is_only_too_long_is_discarded_but_not_terminal() {
 }
 
 #[test]
-fn defect6_a_far_target_does_not_raise_the_minimum_step() {
+fn a_far_target_does_not_raise_the_minimum_step() {
     let fmu = Fmu::started(1e-8, 1.0, &[]);
     unsafe { assert_eq!(fmi2Reset(fmu.c), fmi2OK) };
     // No stop time, so that the step to 1e300 is legal.
@@ -315,7 +317,7 @@ fn defect6_a_far_target_does_not_raise_the_minimum_step() {
 }
 
 #[test]
-fn defect7_an_unusable_tolerance_is_clamped_with_a_warning() {
+fn an_unusable_tolerance_is_clamped_with_a_warning() {
     for (asked, used) in [
         (0.0, MIN_TOLERANCE),
         (-1.0, MIN_TOLERANCE),
@@ -410,7 +412,7 @@ fn reentrant_instance(r: &Reentry) -> fmi2Component {
 }
 
 #[test]
-fn defect8_a_logger_that_calls_back_is_refused_not_aliased() {
+fn a_logger_that_calls_back_is_refused_not_aliased() {
     let r = Reentry {
         component: AtomicPtr::new(std::ptr::null_mut()),
         calls: AtomicUsize::new(0),
@@ -464,7 +466,7 @@ fn defect8_a_logger_that_calls_back_is_refused_not_aliased() {
 }
 
 #[test]
-fn defect8_calls_from_two_threads_never_share_the_instance() {
+fn calls_from_two_threads_never_share_the_instance() {
     // The standard forbids concurrent calls on one instance; a master that makes them gets
     // fmi2Error for the call that finds the instance busy, never a data race.
     let fmu = Fmu::started(1e-8, 100.0, &[]);
@@ -494,7 +496,7 @@ fn defect8_calls_from_two_threads_never_share_the_instance() {
 }
 
 #[test]
-fn defect9_deserialize_writes_only_into_a_live_state_of_this_instance() {
+fn deserialize_writes_only_into_a_live_state_of_this_instance() {
     let fmu = Fmu::started(1e-8, 10.0, &[]);
     let mut early = fmu.get_state();
     let early_bytes = fmu.serialize(early);

@@ -3,7 +3,7 @@
 //! the convergence of the limit cycle in the tolerance, and the energy balance.
 
 /// The model under test (see `common`).
-type Model = wheelset_hunting::fmi2::wheelset::Values;
+type Model = wheelset_hunting::fmus::wheelset::Values;
 mod common;
 
 use common::Fmu;

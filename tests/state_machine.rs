@@ -1,11 +1,17 @@
-//! The wheelset FMU against the state tables of the standard (`state_tables`).
+//! The wheelset FMU against the FMI 2.0 state tables of the standard (`state_tables`), and
+//! the three models against the FMI 3.0 ones (`state_tables::fmi3`).
 
 /// The model under test (see `common`).
-type Model = wheelset_hunting::fmi2::wheelset::Values;
+type Model = wheelset_hunting::fmus::wheelset::Values;
 mod common;
 mod state_tables;
 
 #[test]
 fn every_function_in_every_state_returns_what_the_standard_demands() {
     state_tables::every_function_in_every_state_returns_what_the_standard_demands();
+}
+
+#[test]
+fn every_fmi3_function_in_every_state_returns_what_the_standard_demands() {
+    state_tables::fmi3::every_fmi3_function_in_every_state_returns_what_the_standard_demands();
 }

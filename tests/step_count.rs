@@ -5,11 +5,11 @@
 //! shows up here as a failure, not as noise in a timing. Update the figures, with the reason,
 //! when a change is meant to move them (`cargo bench --bench native` prints them too).
 
-type Model = wheelset_hunting::fmi2::wheelset::Values;
+type Model = wheelset_hunting::fmus::wheelset::Values;
 mod common;
 
 use common::Fmu;
-use wheelset_hunting::fmi2::guard;
+use wheelset_hunting::fmi::guard;
 use wheelset_hunting::fmi2::types::fmi2Status;
 
 /// Measured on 2026-12-16 (Dopri5, steps across communication points, a short first step

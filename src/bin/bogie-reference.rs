@@ -19,9 +19,9 @@
 //! Columns: `time`, then `front.` and `rear.` `y,yd,psi,psid,E_diss,frame_force_y,
 //! frame_moment_z`, then `frame.y,frame.yd,frame.psi,frame.psid`.
 
-use wheelset_hunting::fmi2::model::FmuModel;
-use wheelset_hunting::fmi2::variables::Causality;
-use wheelset_hunting::fmi2::{frame, wheelset};
+use wheelset_hunting::fmi::model::Causality;
+use wheelset_hunting::fmi::model::FmuModel;
+use wheelset_hunting::fmus::{frame, wheelset};
 use wheelset_hunting::model::bogie::{self, Bogie, BogieOnTrack, Position, SampledTrack, FRAME};
 use wheelset_hunting::model::{linear, InitialState};
 

@@ -7,18 +7,18 @@
 use std::ffi::CString;
 use std::path::Path;
 
+use wheelset_hunting::fmi::fmu_state::{payload, serialize};
+use wheelset_hunting::fmi::guard;
+use wheelset_hunting::fmi::model::FmuModel;
 use wheelset_hunting::fmi2::api;
-use wheelset_hunting::fmi2::fmu_state::{payload, serialize};
-use wheelset_hunting::fmi2::guard;
-use wheelset_hunting::fmi2::model::FmuModel;
-use wheelset_hunting::fmi2::model_description::guid;
+
 use wheelset_hunting::fmi2::types::*;
-use wheelset_hunting::fmi2::{bogie, frame, wheelset};
+use wheelset_hunting::fmus::{bogie, frame, wheelset};
 
 /// Serialized states of model `M` after `steps` steps (none: before initialization; Model
 /// Exchange: initialized, no steps).
 fn states<M: FmuModel>(kind: fmi2Type, steps: Option<usize>) -> Vec<u8> {
-    let guid = CString::new(guid::<M>()).unwrap();
+    let guid = CString::new(<M as wheelset_hunting::fmi::model::FmuModel>::guid()).unwrap();
     let callbacks = fmi2CallbackFunctions::SILENT;
     unsafe {
         let c = api::fmi2Instantiate::<M>(

@@ -11,9 +11,11 @@
 
 use std::io::Write;
 
-use wheelset_hunting::fmi2::model::FmuModel;
-use wheelset_hunting::fmi2::{bogie, documentation, frame, icon, model_description, wheelset};
+use wheelset_hunting::fmi::model::FmuModel;
+use wheelset_hunting::fmi::{description, documentation, icon};
+use wheelset_hunting::fmi2::model_description;
 use wheelset_hunting::fmi3;
+use wheelset_hunting::fmus::{bogie, frame, wheelset};
 
 fn print<M: FmuModel>(what: Option<&str>) {
     let date = std::env::var("SOURCE_DATE_EPOCH").ok().map(|text| {
@@ -21,7 +23,7 @@ fn print<M: FmuModel>(what: Option<&str>) {
             eprintln!("model-description: SOURCE_DATE_EPOCH is not a count of seconds: {text:?}");
             std::process::exit(2);
         });
-        model_description::generation_date(seconds)
+        description::generation_date(seconds)
     });
     let date = date.as_deref();
     let bytes = match what {

@@ -1,18 +1,7 @@
-//! FMI 2.0 glue around the models: the variable tables, `modelDescription.xml`, the state
-//! machine, logging and the C entry points. Written once, generic over [`model::FmuModel`];
-//! [`wheelset`] and [`frame`] are the two models' variable tables and adapters.
+//! FMI 2.0 alone: its C types ([`types`]), its entry points ([`api`], exported for one model
+//! by `export_fmi2!`) and its `modelDescription.xml` ([`model_description`]). Everything
+//! else is the shared layer, [`crate::fmi`].
 
 pub mod api;
-pub mod bogie;
-pub mod documentation;
-pub mod fmu_state;
-pub mod frame;
-pub mod guard;
-pub mod icon;
-pub mod instance;
-pub mod logging;
-pub mod model;
 pub mod model_description;
 pub mod types;
-pub mod variables;
-pub mod wheelset;

@@ -7,6 +7,8 @@
 
 use std::ffi::{c_char, c_int, c_uint, c_void};
 
+use crate::fmi::base::Status;
+
 pub type fmi2Component = *mut c_void;
 pub type fmi2ComponentEnvironment = *mut c_void;
 pub type fmi2FMUstate = *mut c_void;
@@ -31,6 +33,18 @@ pub enum fmi2Status {
     fmi2Error,
     fmi2Fatal,
     fmi2Pending,
+}
+
+impl From<Status> for fmi2Status {
+    fn from(status: Status) -> fmi2Status {
+        match status {
+            Status::Ok => fmi2Status::fmi2OK,
+            Status::Warning => fmi2Status::fmi2Warning,
+            Status::Discard => fmi2Status::fmi2Discard,
+            Status::Error => fmi2Status::fmi2Error,
+            Status::Fatal => fmi2Status::fmi2Fatal,
+        }
+    }
 }
 
 /// `fmi2ModelExchange` or `fmi2CoSimulation`.

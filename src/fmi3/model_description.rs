@@ -8,17 +8,15 @@ use std::io;
 use quick_xml::events::{BytesDecl, Event};
 use quick_xml::Writer;
 
-use crate::fmi2::instance::Version;
-use crate::fmi2::model::{FmuModel, Terminal};
-use crate::fmi2::model_description::{
-    guid, provenance, write_default_experiment, write_log_categories, write_units,
+use crate::fmi::base::Version;
+use crate::fmi::description::{
+    provenance, write_default_experiment, write_log_categories, write_units,
 };
-use crate::fmi2::variables::{
-    by_name, initial_dependencies, run_time_dependencies, Causality, Variable,
-};
+use crate::fmi::model::{by_name, Causality, FmuModel, Terminal, Variable};
+use crate::fmi::table::{initial_dependencies, run_time_dependencies};
 
 /// Value reference of the independent variable `time` (FMI 3.0 declares it; no table uses
-/// this reference, which `table_is_consistent` checks).
+/// this reference, which a test of `crate::fmus` checks).
 pub const TIME_REFERENCE: u32 = 999;
 
 /// The complete FMI 3.0 `modelDescription.xml`. Its `instantiationToken` is the GUID of the
@@ -28,7 +26,7 @@ pub fn model_description<M: FmuModel>() -> String {
 }
 
 /// With `generationDateAndTime`, as the FMI 2.0 edition's
-/// [`crate::fmi2::model_description::model_description_dated`].
+/// `model_description_dated` (`generationDateAndTime` from the commit).
 pub fn model_description_dated<M: FmuModel>(date: Option<&str>) -> String {
     render(|w| write_document::<M>(w, date))
 }
@@ -50,7 +48,7 @@ fn write_document<M: FmuModel>(w: &mut Writer<Vec<u8>>, date: Option<&str>) -> i
         .with_attributes([
             ("fmiVersion", "3.0"),
             ("modelName", info.identifier),
-            ("instantiationToken", guid::<M>()),
+            ("instantiationToken", M::guid()),
             ("description", info.description),
         ])
         .with_attributes(provenance(date))
@@ -214,7 +212,7 @@ fn write_structure<M: FmuModel>(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
     Ok(())
 }
 
-/// `terminalsAndIcons/terminalsAndIcons.xml`: the model's terminals ([`crate::fmi2::model::ModelInfo`]), each
+/// `terminalsAndIcons/terminalsAndIcons.xml`: the model's terminals ([`crate::fmi::model::ModelInfo`]), each
 /// a bus of signals that a master connects to the terminal of the same `terminalKind` of
 /// another FMU member by member (`matchingRule="plug"`: by member name, all of them).
 pub fn terminals_and_icons<M: FmuModel>() -> String {

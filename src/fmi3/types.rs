@@ -7,7 +7,7 @@
 
 use std::ffi::{c_char, c_void};
 
-use crate::fmi2::types::fmi2Status;
+use crate::fmi::base::Status;
 
 pub type fmi3Instance = *mut c_void;
 pub type fmi3InstanceEnvironment = *mut c_void;
@@ -30,7 +30,7 @@ pub type fmi3Byte = u8;
 pub type fmi3Binary = *const fmi3Byte;
 pub type fmi3Clock = bool;
 
-/// Status returned by every function: the values of `fmi2Status` without `fmi2Pending`.
+/// Status returned by every function.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum fmi3Status {
@@ -41,16 +41,14 @@ pub enum fmi3Status {
     fmi3Fatal,
 }
 
-impl From<fmi2Status> for fmi3Status {
-    /// The status of the shared implementation, as FMI 3.0 spells it (it never returns
-    /// `fmi2Pending`, which would read as an error).
-    fn from(status: fmi2Status) -> fmi3Status {
+impl From<Status> for fmi3Status {
+    fn from(status: Status) -> fmi3Status {
         match status {
-            fmi2Status::fmi2OK => fmi3Status::fmi3OK,
-            fmi2Status::fmi2Warning => fmi3Status::fmi3Warning,
-            fmi2Status::fmi2Discard => fmi3Status::fmi3Discard,
-            fmi2Status::fmi2Error | fmi2Status::fmi2Pending => fmi3Status::fmi3Error,
-            fmi2Status::fmi2Fatal => fmi3Status::fmi3Fatal,
+            Status::Ok => fmi3Status::fmi3OK,
+            Status::Warning => fmi3Status::fmi3Warning,
+            Status::Discard => fmi3Status::fmi3Discard,
+            Status::Error => fmi3Status::fmi3Error,
+            Status::Fatal => fmi3Status::fmi3Fatal,
         }
     }
 }

@@ -1023,27 +1023,39 @@ mod tests {
         }
     }
 
-    /// The same calls from the same integrator give the same bits, and a copy taken between
-    /// two calls (an FMU state) repeats the rest of the run bit for bit.
+    /// A copy of the integrator taken between two calls, inside a step kept beyond the
+    /// communication point (what an FMU state captures), continues exactly as the run that
+    /// was never interrupted: the same states at every later point, bit for bit.
     #[test]
     fn a_copy_inside_a_kept_step_repeats_the_run() {
-        let mut solver = Integrator::scaled(1e-9, &[1.0, 1.0]);
-        let (mut t, mut x) = (0.0, [1.0, 0.0]);
-        solver
-            .advance(&Oscillator, &mut t, &mut x, 0.0123, f64::INFINITY)
-            .unwrap();
-        assert!(solver.ahead().is_some(), "the step goes beyond 0.0123 s");
-        let copy = (solver, t, x);
-        let rest = |(mut s, mut t, mut x): (Integrator<2>, f64, [f64; 2])| {
-            (1..2000)
-                .map(|k| {
-                    s.advance(&Oscillator, &mut t, &mut x, 0.0123 + k as f64 * 1e-3, 5.0)
-                        .unwrap();
+        // Communication points every millisecond, the first inside the first step.
+        let points: Vec<f64> = (0..2000).map(|k| 0.0123 + k as f64 * 1e-3).collect();
+        type Run = (Integrator<2>, f64, [f64; 2]);
+        let from = |(mut s, mut t, mut x): Run, first: usize| -> (Vec<[f64; 2]>, Run) {
+            let states = points[first..]
+                .iter()
+                .map(|&point| {
+                    s.advance(&Oscillator, &mut t, &mut x, point, 5.0).unwrap();
                     x
                 })
-                .collect::<Vec<_>>()
+                .collect();
+            (states, (s, t, x))
         };
-        assert_eq!(rest(copy), rest(copy));
+        let start: Run = (Integrator::scaled(1e-9, &[1.0, 1.0]), 0.0, [1.0, 0.0]);
+        let (uninterrupted, _) = from(start, 0);
+        // The same run stopped at the 1000th point, copied there (as an FMU state copies
+        // the integrator) and continued from the copy.
+        let (mut s, mut t, mut x) = start;
+        for &point in &points[..1000] {
+            s.advance(&Oscillator, &mut t, &mut x, point, 5.0).unwrap();
+        }
+        let copy: Run = (s, t, x);
+        assert!(
+            copy.0.ahead().is_some(),
+            "the copy is taken inside a kept step"
+        );
+        let (continued, _) = from(copy, 1000);
+        assert_eq!(continued, uninterrupted[1000..]);
         // Through its numbers (a serialized FMU state) the kept step is the same.
         let kept = copy.0.ahead().unwrap();
         assert_eq!(StepAhead::from_numbers(&kept.to_numbers()), Ok(*kept));

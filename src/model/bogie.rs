@@ -526,6 +526,22 @@ impl OdeSystem<BOGIE_LEN, BOGIE_SWITCH_LEN> for Bogie {
 }
 
 #[cfg(test)]
+/// A frame so heavy and so stiffly held that it does not move: each wheelset of the
+/// bogie must then follow the paper's wheelset on a fixed frame, integrated alone.
+pub fn immovable_frame() -> FrameParams {
+    FrameParams {
+        mass: 1e14,
+        yaw_inertia: 1e14,
+        ky2: 1e14,
+        kx2: 1e14,
+        // Damped too, or its own (undamped) modes would sit on the imaginary axis.
+        cy2: 1e14,
+        cx2: 1e14,
+        ..FrameParams::default()
+    }
+}
+
+#[cfg(test)]
 mod tests {
     use super::*;
     use crate::model::linear;
@@ -544,21 +560,6 @@ mod tests {
             ..InitialState::default()
         };
         Bogie::initial_state(&front, &rear)
-    }
-
-    /// A frame so heavy and so stiffly held that it does not move: each wheelset of the
-    /// bogie must then follow the paper's wheelset on a fixed frame, integrated alone.
-    fn immovable_frame() -> FrameParams {
-        FrameParams {
-            mass: 1e14,
-            yaw_inertia: 1e14,
-            ky2: 1e14,
-            kx2: 1e14,
-            // Damped too, or its own (undamped) modes would sit on the imaginary axis.
-            cy2: 1e14,
-            cx2: 1e14,
-            ..FrameParams::default()
-        }
     }
 
     #[test]
@@ -788,66 +789,6 @@ mod tests {
         assert_eq!(track.at(0.5), TrackInput { y: 1e-3, yd: 1.5 });
         assert_eq!(track.at(2.0), TrackInput { y: 0.0, yd: 2.5 });
         assert_eq!(track.at(9.0), TrackInput { y: -2e-3, yd: 3.0 });
-    }
-
-    /// On an immovable frame, over a track whose alignment grows linearly from t = 0, the
-    /// front wheelset is the single wheelset FMU's values with the input ramp `track_y = s*t`
-    /// (the FMU's generic input ramp, another code path), and the rear one the same ramp started
-    /// `2a/v` later.
-    #[test]
-    fn the_rear_wheelset_meets_the_track_two_semi_wheelbases_later() {
-        let (slope, v, t_end) = (2e-3, 83.33, 1.0);
-        let params = WheelsetParams::default();
-        let track = SampledTrack {
-            time: vec![0.0, 10.0],
-            y: vec![0.0, slope * 10.0],
-            yd: vec![slope, slope],
-        };
-        let on_track = BogieOnTrack {
-            bogie: Bogie::new(params, immovable_frame(), v),
-            track: &track,
-        };
-        let x0 = Bogie::initial_state(&InitialState::default(), &InitialState::default());
-        let end = on_track
-            .simulate(x0, t_end, 0.01, TIGHT, |_, _| {})
-            .unwrap();
-        let alone = |start: f64| {
-            // The wheelset FMU's values, ramped by its generic input ramp.
-            use crate::fmi2::model::FmuModel;
-            use crate::fmi2::variables::{input_index, inputs};
-            use crate::fmi2::wheelset::{by_name, Values};
-            let mut values = Values::default();
-            values.v = v;
-            let mut solver = Values::solver(TIGHT);
-            let mut t = 0.0;
-            let held = vec![0.0; inputs::<Values>().count()];
-            values
-                .integrate(&mut solver, &mut t, start, &held, t_end)
-                .unwrap();
-            let mut rates = held.clone();
-            rates[input_index(by_name("track_y").unwrap()).unwrap()] = slope;
-            values
-                .integrate(&mut solver, &mut t, t_end, &rates, t_end)
-                .unwrap();
-            values.x
-        };
-        let delay = on_track.delay();
-        assert!((delay - 2.0 * 1.25 / v).abs() < 1e-15);
-        // The delay matters at the test's tolerance.
-        assert!((alone(0.0)[wheelset::Y] - alone(delay)[wheelset::Y]).abs() > 1e-6);
-        for (at, start) in [(Position::Front, 0.0), (Position::Rear, delay)] {
-            let expected = alone(start);
-            let got = Bogie::wheelset_state(&end, at);
-            assert!(expected[wheelset::Y].abs() > 1e-4, "{at:?} moved");
-            for i in [wheelset::Y, wheelset::PSI] {
-                assert!(
-                    (got[i] - expected[i]).abs() < 1e-8,
-                    "{at:?} state {i}: {} vs {}",
-                    got[i],
-                    expected[i]
-                );
-            }
-        }
     }
 
     /// Peaks of a sampled signal (local maxima of |s|), as (time, value).

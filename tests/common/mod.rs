@@ -7,27 +7,24 @@
 use std::ffi::{c_char, CString};
 use std::sync::Mutex;
 
+pub mod fmi3;
 mod log;
 #[allow(unused_imports)]
 pub use log::{as_variadic, recording_callbacks, Log};
 
-use wheelset_hunting::fmi2::model::FmuModel;
+use wheelset_hunting::fmi::model as variables;
+use wheelset_hunting::fmi::model::FmuModel;
 use wheelset_hunting::fmi2::types::*;
-use wheelset_hunting::fmi2::{model_description, variables};
 
 use crate::Model;
 
-/// The exported functions of the model's FMU.
-pub mod exports {
-    #![allow(non_snake_case, dead_code)]
-    type Model = crate::Model;
-    include!("../../src/fmi2/exports.rs");
-}
-use exports::*;
+// The exported functions of the model's FMU, as its shared library exports them.
+wheelset_hunting::export_fmi2!(crate::Model);
+use fmi2::*;
 
 /// The model's GUID.
 pub fn guid() -> &'static str {
-    model_description::guid::<Model>()
+    Model::guid()
 }
 
 /// The contact options beyond the paper, all on: saturated creep on a low-adhesion rail

@@ -10,17 +10,19 @@
 //! `FUZZ_CALLS` sets the number of calls (default 20,000; the benchmark runs 1,000,000),
 //! `FUZZ_SEED` the seed.
 
+pub mod fmi3;
+
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::ffi::c_char;
 use std::sync::atomic::{AtomicIsize, Ordering};
 
-use wheelset_hunting::fmi2::guard;
-use wheelset_hunting::fmi2::model::FmuModel;
+use wheelset_hunting::fmi::guard;
+use wheelset_hunting::fmi::model::Causality;
+use wheelset_hunting::fmi::model::FmuModel;
 use wheelset_hunting::fmi2::types::fmi2Status::*;
 use wheelset_hunting::fmi2::types::*;
-use wheelset_hunting::fmi2::variables::Causality;
 
-use crate::common::exports::*;
+use crate::common::fmi2::*;
 use crate::common::Fmu;
 use crate::Model;
 

@@ -4,16 +4,19 @@
 //! Generic over the test crate's `Model`: `tests/state_machine.rs` runs it on the wheelset,
 //! `tests/frame_fmu.rs` on the bogie frame.
 
+pub mod fmi3;
+
 use std::ffi::c_char;
 
-use wheelset_hunting::fmi2::fmu_state::serialize;
-use wheelset_hunting::fmi2::instance::{Kind, Simulation, State};
-use wheelset_hunting::fmi2::model::FmuModel;
+use wheelset_hunting::fmi::base::{Kind, State, Status};
+use wheelset_hunting::fmi::fmu_state::serialize;
+use wheelset_hunting::fmi::model::FmuModel;
+use wheelset_hunting::fmi::model::{inputs, Causality};
+use wheelset_hunting::fmi::simulation::Simulation;
 use wheelset_hunting::fmi2::types::fmi2Status::*;
 use wheelset_hunting::fmi2::types::*;
-use wheelset_hunting::fmi2::variables::{inputs, Causality};
 
-use crate::common::exports::*;
+use crate::common::fmi2::*;
 use crate::common::Fmu;
 use crate::Model;
 
@@ -61,7 +64,7 @@ fn instance_in(kind: fmi2Type, code: &str) -> Fmu {
         sim.state = state;
         if state == State::StepFailed {
             // As a discarded step leaves it (a consistent state; others are refused).
-            sim.last_step_status = fmi2Discard;
+            sim.last_step_status = Status::Discard;
         }
         let (status, object) = fmu.deserialize(&serialize(&sim));
         assert_eq!(status, fmi2OK);

@@ -10,7 +10,7 @@
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
-use wheelset_hunting::fmi2::fmu_state::seal;
+use wheelset_hunting::fmi::fmu_state::seal;
 use wheelset_hunting::fmi2::types::fmi2Status::*;
 use wheelset_hunting::fmi2::types::*;
 use wheelset_hunting_fuzz::{

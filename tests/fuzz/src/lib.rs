@@ -2,16 +2,18 @@
 //! how the FMU calls it, and a reader of the fuzzer's bytes.
 //!
 //! The three FMUs' code runs in one process, as the wheelset and frame FMUs do in every
-//! bogie co-simulation: the generic functions of `wheelset_hunting::fmi2::api` are what each
+//! bogie co-simulation: the generic functions of `wheelset_hunting::fmi2::api` (and `fmi3::api`) are what each
 //! library's exports forward to.
 #![allow(clippy::missing_safety_doc)]
 
 use std::ffi::{c_char, c_void, CStr, CString};
 use std::sync::atomic::{AtomicPtr, Ordering};
 
-use wheelset_hunting::fmi2::model_description::guid;
+
+
+use wheelset_hunting::fmi::model::FmuModel;
 use wheelset_hunting::fmi2::types::*;
-use wheelset_hunting::fmi2::{bogie, frame, wheelset};
+use wheelset_hunting::fmus::{bogie, frame, wheelset};
 
 pub type Wheelset = wheelset::Values;
 pub type Frame = frame::Values;
@@ -97,9 +99,9 @@ unsafe extern "C" fn checking_logger3(
 /// The GUID (FMI 3.0: instantiation token) of model `model`.
 fn model_guid(model: u8) -> CString {
     CString::new(match model {
-        0 => guid::<Wheelset>(),
-        1 => guid::<Frame>(),
-        _ => guid::<Bogie>(),
+        0 => Wheelset::guid(),
+        1 => Frame::guid(),
+        _ => Bogie::guid(),
     })
     .unwrap()
 }

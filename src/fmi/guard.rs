@@ -1,7 +1,7 @@
 //! The one gate every `extern "C"` entry point goes through: it finds the instance behind a
 //! component pointer without trusting the pointer, refuses re-entrant and concurrent calls,
 //! checks the call against the state machine, catches panics, logs failures and maps them to
-//! an `fmi2Status`.
+//! a [`Status`], which each edition returns as its own C type.
 //!
 //! No component pointer is dereferenced unless `fmi2Instantiate` of this library returned it
 //! for this model and `fmi2FreeInstance` has not been called on it: the live components are
@@ -20,10 +20,10 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::sync::atomic::{AtomicBool, AtomicU8, AtomicUsize, Ordering};
 use std::sync::{Arc, Mutex, MutexGuard};
 
-use super::instance::{Allowed, Failure, Instance, Outcome, State, States, Version};
+use super::base::{Allowed, Failure, Handle, Outcome, State, States, Status, Version};
+use super::instance::Instance;
 use super::logging::{Category, Logger};
 use super::model::FmuModel;
-use super::types::{fmi2Component, fmi2Status};
 
 /// What a component pointer points to: the instance and what is needed to refuse a call
 /// without touching it.
@@ -69,7 +69,7 @@ macro_rules! entry_point {
         fn here() {}
         // Found once per entry point: the search costs more than some calls it names.
         static NAME: std::sync::OnceLock<&'static str> = std::sync::OnceLock::new();
-        *NAME.get_or_init(|| $crate::fmi2::guard::function_name(std::any::type_name_of_val(&here)))
+        *NAME.get_or_init(|| $crate::fmi::guard::function_name(std::any::type_name_of_val(&here)))
     }};
 }
 pub(crate) use entry_point;
@@ -87,22 +87,22 @@ pub fn no_panic<R>(f: impl FnOnce() -> R) -> Option<R> {
     catch_unwind(AssertUnwindSafe(f)).ok()
 }
 
-// The only casts between `fmi2Component` and `Component`: the address a component is
+// The only casts between `Handle` and `Component`: the address a component is
 // registered under, and the way back from it.
 
 /// The pointer a new component is handed out as.
-fn handle<M: FmuModel>(component: Box<Component<M>>) -> fmi2Component {
-    Box::into_raw(component) as fmi2Component
+fn handle<M: FmuModel>(component: Box<Component<M>>) -> Handle {
+    Box::into_raw(component) as Handle
 }
 
 /// The key of a component pointer in [`LIVE`].
-fn address(component: fmi2Component) -> usize {
+fn address(component: Handle) -> usize {
     component as usize
 }
 
 /// The component behind a pointer, to be dereferenced only while it is registered in
 /// [`LIVE`] for model `M` (the registry is checked before every call).
-fn component<M: FmuModel>(component: fmi2Component) -> *const Component<M> {
+fn component<M: FmuModel>(component: Handle) -> *const Component<M> {
     component as *const Component<M>
 }
 
@@ -115,7 +115,7 @@ unsafe fn destroy<M: FmuModel>(component: *const Component<M>) {
 }
 
 /// Registers a new instance and returns its component pointer.
-pub fn register<M: FmuModel>(instance: Instance<M>) -> fmi2Component {
+pub fn register<M: FmuModel>(instance: Instance<M>) -> Handle {
     let logger = instance.logger.clone();
     let version = instance.version;
     let component = handle(Box::new(Component {
@@ -132,7 +132,7 @@ pub fn register<M: FmuModel>(instance: Instance<M>) -> fmi2Component {
 /// `fmi2FreeInstance`, `fmi3FreeInstance`: unregisters the component and frees it with all
 /// it holds, now or, if a call is running on it, when that call returns. Anything not live,
 /// or made by the other version's functions, is ignored.
-pub fn free<M: FmuModel>(component: fmi2Component, version: Version) {
+pub fn free<M: FmuModel>(component: Handle, version: Version) {
     let free_now = {
         let mut live = live();
         if live.get(&address(component)) != Some(&(TypeId::of::<M>(), version)) {
@@ -168,7 +168,7 @@ enum Refusal<'a, M: FmuModel> {
 }
 
 /// Takes the gate of a live component.
-fn enter<'a, M: FmuModel>(component: fmi2Component) -> Result<*const Component<M>, Refusal<'a, M>> {
+fn enter<'a, M: FmuModel>(component: Handle) -> Result<*const Component<M>, Refusal<'a, M>> {
     let live = live();
     if live.get(&address(component)).map(|(model, _)| model) != Some(&TypeId::of::<M>()) {
         return Err(Refusal::NotLive);
@@ -213,18 +213,18 @@ unsafe fn leave<M: FmuModel>(component: *const Component<M>) {
 /// logged under `logStatusError` and may move the instance to another state. A panic, which
 /// would be a bug, is caught here and leaves the instance in `Error`, from which it can be
 /// reset.
-pub fn guard<M: FmuModel>(
-    component: fmi2Component,
+pub fn guard<M: FmuModel, S: From<Status>>(
+    component: Handle,
     function: &'static str,
     allowed: Allowed,
     body: impl FnOnce(&mut Instance<M>) -> Outcome,
-) -> fmi2Status {
+) -> S {
     let c = match enter::<M>(component) {
         Ok(c) => c,
         Err(Refusal::Reentrant(c)) => {
             if !c.refusing.swap(true, Ordering::AcqRel) {
                 c.logger.log(
-                    fmi2Status::fmi2Error,
+                    Status::Error,
                     Category::StatusError,
                     &format!(
                         "{function}: called from a callback (the logger) while another call of \
@@ -233,9 +233,9 @@ pub fn guard<M: FmuModel>(
                 );
                 c.refusing.store(false, Ordering::Release);
             }
-            return fmi2Status::fmi2Error;
+            return Status::Error.into();
         }
-        Err(Refusal::NotLive | Refusal::Concurrent) => return fmi2Status::fmi2Error,
+        Err(Refusal::NotLive | Refusal::Concurrent) => return Status::Error.into(),
     };
     // SAFETY: the gate is ours: no other reference to the instance exists until `leave`.
     let status = run(
@@ -245,7 +245,7 @@ pub fn guard<M: FmuModel>(
         body,
     );
     unsafe { leave(c) };
-    status
+    status.into()
 }
 
 fn run<M: FmuModel>(
@@ -253,7 +253,7 @@ fn run<M: FmuModel>(
     function: &'static str,
     allowed: Allowed,
     body: impl FnOnce(&mut Instance<M>) -> Outcome,
-) -> fmi2Status {
+) -> Status {
     let result = no_panic(|| {
         if allowed.version != instance.version {
             return Err(Failure::rejected(format!(
@@ -278,7 +278,7 @@ fn run<M: FmuModel>(
             }));
         }
         if instance.logger.enabled(Category::Calls) {
-            instance.log(fmi2Status::fmi2OK, Category::Calls, function);
+            instance.log(Status::Ok, Category::Calls, function);
         }
         body(instance)
     });
@@ -298,21 +298,18 @@ fn run<M: FmuModel>(
         None => {
             instance.sim.state = State::Error;
             instance.log(
-                fmi2Status::fmi2Error,
+                Status::Error,
                 Category::StatusError,
                 &format!("{function}: internal error (panic); reset or free the instance"),
             );
-            fmi2Status::fmi2Error
+            Status::Error
         }
     }
 }
 
 /// Reads the instance behind `component` if it is live and idle (for tests and tools that
 /// look inside: the integrator's statistics, the saved states).
-pub fn inspect<M: FmuModel, R>(
-    component: fmi2Component,
-    f: impl FnOnce(&Instance<M>) -> R,
-) -> Option<R> {
+pub fn inspect<M: FmuModel, R>(component: Handle, f: impl FnOnce(&Instance<M>) -> R) -> Option<R> {
     let c = enter::<M>(component).ok()?;
     // SAFETY: as in `guard`.
     let result = no_panic(|| f(unsafe { &*(*c).instance.get() }));

@@ -1,11 +1,14 @@
 //! The wheelset FMU (`WheelsetHunting`): its values, its one variable table [`VARIABLES`]
 //! and the glue from [`FmuModel`] to the model of [`crate::model::wheelset`].
 
+pub mod documentation;
+pub mod icon;
+
 use serde::{Deserialize, Serialize};
 use std::cell::OnceCell;
 
-use super::model::{self, FmuModel, Integrator, ModelInfo};
-use super::variables::{self, start_values, units::*, Variable};
+use crate::fmi::model::{FmuModel, Integrator, ModelInfo, Terminal, Variable};
+use crate::fmi::table::{self, start_values, units::*};
 use crate::model::wheelset::{Gradient, Jacobian, E_DISS, NOMINALS, PSI, PSID, SWITCH_LEN, Y, YD};
 use crate::model::{linear, unit};
 use crate::model::{
@@ -94,12 +97,12 @@ impl FmuModel for Values {
                       saturated creep and flange contact as options",
         default_stop_time: 20.0,
         default_step_size: 1e-3,
-        documentation: super::documentation::WHEELSET,
-        icon: super::icon::WHEELSET,
+        documentation: documentation::PAGE,
+        icon: icon::SHAPES,
         terminals: &[
-            model::Terminal {
+            Terminal {
                 name: "frame",
-                kind: model::FRAME_CONNECTION,
+                kind: super::FRAME_CONNECTION,
                 description: "To the bogie frame: its motion at the wheelset in, the \
                               suspension's reactions out",
                 members: &[
@@ -111,7 +114,7 @@ impl FmuModel for Values {
                     ("frame_moment_z", "moment_z"),
                 ],
             },
-            model::Terminal {
+            Terminal {
                 name: "track",
                 kind: "wheelset_hunting.TrackAlignment",
                 description: "The lateral alignment of the track under the wheelset",
@@ -128,7 +131,7 @@ impl FmuModel for Values {
     type Jacobian = Jacobian;
     type Gradient = Gradient;
 
-    model::table_and_state!(VARIABLES, x);
+    super::table_and_state!(VARIABLES, x);
 
     fn nominals() -> &'static [f64] {
         &NOMINALS
@@ -137,7 +140,7 @@ impl FmuModel for Values {
     /// Both dampers on a stroke away from the centre, where every term of eq. (4) acts, on a
     /// moving frame and an irregular track.
     fn generic_point() -> Values {
-        let init = model::GENERIC_START;
+        let init = super::GENERIC_START;
         Values {
             init,
             x: Wheelset::initial_state(&init),
@@ -200,12 +203,12 @@ pub fn variables() -> &'static [Variable<Values>] {
 
 /// The wheelset's variable with value reference `vr`.
 pub fn by_reference(vr: u32) -> Option<&'static Variable<Values>> {
-    variables::by_reference::<Values>(vr)
+    crate::fmi::model::by_reference::<Values>(vr)
 }
 
 /// The wheelset's variable called `name`.
 pub fn by_name(name: &str) -> Option<&'static Variable<Values>> {
-    variables::by_name::<Values>(name)
+    crate::fmi::model::by_name::<Values>(name)
 }
 
 /// The parameters of the linearised wheelset (the asymmetry `eps` of eq. (4) drops out).
@@ -254,8 +257,8 @@ pub(crate) use damper_text;
 /// each wheelset's of a bogie.
 macro_rules! wheelset_parameters {
     ($model:ty; $prefix:literal $field:ident) => {{
-        use $crate::fmi2::variables::units::*;
-        $crate::fmi2::variables::table!(@rows $model;
+        use $crate::fmi::table::units::*;
+        $crate::fmi::table::table!(@rows $model;
             parameter (concat!($prefix, "m0")) [$field.m0] unit(KG) positive(), "Wheelset mass (must be > 0)";
             parameter (concat!($prefix, "I0z")) [$field.i0z] unit(KG_M2) positive(),
                 "Central yaw moment of inertia of the wheelset (must be > 0)";
@@ -275,23 +278,23 @@ macro_rules! wheelset_parameters {
             parameter (concat!($prefix, "ky")) [$field.ky] unit(STIFFNESS) min(0.0),
                 "Lateral stiffness of each elastic joint";
             parameter (concat!($prefix, "damper_x.c")) [$field.damper_x.c] unit(DAMPING) min(0.0),
-                $crate::fmi2::wheelset::damper_text!(c, "longitudinal");
-            parameter (concat!($prefix, "damper_x.a")) [$field.damper_x.a] min(0.0), $crate::fmi2::wheelset::damper_text!(a, "longitudinal");
+                $crate::fmus::wheelset::damper_text!(c, "longitudinal");
+            parameter (concat!($prefix, "damper_x.a")) [$field.damper_x.a] min(0.0), $crate::fmus::wheelset::damper_text!(a, "longitudinal");
             parameter (concat!($prefix, "damper_x.alpha")) [$field.damper_x.alpha] min(0.0),
-                $crate::fmi2::wheelset::damper_text!(alpha, "longitudinal");
+                $crate::fmus::wheelset::damper_text!(alpha, "longitudinal");
             parameter (concat!($prefix, "damper_x.beta")) [$field.damper_x.beta] min(0.0),
-                $crate::fmi2::wheelset::damper_text!(beta, "longitudinal");
+                $crate::fmus::wheelset::damper_text!(beta, "longitudinal");
             parameter (concat!($prefix, "damper_x.eps")) [$field.damper_x.eps] range(-1.0, 1.0),
-                $crate::fmi2::wheelset::damper_text!(eps, "longitudinal");
+                $crate::fmus::wheelset::damper_text!(eps, "longitudinal");
             parameter (concat!($prefix, "damper_y.c")) [$field.damper_y.c] unit(DAMPING) min(0.0),
-                $crate::fmi2::wheelset::damper_text!(c, "lateral");
-            parameter (concat!($prefix, "damper_y.a")) [$field.damper_y.a] min(0.0), $crate::fmi2::wheelset::damper_text!(a, "lateral");
+                $crate::fmus::wheelset::damper_text!(c, "lateral");
+            parameter (concat!($prefix, "damper_y.a")) [$field.damper_y.a] min(0.0), $crate::fmus::wheelset::damper_text!(a, "lateral");
             parameter (concat!($prefix, "damper_y.alpha")) [$field.damper_y.alpha] min(0.0),
-                $crate::fmi2::wheelset::damper_text!(alpha, "lateral");
+                $crate::fmus::wheelset::damper_text!(alpha, "lateral");
             parameter (concat!($prefix, "damper_y.beta")) [$field.damper_y.beta] min(0.0),
-                $crate::fmi2::wheelset::damper_text!(beta, "lateral");
+                $crate::fmus::wheelset::damper_text!(beta, "lateral");
             parameter (concat!($prefix, "damper_y.eps")) [$field.damper_y.eps] range(-1.0, 1.0),
-                $crate::fmi2::wheelset::damper_text!(eps, "lateral");
+                $crate::fmus::wheelset::damper_text!(eps, "lateral");
         )
     }};
 }
@@ -301,8 +304,8 @@ pub(crate) use wheelset_parameters;
 /// [`wheelset_parameters`].
 macro_rules! contact_parameters {
     ($model:ty; $prefix:literal $field:ident) => {{
-        use $crate::fmi2::variables::units::*;
-        $crate::fmi2::variables::table!(@rows $model;
+        use $crate::fmi::table::units::*;
+        $crate::fmi::table::table!(@rows $model;
             parameter (concat!($prefix, "mu")) [$field.contact.mu] positive(),
                 "Friction coefficient of the saturated creep law (> 0)";
             parameter (concat!($prefix, "flange_stiffness")) [$field.contact.flange_stiffness] unit(STIFFNESS) min(0.0),
@@ -322,7 +325,7 @@ macro_rules! contact_parameters {
 }
 pub(crate) use contact_parameters;
 
-variables::table! {
+table::table! {
     /// The wheelset's variables, a `static` that the compiler builds, never allocated.
     static VARIABLES: [Values];
     from 0 { wheelset_parameters!("" params) }

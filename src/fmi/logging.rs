@@ -1,10 +1,11 @@
-//! Log categories and the call into the master's logger.
+//! Log categories and the call into the master's logger, whose C signature each edition
+//! wraps in a [`Sink`].
 
-use std::ffi::CString;
+use std::ffi::{CStr, CString};
+use std::fmt::Debug;
 use std::sync::atomic::{AtomicU8, Ordering};
 
-use super::types::{fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Status};
-use crate::fmi3::types::{fmi3LogMessageCallback, fmi3Status};
+use super::base::Status;
 
 /// The log categories declared in `modelDescription.xml`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -55,25 +56,18 @@ impl Category {
 /// the instance runs logs through it too (see [`super::guard`]).
 #[derive(Debug)]
 pub struct Logger {
-    callback: Callback,
-    environment: fmi2ComponentEnvironment,
+    sink: Box<dyn Sink>,
     instance_name: CString,
     enabled: AtomicU8,
 }
 
-// SAFETY: the callback and its environment are the master's, which the standard lets it use
-// from whichever thread calls the FMU; the FMU calls the logger only from inside such a call,
-// and the rest of the logger is immutable or atomic.
-unsafe impl Send for Logger {}
-unsafe impl Sync for Logger {}
-
-/// The master's logging function, of either standard.
-#[derive(Clone, Copy, Debug)]
-pub enum Callback {
-    /// C-variadic: always called with the format `"%s"`.
-    Fmi2(fmi2CallbackLogger),
-    /// Takes the message as it is (FMI 3.0 has no format strings).
-    Fmi3(fmi3LogMessageCallback),
+/// The master's logging function with its environment, as the edition that made the
+/// instance calls it. The master's callback may be used from whichever thread calls the
+/// FMU (the standard lets it), and the FMU calls it only from inside such a call: hence
+/// `Send` and `Sync`, which each edition asserts for its raw pointers.
+pub trait Sink: Debug + Send + Sync {
+    /// One message; all strings are NUL-terminated and outlive the call.
+    fn send(&self, status: Status, instance_name: &CStr, category: &CStr, message: &CStr);
 }
 
 /// Text as a C string, with any interior NUL replaced so that nothing is lost silently.
@@ -83,15 +77,9 @@ pub fn c_text(text: &str) -> CString {
 
 impl Logger {
     /// Errors and warnings are logged from the start; the other categories follow `loggingOn`.
-    pub fn new(
-        callback: Callback,
-        environment: fmi2ComponentEnvironment,
-        instance_name: &str,
-        logging_on: bool,
-    ) -> Logger {
+    pub fn new(sink: Box<dyn Sink>, instance_name: &str, logging_on: bool) -> Logger {
         let logger = Logger {
-            callback,
-            environment,
+            sink,
             instance_name: c_text(instance_name),
             enabled: AtomicU8::new(Category::StatusError.bit() | Category::StatusWarning.bit()),
         };
@@ -124,34 +112,13 @@ impl Logger {
 
     /// Sends `message` if `category` is on. The message goes through `"%s"`: it is never a
     /// format string, whatever characters it holds.
-    pub fn log(&self, status: fmi2Status, category: Category, message: &str) {
+    pub fn log(&self, status: Status, category: Category, message: &str) {
         if !self.enabled(category) {
             return;
         }
         let category = c_text(category.name());
         let message = c_text(message);
-        // SAFETY: the master gave this callback for this instance; all strings are
-        // NUL-terminated and outlive the call.
-        match self.callback {
-            Callback::Fmi2(Some(callback)) => unsafe {
-                callback(
-                    self.environment,
-                    self.instance_name.as_ptr(),
-                    status,
-                    category.as_ptr(),
-                    c"%s".as_ptr(),
-                    message.as_ptr(),
-                )
-            },
-            Callback::Fmi3(Some(callback)) => unsafe {
-                callback(
-                    self.environment,
-                    fmi3Status::from(status),
-                    category.as_ptr(),
-                    message.as_ptr(),
-                )
-            },
-            Callback::Fmi2(None) | Callback::Fmi3(None) => {}
-        }
+        self.sink
+            .send(status, &self.instance_name, &category, &message);
     }
 }

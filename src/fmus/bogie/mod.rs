@@ -5,12 +5,14 @@
 //! (`front.track_y`, `rear.track_y`, ...): a master that runs the bogie over one alignment
 //! feeds the rear wheelset the front one's `2a/v` later, as `bogie-reference` does.
 
+pub mod documentation;
+
 use serde::{Deserialize, Serialize};
 
 use super::frame::{frame_parameters, start_state as frame_start_state, CENTRED};
-use super::model::{self, FmuModel, Integrator, ModelInfo};
-use super::variables::{self, start_values, units::*, Variable};
 use super::wheelset::{contact_parameters, wheelset_parameters};
+use crate::fmi::model::{FmuModel, Integrator, ModelInfo, Variable};
+use crate::fmi::table::{self, start_values, units::*};
 use crate::integrator::OdeSystem;
 use crate::model::bogie::{
     Bogie, BogieGradient, BogieJacobian, Position, BOGIE_LEN, BOGIE_NOMINALS, BOGIE_SWITCH_LEN,
@@ -131,8 +133,8 @@ impl FmuModel for Values {
                       reference for co-simulations of the wheelset and frame FMUs",
         default_stop_time: 2.0,
         default_step_size: 1e-3,
-        documentation: super::documentation::BOGIE,
-        icon: super::icon::FRAME_ICON,
+        documentation: documentation::PAGE,
+        icon: super::frame::icon::SHAPES,
         terminals: &[],
     };
     const EVENT_INDICATORS: usize = BOGIE_SWITCH_LEN;
@@ -142,7 +144,7 @@ impl FmuModel for Values {
     type Jacobian = BogieJacobian;
     type Gradient = BogieGradient;
 
-    model::table_and_state!(VARIABLES, x);
+    super::table_and_state!(VARIABLES, x);
 
     fn nominals() -> &'static [f64] {
         &BOGIE_NOMINALS
@@ -153,13 +155,13 @@ impl FmuModel for Values {
             v: 70.0,
             ..Values::default()
         };
-        point.front_init = model::GENERIC_START;
+        point.front_init = super::GENERIC_START;
         // Moving away from the centre, where every term of eq. (4) acts (eps = 1 cancels the
         // nonlinear term towards it).
         point.rear_init = InitialState {
             y0: -0.001,
             yd0: -0.03,
-            ..model::GENERIC_START
+            ..super::GENERIC_START
         };
         point.frame.cx2 = 1e4;
         point.frame_init = InitialState {
@@ -210,7 +212,7 @@ impl FmuModel for Values {
     }
 }
 
-variables::table! {
+table::table! {
     /// The bogie's variables.
     static VARIABLES: [Values];
     from 0 { wheelset_parameters!("front." front) }
@@ -371,7 +373,7 @@ pub fn variables() -> &'static [Variable<Values>] {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::fmi2::model::Solver;
+    use crate::fmi::model::Solver;
 
     /// The FMU's integration, one communication step after another as `fmi2DoStep` does it,
     /// against the model's own `Bogie::simulate` (the code of `bogie-reference`): the

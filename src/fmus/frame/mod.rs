@@ -1,10 +1,13 @@
 //! The bogie-frame FMU (`BogieFrame`): its values, its one variable table [`VARIABLES`] and
 //! the glue from [`FmuModel`] to the model of [`crate::model::frame`].
 
+pub mod documentation;
+pub mod icon;
+
 use serde::{Deserialize, Serialize};
 
-use super::model::{self, FmuModel, Integrator, ModelInfo};
-use super::variables::{self, start_values, units::*, Variable};
+use crate::fmi::model::{FmuModel, Integrator, ModelInfo, Terminal, Variable};
+use crate::fmi::table::{self, start_values, units::*};
 use crate::model::frame::{
     Frame, FrameGradient, FrameJacobian, FrameParams, Position, Reaction, E_SECONDARY, FRAME_LEN,
     FRAME_NOMINALS, PSIDF, PSIF, YDF, YF,
@@ -72,9 +75,9 @@ impl Values {
 /// wheelset's reactions in.
 macro_rules! side_terminal {
     ($side:literal) => {
-        model::Terminal {
+        Terminal {
             name: $side,
-            kind: model::FRAME_CONNECTION,
+            kind: super::FRAME_CONNECTION,
             description: concat!("To the ", $side, " wheelset"),
             members: &[
                 (concat!($side, "_y"), "y"),
@@ -95,8 +98,8 @@ impl FmuModel for Values {
                       carbody, loaded by the suspension reactions of two wheelsets",
         default_stop_time: 20.0,
         default_step_size: 1e-3,
-        documentation: super::documentation::FRAME,
-        icon: super::icon::FRAME_ICON,
+        documentation: documentation::PAGE,
+        icon: icon::SHAPES,
         terminals: &[side_terminal!("front"), side_terminal!("rear")],
     };
     /// The secondary dampers are linear: nothing to switch.
@@ -107,7 +110,7 @@ impl FmuModel for Values {
     type Jacobian = FrameJacobian;
     type Gradient = FrameGradient;
 
-    model::table_and_state!(VARIABLES, x);
+    super::table_and_state!(VARIABLES, x);
 
     fn nominals() -> &'static [f64] {
         &FRAME_NOMINALS
@@ -116,7 +119,7 @@ impl FmuModel for Values {
     /// Moving, loaded by both wheelsets, with yaw dampers (none by default), so that every
     /// term acts.
     fn generic_point() -> Values {
-        let init = model::GENERIC_START;
+        let init = super::GENERIC_START;
         let mut point = Values {
             init,
             x: start_state(&init),
@@ -160,7 +163,7 @@ pub fn variables() -> &'static [Variable<Values>] {
 
 /// The frame's variable called `name`.
 pub fn by_name(name: &str) -> Option<&'static Variable<Values>> {
-    variables::by_name::<Values>(name)
+    crate::fmi::model::by_name::<Values>(name)
 }
 
 /// The parameters of the bogie frame and its secondary suspension, named `$prefix` + name, in
@@ -168,8 +171,8 @@ pub fn by_name(name: &str) -> Option<&'static Variable<Values>> {
 /// frame's of a bogie.
 macro_rules! frame_parameters {
     ($model:ty; $prefix:literal $field:ident) => {{
-        use $crate::fmi2::variables::units::*;
-        $crate::fmi2::variables::table!(@rows $model;
+        use $crate::fmi::table::units::*;
+        $crate::fmi::table::table!(@rows $model;
             parameter (concat!($prefix, "mass")) [$field.mass] unit(KG) positive(), "Frame mass m_f (must be > 0)";
             parameter (concat!($prefix, "yaw_inertia")) [$field.yaw_inertia] unit(KG_M2) positive(),
                 "Yaw moment of inertia I_fz of the frame (must be > 0)";
@@ -191,7 +194,7 @@ macro_rules! frame_parameters {
 }
 pub(crate) use frame_parameters;
 
-variables::table! {
+table::table! {
     /// The bogie frame's variables, a `static` that the compiler builds, never allocated.
     static VARIABLES: [Values];
     from 0 { frame_parameters!("" params) }

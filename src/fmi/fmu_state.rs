@@ -10,13 +10,9 @@ use std::collections::BTreeMap;
 
 use serde::{Deserialize, Serialize};
 
-use super::instance::{
-    rounding_slack, Allowed, Failure, Kind, Simulation, State, MAX_TOLERANCE, MIN_TOLERANCE,
-};
-use super::model::{FmuModel, Solver};
-use super::model_description::{fnv1a_128, guid};
-use super::types::{fmi2FMUstate, fmi2Status};
-use super::variables::inputs;
+use super::base::{fnv1a_128, Allowed, Failure, Handle, Kind, State, Status};
+use super::model::{inputs, FmuModel, Solver};
+use super::simulation::{rounding_slack, Simulation, MAX_TOLERANCE, MIN_TOLERANCE};
 use crate::integrator::Statistics;
 
 const MAGIC: &[u8; 8] = b"WHSTATE\0";
@@ -27,7 +23,7 @@ const HEADER_LEN: usize = 8 + 4 + GUID_LEN + 4;
 const CHECKSUM_LEN: usize = 16;
 
 /// The FMU states an instance handed out and has not freed. The master holds only their
-/// handles (`fmi2FMUstate`, the address of the boxed copy); a handle is looked up here and
+/// handles (`Handle`, the address of the boxed copy); a handle is looked up here and
 /// never dereferenced, so a freed, copied, foreign or made-up one is refused without reading
 /// anything through it. The states go with the instance: `fmi2FreeInstance` frees those the
 /// master did not.
@@ -44,7 +40,7 @@ impl<M: FmuModel> Default for SavedStates<M> {
     }
 }
 
-fn not_live(handle: fmi2FMUstate) -> Failure {
+fn not_live(handle: Handle) -> Failure {
     Failure::rejected(format!(
         "FMUstate {handle:p} is not a live state of this instance (freed already, taken from \
          another instance or FMU, or never an FMU state); nothing was read through it"
@@ -53,7 +49,7 @@ fn not_live(handle: fmi2FMUstate) -> Failure {
 
 impl<M: FmuModel> SavedStates<M> {
     /// The state behind a handle of this instance.
-    pub fn get(&self, handle: fmi2FMUstate) -> Result<&Simulation<M>, Failure> {
+    pub fn get(&self, handle: Handle) -> Result<&Simulation<M>, Failure> {
         if handle.is_null() {
             return Err(Failure::rejected("FMUstate is NULL"));
         }
@@ -65,10 +61,10 @@ impl<M: FmuModel> SavedStates<M> {
 
     /// Stores `sim` in the live state `*slot`, or in a new one if `*slot` is NULL (the
     /// contract of `fmi2GetFMUstate` and `fmi2DeSerializeFMUstate`).
-    pub fn store(&mut self, slot: &mut fmi2FMUstate, sim: Simulation<M>) -> Result<(), Failure> {
+    pub fn store(&mut self, slot: &mut Handle, sim: Simulation<M>) -> Result<(), Failure> {
         if slot.is_null() {
             let boxed = Box::new(sim);
-            let handle = &*boxed as *const Simulation<M> as fmi2FMUstate;
+            let handle = &*boxed as *const Simulation<M> as Handle;
             self.live.insert(handle as usize, boxed);
             *slot = handle;
         } else {
@@ -81,7 +77,7 @@ impl<M: FmuModel> SavedStates<M> {
     }
 
     /// Frees the state `*slot` and sets `*slot` to NULL; NULL is a no-op.
-    pub fn free(&mut self, slot: &mut fmi2FMUstate) -> Result<(), Failure> {
+    pub fn free(&mut self, slot: &mut Handle) -> Result<(), Failure> {
         if slot.is_null() {
             return Ok(());
         }
@@ -122,13 +118,13 @@ struct Snapshot<M: FmuModel> {
 }
 
 const KINDS: [Kind; 2] = [Kind::ModelExchange, Kind::CoSimulation];
-const STATUSES: [fmi2Status; 6] = [
-    fmi2Status::fmi2OK,
-    fmi2Status::fmi2Warning,
-    fmi2Status::fmi2Discard,
-    fmi2Status::fmi2Error,
-    fmi2Status::fmi2Fatal,
-    fmi2Status::fmi2Pending,
+// The codes of the serialized format: 5 was fmi2Pending, which no step ends with.
+const STATUSES: [Status; 5] = [
+    Status::Ok,
+    Status::Warning,
+    Status::Discard,
+    Status::Error,
+    Status::Fatal,
 ];
 
 fn code<T: PartialEq>(table: &[T], value: &T) -> u8 {
@@ -283,11 +279,8 @@ impl<M: FmuModel> Simulation<M> {
         {
             return Err(format!("impossible integrator counters {s:?}"));
         }
-        let ran_ok = matches!(self.last_step_status, fmi2Status::fmi2OK);
-        let step_failed = matches!(
-            self.last_step_status,
-            fmi2Status::fmi2Discard | fmi2Status::fmi2Error
-        );
+        let ran_ok = matches!(self.last_step_status, Status::Ok);
+        let step_failed = matches!(self.last_step_status, Status::Discard | Status::Error);
         match self.kind {
             Kind::ModelExchange => {
                 if !ran_ok || self.wants_to_terminate {
@@ -304,10 +297,10 @@ impl<M: FmuModel> Simulation<M> {
                         self.last_step_status
                     ));
                 }
-                if self.state == StepFailed && self.last_step_status != fmi2Status::fmi2Discard {
+                if self.state == StepFailed && self.last_step_status != Status::Discard {
                     return Err("state StepFailed without a discarded step".into());
                 }
-                if self.wants_to_terminate && self.last_step_status != fmi2Status::fmi2Discard {
+                if self.wants_to_terminate && self.last_step_status != Status::Discard {
                     return Err("terminated without a discarded step".into());
                 }
             }
@@ -327,7 +320,7 @@ pub fn seal<M: FmuModel>(payload: &[u8]) -> Vec<u8> {
     let mut bytes = Vec::with_capacity(HEADER_LEN + payload.len() + CHECKSUM_LEN);
     bytes.extend_from_slice(MAGIC);
     bytes.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
-    bytes.extend_from_slice(guid::<M>().as_bytes());
+    bytes.extend_from_slice(M::guid().as_bytes());
     bytes.extend_from_slice(&(payload.len() as u32).to_le_bytes());
     bytes.extend_from_slice(payload);
     let checksum = fnv1a_128(&bytes);
@@ -351,7 +344,7 @@ pub fn deserialize<M: FmuModel>(bytes: &[u8], kind: Kind) -> Result<Simulation<M
             "state format version {version}; this FMU reads version {FORMAT_VERSION}"
         ));
     }
-    if &bytes[12..12 + GUID_LEN] != guid::<M>().as_bytes() {
+    if &bytes[12..12 + GUID_LEN] != M::guid().as_bytes() {
         return Err("the state belongs to another model or build (GUID differs)".into());
     }
     let length = u32::from_le_bytes(bytes[12 + GUID_LEN..HEADER_LEN].try_into().unwrap()) as usize;

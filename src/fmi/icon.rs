@@ -1,6 +1,6 @@
-//! `model.png`, the icon of each `.fmu` (FMI 2.0 puts it at the root of the archive): a top
-//! view of the wheelset or of the bogie frame, drawn from a short list of shapes and written
-//! as a PNG without any image library.
+//! `model.png`, the icon of each `.fmu` (FMI 2.0 puts it at the root of the archive): a
+//! drawing from a short list of shapes (each model's is in its folder of [`crate::fmus`]),
+//! written as a PNG without any image library.
 
 /// A shape on the 128 x 128 canvas, coordinates in pixels, x to the right, y down (forward
 /// is up).
@@ -15,39 +15,12 @@ pub enum Shape {
 /// RGBA.
 pub type Colour = [u8; 4];
 
-const SIZE: usize = 128;
-const STEEL: Colour = [60, 64, 72, 255];
-const WHEEL: Colour = [30, 30, 34, 255];
-const SPRING: Colour = [200, 120, 20, 255];
-const FRAME: Colour = [40, 90, 160, 255];
-
-/// The wheelset seen from above: two wheels on their axle, joined by a spring and a damper
-/// on each side to the frame rails (blue).
-pub const WHEELSET: &[Shape] = &[
-    Shape::Line(10.0, 8.0, 10.0, 120.0, 6.0, FRAME),
-    Shape::Line(118.0, 8.0, 118.0, 120.0, 6.0, FRAME),
-    Shape::Line(30.0, 64.0, 98.0, 64.0, 8.0, STEEL),
-    Shape::Rect(22.0, 36.0, 34.0, 92.0, WHEEL),
-    Shape::Rect(94.0, 36.0, 106.0, 92.0, WHEEL),
-    Shape::Line(13.0, 50.0, 22.0, 50.0, 4.0, SPRING),
-    Shape::Line(13.0, 78.0, 22.0, 78.0, 4.0, SPRING),
-    Shape::Line(106.0, 50.0, 115.0, 50.0, 4.0, SPRING),
-    Shape::Line(106.0, 78.0, 115.0, 78.0, 4.0, SPRING),
-];
-
-/// The bogie frame seen from above: side frames and a cross beam (blue), the two wheelsets
-/// under it at +a and -a.
-pub const FRAME_ICON: &[Shape] = &[
-    Shape::Line(32.0, 28.0, 96.0, 28.0, 6.0, STEEL),
-    Shape::Line(32.0, 100.0, 96.0, 100.0, 6.0, STEEL),
-    Shape::Rect(24.0, 14.0, 34.0, 42.0, WHEEL),
-    Shape::Rect(94.0, 14.0, 104.0, 42.0, WHEEL),
-    Shape::Rect(24.0, 86.0, 34.0, 114.0, WHEEL),
-    Shape::Rect(94.0, 86.0, 104.0, 114.0, WHEEL),
-    Shape::Line(16.0, 8.0, 16.0, 120.0, 8.0, FRAME),
-    Shape::Line(112.0, 8.0, 112.0, 120.0, 8.0, FRAME),
-    Shape::Line(16.0, 64.0, 112.0, 64.0, 10.0, FRAME),
-];
+pub const SIZE: usize = 128;
+/// The palette the models' drawings share.
+pub const STEEL: Colour = [60, 64, 72, 255];
+pub const WHEEL: Colour = [30, 30, 34, 255];
+pub const SPRING: Colour = [200, 120, 20, 255];
+pub const FRAME: Colour = [40, 90, 160, 255];
 
 fn covers(shape: &Shape, x: f64, y: f64) -> Option<Colour> {
     match *shape {
@@ -147,18 +120,5 @@ mod tests {
     fn the_checksums_have_their_reference_values() {
         assert_eq!(crc32(b"123456789"), 0xCBF4_3926);
         assert_eq!(adler32(b"Wikipedia"), 0x11E6_0398);
-    }
-
-    #[test]
-    fn both_icons_draw_something_and_leave_a_transparent_ground() {
-        for shapes in [WHEELSET, FRAME_ICON] {
-            let image = pixels(shapes);
-            let opaque = image.iter().filter(|p| p[3] == 255).count();
-            assert!(
-                opaque > SIZE * SIZE / 10 && opaque < SIZE * SIZE / 2,
-                "{opaque}"
-            );
-            assert_eq!(image[0], [0, 0, 0, 0]);
-        }
     }
 }

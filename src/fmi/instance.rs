@@ -3,242 +3,17 @@
 
 use std::sync::Arc;
 
+use super::base::{Failure, Kind, Outcome, State, Status, Version};
 use super::fmu_state::SavedStates;
 use super::logging::{Category, Logger};
-use super::model::{along, FmuModel, Solver};
-use super::model_description::DEFAULT_TOLERANCE;
-use super::types::fmi2Status;
-use super::variables::{
-    by_reference, input_index, inputs, Causality, ValueType, Variability, Variable,
+use super::model::{
+    along, by_reference, input_index, inputs, Causality, FmuModel, Solver, ValueType, Variability,
+    Variable,
+};
+use super::simulation::{
+    rounding_slack, Simulation, DEFAULT_TOLERANCE, MAX_TOLERANCE, MIN_TOLERANCE,
 };
 use crate::integrator::IntegrationError;
-
-/// The version of the standard whose functions created an instance: the other version's
-/// functions refuse it (one library exports both, and each has its own state machine).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Version {
-    Fmi2,
-    Fmi3,
-}
-
-/// The interface an instance was created for.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Kind {
-    ModelExchange,
-    CoSimulation,
-}
-
-/// States of the FMI 2.0 state machines this FMU can be in. `stepInProgress` and
-/// `stepCanceled` never occur: `fmi2DoStep` runs to completion before it returns. A panic
-/// (a bug) leads to `Error`, not `Fatal`, so that the instance can still be reset and freed.
-/// The FMI 3.0 state machine (without clocks, configuration and event mode in
-/// Co-Simulation) has the same states under other names: Step Mode is `StepComplete`, and
-/// the step-discarded state of the Reference FMUs is `StepFailed`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum State {
-    Instantiated,
-    InitializationMode,
-    /// Co-Simulation, after a successful step.
-    StepComplete,
-    /// Co-Simulation, after a step that could not be completed (`fmi2Discard`).
-    StepFailed,
-    /// Model Exchange.
-    EventMode,
-    /// Model Exchange.
-    ContinuousTimeMode,
-    Terminated,
-    Error,
-}
-
-impl State {
-    pub const ALL: [State; 8] = [
-        State::Instantiated,
-        State::InitializationMode,
-        State::StepComplete,
-        State::StepFailed,
-        State::EventMode,
-        State::ContinuousTimeMode,
-        State::Terminated,
-        State::Error,
-    ];
-}
-
-/// A set of [`State`]s: where a function may be called.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct States(u16);
-
-impl States {
-    pub const fn of(states: &[State]) -> States {
-        let mut bits = 0;
-        let mut i = 0;
-        while i < states.len() {
-            bits |= 1 << states[i] as u16;
-            i += 1;
-        }
-        States(bits)
-    }
-
-    pub const NONE: States = States(0);
-
-    pub fn contains(self, state: State) -> bool {
-        self.0 & (1 << state as u16) != 0
-    }
-
-    pub fn names(self) -> String {
-        State::ALL
-            .into_iter()
-            .filter(|s| self.contains(*s))
-            .map(|s| format!("{s:?}"))
-            .collect::<Vec<_>>()
-            .join(", ")
-    }
-}
-
-/// Where a function may be called, for each interface: the columns of the state tables of
-/// the standard that apply.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct Allowed {
-    pub co_simulation: States,
-    pub model_exchange: States,
-    /// The functions of this version of the standard.
-    pub version: Version,
-}
-
-impl Allowed {
-    /// Every state of each interface's state machine.
-    pub const EVERY_STATE: Allowed = {
-        use State::*;
-        Allowed {
-            co_simulation: States::of(&[
-                Instantiated,
-                InitializationMode,
-                StepComplete,
-                StepFailed,
-                Terminated,
-                Error,
-            ]),
-            model_exchange: States::of(&[
-                Instantiated,
-                InitializationMode,
-                EventMode,
-                ContinuousTimeMode,
-                Terminated,
-                Error,
-            ]),
-            version: Version::Fmi2,
-        }
-    };
-
-    /// The same states, for a function of the FMI 3.0 API.
-    pub const fn fmi3(self) -> Allowed {
-        Allowed {
-            version: Version::Fmi3,
-            ..self
-        }
-    }
-
-    /// `co_simulation` in Co-Simulation, `model_exchange` in Model Exchange.
-    pub const fn new(co_simulation: States, model_exchange: States) -> Allowed {
-        Allowed {
-            co_simulation,
-            model_exchange,
-            version: Version::Fmi2,
-        }
-    }
-
-    /// The same states for both interfaces.
-    pub const fn both(states: States) -> Allowed {
-        Allowed::new(states, states)
-    }
-
-    pub const fn co_simulation(states: States) -> Allowed {
-        Allowed::new(states, States::NONE)
-    }
-
-    pub const fn model_exchange(states: States) -> Allowed {
-        Allowed::new(States::NONE, states)
-    }
-
-    pub fn for_kind(self, kind: Kind) -> States {
-        match kind {
-            Kind::CoSimulation => self.co_simulation,
-            Kind::ModelExchange => self.model_exchange,
-        }
-    }
-}
-
-/// Why a call did not succeed, and where it leaves the instance.
-#[derive(Debug)]
-pub struct Failure {
-    pub status: fmi2Status,
-    pub message: String,
-    /// State to enter; `None` leaves the instance as it was before the call.
-    pub next_state: Option<State>,
-}
-
-impl Failure {
-    /// A rejected call: `fmi2Error`, and nothing changed.
-    pub fn rejected(message: impl Into<String>) -> Failure {
-        Failure {
-            status: fmi2Status::fmi2Error,
-            message: message.into(),
-            next_state: None,
-        }
-    }
-}
-
-pub type Outcome = Result<fmi2Status, Failure>;
-
-/// Everything that an FMU state (`fmi2GetFMUstate`) captures: the whole instance but its
-/// logger. Restoring it and repeating the same calls repeats the same results bit for bit.
-#[derive(Clone, Debug)]
-pub struct Simulation<M: FmuModel> {
-    pub kind: Kind,
-    pub state: State,
-    pub values: M,
-    pub time: f64,
-    pub start_time: f64,
-    pub stop_time: Option<f64>,
-    pub tolerance: f64,
-    pub solver: M::Solver,
-    pub last_step_status: fmi2Status,
-    /// Set when a step failed for good: `fmi2GetBooleanStatus(fmi2Terminated)` says so.
-    pub wants_to_terminate: bool,
-    /// Time derivatives of the inputs, in table order, for the next `fmi2DoStep`
-    /// (`fmi2SetRealInputDerivatives`).
-    pub input_rates: Vec<f64>,
-}
-
-impl<M: FmuModel> Simulation<M> {
-    pub fn new(kind: Kind) -> Simulation<M> {
-        Simulation {
-            kind,
-            state: State::Instantiated,
-            values: M::default(),
-            time: 0.0,
-            start_time: 0.0,
-            stop_time: None,
-            tolerance: DEFAULT_TOLERANCE,
-            solver: M::solver(DEFAULT_TOLERANCE),
-            last_step_status: fmi2Status::fmi2OK,
-            wants_to_terminate: false,
-            input_rates: vec![0.0; inputs::<M>().count()],
-        }
-    }
-}
-
-/// The range of relative tolerances the integrator supports: below it double precision
-/// cannot deliver, above it the error control means nothing. `fmi2SetupExperiment` clamps
-/// to it.
-pub const MIN_TOLERANCE: f64 = 1e-14;
-pub const MAX_TOLERANCE: f64 = 0.1;
-
-/// How far a communication point may miss the FMU's time, or a step end pass the stop
-/// time: masters accumulate t += h and drift by a few ulps, which is accepted relative to
-/// the step and to the magnitude of the time.
-pub fn rounding_slack(step: f64, time_magnitude: f64) -> f64 {
-    1e-6 * step + 1e3 * f64::EPSILON * time_magnitude.max(1.0)
-}
 
 pub struct Instance<M: FmuModel> {
     /// The standard whose functions created it, and whose functions alone it accepts.
@@ -303,14 +78,14 @@ impl<M: FmuModel> Instance<M> {
         }
     }
 
-    pub fn log(&self, status: fmi2Status, category: Category, message: &str) {
+    pub fn log(&self, status: Status, category: Category, message: &str) {
         self.logger.log(status, category, message);
     }
 
     pub fn set_debug_logging(&self, on: bool, categories: &[String]) -> Outcome {
         if categories.is_empty() {
             self.logger.set_all(on);
-            return Ok(fmi2Status::fmi2OK);
+            return Ok(Status::Ok);
         }
         let mut parsed = Vec::with_capacity(categories.len());
         for name in categories {
@@ -328,7 +103,7 @@ impl<M: FmuModel> Instance<M> {
         for c in parsed {
             self.logger.set(c, on);
         }
-        Ok(fmi2Status::fmi2OK)
+        Ok(Status::Ok)
     }
 
     pub fn setup_experiment(
@@ -363,17 +138,17 @@ impl<M: FmuModel> Instance<M> {
         sim.time = start_time;
         sim.stop_time = stop_time;
         if used == asked {
-            return Ok(fmi2Status::fmi2OK);
+            return Ok(Status::Ok);
         }
         self.log(
-            fmi2Status::fmi2Warning,
+            Status::Warning,
             Category::StatusWarning,
             &format!(
                 "tolerance {asked:e} is outside the supported range \
                  [{MIN_TOLERANCE:e}, {MAX_TOLERANCE:e}]; using {used:e}"
             ),
         );
-        Ok(fmi2Status::fmi2Warning)
+        Ok(Status::Warning)
     }
 
     pub fn enter_initialization_mode(&mut self) -> Outcome {
@@ -381,7 +156,7 @@ impl<M: FmuModel> Instance<M> {
         sim.time = sim.start_time;
         sim.values.restart_state();
         sim.state = State::InitializationMode;
-        Ok(fmi2Status::fmi2OK)
+        Ok(Status::Ok)
     }
 
     pub fn exit_initialization_mode(&mut self) -> Outcome {
@@ -392,18 +167,18 @@ impl<M: FmuModel> Instance<M> {
             Kind::CoSimulation => State::StepComplete,
             Kind::ModelExchange => State::EventMode,
         };
-        Ok(fmi2Status::fmi2OK)
+        Ok(Status::Ok)
     }
 
     pub fn terminate(&mut self) -> Outcome {
         self.sim.state = State::Terminated;
-        Ok(fmi2Status::fmi2OK)
+        Ok(Status::Ok)
     }
 
     /// Back to the state right after `fmi2Instantiate`: start values, no experiment.
     pub fn reset(&mut self) -> Outcome {
         self.sim = Simulation::new(self.sim.kind);
-        Ok(fmi2Status::fmi2OK)
+        Ok(Status::Ok)
     }
 
     /// The variable `vr`, which must be of type `T`: a getter or setter of another type is
@@ -432,7 +207,7 @@ impl<M: FmuModel> Instance<M> {
         for (vr, out) in references.iter().zip(values.iter_mut()) {
             *out = T::from_f64((self.typed::<T>(*vr)?.get)(&self.sim.values));
         }
-        Ok(fmi2Status::fmi2OK)
+        Ok(Status::Ok)
     }
 
     /// Sets all values or none: every value is checked, then the whole set is checked
@@ -483,7 +258,7 @@ impl<M: FmuModel> Instance<M> {
         if changed {
             self.sim.solver.forget_ahead();
         }
-        Ok(fmi2Status::fmi2OK)
+        Ok(Status::Ok)
     }
 
     /// Integrates from `current` to `current + step`, with the inputs extrapolated by the
@@ -526,7 +301,7 @@ impl<M: FmuModel> Instance<M> {
         if self.logger.enabled(Category::Integrator) {
             let s = self.sim.solver.statistics();
             self.log(
-                fmi2Status::fmi2OK,
+                Status::Ok,
                 Category::Integrator,
                 &format!(
                     "step to t = {} s: {} steps accepted, {} rejected, {} switching points, next step {:e} s",
@@ -541,13 +316,13 @@ impl<M: FmuModel> Instance<M> {
         let sim = &mut self.sim;
         match result {
             Ok(()) => {
-                sim.last_step_status = fmi2Status::fmi2OK;
-                Ok(fmi2Status::fmi2OK)
+                sim.last_step_status = Status::Ok;
+                Ok(Status::Ok)
             }
             Err(e @ IntegrationError::NonFinite { .. }) => {
-                sim.last_step_status = fmi2Status::fmi2Error;
+                sim.last_step_status = Status::Error;
                 Err(Failure {
-                    status: fmi2Status::fmi2Error,
+                    status: Status::Error,
                     message: format!("{e}; the last finite state is kept, reset the instance"),
                     next_state: Some(State::Error),
                 })
@@ -557,7 +332,7 @@ impl<M: FmuModel> Instance<M> {
                 // from a restored state gets further. A step size that fell below the
                 // resolution of the time is a limit of the model at that point.
                 let terminal = matches!(e, IntegrationError::StepTooSmall { .. });
-                sim.last_step_status = fmi2Status::fmi2Discard;
+                sim.last_step_status = Status::Discard;
                 sim.wants_to_terminate = terminal;
                 let advice = if terminal {
                     "the model cannot be integrated past this point (fmi2Terminated is true)"
@@ -566,7 +341,7 @@ impl<M: FmuModel> Instance<M> {
                      shorter communication steps (fmi2Terminated is false)"
                 };
                 Err(Failure {
-                    status: fmi2Status::fmi2Discard,
+                    status: Status::Discard,
                     message: format!("{e}; the step ended at t = {} s: {advice}", sim.time),
                     next_state: Some(State::StepFailed),
                 })
@@ -630,7 +405,7 @@ impl<M: FmuModel> Instance<M> {
             rates[index] = *value;
         }
         self.sim.input_rates = rates;
-        Ok(fmi2Status::fmi2OK)
+        Ok(Status::Ok)
     }
 
     /// `fmi2GetRealOutputDerivatives`: first time derivatives of outputs, by the chain rule
@@ -660,7 +435,7 @@ impl<M: FmuModel> Instance<M> {
             }
             *value = along(row.as_ref(), &direction);
         }
-        Ok(fmi2Status::fmi2OK)
+        Ok(Status::Ok)
     }
 
     /// The block of the analytical Jacobian with a row per unknown (outputs, state
@@ -702,7 +477,7 @@ impl<M: FmuModel> Instance<M> {
         for (row, value) in block.iter().zip(out.iter_mut()) {
             *value = row.iter().zip(seed).map(|(a, s)| a * s).sum();
         }
-        Ok(fmi2Status::fmi2OK)
+        Ok(Status::Ok)
     }
 
     /// `fmi3GetAdjointDerivative`: `seed^T * J`, one value per known, from the same block
@@ -718,7 +493,7 @@ impl<M: FmuModel> Instance<M> {
         for (k, value) in out.iter_mut().enumerate() {
             *value = block.iter().zip(seed).map(|(row, s)| row[k] * s).sum();
         }
-        Ok(fmi2Status::fmi2OK)
+        Ok(Status::Ok)
     }
 
     // Model Exchange.
@@ -730,7 +505,7 @@ impl<M: FmuModel> Instance<M> {
             )));
         }
         self.sim.time = time;
-        Ok(fmi2Status::fmi2OK)
+        Ok(Status::Ok)
     }
 
     pub fn set_continuous_states(&mut self, x: &[f64]) -> Outcome {
@@ -742,35 +517,35 @@ impl<M: FmuModel> Instance<M> {
             )));
         }
         self.sim.values.state_mut().copy_from_slice(x);
-        Ok(fmi2Status::fmi2OK)
+        Ok(Status::Ok)
     }
 
     pub fn get_continuous_states(&self, out: &mut [f64]) -> Outcome {
         exact_length("continuous states", out.len(), M::nominals().len())?;
         out.copy_from_slice(self.sim.values.state());
-        Ok(fmi2Status::fmi2OK)
+        Ok(Status::Ok)
     }
 
     pub fn get_derivatives(&self, out: &mut [f64]) -> Outcome {
         exact_length("derivatives", out.len(), M::nominals().len())?;
         self.sim.values.derivatives(out);
-        Ok(fmi2Status::fmi2OK)
+        Ok(Status::Ok)
     }
 
     pub fn get_event_indicators(&self, out: &mut [f64]) -> Outcome {
         exact_length("event indicators", out.len(), M::EVENT_INDICATORS)?;
         self.sim.values.event_indicators(out);
-        Ok(fmi2Status::fmi2OK)
+        Ok(Status::Ok)
     }
 
     pub fn get_nominals(&self, out: &mut [f64]) -> Outcome {
         exact_length("continuous states", out.len(), M::nominals().len())?;
         out.copy_from_slice(M::nominals());
-        Ok(fmi2Status::fmi2OK)
+        Ok(Status::Ok)
     }
 
     pub fn enter_mode(&mut self, state: State) -> Outcome {
         self.sim.state = state;
-        Ok(fmi2Status::fmi2OK)
+        Ok(Status::Ok)
     }
 }
