@@ -1,76 +1,10 @@
 #!/usr/bin/env python3
-"""Simulate the wheelset FMU from fmpy and summarise the hunting motion.
+"""`wheelset-hunting simulate` under its old name: the same options
+(wheelset_hunting.cli.simulate)."""
 
-With no options: the paper's default case (displacement-dependent dampers, v = 83.33 m/s,
-chi = 100, y(0) = 5 mm, 20 s at 1 ms communication steps). Prints the steady hunting
-amplitude and frequency over the last quarter of the run and writes a plot of y and psi.
-"""
+import sys
 
-import argparse
-from pathlib import Path
-
-import fmpy
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-
-from wheelset_hunting.fmu import start_values as fmu_defaults  # noqa: E402
-from wheelset_hunting.laws import LAWS  # noqa: E402
-from wheelset_hunting.paths import WHEELSET_FMU  # noqa: E402
-from wheelset_hunting.signals import amplitude, frequency, steady_window  # noqa: E402
-
-
-def main(argv=None):
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--fmu", type=Path, default=WHEELSET_FMU, help="the .fmu (default: %(default)s)")
-    parser.add_argument("--out", type=Path, default=Path("out"), help="folder for the plot (default: %(default)s)")
-    parser.add_argument("--law", choices=sorted(LAWS), default="displacement", help="damper law (default: %(default)s)")
-    parser.add_argument("--v", type=float, default=None,
-                        help="speed in m/s (default: the FMU's start value of v)")
-    parser.add_argument("--chi", type=float, default=None,
-                        help="creep coefficient (default: the FMU's start value of chi)")
-    parser.add_argument("--stop-time", type=float, default=20.0, help="end of the run in s (default: %(default)s)")
-    parser.add_argument("--step", type=float, default=1e-3, help="communication step in s (default: %(default)s)")
-    args = parser.parse_args(argv)
-    defaults = fmu_defaults(args.fmu)
-    args.v = defaults["v"] if args.v is None else args.v
-    args.chi = defaults["chi"] if args.chi is None else args.chi
-
-    start_values = {"v": args.v, "chi": args.chi, **LAWS[args.law]}
-    result = fmpy.simulate_fmu(
-        str(args.fmu),
-        start_values=start_values,
-        stop_time=args.stop_time,
-        output_interval=args.step,
-        output=["y", "psi", "Y", "E_diss", "v_crit_linear", "v_c_formula8"],
-    )
-    t = result["time"]
-    steady = steady_window(t, 0.75 * args.stop_time)
-    amp_y = amplitude(result["y"][steady])
-    amp_psi = amplitude(result["psi"][steady])
-    freq = frequency(t[steady], result["y"][steady])
-    print(f"law={args.law} v={args.v} m/s ({args.v * 3.6:.1f} km/h) chi={args.chi}")
-    print(f"linear critical speed (eigenvalues): {result['v_crit_linear'][-1]:.3f} m/s; eq. (8): {result['v_c_formula8'][-1]:.3f} m/s")
-    print(f"steady hunting (t >= {0.75 * args.stop_time:g} s): amplitude y = {amp_y * 1e3:.4f} mm, "
-          f"psi = {amp_psi * 1e3:.4f} mrad, frequency = {freq:.4f} Hz")
-    print(f"max |Y| = {abs(result['Y'][steady]).max() / 1e3:.3f} kN, dissipated energy E_diss = {result['E_diss'][-1]:.2f} J")
-
-    args.out.mkdir(parents=True, exist_ok=True)
-    fig, (ax_y, ax_psi) = plt.subplots(2, 1, sharex=True, figsize=(9, 6))
-    ax_y.plot(t, result["y"] * 1e3)
-    ax_y.set_ylabel("y [mm]")
-    ax_psi.plot(t, result["psi"] * 1e3, color="tab:red")
-    ax_psi.set_ylabel("psi [mrad]")
-    ax_psi.set_xlabel("t [s]")
-    ax_y.set_title(f"Wheelset hunting, {args.law} dampers, v = {args.v} m/s, chi = {args.chi}")
-    for ax in (ax_y, ax_psi):
-        ax.grid(True, alpha=0.3)
-    path = args.out / f"{args.law}_v{args.v:g}_chi{args.chi:g}.png"
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    print(f"plot written to {path}")
-
+from wheelset_hunting.cli import main
 
 if __name__ == "__main__":
-    main()
+    main(["simulate", *sys.argv[1:]])

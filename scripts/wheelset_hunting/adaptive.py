@@ -59,10 +59,7 @@ import time as clock
 from dataclasses import dataclass, field
 from pathlib import Path
 
-import fmpy
 import numpy as np
-from fmpy.fmi1 import FMICallException
-from fmpy.fmi2 import fmi2FMUstate
 
 from wheelset_hunting import topology
 from wheelset_hunting.coupling import RECORDED, Unit, bogie_units
@@ -82,6 +79,8 @@ def check_units(units: dict[str, Unit]):
     """Raises UnitRefused, naming the unit and the capability it lacks, for any unit that
     cannot get and set its FMU state or take variable communication steps. Read from the
     modelDescriptions, before anything is instantiated."""
+    import fmpy
+
     for name, unit in units.items():
         cs = fmpy.read_model_description(str(unit.fmu), validate=False).coSimulation
         if cs is None:
@@ -131,6 +130,8 @@ class FmuStates:
     """One saved FMU state per unit, overwritten in place at every save."""
 
     def __init__(self, live: dict[str, Fmu]):
+        from fmpy.fmi2 import fmi2FMUstate
+
         self.live = live
         self.states = {name: fmi2FMUstate() for name in live}
 
@@ -289,6 +290,8 @@ class Result:
 
 def default_first_step(units: dict[str, Unit]) -> float | None:
     """The smallest DefaultExperiment stepSize the units declare (None if none does)."""
+    import fmpy
+
     sizes = []
     for unit in units.values():
         experiment = fmpy.read_model_description(str(unit.fmu), validate=False).defaultExperiment
@@ -337,6 +340,8 @@ def cosimulate(units: dict[str, Unit] | None = None,
 
 def _step_all(live, t, h):
     """Advances every unit from t by h; False if one refused the step."""
+    from fmpy.fmi1 import FMICallException
+
     try:
         for fmu in live.values():
             fmu.slave.doStep(currentCommunicationPoint=t, communicationStepSize=h,

@@ -53,8 +53,8 @@ here from the CSV columns yd and psi since the reference does not print Y):
 - amplitude_300kmh_mm, max_Y_300kmh_kN: the steady motion at 83.33 m/s from the paper's start
   ("unbounded" if it diverges).
 
-Output: out/bogie_critical/bogie_critical.csv and bogie_critical.png (scripts/bogie_critical.py
-prints the table).
+Output: out/bogie_critical/bogie_critical.csv and bogie_critical.png (`wheelset-hunting bogie`,
+scripts/bogie_critical.py, prints the table).
 """
 
 from __future__ import annotations
@@ -64,6 +64,7 @@ import subprocess
 import sys
 import time
 from dataclasses import dataclass, field, replace
+from functools import cache
 from pathlib import Path
 
 import numpy as np
@@ -75,28 +76,57 @@ from wheelset_hunting.paths import REFERENCE_BINARY as BINARY
 from wheelset_hunting.signals import prudhomme_limit
 from wheelset_hunting.study import analysis as an
 
-Q = start_values(WHEELSET_FMU)["Q"]
-"""Axle load of the model: the wheelset FMU's default, which is the binary's."""
 CHIS = (50.0, 100.0, 200.0, 300.0, 400.0)
+QUICK_CHIS = (100.0,)
+"""`--quick`: chi = 100 only."""
 STUDY_LAWS = ("linear", "displacement")
-SETTINGS = an.Settings(
-    tolerance=1e-8,  # of the reference's integrator
-    sample_step=0.005,  # the output interval: ~70 samples per cycle of the ~3 Hz hunting
-    # Late windows: at chi = 400 the bogie has a second mode at nearly the hunting frequency
-    # (18.5 against 18.6 rad/s) damped at only 0.76 1/s, whose beat biases earlier windows.
-    window_a=(10.0, 12.0), window_b=(20.0, 22.0),
-    t_max=40.0,
-    cap=0.1,  # stops a diverging bogie run sooner: each row of its CSV is parsed in Python
-    sweep_high=150.0, sweep_step=2.0, limit_tol=0.05,
-    force_limit=prudhomme_limit(Q),
-    # The same beat modulates the bogie's chunk amplitudes: read through it by the envelope
-    # (geometric mean of the peaks), two chunks more of transient and Aitken over every other
-    # chunk (with the study's: v_cycle up to 0.09 m/s and |Y| at 300 km/h 2% off).
-    envelope=True, transient_chunks=2, aitken_spacing=2,
-)
-QUICK = replace(SETTINGS, sweep_step=5.0, limit_tol=0.1, bisection_tol=0.05, t_max=30.0,
-                sweep_directions=("down",))
-"""`--quick`: coarse sweeps, downward only, looser bisections."""
+DEFAULT_OUT = OUT / "bogie_critical"
+"""Where `wheelset-hunting bogie` writes bogie_critical.csv and bogie_critical.png."""
+
+
+@cache
+def axle_load() -> float:
+    """Axle load Q of the model: the wheelset FMU's default, which is the binary's (read when
+    first needed, so that importing this module needs no built FMU)."""
+    return start_values(WHEELSET_FMU)["Q"]
+
+
+@cache
+def settings() -> an.Settings:
+    """The bogie's settings of the study's measurements (`SETTINGS`)."""
+    return an.Settings(
+        tolerance=1e-8,  # of the reference's integrator
+        sample_step=0.005,  # the output interval: ~70 samples per cycle of the ~3 Hz hunting
+        # Late windows: at chi = 400 the bogie has a second mode at nearly the hunting frequency
+        # (18.5 against 18.6 rad/s) damped at only 0.76 1/s, whose beat biases earlier windows.
+        window_a=(10.0, 12.0), window_b=(20.0, 22.0),
+        t_max=40.0,
+        cap=0.1,  # stops a diverging bogie run sooner: each row of its CSV is parsed in Python
+        sweep_high=150.0, sweep_step=2.0, limit_tol=0.05,
+        force_limit=prudhomme_limit(axle_load()),
+        # The same beat modulates the bogie's chunk amplitudes: read through it by the envelope
+        # (geometric mean of the peaks), two chunks more of transient and Aitken over every other
+        # chunk (with the study's: v_cycle up to 0.09 m/s and |Y| at 300 km/h 2% off).
+        envelope=True, transient_chunks=2, aitken_spacing=2,
+    )
+
+
+@cache
+def quick_settings() -> an.Settings:
+    """`--quick`: coarse sweeps, downward only, looser bisections (`QUICK`)."""
+    return replace(settings(), sweep_step=5.0, limit_tol=0.1, bisection_tol=0.05, t_max=30.0,
+                   sweep_directions=("down",))
+
+
+_LAZY = {"Q": axle_load, "SETTINGS": settings, "QUICK": quick_settings}
+
+
+def __getattr__(name):
+    """`Q`, `SETTINGS` and `QUICK`, computed from the FMU on first use."""
+    if name in _LAZY:
+        return _LAZY[name]()
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
 
 IMMOVABLE_FRAME = {
     "frame.mass": 1e14,
@@ -160,7 +190,7 @@ class BogieReference:
         try:
             index = {n: i for i, n in enumerate(proc.stdout.readline().strip().split(","))}
             iy = [index[f"{w}.y"] for w in WHEELSETS]
-            two_chi_q = 2.0 * float(values["chi"]) * Q
+            two_chi_q = 2.0 * float(values["chi"]) * axle_load()
             t = 0.0
             while t < t_end - 1e-9:
                 t += s.chunk

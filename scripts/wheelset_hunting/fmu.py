@@ -7,6 +7,9 @@ spend more time there than integrating. `model_from_bytes` extracts an FMU once 
 (keyed by the hash of its bytes, so that dask workers on other machines can receive it as
 bytes) and keeps one instance, which each run only resets. The masters `instantiate` their
 own instances, each in its own extracted folder, removed again by `free`.
+
+fmpy is imported where it is first needed, so that importing this module (for `TOLERANCE`,
+`start_values`, ...) stays light, as the command line's help needs.
 """
 
 from __future__ import annotations
@@ -21,9 +24,7 @@ from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
 
-import fmpy
 import numpy as np
-from fmpy.fmi2 import FMU2Slave
 
 TOLERANCE = 1e-8
 """Relative tolerance handed to fmi2SetupExperiment (the FMUs' default experiment)."""
@@ -33,6 +34,8 @@ _MODELS: dict[str, "Fmu"] = {}
 
 @lru_cache(maxsize=None)
 def _description(path: str):
+    import fmpy
+
     return fmpy.read_model_description(path, validate=False)
 
 
@@ -77,6 +80,8 @@ def model_from_bytes(data: bytes) -> "Fmu":
             archive = folder.with_suffix(".fmu")
             folder.mkdir(parents=True, exist_ok=True)
             archive.write_bytes(data)
+            import fmpy
+
             fmpy.extract(str(archive), unzipdir=str(folder))
             archive.unlink()
         if not _MODELS:
@@ -104,6 +109,8 @@ def instantiate(fmu_path, name: str, values: dict | None = None, tolerance: floa
                 quiet: bool = False) -> "Fmu":
     """A new instance of the FMU at `fmu_path`, in its own extracted folder, initialised with
     `values` (parameters and inputs, by name); `free` it when done."""
+    import fmpy
+
     folder = fmpy.extract(str(fmu_path))
     fmu = Fmu(folder, name, quiet=quiet, owns_folder=True)
     fmu.start(values or {}, tolerance)
@@ -128,6 +135,9 @@ class Fmu:
     """
 
     def __init__(self, folder, name: str = "fmu", quiet: bool = True, owns_folder: bool = False):
+        import fmpy
+        from fmpy.fmi2 import FMU2Slave
+
         self.folder = Path(folder)
         self.name = name
         self.owns_folder = owns_folder

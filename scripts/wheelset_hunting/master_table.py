@@ -28,7 +28,6 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-from scipy.interpolate import CubicSpline
 
 from wheelset_hunting import adaptive, bogie_cosim, bogie_ssp, coupling, ecos, topology
 from wheelset_hunting.coupling import BOGIE_SPEED
@@ -102,6 +101,8 @@ def coupling_error(run, ref, a=None) -> float:
     """`bogie_cosim.coupling_error` at any communication points: the reference is read there
     through its cubic spline (each signal over its peak at those points, as there); points
     beyond the reference are an error."""
+    from scipy.interpolate import CubicSpline
+
     a = bogie_cosim.frame_parameters()["a"] if a is None else a
     times = np.asarray(run["time"])
     if times.min() < ref["time"][0] - 1e-12 or times.max() > ref["time"][-1] + 1e-12:

@@ -27,7 +27,7 @@ one FMU the worker's tasks ran was extracted by model_from_bytes into the host's
 under the digest of the client's FMU; the checkout's scripts/ and build/, the client's FMU
 and the test's folder do not exist there; and each worker executed tasks.
 
-The study is the reproduction as `scripts/study.py --chi 50,100 --sweep-step 10 --top-speed
+The study is the reproduction as `wheelset-hunting study --chi 50,100 --sweep-step 10 --top-speed
 100 --scheduler ADDRESS` runs it (reproduction.run_all through the Runner, which study.py
 hands --scheduler unchanged; every kind of task, 10 rows of critical speeds), and the tables
 study.py writes from its results, without the figures and the report (their rendering would
@@ -277,9 +277,10 @@ def study_tables(scheduler: str, out: Path, fmu: Path):
     and critical_speeds.parquet. Not the figures and the report, whose rendering would cost
     as much time as the tasks and holds no number of the tables."""
     from wheelset_hunting.study import reproduction
+    from wheelset_hunting.study.options import Options
     from wheelset_hunting.study.runner import Runner
 
-    options = reproduction.Options(out=out, chi=CHI, fmu=fmu, sweep_step=SWEEP_STEP,
+    options = Options(out=out, chi=CHI, fmu=fmu, sweep_step=SWEEP_STEP,
                                    top_speed=TOP_SPEED, scheduler=scheduler)
     runner = Runner(fmu, None, scheduler, workers=2, progress=False)
     try:

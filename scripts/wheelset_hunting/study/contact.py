@@ -1,4 +1,4 @@
-"""The contact study (issue 12, `scripts/study.py contact`): hunting beyond the paper's small
+"""The contact study (issue 12, `wheelset-hunting contact`): hunting beyond the paper's small
 motions, with saturated creep and a flange. For each damper law and creep coefficient: the
 linear critical speed, the nonlinear one (the lowest speed of a stable hunting cycle), and
 the bifurcation diagram with its stable and unstable branches; then the paper's question
@@ -18,15 +18,10 @@ from wheelset_hunting.laws import LAWS, law_values
 from wheelset_hunting.study import analysis as an
 from wheelset_hunting.study import figures as fg
 from wheelset_hunting.study import report as rp
+from wheelset_hunting.study.options import CONTACT, CONTACT_LAWS, DEFAULT_CHI
 from wheelset_hunting.study.paper import csv_cell
-from wheelset_hunting.study.reproduction import DEFAULT_CHI, make_runner
+from wheelset_hunting.study.reproduction import make_runner
 
-CONTACT = {"creep_law": 1, "mu": 0.3, "flange_stiffness": 1.823e7, "flange_clearance": 9.1e-3}
-"""The contact of the study unless told otherwise (issue 12): saturated Johnson-Vermeulen
-creep (creep_law = 1) with friction mu = 0.3, and the classic single-wheelset flange,
-k0 = 1.823e7 N/m beyond a clearance delta = 9.1 mm. Settings of this study, not the FMU's
-defaults (those are the paper's model: linear creep, no flange)."""
-CONTACT_LAWS = ["none", "linear", "power_alpha0", "displacement"]
 CSV_HEADER = ["law", "chi", "creep_law", "flange", "v_linear", "v_nonlinear",
               "amplitude_at_v_nonlinear_mm"]
 LARGE_START = 0.012

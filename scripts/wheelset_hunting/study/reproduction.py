@@ -1,61 +1,26 @@
-"""The whole study from one set of options: the reproduction of the paper (`reproduce`) and
-the critical-speed map over parameters (`parameter_map`), as `scripts/study.py` runs them."""
+"""The whole study from one set of options (`options.Options`): the reproduction of the paper
+(`reproduce`) and the critical-speed map over parameters (`parameter_map`), as
+`wheelset-hunting study` and `wheelset-hunting map` run them."""
 
 from __future__ import annotations
 
-import argparse
 import math
 import multiprocessing
 import time
 from concurrent.futures import ProcessPoolExecutor
-from dataclasses import dataclass, field
-from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
 from wheelset_hunting.fmu import TOLERANCE, start_values
 from wheelset_hunting.laws import LAWS
-from wheelset_hunting.paths import WHEELSET_FMU
 from wheelset_hunting.signals import energy_per_cycle, energy_per_cycle_eq7, prudhomme_limit
 from wheelset_hunting.study import analysis as an
 from wheelset_hunting.study import figures as fg
 from wheelset_hunting.study import paper
 from wheelset_hunting.study import report as rp
+from wheelset_hunting.study.options import DEFAULT_CHI, MAP_CHI
 from wheelset_hunting.study.runner import Runner
-
-DEFAULT_CHI = [float(c) for c in np.linspace(50, 400, 15)]
-
-
-@dataclass
-class Options:
-    """What `scripts/study.py` takes (the same names as its options)."""
-
-    out: Path
-    chi: list | None = None
-    fmu: Path = WHEELSET_FMU
-    amplitude_limit: float = 5.0
-    """mm"""
-    axle_load: float | None = None
-    """N; None: the FMU's Q"""
-    force_limit: float | None = None
-    """N; None: Prud'homme, 10 kN + P/3"""
-    top_speed: float = 150.0
-    sweep_step: float = 2.0
-    scheduler: str = "local"
-    workers: int = 2
-    cache: Path | None = None
-    no_progress: bool = False
-    law: str = "displacement"
-    param: list = field(default_factory=list)
-    criterion: str = "v_limit"
-    laws: list | None = None
-    """The contact study's laws (None: contact.CONTACT_LAWS)."""
-    creep_law: int | None = None
-    """The contact study's contact; None: contact.CONTACT."""
-    mu: float | None = None
-    flange_stiffness: float | None = None
-    flange_clearance: float | None = None
 
 
 def axle_load(args) -> float:
@@ -200,7 +165,7 @@ def render(calls, processes: int) -> list:
 
 
 def reproduce(args):
-    """`study.py --out DIR`: the paper, one command."""
+    """`wheelset-hunting study --out DIR`: the paper, one command."""
     chis = args.chi or DEFAULT_CHI
     settings = settings_from(args)
     args.out.mkdir(parents=True, exist_ok=True)
@@ -248,19 +213,6 @@ def runner_starts(args):
 
 # --- the map ------------------------------------------------------------------------------------
 
-def parse_param(text):
-    """NAME=LO:HI:N[:log] -> (NAME, values). NAME is any FMU parameter, or damper.K for both
-    damper_x.K and damper_y.K."""
-    name, _, grid = text.partition("=")
-    parts = grid.split(":")
-    if len(parts) not in (3, 4) or not name:
-        raise argparse.ArgumentTypeError(f"expected NAME=LO:HI:N[:log], got {text!r}")
-    lo, hi, n = float(parts[0]), float(parts[1]), int(parts[2])
-    log = len(parts) == 4 and parts[3] == "log"
-    values = np.geomspace(lo, hi, n) if log else np.linspace(lo, hi, n)
-    return name, [float(v) for v in values]
-
-
 def expand(name, value):
     if name.startswith("damper."):
         key = name.split(".", 1)[1]
@@ -269,8 +221,8 @@ def expand(name, value):
 
 
 def parameter_map(args):
-    """`study.py map`: the critical speed over a grid of parameters, and its heat map."""
-    chis = args.chi or [100.0]
+    """`wheelset-hunting map`: the critical speed over a grid of parameters, and its heat map."""
+    chis = args.chi or MAP_CHI
     settings = settings_from(args)
     args.out.mkdir(parents=True, exist_ok=True)
     grids = [p[1] for p in args.param]

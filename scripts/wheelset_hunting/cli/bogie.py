@@ -1,0 +1,60 @@
+"""The bogie's critical speeds against the single wheelset of the paper.
+
+For the linear viscous and the displacement-dependent primary dampers, computed with the
+Rust reference target/release/bogie-reference (wheelset_hunting.bogie_critical states the
+definitions). Prints the table; writes OUT/bogie_critical.csv and OUT/bogie_critical.png.
+Examples: wheelset-hunting bogie --quick; wheelset-hunting bogie --frame cx2=2e5 --no-wheelset
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from wheelset_hunting import bogie_critical as bc
+from wheelset_hunting.cli.common import UsageError, float_list
+from wheelset_hunting.paths import WHEELSET_FMU
+
+
+def frame_value(text):
+    """NAME=VALUE -> (NAME, float)."""
+    name, _, value = text.partition("=")
+    try:
+        return name, float(value)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected NAME=VALUE, got {text!r}") from None
+
+
+def add_arguments(parser):
+    parser.add_argument("--out", type=Path, default=bc.DEFAULT_OUT,
+                        help="output folder (default: %(default)s)")
+    parser.add_argument("--quick", action="store_true",
+                        help="coarse sweeps (5 m/s, downward only), looser bisections, chi = "
+                             + ",".join(f"{c:g}" for c in bc.QUICK_CHIS))
+    parser.add_argument("--chi", type=float_list, default=None,
+                        help="creep coefficients, comma-separated (default: "
+                             + ",".join(f"{c:g}" for c in bc.CHIS) + "; with --quick "
+                             + ",".join(f"{c:g}" for c in bc.QUICK_CHIS) + ")")
+    parser.add_argument("--frame", action="append", type=frame_value, default=[],
+                        metavar="NAME=VALUE",
+                        help="a frame parameter of the bogie (mass, yaw_inertia, a, ky2, cy2, "
+                             "kx2, cx2, b2) over the frame FMU's start value, e.g. --frame "
+                             "cx2=2e5 for secondary yaw dampers; repeatable")
+    parser.add_argument("--no-wheelset", action="store_true",
+                        help="the bogie only, without the single wheelset beside it")
+
+
+def run(args):
+    import time
+
+    for needed in (WHEELSET_FMU, bc.BINARY):
+        if not needed.is_file():
+            raise UsageError(f"{needed} does not exist (scripts/build_fmu.sh and cargo build "
+                             "--release --bin bogie-reference build it)")
+    settings = bc.QUICK if args.quick else bc.SETTINGS
+    chis = args.chi or list(bc.QUICK_CHIS if args.quick else bc.CHIS)
+    started = time.perf_counter()
+    rows = bc.run(settings, chis, bc.vehicles(dict(args.frame), not args.no_wheelset), args.out)
+    print(bc.markdown_table(rows))
+    print(f"\nbogie / single wheelset, m/s; {time.perf_counter() - started:.0f} s; "
+          f"{args.out / 'bogie_critical.csv'}")

@@ -1,0 +1,67 @@
+"""What the subcommands share: option types, the FMU options, defaults taken from the code
+that owns them (a dataclass field, a function's keyword), hidden aliases of old spellings."""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import inspect
+from pathlib import Path
+
+
+class UsageError(Exception):
+    """Bad input found after parsing: reported as an argparse error of the subcommand."""
+
+
+def existing_file(text: str) -> Path:
+    """An input file that must exist (an FMU, a binary): a clear error naming it if not."""
+    path = Path(text)
+    if not path.is_file():
+        raise argparse.ArgumentTypeError(
+            f"{path} does not exist (scripts/build_fmu.sh builds the FMUs)")
+    return path
+
+
+def float_list(text: str) -> list[float]:
+    """Comma-separated numbers: '50,100' -> [50.0, 100.0]."""
+    try:
+        return [float(x) for x in text.split(",") if x.strip()]
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected comma-separated numbers, got {text!r}") from None
+
+
+def name_list(text: str) -> list[str]:
+    """Comma-separated names: 'a,b' -> ['a', 'b']."""
+    return [x for x in text.split(",") if x]
+
+
+def fmu_argument(parser, default: Path, what: str, flag: str = "--fmu", aliases=()):
+    """An FMU (or other input file) option: checked to exist when the command runs (its
+    default too), never when only the help is asked for."""
+    parser.add_argument(flag, type=existing_file, default=str(default), metavar="FILE",
+                        help=f"{what} (default: %(default)s)")
+    alias(parser, *aliases, dest=flag.lstrip("-").replace("-", "_"), type=existing_file)
+
+
+def alias(parser, *flags, dest: str, **kwargs):
+    """Old spellings of an option, still accepted but not shown in the help."""
+    if flags:
+        parser.add_argument(*flags, dest=dest, default=argparse.SUPPRESS, help=argparse.SUPPRESS,
+                            **kwargs)
+
+
+def field_default(cls, name: str):
+    """The default of a dataclass field (so that a command states no default twice)."""
+    field = next(f for f in dataclasses.fields(cls) if f.name == name)
+    if field.default is not dataclasses.MISSING:
+        return field.default
+    return field.default_factory()
+
+
+def keyword_default(function, name: str):
+    """The default of a function's keyword argument."""
+    return inspect.signature(function).parameters[name].default
+
+
+def seconds(x: float) -> str:
+    return f"{x:g} s"

@@ -1,0 +1,51 @@
+"""The bogie co-simulated with fmpy: each master's coupling error against the reference.
+
+Two wheelset FMUs and the frame FMU, coupled by the masters of wheelset_hunting.bogie_cosim
+(Jacobi, Jacobi with outputs first, extrapolated Jacobi, Gauss-Seidel), each against the
+monolithic Rust reference (run at 1e-4 s) for communication steps h = 1e-4 .. 1e-2 s.
+"""
+
+from __future__ import annotations
+
+from wheelset_hunting.cli.common import alias, fmu_argument
+from wheelset_hunting.coupling import BOGIE_SPEED
+from wheelset_hunting.paths import FRAME_FMU, WHEELSET_FMU
+
+
+def add_arguments(parser):
+    fmu_argument(parser, WHEELSET_FMU, "the wheelset .fmu (front and rear)")
+    fmu_argument(parser, FRAME_FMU, "the bogie-frame .fmu", flag="--frame-fmu")
+    parser.add_argument("--v", type=float, default=BOGIE_SPEED,
+                        help="speed in m/s; the default frame has no yaw damper: linear critical "
+                             "speed 31.5 m/s (default: %(default)s)")
+    parser.add_argument("--stop-time", type=float, default=2.0,
+                        help="end of each run in s (default: %(default)s)")
+    alias(parser, "--t-end", dest="stop_time", type=float)
+
+
+def run(args):
+    from itertools import takewhile
+
+    from wheelset_hunting import bogie_cosim as bc
+
+    ref = bc.reference(args.stop_time, 1e-4, v=args.v)
+    print(f"v = {args.v} m/s, {args.stop_time} s, paper's displacement-dependent dampers, "
+          "front y0 = 5 mm")
+    print("| h [s] | " + " | ".join(bc.METHODS) + " |")
+    print("|---" * (len(bc.METHODS) + 1) + "|")
+    table = {method: [] for method in bc.METHODS}
+    for h in bc.STEPS:
+        for method in bc.METHODS:
+            try:
+                result = bc.cosimulate(str(args.fmu), method, h, args.stop_time, v=args.v,
+                                       frame_fmu=str(args.frame_fmu))
+                error = bc.coupling_error(result, ref)
+            except Exception as failure:  # noqa: BLE001 - a diverging master is a result too
+                error = float("inf")
+                print(f"  {method} at h = {h}: {failure}")
+            table[method].append(error)
+        print(f"| {h:g} | " + " | ".join(f"{table[m][-1]:.2e}" for m in bc.METHODS) + " |")
+    for method in bc.METHODS:
+        # The largest step such that it and every smaller tested step stay under 1%.
+        under = [h for h, _ in zip(bc.STEPS, takewhile(lambda e: e < 0.01, table[method]))]
+        print(f"largest tested step with error < 1%, {method}: {under[-1] if under else 'none'}")

@@ -1,0 +1,65 @@
+"""The bogie as an SSP 1.0 file: write it, check it against the schema, compare its masters.
+
+Writes the .ssp of wheelset_hunting.bogie_ssp (two wheelset FMUs and the frame FMU with their
+connections and parameter values); --validate checks it against the SSP 1.0 XSD; --compare
+runs every master (libcosim, fmpy's SSP runner, Ecos, the fmpy masters, the adaptive master)
+against the monolithic reference: the table of `wheelset-hunting compare-masters`.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from wheelset_hunting import bogie_ssp as bs
+from wheelset_hunting.cli.common import alias, fmu_argument, keyword_default
+
+
+def default(name):
+    return keyword_default(bs.write_ssp, name)
+
+
+def add_arguments(parser):
+    parser.add_argument("--out", type=Path, default=default("path"),
+                        help="the .ssp file to write (default: %(default)s)")
+    fmu_argument(parser, default("wheelset_fmu"), "the wheelset .fmu (front and rear)",
+                 aliases=("--wheelset-fmu",))
+    fmu_argument(parser, default("frame_fmu"), "the bogie-frame .fmu", flag="--frame-fmu")
+    parser.add_argument("--no-frame", action="store_true",
+                        help="the two wheelsets alone, unconnected (no frame FMU)")
+    parser.add_argument("--v", type=float, default=default("v"),
+                        help="speed in m/s (default: %(default)s)")
+    parser.add_argument("--front-y0", type=float, default=default("front_y0"),
+                        help="initial lateral displacement of the front wheelset in m "
+                             "(default: %(default)s)")
+    parser.add_argument("--step", type=float, default=default("step"),
+                        help="communication step of the .ssp's default experiment in s "
+                             "(default: %(default)s)")
+    parser.add_argument("--stop-time", type=float, default=default("t_end"),
+                        help="end of the .ssp's default experiment (and of --compare's runs) "
+                             "in s (default: %(default)s)")
+    alias(parser, "--t-end", dest="stop_time", type=float)
+    parser.add_argument("--ssv", choices=("inline", "files"), default=default("ssv"),
+                        help="parameter values inside the .ssd or as .ssv files "
+                             "(default: %(default)s)")
+    parser.add_argument("--validate", action="store_true",
+                        help="check the .ssp against the SSP 1.0 schema")
+    parser.add_argument("--compare", action="store_true",
+                        help="every master against the monolithic reference: the table of "
+                             "`wheelset-hunting compare-masters` (minutes)")
+
+
+def run(args):
+    path = bs.write_ssp(args.out, args.fmu, None if args.no_frame else args.frame_fmu,
+                        v=args.v, front_y0=args.front_y0, step=args.step, t_end=args.stop_time,
+                        ssv=args.ssv)
+    print(f"wrote {path}")
+    if args.validate:
+        print("valid against the SSP 1.0 schema:", ", ".join(bs.validate(path)))
+    if args.compare:
+        from wheelset_hunting import master_table
+
+        source, measurements = master_table.measure(
+            args.stop_time, v=args.v, front_y0=args.front_y0, wheelset_fmu=args.fmu,
+            frame_fmu=args.frame_fmu)
+        print(f"reference: {source}\n")
+        print(master_table.markdown(measurements))

@@ -1,0 +1,77 @@
+"""The hunting study: reproduce the paper's Figs. 4-15 from the wheelset FMU.
+
+Computes the critical speeds by every method and writes OUT/report.md, the PNG figures,
+OUT/critical_speed.csv and the Parquet/CSV tables. Its relatives: `wheelset-hunting map`
+(the critical speed over a grid of parameters, with a heat map) and `wheelset-hunting contact`
+(saturated creep and a flange, issue 12).
+
+Runs go to a dask.distributed LocalCluster (--workers processes) unless --scheduler gives the
+address of an existing cluster, or 'serial' runs them in this process. Every finished task is
+cached in OUT/cache: an interrupted run resumes where it stopped.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from wheelset_hunting.cli.common import field_default, float_list, fmu_argument
+from wheelset_hunting.study.options import DEFAULT_CHI, Options
+
+
+def default(name):
+    return field_default(Options, name)
+
+
+def chi_text(chis) -> str:
+    return ",".join(f"{c:g}" for c in chis)
+
+
+def common_options(parser, limits=True, chi_default=DEFAULT_CHI):
+    """Options shared by the reproduction, the map and (without the limits) the contact study."""
+    parser.add_argument("--out", type=Path, required=True, help="output folder (required)")
+    parser.add_argument("--chi", type=float_list, default=default("chi"),
+                        help="creep coefficients, comma-separated (default: "
+                             f"{chi_text(chi_default)})")
+    fmu_argument(parser, default("fmu"), "the wheelset .fmu")
+    if limits:
+        limit_options(parser)
+    parser.add_argument("--top-speed", type=float, default=default("top_speed"),
+                        help="top speed of every sweep in m/s; 'inf' in the results means not "
+                             "reached up to it (default: %(default)s)")
+    parser.add_argument("--sweep-step", type=float, default=default("sweep_step"),
+                        help="speed step of the bifurcation sweeps in m/s (default: %(default)s)")
+    parser.add_argument("--scheduler", default=default("scheduler"),
+                        help="'local' (a LocalCluster), 'serial' (no dask), or the address of a "
+                             "running dask scheduler, tcp://host:8786 (default: %(default)s)")
+    parser.add_argument("--workers", type=int, default=default("workers"),
+                        help="LocalCluster worker processes (default: %(default)s)")
+    parser.add_argument("--cache", type=Path, default=default("cache"),
+                        help="cache folder (default: OUT/cache)")
+    parser.add_argument("--no-progress", action="store_true", help="no progress bar")
+
+
+def limit_options(parser):
+    """The amplitude and force limits of the reproduction and the map."""
+    parser.add_argument("--amplitude-limit", type=float, default=default("amplitude_limit"),
+                        help="limit of the steady amplitude of y in mm, the flange clearance "
+                             "(default: %(default)s)")
+    parser.add_argument("--axle-load", type=float, default=default("axle_load"),
+                        help="axle load P in N for Prud'homme's limit 10 kN + P/3 (default: "
+                             "the FMU's start value of Q)")
+    parser.add_argument("--force-limit", type=float, default=default("force_limit"),
+                        help="limit of |Y| in N (default: Prud'homme's 10 kN + P/3)")
+
+
+def options(args) -> Options:
+    """The parsed arguments as the study's Options."""
+    return Options(**vars(args))
+
+
+def add_arguments(parser):
+    common_options(parser)
+
+
+def run(args):
+    from wheelset_hunting.study import reproduction
+
+    return reproduction.reproduce(options(args))

@@ -1,0 +1,77 @@
+"""What the study's commands take (`wheelset-hunting study`, `map`, `contact`): `Options`,
+the one place of their defaults, and the study's case choices (the creep coefficients, the
+contact of the contact study), light to import so that the command line's help shows them."""
+
+from __future__ import annotations
+
+import argparse
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from wheelset_hunting.paths import WHEELSET_FMU
+from wheelset_hunting.study.settings import Settings
+
+DEFAULT_CHI = [float(c) for c in np.linspace(50, 400, 15)]
+"""The creep coefficients of the reproduction and of the contact study."""
+MAP_CHI = [100.0]
+"""The creep coefficient of the map unless told otherwise."""
+
+CONTACT = {"creep_law": 1, "mu": 0.3, "flange_stiffness": 1.823e7, "flange_clearance": 9.1e-3}
+"""The contact of the study unless told otherwise (issue 12): saturated Johnson-Vermeulen
+creep (creep_law = 1) with friction mu = 0.3, and the classic single-wheelset flange,
+k0 = 1.823e7 N/m beyond a clearance delta = 9.1 mm. Settings of this study, not the FMU's
+defaults (those are the paper's model: linear creep, no flange)."""
+CONTACT_LAWS = ["none", "linear", "power_alpha0", "displacement"]
+"""The damper laws of the contact study unless told otherwise."""
+
+
+@dataclass
+class Options:
+    """What the study's commands take (the same names as their options)."""
+
+    out: Path
+    chi: list | None = None
+    """None: DEFAULT_CHI (the map: MAP_CHI)."""
+    fmu: Path = WHEELSET_FMU
+    amplitude_limit: float = Settings.amplitude_limit * 1e3
+    """mm"""
+    axle_load: float | None = None
+    """N; None: the FMU's Q"""
+    force_limit: float | None = None
+    """N; None: Prud'homme, 10 kN + P/3"""
+    top_speed: float = Settings.sweep_high
+    """m/s"""
+    sweep_step: float = Settings.sweep_step
+    """m/s"""
+    scheduler: str = "local"
+    workers: int = 2
+    cache: Path | None = None
+    no_progress: bool = False
+    law: str = "displacement"
+    param: list = field(default_factory=list)
+    criterion: str = "v_limit"
+    laws: list | None = None
+    """The contact study's laws (None: CONTACT_LAWS)."""
+    creep_law: int | None = None
+    """The contact study's contact; None: CONTACT."""
+    mu: float | None = None
+    flange_stiffness: float | None = None
+    flange_clearance: float | None = None
+
+
+def parse_param(text):
+    """NAME=LO:HI:N[:log] -> (NAME, values). NAME is any FMU parameter, or damper.K for both
+    damper_x.K and damper_y.K."""
+    name, _, grid = text.partition("=")
+    parts = grid.split(":")
+    if len(parts) not in (3, 4) or not name:
+        raise argparse.ArgumentTypeError(f"expected NAME=LO:HI:N[:log], got {text!r}")
+    try:
+        lo, hi, n = float(parts[0]), float(parts[1]), int(parts[2])
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected NAME=LO:HI:N[:log], got {text!r}") from None
+    log = len(parts) == 4 and parts[3] == "log"
+    values = np.geomspace(lo, hi, n) if log else np.linspace(lo, hi, n)
+    return name, [float(v) for v in values]
