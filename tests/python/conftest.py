@@ -1,29 +1,14 @@
-"""Shared fixtures: the built .fmu files (scripts/build_fmu.sh makes them before pytest runs)."""
+"""Shared fixtures: the built .fmu files (scripts/build_fmu.sh makes them before pytest runs).
+No test imports this file: shared helpers live in the package (wheelset_hunting.paths,
+wheelset_hunting.fmi_standard)."""
 
 import os
-import re
 import zipfile
 from pathlib import Path
 
-import fmpy
 import pytest
 
 from wheelset_hunting.paths import REPO
-
-# The standard's headers, as fmpy ships them.
-STANDARD_HEADERS = Path(fmpy.__file__).parent / "c-code"
-
-
-def standard_functions(version):
-    """The functions the standard's `fmi{version}Functions.h` declares (44 for FMI 2.0, 75 for
-    FMI 3.0): every one a binary must export, whatever its capability flags say."""
-    text = (STANDARD_HEADERS / f"fmi{version}Functions.h").read_text()
-    return set(re.findall(rf"^\s*FMI{version}_Export\s+fmi{version}\w+TYPE\s+(fmi{version}\w+);",
-                          text, re.M))
-
-
-# Every function of both standards: what each library of this project exports.
-FMI_FUNCTIONS = standard_functions(2) | standard_functions(3)
 
 
 @pytest.fixture(scope="session")

@@ -200,7 +200,7 @@ def test_adaptive_master_past_the_linear_critical_speed(fmu_path, frame_fmu):
     """At 35 m/s, above the bogie's linear critical speed (31.5 m/s), the motion grows towards
     its hunting cycle; over its first 3 s the master at TOL = 1e-4 stays within 1e-3 of the
     reference (measured 6.8e-5). (The settled cycle's amplitude over 40 s, within 2e-5 of the
-    reference's, is `scripts/compare_masters.py --hunting`: 30 s, too long for here.)"""
+    reference's, is `wheelset-hunting compare-masters --hunting`: 30 s, too long for here.)"""
     ref = master_table.reference(3.0, v=35.0)
     early, late = (np.abs(ref["rear.y"][(ref["time"] > t0) & (ref["time"] < t0 + 1)]).max()
                    for t0 in (1.0, 2.0))
@@ -212,11 +212,11 @@ def test_adaptive_master_past_the_linear_critical_speed(fmu_path, frame_fmu):
 
 
 def test_couple_fmus_writes_the_result_and_the_summary(tmp_path):
-    """scripts/couple_fmus.py --adaptive --out DIR: result.csv with time,front.y,rear.y,frame.y,
+    """wheelset-hunting couple --adaptive --out DIR (scripts/couple_fmus.py): result.csv with time,front.y,rear.y,frame.y,
     frame.psi at every accepted point, summary.json with steps, rejected, mean_step_s,
     wall_s that agree with it."""
     subprocess.run([sys.executable, str(REPO / "scripts" / "couple_fmus.py"), "--adaptive",
-                    "--tol", "1e-3", "--t-end", "0.1", "--out", str(tmp_path)],
+                    "--tolerance", "1e-3", "--stop-time", "0.1", "--out", str(tmp_path)],
                    check=True, capture_output=True)
     header = (tmp_path / "result.csv").read_text().splitlines()[0]
     assert header == "time,front.y,rear.y,frame.y,frame.psi"

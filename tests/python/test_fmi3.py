@@ -20,7 +20,7 @@ from fmpy.validation import validate_fmu
 from lxml import etree
 from PIL import Image
 
-from conftest import standard_functions
+from wheelset_hunting.fmi_standard import standard_functions
 from wheelset_hunting.paths import (FMI3_FRAME_FMU, FMI3_WHEELSET_FMU, FRAME_FMU, REPO,
                                     WHEELSET_FMU)
 

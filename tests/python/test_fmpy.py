@@ -13,7 +13,7 @@ import pytest
 from fmpy.fmi2 import FMU2Slave
 from fmpy.fmi1 import FMICallException
 
-from conftest import FMI_FUNCTIONS
+from wheelset_hunting.fmi_standard import FMI_FUNCTIONS
 from wheelset_hunting.laws import LAWS
 from wheelset_hunting.signals import amplitude
 

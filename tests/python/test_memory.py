@@ -10,7 +10,7 @@ import zipfile
 import pytest
 from fmpy import read_model_description
 
-from conftest import REPO
+from wheelset_hunting.paths import REPO
 
 # Per FMU: an input to set to NaN, a parameter that must be > 0, two outputs, a calculated
 # parameter.

@@ -20,7 +20,7 @@ import numpy as np
 import pytest
 from fmpy import read_model_description
 
-from conftest import FMI_FUNCTIONS
+from wheelset_hunting.fmi_standard import FMI_FUNCTIONS
 from wheelset_hunting.paths import FMI3_BUILD, REPO
 
 SETUP = "run scripts/setup_cross.sh (it installs the cross toolchains, wine and qemu-user)"

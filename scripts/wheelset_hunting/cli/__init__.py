@@ -50,12 +50,13 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
-def main(argv=None):
-    """Parses `argv` (default: the command line) and runs the subcommand."""
+def main(argv=None) -> None:
+    """Parses `argv` (default: the command line) and runs the subcommand. Returns None, so that
+    the console script exits 0 (what a subcommand's `run` returns is for callers in Python)."""
     args = build_parser().parse_args(sys.argv[1:] if argv is None else argv)
     run, parser = args._run, args._parser
     del args._run, args._parser, args.command
     try:
-        return run(args)
+        run(args)
     except UsageError as error:
         parser.error(str(error))

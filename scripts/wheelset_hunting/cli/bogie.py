@@ -39,7 +39,8 @@ def add_arguments(parser):
                         metavar="NAME=VALUE",
                         help="a frame parameter of the bogie (mass, yaw_inertia, a, ky2, cy2, "
                              "kx2, cx2, b2) over the frame FMU's start value, e.g. --frame "
-                             "cx2=2e5 for secondary yaw dampers; repeatable")
+                             "cx2=2e5 for secondary yaw dampers; repeatable (default: the frame "
+                             "FMU's start values)")
     parser.add_argument("--no-wheelset", action="store_true",
                         help="the bogie only, without the single wheelset beside it")
 
