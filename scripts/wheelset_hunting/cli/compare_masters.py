@@ -11,6 +11,7 @@ amplitude against the reference's.
 from __future__ import annotations
 
 from wheelset_hunting import master_table as mt
+from wheelset_hunting.bogie_cosim import STEPS
 from wheelset_hunting.cli.common import UsageError, alias, float_list, keyword_default
 
 HUNTING = {name: keyword_default(mt.hunting_cycle, key)
@@ -38,7 +39,7 @@ def add_arguments(parser):
                              f"{numbers(HUNTING['v'])})")
     parser.add_argument("--step", type=float_list, default=None,
                         help="communication steps of the fixed-step masters in s, "
-                             "comma-separated (default: 1e-4 .. 1e-2, bogie_cosim.STEPS)")
+                             f"comma-separated (default: {numbers(list(STEPS))})")
     alias(parser, "--steps", dest="step", type=float_list)
     parser.add_argument("--tolerance", type=float_list, default=None,
                         help="tolerances of the adaptive master, comma-separated (default: "
