@@ -61,7 +61,3 @@ def field_default(cls, name: str):
 def keyword_default(function, name: str):
     """The default of a function's keyword argument."""
     return inspect.signature(function).parameters[name].default
-
-
-def seconds(x: float) -> str:
-    return f"{x:g} s"

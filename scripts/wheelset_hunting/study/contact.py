@@ -175,7 +175,7 @@ def bifurcation_table(branches: dict, unstable: dict, clearance: float) -> pd.Da
 # --- the study ------------------------------------------------------------------------------
 
 def contact_study(args):
-    """`study.py contact --out DIR`: the tables, diagrams and report of the contact study."""
+    """`wheelset-hunting contact --out DIR`: the tables, diagrams and report of the contact study."""
     chis = args.chi or DEFAULT_CHI
     laws = args.laws or CONTACT_LAWS
     unknown = sorted(set(laws) - set(LAWS))
