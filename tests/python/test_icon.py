@@ -1,5 +1,5 @@
 """Each .fmu carries its icon, model.png at the root of the archive (FMI 2.0, section 2.3),
-drawn by src/fmi2/icon.rs: a PNG that an independent decoder (Pillow, through matplotlib)
+drawn by src/fmi/icon.rs (each model's shapes in src/fmus/): a PNG that an independent decoder (Pillow, through matplotlib)
 reads as a 128 x 128 RGBA picture with a drawing on a transparent ground."""
 
 import io
