@@ -9,8 +9,6 @@
 use std::ffi::{c_char, c_void, CStr, CString};
 use std::sync::atomic::{AtomicPtr, Ordering};
 
-
-
 use wheelset_hunting::fmi::model::FmuModel;
 use wheelset_hunting::fmi2::types::*;
 use wheelset_hunting::fmus::{bogie, frame, wheelset};
