@@ -309,84 +309,6 @@ fmi3Status fmi3EnterConfigurationMode(fmi3Instance instance);
 fmi3Status fmi3ExitConfigurationMode(fmi3Instance instance);
 
 /**
- * # Safety
- * `valueReferences` holds `nValueReferences` elements.
- */
-fmi3Status fmi3GetIntervalDecimal(fmi3Instance instance,
-                                  const fmi3ValueReference *valueReferences,
-                                  size_t nValueReferences,
-                                  fmi3Float64 *intervals,
-                                  fmi3IntervalQualifier *qualifiers);
-
-/**
- * # Safety
- * `valueReferences` holds `nValueReferences` elements.
- */
-fmi3Status fmi3GetIntervalFraction(fmi3Instance instance,
-                                   const fmi3ValueReference *valueReferences,
-                                   size_t nValueReferences,
-                                   fmi3UInt64 *counters,
-                                   fmi3UInt64 *resolutions,
-                                   fmi3IntervalQualifier *qualifiers);
-
-/**
- * # Safety
- * `valueReferences` holds `nValueReferences` elements.
- */
-fmi3Status fmi3GetShiftDecimal(fmi3Instance instance,
-                               const fmi3ValueReference *valueReferences,
-                               size_t nValueReferences,
-                               fmi3Float64 *shifts);
-
-/**
- * # Safety
- * `valueReferences` holds `nValueReferences` elements.
- */
-fmi3Status fmi3GetShiftFraction(fmi3Instance instance,
-                                const fmi3ValueReference *valueReferences,
-                                size_t nValueReferences,
-                                fmi3UInt64 *counters,
-                                fmi3UInt64 *resolutions);
-
-/**
- * # Safety
- * `valueReferences` holds `nValueReferences` elements.
- */
-fmi3Status fmi3SetIntervalDecimal(fmi3Instance instance,
-                                  const fmi3ValueReference *valueReferences,
-                                  size_t nValueReferences,
-                                  const fmi3Float64 *intervals);
-
-/**
- * # Safety
- * `valueReferences` holds `nValueReferences` elements.
- */
-fmi3Status fmi3SetIntervalFraction(fmi3Instance instance,
-                                   const fmi3ValueReference *valueReferences,
-                                   size_t nValueReferences,
-                                   const fmi3UInt64 *counters,
-                                   const fmi3UInt64 *resolutions);
-
-/**
- * # Safety
- * `valueReferences` holds `nValueReferences` elements.
- */
-fmi3Status fmi3SetShiftDecimal(fmi3Instance instance,
-                               const fmi3ValueReference *valueReferences,
-                               size_t nValueReferences,
-                               const fmi3Float64 *shifts);
-
-/**
- * # Safety
- * `valueReferences` holds `nValueReferences` elements.
- */
-fmi3Status fmi3SetShiftFraction(fmi3Instance instance,
-                                const fmi3ValueReference *valueReferences,
-                                size_t nValueReferences,
-                                const fmi3UInt64 *counters,
-                                const fmi3UInt64 *resolutions);
-
-/**
  * `providesEvaluateDiscreteStates="false"`: no discrete states to evaluate.
  *
  * # Safety
@@ -728,6 +650,84 @@ fmi3Status fmi3SetString(fmi3Instance instance,
                          size_t nValueReferences,
                          const fmi3String *values,
                          size_t nValues);
+
+/**
+ * # Safety
+ * `valueReferences` holds `nValueReferences` elements.
+ */
+fmi3Status fmi3GetIntervalDecimal(fmi3Instance instance,
+                                  const fmi3ValueReference *valueReferences,
+                                  size_t nValueReferences,
+                                  fmi3Float64 *intervals,
+                                  fmi3IntervalQualifier *qualifiers);
+
+/**
+ * # Safety
+ * `valueReferences` holds `nValueReferences` elements.
+ */
+fmi3Status fmi3GetIntervalFraction(fmi3Instance instance,
+                                   const fmi3ValueReference *valueReferences,
+                                   size_t nValueReferences,
+                                   fmi3UInt64 *counters,
+                                   fmi3UInt64 *resolutions,
+                                   fmi3IntervalQualifier *qualifiers);
+
+/**
+ * # Safety
+ * `valueReferences` holds `nValueReferences` elements.
+ */
+fmi3Status fmi3GetShiftDecimal(fmi3Instance instance,
+                               const fmi3ValueReference *valueReferences,
+                               size_t nValueReferences,
+                               fmi3Float64 *shifts);
+
+/**
+ * # Safety
+ * `valueReferences` holds `nValueReferences` elements.
+ */
+fmi3Status fmi3GetShiftFraction(fmi3Instance instance,
+                                const fmi3ValueReference *valueReferences,
+                                size_t nValueReferences,
+                                fmi3UInt64 *counters,
+                                fmi3UInt64 *resolutions);
+
+/**
+ * # Safety
+ * `valueReferences` holds `nValueReferences` elements.
+ */
+fmi3Status fmi3SetIntervalDecimal(fmi3Instance instance,
+                                  const fmi3ValueReference *valueReferences,
+                                  size_t nValueReferences,
+                                  const fmi3Float64 *intervals);
+
+/**
+ * # Safety
+ * `valueReferences` holds `nValueReferences` elements.
+ */
+fmi3Status fmi3SetIntervalFraction(fmi3Instance instance,
+                                   const fmi3ValueReference *valueReferences,
+                                   size_t nValueReferences,
+                                   const fmi3UInt64 *counters,
+                                   const fmi3UInt64 *resolutions);
+
+/**
+ * # Safety
+ * `valueReferences` holds `nValueReferences` elements.
+ */
+fmi3Status fmi3SetShiftDecimal(fmi3Instance instance,
+                               const fmi3ValueReference *valueReferences,
+                               size_t nValueReferences,
+                               const fmi3Float64 *shifts);
+
+/**
+ * # Safety
+ * `valueReferences` holds `nValueReferences` elements.
+ */
+fmi3Status fmi3SetShiftFraction(fmi3Instance instance,
+                                const fmi3ValueReference *valueReferences,
+                                size_t nValueReferences,
+                                const fmi3UInt64 *counters,
+                                const fmi3UInt64 *resolutions);
 
 #ifdef __cplusplus
 }  // extern "C"

@@ -201,11 +201,18 @@ fn entry_points(edition: &str, families: &[(&str, &[&str])]) -> String {
             .to_string();
         let rows = block(&source, &format!("{family}! {{ $"));
         for row in rows.split(';').map(str::trim).filter(|r| !r.is_empty()) {
-            let values: Vec<&str> = row.split([' ', ',']).filter(|v| !v.is_empty()).collect();
+            // `name(arguments)`: the name, and the arguments for the repetition `$($extra)*`;
+            // else words, one per placeholder.
+            let values: Vec<&str> = match row.split_once('(') {
+                Some((name, rest)) => vec![name.trim(), rest.trim_end_matches(')')],
+                None => row.split([' ', ',']).filter(|v| !v.is_empty()).collect(),
+            };
             assert_eq!(values.len(), placeholders.len(), "row {row}");
             let mut expanded = template.clone();
             for (name, value) in placeholders.iter().zip(&values) {
-                expanded = expanded.replace(&format!("${name}"), value);
+                expanded = expanded
+                    .replace(&format!("$(${name})*"), value)
+                    .replace(&format!("${name}"), value);
             }
             items.push_str(&expanded);
         }
@@ -295,7 +302,10 @@ fn fmi3_header() -> String {
         .with_src(repo().join("src/fmi3/types.rs"))
         .with_src(header_source(
             "fmi3",
-            &[("absent_types", &["get", "set", "type", "kind"])],
+            &[
+                ("absent_types", &["get", "set", "type", "kind"]),
+                ("clock_functions", &["name", "extra"]),
+            ],
         ))
         .generate()
         .expect("cbindgen parses the crate")

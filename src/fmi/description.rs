@@ -3,6 +3,7 @@
 
 use std::io;
 
+use quick_xml::events::{BytesDecl, Event};
 use quick_xml::Writer;
 
 use super::logging::Category;
@@ -215,6 +216,26 @@ pub fn write_log_categories(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
         Ok(())
     })?;
     Ok(())
+}
+
+/// A description as text: the XML declaration, what `write` writes, a final newline.
+pub fn render(write: impl FnOnce(&mut Writer<Vec<u8>>) -> io::Result<()>) -> String {
+    let mut writer = Writer::new_with_indent(Vec::new(), b' ', 2);
+    writer
+        .write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))
+        .and_then(|()| write(&mut writer))
+        .expect("writing to a Vec cannot fail");
+    let mut text = String::from_utf8(writer.into_inner()).expect("quick-xml writes UTF-8");
+    text.push('\n');
+    text
+}
+
+/// The elements both editions write between the interfaces and the variables:
+/// `UnitDefinitions`, `LogCategories`, `DefaultExperiment`.
+pub fn write_units_categories_experiment<M: FmuModel>(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
+    write_units(w)?;
+    write_log_categories(w)?;
+    write_default_experiment::<M>(w)
 }
 
 #[cfg(test)]

@@ -15,6 +15,14 @@ use super::simulation::{
 };
 use crate::integrator::IntegrationError;
 
+/// Which product of the Jacobian a derivative function computes
+/// ([`Instance::jacobian_product`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Product {
+    Directional,
+    Adjoint,
+}
+
 pub struct Instance<M: FmuModel> {
     /// The standard whose functions created it, and whose functions alone it accepts.
     pub version: Version,
@@ -463,35 +471,29 @@ impl<M: FmuModel> Instance<M> {
         Ok(block)
     }
 
-    /// `fmi2GetDirectionalDerivative`, `fmi3GetDirectionalDerivative`: `J * seed` for
-    /// unknowns (outputs, state derivatives) and knowns (states, inputs), from the
-    /// analytical Jacobian.
-    pub fn directional_derivative(
+    /// A product of the block of the analytical Jacobian of `unknowns` (outputs, state
+    /// derivatives) by `knowns` (states, inputs) with `seed`: `J * seed`, one value per
+    /// unknown (`fmi2GetDirectionalDerivative`, `fmi3GetDirectionalDerivative`), or
+    /// `seed^T * J`, one value per known (`fmi3GetAdjointDerivative`).
+    pub fn jacobian_product(
         &self,
-        unknowns: &[u32],
-        knowns: &[u32],
+        product: Product,
+        (unknowns, knowns): (&[u32], &[u32]),
         seed: &[f64],
         out: &mut [f64],
     ) -> Outcome {
         let block = self.jacobian_block(unknowns, knowns)?;
-        for (row, value) in block.iter().zip(out.iter_mut()) {
-            *value = row.iter().zip(seed).map(|(a, s)| a * s).sum();
-        }
-        Ok(Status::Ok)
-    }
-
-    /// `fmi3GetAdjointDerivative`: `seed^T * J`, one value per known, from the same block
-    /// of the Jacobian as [`Instance::directional_derivative`].
-    pub fn adjoint_derivative(
-        &self,
-        unknowns: &[u32],
-        knowns: &[u32],
-        seed: &[f64],
-        out: &mut [f64],
-    ) -> Outcome {
-        let block = self.jacobian_block(unknowns, knowns)?;
-        for (k, value) in out.iter_mut().enumerate() {
-            *value = block.iter().zip(seed).map(|(row, s)| row[k] * s).sum();
+        match product {
+            Product::Directional => {
+                for (row, value) in block.iter().zip(out.iter_mut()) {
+                    *value = row.iter().zip(seed).map(|(a, s)| a * s).sum();
+                }
+            }
+            Product::Adjoint => {
+                for (k, value) in out.iter_mut().enumerate() {
+                    *value = block.iter().zip(seed).map(|(row, s)| row[k] * s).sum();
+                }
+            }
         }
         Ok(Status::Ok)
     }

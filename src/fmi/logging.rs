@@ -1,7 +1,7 @@
 //! Log categories and the call into the master's logger, whose C signature each edition
 //! wraps in a [`Sink`].
 
-use std::ffi::{CStr, CString};
+use std::ffi::{c_void, CStr, CString};
 use std::fmt::Debug;
 use std::sync::atomic::{AtomicU8, Ordering};
 
@@ -69,6 +69,20 @@ pub trait Sink: Debug + Send + Sync {
     /// One message; all strings are NUL-terminated and outlive the call.
     fn send(&self, status: Status, instance_name: &CStr, category: &CStr, message: &CStr);
 }
+
+/// The master's logging function of an edition (`F`: its C function pointer type, an
+/// `Option` as the standard's headers make it nullable) and the environment to pass it; each
+/// edition implements [`Sink`] for its own `F`.
+#[derive(Debug)]
+pub struct MasterLogger<F> {
+    pub callback: F,
+    pub environment: *mut c_void,
+}
+
+// SAFETY: the callback and its environment are the master's, which the standard lets it use
+// from whichever thread calls the FMU; the FMU calls it only from inside such a call.
+unsafe impl<F> Send for MasterLogger<F> {}
+unsafe impl<F> Sync for MasterLogger<F> {}
 
 /// Text as a C string, with any interior NUL replaced so that nothing is lost silently.
 pub fn c_text(text: &str) -> CString {

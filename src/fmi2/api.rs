@@ -15,8 +15,8 @@ use crate::fmi::calls::{
     set_debug_logging, set_fmu_state, set_none, set_values, unsupported, write_array,
 };
 use crate::fmi::guard::{self, c_array, c_array_mut, entry_point, guard, write_out};
-use crate::fmi::instance::Instance;
-use crate::fmi::logging::{Logger, Sink};
+use crate::fmi::instance::{Instance, Product};
+use crate::fmi::logging::{Logger, MasterLogger, Sink};
 use crate::fmi::model::FmuModel;
 
 use State::{
@@ -53,34 +53,22 @@ pub(crate) fn to_bool(b: fmi2Boolean) -> bool {
     b != fmi2False
 }
 
-/// The master's `fmi2CallbackLogger` with its environment. It is C-variadic: it is always
-/// called with the format `"%s"`, so no message is ever read as a format.
-#[derive(Debug)]
-struct Fmi2Logger {
-    logger: fmi2CallbackLogger,
-    environment: fmi2ComponentEnvironment,
-}
-
-// SAFETY: the callback and its environment are the master's, which the standard lets it use
-// from whichever thread calls the FMU; the FMU calls it only from inside such a call.
-unsafe impl Send for Fmi2Logger {}
-unsafe impl Sync for Fmi2Logger {}
-
-impl Sink for Fmi2Logger {
+/// `fmi2CallbackLogger` is C-variadic: it is always called with the format `"%s"`, so no
+/// message is ever read as a format.
+impl Sink for MasterLogger<fmi2CallbackLogger> {
     fn send(&self, status: Status, instance_name: &CStr, category: &CStr, message: &CStr) {
-        if let Some(logger) = self.logger {
-            // SAFETY: the master gave this callback for this instance; all strings are
-            // NUL-terminated and outlive the call.
-            unsafe {
-                logger(
-                    self.environment,
-                    instance_name.as_ptr(),
-                    status.into(),
-                    category.as_ptr(),
-                    c"%s".as_ptr(),
-                    message.as_ptr(),
-                )
-            }
+        let Some(logger) = self.callback else { return };
+        // SAFETY: the master gave this callback for this instance; all strings are
+        // NUL-terminated and outlive the call.
+        unsafe {
+            logger(
+                self.environment,
+                instance_name.as_ptr(),
+                status.into(),
+                category.as_ptr(),
+                c"%s".as_ptr(),
+                message.as_ptr(),
+            )
         }
     }
 }
@@ -134,8 +122,8 @@ crate::entry_points! { $ export_fmi2, fmi2, fmi2;
             instanceName,
             ("fmuGUID", fmuGUID),
             Logger::new(
-                Box::new(Fmi2Logger {
-                    logger: callbacks.logger,
+                Box::new(MasterLogger {
+                    callback: callbacks.logger,
                     environment: callbacks.componentEnvironment,
                 }),
                 &instance_name(instanceName),
@@ -417,7 +405,7 @@ crate::entry_points! { $ export_fmi2, fmi2, fmi2;
             let knowns = c_array(vKnown_ref, nKnown, "vKnown_ref")?;
             let seed = c_array(dvKnown, nKnown, "dvKnown")?;
             let out = c_array_mut(dvUnknown, nUnknown, "dvUnknown")?;
-            inst.directional_derivative(unknowns, knowns, seed, out)
+            inst.jacobian_product(Product::Directional, (unknowns, knowns), seed, out)
         })
     }
 

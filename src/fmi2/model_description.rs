@@ -2,13 +2,11 @@
 
 use std::io;
 
-use quick_xml::events::{BytesDecl, Event};
+use quick_xml::events::Event;
 use quick_xml::Writer;
 
 use crate::fmi::base::Version;
-use crate::fmi::description::{
-    provenance, write_default_experiment, write_log_categories, write_units,
-};
+use crate::fmi::description::{self, provenance, write_units_categories_experiment};
 use crate::fmi::model::{Causality, FmuModel, Variable};
 use crate::fmi::table::{initial_dependencies, run_time_dependencies};
 
@@ -31,11 +29,7 @@ pub fn model_description_dated<M: FmuModel>(date: Option<&str>) -> String {
 }
 
 fn render<M: FmuModel>(guid: &str, date: Option<&str>) -> String {
-    let mut writer = Writer::new_with_indent(Vec::new(), b' ', 2);
-    write_document::<M>(&mut writer, guid, date).expect("writing to a Vec cannot fail");
-    let mut text = String::from_utf8(writer.into_inner()).expect("quick-xml writes UTF-8");
-    text.push('\n');
-    text
+    description::render(|w| write_document::<M>(w, guid, date))
 }
 
 fn write_document<M: FmuModel>(
@@ -45,7 +39,6 @@ fn write_document<M: FmuModel>(
 ) -> io::Result<()> {
     let info = &M::INFO;
     let event_indicators = M::EVENT_INDICATORS.to_string();
-    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
     w.create_element("fmiModelDescription")
         .with_attributes([
             ("fmiVersion", "2.0"),
@@ -61,9 +54,7 @@ fn write_document<M: FmuModel>(
         .write_inner_content(|w| {
             write_model_exchange(w, info.identifier)?;
             write_co_simulation(w, info.identifier)?;
-            write_units(w)?;
-            write_log_categories(w)?;
-            write_default_experiment::<M>(w)?;
+            write_units_categories_experiment::<M>(w)?;
             write_variables::<M>(w)?;
             write_structure::<M>(w)
         })?;

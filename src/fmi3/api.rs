@@ -23,8 +23,8 @@ use crate::fmi::calls::{
     write_array,
 };
 use crate::fmi::guard::{self, c_array, c_array_mut, entry_point, guard, write_out};
-use crate::fmi::instance::Instance;
-use crate::fmi::logging::{Logger, Sink};
+use crate::fmi::instance::{Instance, Product};
+use crate::fmi::logging::{Logger, MasterLogger, Sink};
 use crate::fmi::model::{by_reference, FmuModel};
 use crate::fmi::table::run_time_dependencies;
 
@@ -59,32 +59,21 @@ const CONTINUOUS: Allowed = Allowed::model_exchange(States::of(&[Cont])).fmi3();
 const EVENT_OR_CONTINUOUS: Allowed = Allowed::model_exchange(States::of(&[Ev, Cont])).fmi3();
 const ME_READABLE: Allowed = Allowed::model_exchange(States::of(&[Init, Ev, Cont, T, E])).fmi3();
 
-/// The master's `fmi3LogMessageCallback` with its environment; it takes the message as it
-/// is (FMI 3.0 has no format strings).
-#[derive(Debug)]
-struct Fmi3Logger {
-    log_message: fmi3LogMessageCallback,
-    environment: fmi3InstanceEnvironment,
-}
-
-// SAFETY: the callback and its environment are the master's, which the standard lets it use
-// from whichever thread calls the FMU; the FMU calls it only from inside such a call.
-unsafe impl Send for Fmi3Logger {}
-unsafe impl Sync for Fmi3Logger {}
-
-impl Sink for Fmi3Logger {
+/// `fmi3LogMessageCallback` takes the message as it is (FMI 3.0 has no format strings).
+impl Sink for MasterLogger<fmi3LogMessageCallback> {
     fn send(&self, status: Status, _instance_name: &CStr, category: &CStr, message: &CStr) {
-        if let Some(log_message) = self.log_message {
-            // SAFETY: the master gave this callback for this instance; all strings are
-            // NUL-terminated and outlive the call.
-            unsafe {
-                log_message(
-                    self.environment,
-                    status.into(),
-                    category.as_ptr(),
-                    message.as_ptr(),
-                )
-            }
+        let Some(log_message) = self.callback else {
+            return;
+        };
+        // SAFETY: the master gave this callback for this instance; all strings are
+        // NUL-terminated and outlive the call.
+        unsafe {
+            log_message(
+                self.environment,
+                status.into(),
+                category.as_ptr(),
+                message.as_ptr(),
+            )
         }
     }
 }
@@ -99,8 +88,8 @@ unsafe fn logger(
     environment: fmi3InstanceEnvironment,
     logMessage: fmi3LogMessageCallback,
 ) -> Logger {
-    let sink = Fmi3Logger {
-        log_message: logMessage,
+    let sink = MasterLogger {
+        callback: logMessage,
         environment,
     };
     Logger::new(Box::new(sink), &instance_name(instanceName), loggingOn)
@@ -184,6 +173,7 @@ macro_rules! export_fmi3 {
     ($model:ty) => {
         $crate::export_fmi3_functions!($model);
         $crate::export_fmi3_absent_types!($model);
+        $crate::export_fmi3_clocks!($model);
     };
 }
 
@@ -206,9 +196,6 @@ fn dependencies<M: FmuModel>(vr: u32) -> Result<Vec<u32>, Failure> {
         .collect())
 }
 
-/// Which product of the Jacobian a derivative function computes.
-type Product<M> = fn(&Instance<M>, &[u32], &[u32], &[f64], &mut [f64]) -> Outcome;
-
 /// The body of both derivative functions: `seed` has one value per known (directional) or
 /// per unknown (adjoint), `sensitivity` one per unknown or per known.
 ///
@@ -223,7 +210,7 @@ unsafe fn jacobian_product<M: FmuModel>(
     (seed, nSeed): (*const fmi3Float64, usize),
     (sensitivity, nSensitivity): (*mut fmi3Float64, usize),
     (n_seed, n_sensitivity): (usize, usize),
-    product: Product<M>,
+    product: Product,
 ) -> fmi3Status {
     guard::<M, _>(instance, function, DERIVATIVES, |inst| {
         if (nSeed, nSensitivity) != (n_seed, n_sensitivity) {
@@ -236,7 +223,7 @@ unsafe fn jacobian_product<M: FmuModel>(
         let knowns = c_array(knowns, nKnowns, "knowns")?;
         let seed = c_array(seed, nSeed, "seed")?;
         let out = c_array_mut(sensitivity, nSensitivity, "sensitivity")?;
-        product(inst, unknowns, knowns, seed, out)
+        inst.jacobian_product(product, (unknowns, knowns), seed, out)
     })
 }
 
@@ -256,6 +243,43 @@ unsafe fn no_clocks<M: FmuModel>(
             c_array(valueReferences, nValueReferences, "valueReferences")?,
         )
     })
+}
+
+/// The interval and shift functions of clocks, which this FMU has not: each takes the clocks'
+/// references, then the arguments of its row (unread), and refuses any reference
+/// ([`no_clocks`]). One row per function, `name(arguments);`, after the `$` that
+/// [`entry_points!`](crate::entry_points) hands on; their exports are `export_fmi3_clocks!`.
+macro_rules! clock_functions {
+    ($d:tt $($name:ident($($extra:tt)*);)*) => {
+        crate::entry_points! { $d export_fmi3_clocks, fmi3_clocks, fmi3; $(
+            /// # Safety
+            /// `valueReferences` holds `nValueReferences` elements.
+            #[allow(unused_variables)]
+            pub unsafe extern "C" fn $name(
+                instance: fmi3Instance,
+                valueReferences: *const fmi3ValueReference,
+                nValueReferences: usize,
+                $($extra)*
+            ) -> fmi3Status {
+                no_clocks::<M>(instance, entry_point!(), valueReferences, nValueReferences)
+            }
+        )* }
+    };
+}
+
+clock_functions! { $
+    fmi3GetIntervalDecimal(intervals: *mut fmi3Float64, qualifiers: *mut fmi3IntervalQualifier);
+    fmi3GetIntervalFraction(
+        counters: *mut fmi3UInt64,
+        resolutions: *mut fmi3UInt64,
+        qualifiers: *mut fmi3IntervalQualifier
+    );
+    fmi3GetShiftDecimal(shifts: *mut fmi3Float64);
+    fmi3GetShiftFraction(counters: *mut fmi3UInt64, resolutions: *mut fmi3UInt64);
+    fmi3SetIntervalDecimal(intervals: *const fmi3Float64);
+    fmi3SetIntervalFraction(counters: *const fmi3UInt64, resolutions: *const fmi3UInt64);
+    fmi3SetShiftDecimal(shifts: *const fmi3Float64);
+    fmi3SetShiftFraction(counters: *const fmi3UInt64, resolutions: *const fmi3UInt64);
 }
 
 crate::entry_points! { $ export_fmi3_functions, fmi3, fmi3;
@@ -784,7 +808,7 @@ crate::entry_points! { $ export_fmi3_functions, fmi3, fmi3;
             (seed, nSeed),
             (sensitivity, nSensitivity),
             (nKnowns, nUnknowns),
-            Instance::directional_derivative,
+            Product::Directional,
         )
     }
 
@@ -812,7 +836,7 @@ crate::entry_points! { $ export_fmi3_functions, fmi3, fmi3;
             (seed, nSeed),
             (sensitivity, nSensitivity),
             (nUnknowns, nKnowns),
-            Instance::adjoint_derivative,
+            Product::Adjoint,
         )
     }
 
@@ -836,108 +860,6 @@ crate::entry_points! { $ export_fmi3_functions, fmi3, fmi3;
         guard::<M, _>(instance, entry_point!(), NEVER, |_| {
             unsupported(entry_point!())
         })
-    }
-
-    /// # Safety
-    /// `valueReferences` holds `nValueReferences` elements.
-    pub unsafe extern "C" fn fmi3GetIntervalDecimal(
-        instance: fmi3Instance,
-        valueReferences: *const fmi3ValueReference,
-        nValueReferences: usize,
-        intervals: *mut fmi3Float64,
-        qualifiers: *mut fmi3IntervalQualifier,
-    ) -> fmi3Status {
-        let _ = (intervals, qualifiers);
-        no_clocks::<M>(instance, entry_point!(), valueReferences, nValueReferences)
-    }
-
-    /// # Safety
-    /// `valueReferences` holds `nValueReferences` elements.
-    pub unsafe extern "C" fn fmi3GetIntervalFraction(
-        instance: fmi3Instance,
-        valueReferences: *const fmi3ValueReference,
-        nValueReferences: usize,
-        counters: *mut fmi3UInt64,
-        resolutions: *mut fmi3UInt64,
-        qualifiers: *mut fmi3IntervalQualifier,
-    ) -> fmi3Status {
-        let _ = (counters, resolutions, qualifiers);
-        no_clocks::<M>(instance, entry_point!(), valueReferences, nValueReferences)
-    }
-
-    /// # Safety
-    /// `valueReferences` holds `nValueReferences` elements.
-    pub unsafe extern "C" fn fmi3GetShiftDecimal(
-        instance: fmi3Instance,
-        valueReferences: *const fmi3ValueReference,
-        nValueReferences: usize,
-        shifts: *mut fmi3Float64,
-    ) -> fmi3Status {
-        let _ = shifts;
-        no_clocks::<M>(instance, entry_point!(), valueReferences, nValueReferences)
-    }
-
-    /// # Safety
-    /// `valueReferences` holds `nValueReferences` elements.
-    pub unsafe extern "C" fn fmi3GetShiftFraction(
-        instance: fmi3Instance,
-        valueReferences: *const fmi3ValueReference,
-        nValueReferences: usize,
-        counters: *mut fmi3UInt64,
-        resolutions: *mut fmi3UInt64,
-    ) -> fmi3Status {
-        let _ = (counters, resolutions);
-        no_clocks::<M>(instance, entry_point!(), valueReferences, nValueReferences)
-    }
-
-    /// # Safety
-    /// `valueReferences` holds `nValueReferences` elements.
-    pub unsafe extern "C" fn fmi3SetIntervalDecimal(
-        instance: fmi3Instance,
-        valueReferences: *const fmi3ValueReference,
-        nValueReferences: usize,
-        intervals: *const fmi3Float64,
-    ) -> fmi3Status {
-        let _ = intervals;
-        no_clocks::<M>(instance, entry_point!(), valueReferences, nValueReferences)
-    }
-
-    /// # Safety
-    /// `valueReferences` holds `nValueReferences` elements.
-    pub unsafe extern "C" fn fmi3SetIntervalFraction(
-        instance: fmi3Instance,
-        valueReferences: *const fmi3ValueReference,
-        nValueReferences: usize,
-        counters: *const fmi3UInt64,
-        resolutions: *const fmi3UInt64,
-    ) -> fmi3Status {
-        let _ = (counters, resolutions);
-        no_clocks::<M>(instance, entry_point!(), valueReferences, nValueReferences)
-    }
-
-    /// # Safety
-    /// `valueReferences` holds `nValueReferences` elements.
-    pub unsafe extern "C" fn fmi3SetShiftDecimal(
-        instance: fmi3Instance,
-        valueReferences: *const fmi3ValueReference,
-        nValueReferences: usize,
-        shifts: *const fmi3Float64,
-    ) -> fmi3Status {
-        let _ = shifts;
-        no_clocks::<M>(instance, entry_point!(), valueReferences, nValueReferences)
-    }
-
-    /// # Safety
-    /// `valueReferences` holds `nValueReferences` elements.
-    pub unsafe extern "C" fn fmi3SetShiftFraction(
-        instance: fmi3Instance,
-        valueReferences: *const fmi3ValueReference,
-        nValueReferences: usize,
-        counters: *const fmi3UInt64,
-        resolutions: *const fmi3UInt64,
-    ) -> fmi3Status {
-        let _ = (counters, resolutions);
-        no_clocks::<M>(instance, entry_point!(), valueReferences, nValueReferences)
     }
 
     /// `providesEvaluateDiscreteStates="false"`: no discrete states to evaluate.

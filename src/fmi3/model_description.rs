@@ -5,13 +5,10 @@
 
 use std::io;
 
-use quick_xml::events::{BytesDecl, Event};
 use quick_xml::Writer;
 
 use crate::fmi::base::Version;
-use crate::fmi::description::{
-    provenance, write_default_experiment, write_log_categories, write_units,
-};
+use crate::fmi::description::{provenance, render, write_units_categories_experiment};
 use crate::fmi::model::{by_name, Causality, FmuModel, Terminal, Variable};
 use crate::fmi::table::{initial_dependencies, run_time_dependencies};
 
@@ -31,17 +28,6 @@ pub fn model_description_dated<M: FmuModel>(date: Option<&str>) -> String {
     render(|w| write_document::<M>(w, date))
 }
 
-fn render(write: impl FnOnce(&mut Writer<Vec<u8>>) -> io::Result<()>) -> String {
-    let mut writer = Writer::new_with_indent(Vec::new(), b' ', 2);
-    writer
-        .write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))
-        .and_then(|()| write(&mut writer))
-        .expect("writing to a Vec cannot fail");
-    let mut text = String::from_utf8(writer.into_inner()).expect("quick-xml writes UTF-8");
-    text.push('\n');
-    text
-}
-
 fn write_document<M: FmuModel>(w: &mut Writer<Vec<u8>>, date: Option<&str>) -> io::Result<()> {
     let info = &M::INFO;
     w.create_element("fmiModelDescription")
@@ -55,9 +41,7 @@ fn write_document<M: FmuModel>(w: &mut Writer<Vec<u8>>, date: Option<&str>) -> i
         .with_attributes([("variableNamingConvention", "structured")])
         .write_inner_content(|w| {
             write_interfaces(w, info.identifier)?;
-            write_units(w)?;
-            write_log_categories(w)?;
-            write_default_experiment::<M>(w)?;
+            write_units_categories_experiment::<M>(w)?;
             write_variables::<M>(w)?;
             write_structure::<M>(w)
         })?;

@@ -212,6 +212,102 @@ impl FmuModel for Values {
     }
 }
 
+/// The outputs of the wheelset at `$at` (its first state; `$position`, its place in the
+/// Jacobian `$jacobian`), named `$prefix` + the wheelset FMU's names.
+macro_rules! wheelset_outputs {
+    ($model:ty; $prefix:literal $which:literal $at:ident $position:ident $jacobian:ident) => {
+        table::table!(@rows $model;
+            output (concat!($prefix, "y")) get(|v| v.x[$at]) unit(M) state($at)
+                jacobian(|_| unit($at)), concat!("Lateral displacement of the ", $which, " wheelset");
+            output (concat!($prefix, "yd")) get(|v| v.x[$at + 1]) unit(M_S) state($at + 1)
+                jacobian(|_| unit($at + 1)), concat!("Lateral velocity of the ", $which, " wheelset");
+            output (concat!($prefix, "psi")) get(|v| v.x[$at + 2]) unit(RAD) state($at + 2)
+                jacobian(|_| unit($at + 2)), concat!("Yaw angle of the ", $which, " wheelset");
+            output (concat!($prefix, "psid")) get(|v| v.x[$at + 3]) unit(RAD_S) state($at + 3)
+                jacobian(|_| unit($at + 3)), concat!("Yaw rate of the ", $which, " wheelset");
+            output (concat!($prefix, "E_diss")) get(|v| v.x[$at + 4]) unit(J) state($at + 4)
+                jacobian(|_| unit($at + 4)),
+                concat!("Energy dissipated by the ", $which, " wheelset's dampers");
+            output (concat!($prefix, "Y"))
+                get(|v| v.wheelset_outputs(Position::$position).lateral_force)
+                unit(FORCE) jacobian(|j| j.$jacobian.lateral_force)
+                uses(concat!($prefix, "e ", $prefix, "r ", $prefix, "lambda ", $prefix, "Q ",
+                    $prefix, "chi ", $prefix, "creep_law ", $prefix, "mu")),
+                concat!("Lateral wheel-rail force of the ", $which, " wheelset, 2*Ty");
+            output (concat!($prefix, "flange_force"))
+                get(|v| v.wheelset_outputs(Position::$position).flange_force)
+                unit(FORCE) jacobian(|j| j.$jacobian.flange_force)
+                uses(concat!($prefix, "flange_stiffness ", $prefix, "flange_clearance")),
+                concat!("Flange force on the ", $which, " wheelset");
+        )
+    };
+}
+
+/// The state derivatives of the wheelset at `$at`, eq. (3), named as the wheelset FMU's.
+macro_rules! wheelset_derivatives {
+    ($model:ty; $prefix:literal $which:literal $at:ident) => {
+        table::table!(@rows $model;
+            derivative (concat!("der(", $prefix, "y)")) get(|v| v.derivatives_now()[$at])
+                of($at) unit(M_S) jacobian(|j| j.derivatives[$at]),
+                concat!("Time derivative of ", $prefix, "y");
+            derivative (concat!("der(", $prefix, "yd)")) get(|v| v.derivatives_now()[$at + 1])
+                of($at + 1) unit(ACCELERATION) jacobian(|j| j.derivatives[$at + 1])
+                uses(concat!($prefix, "m0 ", $prefix, "e ", $prefix, "r ", $prefix, "lambda ",
+                    $prefix, "Q ", $prefix, "chi ", $prefix, "creep_law ", $prefix, "mu ",
+                    $prefix, "ky ", $prefix, "damper_y.* ", $prefix, "flange_stiffness ",
+                    $prefix, "flange_clearance frame.a")),
+                concat!("Time derivative of ", $prefix, "yd, eq. (3)");
+            derivative (concat!("der(", $prefix, "psi)")) get(|v| v.derivatives_now()[$at + 2])
+                of($at + 2) unit(RAD_S) jacobian(|j| j.derivatives[$at + 2]),
+                concat!("Time derivative of ", $prefix, "psi");
+            derivative (concat!("der(", $prefix, "psid)")) get(|v| v.derivatives_now()[$at + 3])
+                of($at + 3) unit(ANGULAR_ACCELERATION) jacobian(|j| j.derivatives[$at + 3])
+                uses(concat!($prefix, "I0z ", $prefix, "b ", $prefix, "e ", $prefix, "r ",
+                    $prefix, "lambda ", $prefix, "Q ", $prefix, "chi ", $prefix, "creep_law ",
+                    $prefix, "mu ", $prefix, "kx ", $prefix, "damper_x.*")),
+                concat!("Time derivative of ", $prefix, "psid, eq. (3)");
+            derivative (concat!("der(", $prefix, "E_diss)"))
+                get(|v| v.derivatives_now()[$at + 4]) of($at + 4) unit(POWER)
+                jacobian(|j| j.derivatives[$at + 4])
+                uses(concat!($prefix, "b ", $prefix, "damper_x.* ", $prefix, "damper_y.* frame.a")),
+                concat!("Power dissipated by the ", $which, " wheelset's dampers");
+        )
+    };
+}
+
+/// The six event indicators of the wheelset whose first is indicator `$first`, named
+/// `switching.$which.` + the wheelset FMU's names.
+macro_rules! wheelset_indicators {
+    ($model:ty; $which:literal $first:literal) => {
+        table::table!(@rows $model;
+            local (concat!("switching.", $which, ".damper_y_stroke"))
+                get(|v| v.bogie().switching(&v.x)[$first]) unit(M) indicator($first),
+                concat!("Event indicator 0 of the ", $which,
+                    " wheelset (as the wheelset FMU's switching.damper_y_stroke)");
+            local (concat!("switching.", $which, ".damper_y_rate"))
+                get(|v| v.bogie().switching(&v.x)[$first + 1]) unit(M_S) indicator($first + 1),
+                concat!("Event indicator 1 of the ", $which,
+                    " wheelset (as the wheelset FMU's switching.damper_y_rate)");
+            local (concat!("switching.", $which, ".damper_x_stroke"))
+                get(|v| v.bogie().switching(&v.x)[$first + 2]) unit(M) indicator($first + 2),
+                concat!("Event indicator 2 of the ", $which,
+                    " wheelset (as the wheelset FMU's switching.damper_x_stroke)");
+            local (concat!("switching.", $which, ".damper_x_rate"))
+                get(|v| v.bogie().switching(&v.x)[$first + 3]) unit(M_S) indicator($first + 3),
+                concat!("Event indicator 3 of the ", $which,
+                    " wheelset (as the wheelset FMU's switching.damper_x_rate)");
+            local (concat!("switching.", $which, ".flange"))
+                get(|v| v.bogie().switching(&v.x)[$first + 4]) unit(M) indicator($first + 4),
+                concat!("Event indicator 4 of the ", $which,
+                    " wheelset (as the wheelset FMU's switching.flange)");
+            local (concat!("switching.", $which, ".saturation"))
+                get(|v| v.bogie().switching(&v.x)[$first + 5]) indicator($first + 5),
+                concat!("Event indicator 5 of the ", $which,
+                    " wheelset (as the wheelset FMU's switching.saturation)");
+        )
+    };
+}
+
 table::table! {
     /// The bogie's variables.
     static VARIABLES: [Values];
@@ -233,45 +329,9 @@ table::table! {
         input "rear.track_yd" [rear_track.yd] unit(M_S), "Time rate of rear.track_y";
         input "v" [v] unit(SPEED) positive(), "Forward speed of the bogie (must be > 0)";
     }
-    from 100 {
-        output "front.y" get(|v| v.x[FRONT]) unit(M) state(FRONT) jacobian(|_| unit(FRONT)),
-            "Lateral displacement of the front wheelset";
-        output "front.yd" get(|v| v.x[FRONT + 1]) unit(M_S) state(FRONT + 1)
-            jacobian(|_| unit(FRONT + 1)), "Lateral velocity of the front wheelset";
-        output "front.psi" get(|v| v.x[FRONT + 2]) unit(RAD) state(FRONT + 2)
-            jacobian(|_| unit(FRONT + 2)), "Yaw angle of the front wheelset";
-        output "front.psid" get(|v| v.x[FRONT + 3]) unit(RAD_S) state(FRONT + 3)
-            jacobian(|_| unit(FRONT + 3)), "Yaw rate of the front wheelset";
-        output "front.E_diss" get(|v| v.x[FRONT + 4]) unit(J) state(FRONT + 4)
-            jacobian(|_| unit(FRONT + 4)),
-            "Energy dissipated by the front wheelset's dampers";
-        output "front.Y" get(|v| v.wheelset_outputs(Position::Front).lateral_force)
-            unit(FORCE) jacobian(|j| j.front.lateral_force)
-            uses("front.e front.r front.lambda front.Q front.chi front.creep_law front.mu"),
-            "Lateral wheel-rail force of the front wheelset, 2*Ty";
-        output "front.flange_force" get(|v| v.wheelset_outputs(Position::Front).flange_force)
-            unit(FORCE) jacobian(|j| j.front.flange_force)
-            uses("front.flange_stiffness front.flange_clearance"),
-            "Flange force on the front wheelset";
-        output "rear.y" get(|v| v.x[REAR]) unit(M) state(REAR) jacobian(|_| unit(REAR)),
-            "Lateral displacement of the rear wheelset";
-        output "rear.yd" get(|v| v.x[REAR + 1]) unit(M_S) state(REAR + 1)
-            jacobian(|_| unit(REAR + 1)), "Lateral velocity of the rear wheelset";
-        output "rear.psi" get(|v| v.x[REAR + 2]) unit(RAD) state(REAR + 2)
-            jacobian(|_| unit(REAR + 2)), "Yaw angle of the rear wheelset";
-        output "rear.psid" get(|v| v.x[REAR + 3]) unit(RAD_S) state(REAR + 3)
-            jacobian(|_| unit(REAR + 3)), "Yaw rate of the rear wheelset";
-        output "rear.E_diss" get(|v| v.x[REAR + 4]) unit(J) state(REAR + 4)
-            jacobian(|_| unit(REAR + 4)),
-            "Energy dissipated by the rear wheelset's dampers";
-        output "rear.Y" get(|v| v.wheelset_outputs(Position::Rear).lateral_force)
-            unit(FORCE) jacobian(|j| j.rear.lateral_force)
-            uses("rear.e rear.r rear.lambda rear.Q rear.chi rear.creep_law rear.mu"),
-            "Lateral wheel-rail force of the rear wheelset, 2*Ty";
-        output "rear.flange_force" get(|v| v.wheelset_outputs(Position::Rear).flange_force)
-            unit(FORCE) jacobian(|j| j.rear.flange_force)
-            uses("rear.flange_stiffness rear.flange_clearance"),
-            "Flange force on the rear wheelset";
+    from 100 { wheelset_outputs!("front." "front" FRONT Front front) }
+    from 107 { wheelset_outputs!("rear." "rear" REAR Rear rear) }
+    from 114 {
         output "frame.y" get(|v| v.x[FRAME]) unit(M) state(FRAME) jacobian(|_| unit(FRAME)),
             "Lateral displacement of the frame centre";
         output "frame.yd" get(|v| v.x[FRAME + 1]) unit(M_S) state(FRAME + 1)
@@ -284,37 +344,9 @@ table::table! {
             jacobian(|_| unit(FRAME + 4)),
             "Energy dissipated in the secondary dampers";
     }
-    from 140 {
-        derivative "der(front.y)" get(|v| v.derivatives_now()[FRONT]) of(FRONT) unit(M_S)
-            jacobian(|j| j.derivatives[FRONT]), "Time derivative of front.y";
-        derivative "der(front.yd)" get(|v| v.derivatives_now()[FRONT + 1]) of(FRONT + 1)
-            unit(ACCELERATION) jacobian(|j| j.derivatives[FRONT + 1])
-            uses("front.m0 front.e front.r front.lambda front.Q front.chi front.creep_law front.mu front.ky front.damper_y.* front.flange_stiffness front.flange_clearance frame.a"),
-            "Time derivative of front.yd, eq. (3)";
-        derivative "der(front.psi)" get(|v| v.derivatives_now()[FRONT + 2]) of(FRONT + 2)
-            unit(RAD_S) jacobian(|j| j.derivatives[FRONT + 2]), "Time derivative of front.psi";
-        derivative "der(front.psid)" get(|v| v.derivatives_now()[FRONT + 3]) of(FRONT + 3)
-            unit(ANGULAR_ACCELERATION) jacobian(|j| j.derivatives[FRONT + 3])
-            uses("front.I0z front.b front.e front.r front.lambda front.Q front.chi front.creep_law front.mu front.kx front.damper_x.*"),
-            "Time derivative of front.psid, eq. (3)";
-        derivative "der(front.E_diss)" get(|v| v.derivatives_now()[FRONT + 4]) of(FRONT + 4)
-            unit(POWER) jacobian(|j| j.derivatives[FRONT + 4]) uses("front.b front.damper_x.* front.damper_y.* frame.a"),
-            "Power dissipated by the front wheelset's dampers";
-        derivative "der(rear.y)" get(|v| v.derivatives_now()[REAR]) of(REAR) unit(M_S)
-            jacobian(|j| j.derivatives[REAR]), "Time derivative of rear.y";
-        derivative "der(rear.yd)" get(|v| v.derivatives_now()[REAR + 1]) of(REAR + 1)
-            unit(ACCELERATION) jacobian(|j| j.derivatives[REAR + 1])
-            uses("rear.m0 rear.e rear.r rear.lambda rear.Q rear.chi rear.creep_law rear.mu rear.ky rear.damper_y.* rear.flange_stiffness rear.flange_clearance frame.a"),
-            "Time derivative of rear.yd, eq. (3)";
-        derivative "der(rear.psi)" get(|v| v.derivatives_now()[REAR + 2]) of(REAR + 2)
-            unit(RAD_S) jacobian(|j| j.derivatives[REAR + 2]), "Time derivative of rear.psi";
-        derivative "der(rear.psid)" get(|v| v.derivatives_now()[REAR + 3]) of(REAR + 3)
-            unit(ANGULAR_ACCELERATION) jacobian(|j| j.derivatives[REAR + 3])
-            uses("rear.I0z rear.b rear.e rear.r rear.lambda rear.Q rear.chi rear.creep_law rear.mu rear.kx rear.damper_x.*"),
-            "Time derivative of rear.psid, eq. (3)";
-        derivative "der(rear.E_diss)" get(|v| v.derivatives_now()[REAR + 4]) of(REAR + 4)
-            unit(POWER) jacobian(|j| j.derivatives[REAR + 4]) uses("rear.b rear.damper_x.* rear.damper_y.* frame.a"),
-            "Power dissipated by the rear wheelset's dampers";
+    from 140 { wheelset_derivatives!("front." "front" FRONT) }
+    from 145 { wheelset_derivatives!("rear." "rear" REAR) }
+    from 150 {
         derivative "der(frame.y)" get(|v| v.derivatives_now()[FRAME]) of(FRAME) unit(M_S)
             jacobian(|j| j.derivatives[FRAME]), "Time derivative of frame.y";
         derivative "der(frame.yd)" get(|v| v.derivatives_now()[FRAME + 1]) of(FRAME + 1)
@@ -331,32 +363,8 @@ table::table! {
             unit(POWER) jacobian(|j| j.derivatives[FRAME + 4]) uses("frame.cy2 frame.cx2 frame.b2"),
             "Power dissipated in the secondary dampers";
     }
-    from 170 {
-        local "switching.front.damper_y_stroke" get(|v| v.bogie().switching(&v.x)[0]) unit(M) indicator(0),
-            "Event indicator 0 of the front wheelset (as the wheelset FMU's switching.damper_y_stroke)";
-        local "switching.front.damper_y_rate" get(|v| v.bogie().switching(&v.x)[1]) unit(M_S) indicator(1),
-            "Event indicator 1 of the front wheelset (as the wheelset FMU's switching.damper_y_rate)";
-        local "switching.front.damper_x_stroke" get(|v| v.bogie().switching(&v.x)[2]) unit(M) indicator(2),
-            "Event indicator 2 of the front wheelset (as the wheelset FMU's switching.damper_x_stroke)";
-        local "switching.front.damper_x_rate" get(|v| v.bogie().switching(&v.x)[3]) unit(M_S) indicator(3),
-            "Event indicator 3 of the front wheelset (as the wheelset FMU's switching.damper_x_rate)";
-        local "switching.front.flange" get(|v| v.bogie().switching(&v.x)[4]) unit(M) indicator(4),
-            "Event indicator 4 of the front wheelset (as the wheelset FMU's switching.flange)";
-        local "switching.front.saturation" get(|v| v.bogie().switching(&v.x)[5]) indicator(5),
-            "Event indicator 5 of the front wheelset (as the wheelset FMU's switching.saturation)";
-        local "switching.rear.damper_y_stroke" get(|v| v.bogie().switching(&v.x)[6]) unit(M) indicator(6),
-            "Event indicator 0 of the rear wheelset (as the wheelset FMU's switching.damper_y_stroke)";
-        local "switching.rear.damper_y_rate" get(|v| v.bogie().switching(&v.x)[7]) unit(M_S) indicator(7),
-            "Event indicator 1 of the rear wheelset (as the wheelset FMU's switching.damper_y_rate)";
-        local "switching.rear.damper_x_stroke" get(|v| v.bogie().switching(&v.x)[8]) unit(M) indicator(8),
-            "Event indicator 2 of the rear wheelset (as the wheelset FMU's switching.damper_x_stroke)";
-        local "switching.rear.damper_x_rate" get(|v| v.bogie().switching(&v.x)[9]) unit(M_S) indicator(9),
-            "Event indicator 3 of the rear wheelset (as the wheelset FMU's switching.damper_x_rate)";
-        local "switching.rear.flange" get(|v| v.bogie().switching(&v.x)[10]) unit(M) indicator(10),
-            "Event indicator 4 of the rear wheelset (as the wheelset FMU's switching.flange)";
-        local "switching.rear.saturation" get(|v| v.bogie().switching(&v.x)[11]) indicator(11),
-            "Event indicator 5 of the rear wheelset (as the wheelset FMU's switching.saturation)";
-    }
+    from 170 { wheelset_indicators!("front" 0) }
+    from 176 { wheelset_indicators!("rear" 6) }
     from 190 {
         local "front.Y_rate" get(|v| v.rate_with_inputs_held(|j| j.front.lateral_force))
             unit(FORCE_RATE), "Time derivative of front.Y with the inputs held (as the wheelset FMU's Y_rate)";
