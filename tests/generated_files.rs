@@ -157,40 +157,39 @@ fn both_editions_share_the_value_references() {
     }
 }
 
+/// What the braces after `opening` in `text` hold.
+fn invocation_body(text: &str, opening: &str) -> String {
+    let start = text.find(opening).unwrap_or_else(|| panic!("no {opening}")) + opening.len();
+    let mut depth = 1;
+    for (i, c) in text[start..].char_indices() {
+        depth += match c {
+            '{' => 1,
+            '}' => -1,
+            _ => 0,
+        };
+        if depth == 0 {
+            return text[start..start + i].to_string();
+        }
+    }
+    panic!("unclosed {opening}")
+}
+
 /// The entry points of an edition as cbindgen reads them: the functions inside the
 /// `entry_points!` blocks of its `api.rs` (where each is written once), marked `#[no_mangle]`
 /// as its export macro marks them. `families` expands the one `macro_rules!` of rows there
-/// (FMI 3.0's accessors of absent types): the macro's name, then its template's
-/// placeholders in row order.
+/// (FMI 3.0's accessors of absent types, its clock functions): the macro's name, then its
+/// template's placeholders in row order.
 fn entry_points(edition: &str, families: &[(&str, &[&str])]) -> String {
     let source = std::fs::read_to_string(repo().join("src").join(edition).join("api.rs")).unwrap();
-    let block = |text: &str, opening: &str| -> String {
-        let start = text
-            .find(opening)
-            .unwrap_or_else(|| panic!("{opening} in {edition}"))
-            + opening.len();
-        let mut depth = 1;
-        for (i, c) in text[start..].char_indices() {
-            depth += match c {
-                '{' => 1,
-                '}' => -1,
-                _ => 0,
-            };
-            if depth == 0 {
-                return text[start..start + i].to_string();
-            }
-        }
-        panic!("unclosed {opening}")
-    };
     // The block's opening up to its export macro's name, `export_fmi2` or `export_fmi3_functions`.
     let opening = format!("crate::entry_points! {{ $ export_{edition}");
-    let mut items = block(&source, &opening)
+    let mut items = invocation_body(&source, &opening)
         .split_once(';')
         .unwrap()
         .1
         .to_string();
     for (family, placeholders) in families {
-        let rule = block(&source, &format!("macro_rules! {family} {{"));
+        let rule = invocation_body(&source, &format!("macro_rules! {family} {{"));
         let template = rule
             .split_once("; $(")
             .expect("the template repeats over the rows")
@@ -199,7 +198,7 @@ fn entry_points(edition: &str, families: &[(&str, &[&str])]) -> String {
             .expect("the repetition closes")
             .0
             .to_string();
-        let rows = block(&source, &format!("{family}! {{ $"));
+        let rows = invocation_body(&source, &format!("{family}! {{ $"));
         for row in rows.split(';').map(str::trim).filter(|r| !r.is_empty()) {
             // `name(arguments)`: the name, and the arguments for the repetition `$($extra)*`;
             // else words, one per placeholder.
@@ -338,4 +337,54 @@ fn exported_functions_have_the_standard_signatures() {
         "{}",
         String::from_utf8_lossy(&output.stderr)
     );
+}
+
+/// cargo fmt does not reach inside a macro call: the entry points written inside
+/// `entry_points!` are held to rustfmt's layout here.
+#[test]
+fn the_entry_points_are_formatted_as_rustfmt_would() {
+    for (edition, export) in [("fmi2", "export_fmi2"), ("fmi3", "export_fmi3_functions")] {
+        let source =
+            std::fs::read_to_string(repo().join("src").join(edition).join("api.rs")).unwrap();
+        let body = invocation_body(&source, &format!("crate::entry_points! {{ $ {export},"));
+        let items: String = body
+            .split_once(';')
+            .unwrap()
+            .1
+            .trim_start_matches('\n')
+            .lines()
+            .map(|line| format!("{}\n", line.strip_prefix("    ").unwrap_or(line)))
+            .collect();
+        let mut rustfmt = Command::new("rustfmt")
+            .args(["--edition", "2021", "--emit", "stdout"])
+            .stdin(std::process::Stdio::piped())
+            .stdout(std::process::Stdio::piped())
+            .spawn()
+            .expect("rustfmt is installed");
+        use std::io::Write;
+        rustfmt
+            .stdin
+            .take()
+            .unwrap()
+            .write_all(items.as_bytes())
+            .unwrap();
+        let formatted = rustfmt.wait_with_output().unwrap();
+        assert!(
+            formatted.status.success(),
+            "rustfmt parses the entry points of {edition}"
+        );
+        let formatted = String::from_utf8(formatted.stdout).unwrap();
+        if formatted != items {
+            let first = formatted
+                .lines()
+                .zip(items.lines())
+                .position(|(a, b)| a != b)
+                .unwrap_or(0);
+            panic!(
+                "src/{edition}/api.rs: the entry points are not as rustfmt lays them out, from \
+                 line {first} of the block: {:?}",
+                formatted.lines().nth(first)
+            );
+        }
+    }
 }

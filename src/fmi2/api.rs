@@ -312,10 +312,7 @@ crate::entry_points! { $ export_fmi2, fmi2, fmi2;
 
     /// # Safety
     /// As for every function taking an instance; `FMUstate` is a handle, looked up, not trusted.
-    pub unsafe extern "C" fn fmi2SetFMUstate(
-        c: fmi2Component,
-        FMUstate: fmi2FMUstate,
-    ) -> fmi2Status {
+    pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
         set_fmu_state::<M, _>(c, (entry_point!(), ANY), FMUstate)
     }
 
@@ -382,12 +379,6 @@ crate::entry_points! { $ export_fmi2, fmi2, fmi2;
 
     // The bodies of the FMU-state functions of both standards, which differ only in names.
     // `call` is the entry point's name and where it may be called.
-
-
-
-
-
-
 
     /// # Safety
     /// As for every function taking an instance; arrays hold the lengths given.

@@ -427,33 +427,23 @@ crate::entry_points! { $ export_fmi3_functions, fmi3, fmi3;
         stopTimeDefined: fmi3Boolean,
         stopTime: fmi3Float64,
     ) -> fmi3Status {
-        guard::<M, _>(
-            instance,
-            entry_point!(),
-            ONLY_INSTANTIATED,
-            |inst| {
-                let setup = inst.setup_experiment(
-                    toleranceDefined.then_some(tolerance),
-                    startTime,
-                    stopTimeDefined.then_some(stopTime),
-                )?;
-                inst.enter_initialization_mode()?;
-                Ok(setup)
-            },
-        )
+        guard::<M, _>(instance, entry_point!(), ONLY_INSTANTIATED, |inst| {
+            let setup = inst.setup_experiment(
+                toleranceDefined.then_some(tolerance),
+                startTime,
+                stopTimeDefined.then_some(stopTime),
+            )?;
+            inst.enter_initialization_mode()?;
+            Ok(setup)
+        })
     }
 
     /// # Safety
     /// As for every function taking an instance.
-    pub unsafe extern "C" fn fmi3ExitInitializationMode(
-        instance: fmi3Instance,
-    ) -> fmi3Status {
-        guard::<M, _>(
-            instance,
-            entry_point!(),
-            ONLY_INITIALIZATION,
-            |inst| inst.exit_initialization_mode(),
-        )
+    pub unsafe extern "C" fn fmi3ExitInitializationMode(instance: fmi3Instance) -> fmi3Status {
+        guard::<M, _>(instance, entry_point!(), ONLY_INITIALIZATION, |inst| {
+            inst.exit_initialization_mode()
+        })
     }
 
     /// # Safety
@@ -475,9 +465,7 @@ crate::entry_points! { $ export_fmi3_functions, fmi3, fmi3;
     /// # Safety
     /// As for every function taking an instance.
     pub unsafe extern "C" fn fmi3Reset(instance: fmi3Instance) -> fmi3Status {
-        guard::<M, _>(instance, entry_point!(), ANY, |inst| {
-            inst.reset()
-        })
+        guard::<M, _>(instance, entry_point!(), ANY, |inst| inst.reset())
     }
 
     /// # Safety
@@ -700,11 +688,7 @@ crate::entry_points! { $ export_fmi3_functions, fmi3, fmi3;
         instance: fmi3Instance,
         FMUState: *mut fmi3FMUState,
     ) -> fmi3Status {
-        get_fmu_state::<M, _>(
-            instance,
-            (entry_point!(), ANY),
-            FMUState,
-        )
+        get_fmu_state::<M, _>(instance, (entry_point!(), ANY), FMUState)
     }
 
     /// # Safety
@@ -713,11 +697,7 @@ crate::entry_points! { $ export_fmi3_functions, fmi3, fmi3;
         instance: fmi3Instance,
         FMUState: fmi3FMUState,
     ) -> fmi3Status {
-        set_fmu_state::<M, _>(
-            instance,
-            (entry_point!(), ANY),
-            FMUState,
-        )
+        set_fmu_state::<M, _>(instance, (entry_point!(), ANY), FMUState)
     }
 
     /// # Safety
@@ -726,11 +706,7 @@ crate::entry_points! { $ export_fmi3_functions, fmi3, fmi3;
         instance: fmi3Instance,
         FMUState: *mut fmi3FMUState,
     ) -> fmi3Status {
-        free_fmu_state::<M, _>(
-            instance,
-            (entry_point!(), ANY),
-            FMUState,
-        )
+        free_fmu_state::<M, _>(instance, (entry_point!(), ANY), FMUState)
     }
 
     /// # Safety
@@ -740,12 +716,7 @@ crate::entry_points! { $ export_fmi3_functions, fmi3, fmi3;
         FMUState: fmi3FMUState,
         size: *mut usize,
     ) -> fmi3Status {
-        serialized_size::<M, _>(
-            instance,
-            (entry_point!(), ANY),
-            FMUState,
-            size,
-        )
+        serialized_size::<M, _>(instance, (entry_point!(), ANY), FMUState, size)
     }
 
     /// # Safety
@@ -844,9 +815,7 @@ crate::entry_points! { $ export_fmi3_functions, fmi3, fmi3;
     ///
     /// # Safety
     /// As for every function taking an instance.
-    pub unsafe extern "C" fn fmi3EnterConfigurationMode(
-        instance: fmi3Instance,
-    ) -> fmi3Status {
+    pub unsafe extern "C" fn fmi3EnterConfigurationMode(instance: fmi3Instance) -> fmi3Status {
         guard::<M, _>(instance, entry_point!(), NEVER, |_| {
             unsupported(entry_point!())
         })
@@ -854,9 +823,7 @@ crate::entry_points! { $ export_fmi3_functions, fmi3, fmi3;
 
     /// # Safety
     /// As for every function taking an instance.
-    pub unsafe extern "C" fn fmi3ExitConfigurationMode(
-        instance: fmi3Instance,
-    ) -> fmi3Status {
+    pub unsafe extern "C" fn fmi3ExitConfigurationMode(instance: fmi3Instance) -> fmi3Status {
         guard::<M, _>(instance, entry_point!(), NEVER, |_| {
             unsupported(entry_point!())
         })
@@ -866,9 +833,7 @@ crate::entry_points! { $ export_fmi3_functions, fmi3, fmi3;
     ///
     /// # Safety
     /// As for every function taking an instance.
-    pub unsafe extern "C" fn fmi3EvaluateDiscreteStates(
-        instance: fmi3Instance,
-    ) -> fmi3Status {
+    pub unsafe extern "C" fn fmi3EvaluateDiscreteStates(instance: fmi3Instance) -> fmi3Status {
         guard::<M, _>(instance, entry_point!(), NEVER, |_| {
             unsupported(entry_point!())
         })
@@ -912,9 +877,7 @@ crate::entry_points! { $ export_fmi3_functions, fmi3, fmi3;
 
     /// # Safety
     /// As for every function taking an instance.
-    pub unsafe extern "C" fn fmi3EnterContinuousTimeMode(
-        instance: fmi3Instance,
-    ) -> fmi3Status {
+    pub unsafe extern "C" fn fmi3EnterContinuousTimeMode(instance: fmi3Instance) -> fmi3Status {
         guard::<M, _>(instance, entry_point!(), EVENT, |inst| {
             inst.enter_mode(State::ContinuousTimeMode)
         })
@@ -938,16 +901,10 @@ crate::entry_points! { $ export_fmi3_functions, fmi3, fmi3;
 
     /// # Safety
     /// As for every function taking an instance.
-    pub unsafe extern "C" fn fmi3SetTime(
-        instance: fmi3Instance,
-        time: fmi3Float64,
-    ) -> fmi3Status {
-        guard::<M, _>(
-            instance,
-            entry_point!(),
-            EVENT_OR_CONTINUOUS,
-            |inst| inst.set_time(time),
-        )
+    pub unsafe extern "C" fn fmi3SetTime(instance: fmi3Instance, time: fmi3Float64) -> fmi3Status {
+        guard::<M, _>(instance, entry_point!(), EVENT_OR_CONTINUOUS, |inst| {
+            inst.set_time(time)
+        })
     }
 
     /// # Safety
