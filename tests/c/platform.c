@@ -14,22 +14,11 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include "loader.h"
 #include "wheelset_hunting.h"
 
-#ifdef _WIN32
-#include <windows.h>
-#define OPEN(path) ((void *)LoadLibraryA(path))
-#define SYMBOL(lib, name) ((void *)GetProcAddress((HMODULE)(lib), name))
-#else
-#include <dlfcn.h>
-#define OPEN(path) dlopen(path, RTLD_NOW | RTLD_LOCAL)
-#define SYMBOL(lib, name) dlsym(lib, name)
-#endif
-
 #define FMI(name) static __typeof__(&name) p_##name;
-#define LOAD(name)                                                   \
-    p_##name = (__typeof__(&name))SYMBOL(lib, #name);                \
-    if (!p_##name) { fprintf(stderr, "missing %s\n", #name); return 2; }
+#define LOAD(name) LOAD_AS(name, __typeof__(&name))
 #define FUNCTIONS(X) X(fmi2Instantiate) X(fmi2FreeInstance) X(fmi2SetupExperiment)        \
     X(fmi2EnterInitializationMode) X(fmi2ExitInitializationMode) X(fmi2DoStep)            \
     X(fmi2GetReal) X(fmi2SetReal) X(fmi2GetFMUstate) X(fmi2SetFMUstate) X(fmi2FreeFMUstate) \
@@ -94,11 +83,7 @@ int main(int argc, char **argv) {
     fmi2Component c = start();
     if (!c || steps(c, 0, N, vr, y)) { fprintf(stderr, "default case failed\n"); return 1; }
     p_fmi2FreeInstance(c);
-    FILE *out = fopen(argv[4], "w");
-    if (!out) { fprintf(stderr, "cannot write %s\n", argv[4]); return 2; }
-    for (long i = 0; i < N; i++) fprintf(out, "%.17g\n", y[i]);
-    fclose(out);
-    printf("default case: %d steps\n", N);
+    if (write_default_case(argv[4], y, N)) return 2;
 
     int ok = 0;
     for (int cycle = 0; cycle < 3; cycle++) {

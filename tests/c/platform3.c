@@ -33,21 +33,10 @@
 #include <stdlib.h>
 #include <string.h>
 #include "fmi3FunctionTypes.h"
-
-#ifdef _WIN32
-#include <windows.h>
-#define OPEN(path) ((void *)LoadLibraryA(path))
-#define SYMBOL(lib, name) ((void *)GetProcAddress((HMODULE)(lib), name))
-#else
-#include <dlfcn.h>
-#define OPEN(path) dlopen(path, RTLD_NOW | RTLD_LOCAL)
-#define SYMBOL(lib, name) dlsym(lib, name)
-#endif
+#include "loader.h"
 
 #define DECLARE(name) static name##TYPE *p_##name;
-#define LOAD(name)                                                   \
-    p_##name = (name##TYPE *)SYMBOL(lib, #name);                     \
-    if (!p_##name) { fprintf(stderr, "missing %s\n", #name); return 2; }
+#define LOAD(name) LOAD_AS(name, name##TYPE *)
 #define FUNCTIONS(X) X(fmi3GetVersion) X(fmi3InstantiateCoSimulation)                       \
     X(fmi3InstantiateModelExchange) X(fmi3FreeInstance) X(fmi3EnterInitializationMode)     \
     X(fmi3ExitInitializationMode) X(fmi3Terminate) X(fmi3DoStep) X(fmi3GetFloat64)         \
@@ -251,11 +240,7 @@ int main(int argc, char **argv) {
     if (!c || steps(c, 0, N, fmi3True, vr, y)) { fprintf(stderr, "default case failed\n"); return 1; }
     CHECK(p_fmi3Terminate(c));
     p_fmi3FreeInstance(c);
-    FILE *out = fopen(argv[4], "w");
-    if (!out) { fprintf(stderr, "cannot write %s\n", argv[4]); return 2; }
-    for (long i = 0; i < N; i++) fprintf(out, "%.17g\n", y[i]);
-    fclose(out);
-    printf("default case: %d steps\n", N);
+    if (write_default_case(argv[4], y, N)) return 2;
 
     int ok = 0;
     while (ok < 3 && cycle(vr, ok == 0) == 0) ok++;

@@ -52,16 +52,16 @@ typedef struct {
     void (*stepFinished)(void *, fmi2Status);
     void *componentEnvironment;
 } std_callbacks;
-#define SAME_MEMBER(m) \
-    _Static_assert(offsetof(fmi2CallbackFunctions, m) == offsetof(std_callbacks, m) && \
-                       SAME_TYPE(__typeof__(((fmi2CallbackFunctions *)0)->m), \
-                                 __typeof__(((std_callbacks *)0)->m)), \
-                   "fmi2CallbackFunctions." #m)
-SAME_MEMBER(logger);
-SAME_MEMBER(allocateMemory);
-SAME_MEMBER(freeMemory);
-SAME_MEMBER(stepFinished);
-SAME_MEMBER(componentEnvironment);
+/* Member m of the header's struct ours is where and what it is in the standard's theirs. */
+#define SAME_MEMBER(ours, theirs, m) \
+    _Static_assert(offsetof(ours, m) == offsetof(theirs, m) && \
+                       SAME_TYPE(__typeof__(((ours *)0)->m), __typeof__(((theirs *)0)->m)), \
+                   #ours "." #m)
+SAME_MEMBER(fmi2CallbackFunctions, std_callbacks, logger);
+SAME_MEMBER(fmi2CallbackFunctions, std_callbacks, allocateMemory);
+SAME_MEMBER(fmi2CallbackFunctions, std_callbacks, freeMemory);
+SAME_MEMBER(fmi2CallbackFunctions, std_callbacks, stepFinished);
+SAME_MEMBER(fmi2CallbackFunctions, std_callbacks, componentEnvironment);
 _Static_assert(sizeof(fmi2CallbackFunctions) == sizeof(std_callbacks), "fmi2CallbackFunctions size");
 
 /* Common functions. */
@@ -116,17 +116,12 @@ typedef struct {
     int nextEventTimeDefined;
     double nextEventTime;
 } std_event_info;
-#define SAME_EVENT_MEMBER(m) \
-    _Static_assert(offsetof(fmi2EventInfo, m) == offsetof(std_event_info, m) && \
-                       SAME_TYPE(__typeof__(((fmi2EventInfo *)0)->m), \
-                                 __typeof__(((std_event_info *)0)->m)), \
-                   "fmi2EventInfo." #m)
-SAME_EVENT_MEMBER(newDiscreteStatesNeeded);
-SAME_EVENT_MEMBER(terminateSimulation);
-SAME_EVENT_MEMBER(nominalsOfContinuousStatesChanged);
-SAME_EVENT_MEMBER(valuesOfContinuousStatesChanged);
-SAME_EVENT_MEMBER(nextEventTimeDefined);
-SAME_EVENT_MEMBER(nextEventTime);
+SAME_MEMBER(fmi2EventInfo, std_event_info, newDiscreteStatesNeeded);
+SAME_MEMBER(fmi2EventInfo, std_event_info, terminateSimulation);
+SAME_MEMBER(fmi2EventInfo, std_event_info, nominalsOfContinuousStatesChanged);
+SAME_MEMBER(fmi2EventInfo, std_event_info, valuesOfContinuousStatesChanged);
+SAME_MEMBER(fmi2EventInfo, std_event_info, nextEventTimeDefined);
+SAME_MEMBER(fmi2EventInfo, std_event_info, nextEventTime);
 _Static_assert(sizeof(fmi2EventInfo) == sizeof(std_event_info), "fmi2EventInfo size");
 
 /* Model Exchange functions. */
