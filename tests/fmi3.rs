@@ -166,19 +166,13 @@ fn adjoint_derivatives_are_the_transposed_directional_ones() {
         let mut seed = vec![0.0; nk];
         seed[k] = 1.0;
         let mut column = vec![0.0; nu];
-        let status = unsafe {
-            fmi3GetDirectionalDerivative::<W>(
-                fmu.c,
-                unknowns.as_ptr(),
-                nu,
-                knowns.as_ptr(),
-                nk,
-                seed.as_ptr(),
-                nk,
-                column.as_mut_ptr(),
-                nu,
-            )
-        };
+        let status = fmu.jacobian_product(
+            fmi3GetDirectionalDerivative::<W>,
+            &unknowns,
+            &knowns,
+            &seed,
+            &mut column,
+        );
         assert_eq!(status, fmi3OK);
         for u in 0..nu {
             by_columns[u][k] = column[u];
@@ -188,37 +182,25 @@ fn adjoint_derivatives_are_the_transposed_directional_ones() {
         let mut seed = vec![0.0; nu];
         seed[u] = 1.0;
         let mut row = vec![0.0; nk];
-        let status = unsafe {
-            fmi3GetAdjointDerivative::<W>(
-                fmu.c,
-                unknowns.as_ptr(),
-                nu,
-                knowns.as_ptr(),
-                nk,
-                seed.as_ptr(),
-                nu,
-                row.as_mut_ptr(),
-                nk,
-            )
-        };
+        let status = fmu.jacobian_product(
+            fmi3GetAdjointDerivative::<W>,
+            &unknowns,
+            &knowns,
+            &seed,
+            &mut row,
+        );
         assert_eq!(status, fmi3OK);
         assert_eq!(&row, row_of_j, "row {u}");
     }
     // Mismatched lengths are refused: the adjoint seed has one value per unknown.
-    let mut out = vec![0.0; nk];
-    let status = unsafe {
-        fmi3GetAdjointDerivative::<W>(
-            fmu.c,
-            unknowns.as_ptr(),
-            nu,
-            knowns.as_ptr(),
-            nk,
-            out.as_ptr(),
-            nk,
-            out.as_mut_ptr(),
-            nk,
-        )
-    };
+    let (seed, mut out) = (vec![0.0; nk], vec![0.0; nk]);
+    let status = fmu.jacobian_product(
+        fmi3GetAdjointDerivative::<W>,
+        &unknowns,
+        &knowns,
+        &seed,
+        &mut out,
+    );
     assert_eq!(status, fmi3Error);
     // Against central differences in the inputs (outputs depend on them directly).
     let read = |fmu: &Fmu<W>| -> Vec<f64> { unknowns.iter().map(|&vr| fmu.get(vr).1).collect() };

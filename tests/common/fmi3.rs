@@ -4,7 +4,7 @@
 //! (checked by `state_tables::fmi3`, called at random by `fuzzing::fmi3`).
 #![allow(dead_code)]
 
-use std::ffi::{c_char, c_void, CStr, CString};
+use std::ffi::{c_void, CString};
 use std::sync::Mutex;
 
 use wheelset_hunting::fmi::base::{Kind, State};
@@ -17,7 +17,9 @@ use wheelset_hunting::fmi3::api::*;
 use wheelset_hunting::fmi3::types::fmi3Status::*;
 use wheelset_hunting::fmi3::types::*;
 
-pub type Log = Mutex<Vec<(fmi3Status, String, String)>>;
+use super::log::{push, text_of};
+
+pub type Log = super::log::Log<fmi3Status>;
 
 unsafe extern "C" fn record(
     env: fmi3InstanceEnvironment,
@@ -25,12 +27,28 @@ unsafe extern "C" fn record(
     category: fmi3String,
     message: fmi3String,
 ) {
-    let log = &*(env as *const Log);
-    let text = |s: *const c_char| CStr::from_ptr(s).to_string_lossy().into_owned();
-    log.lock()
-        .unwrap()
-        .push((status, text(category), text(message)));
+    push(env, status, text_of(category), text_of(message));
 }
+
+/// fmi3GetDirectionalDerivative and fmi3GetAdjointDerivative: (instance, unknowns, knowns,
+/// seed, sensitivity), each array with its length.
+pub type JacobianProduct = unsafe extern "C" fn(
+    fmi3Instance,
+    *const fmi3ValueReference,
+    usize,
+    *const fmi3ValueReference,
+    usize,
+    *const fmi3Float64,
+    usize,
+    *mut fmi3Float64,
+    usize,
+) -> fmi3Status;
+
+/// A function that fills an array of Float64 of the length given.
+pub type Fill = unsafe extern "C" fn(fmi3Instance, *mut fmi3Float64, usize) -> fmi3Status;
+
+/// A function that gives a number.
+pub type Count = unsafe extern "C" fn(fmi3Instance, *mut usize) -> fmi3Status;
 
 /// One FMI 3.0 instance of model `M` with its log.
 pub struct Fmu<M: FmuModel> {
@@ -133,6 +151,47 @@ impl<M: FmuModel> Fmu<M> {
             assert!(!event && !terminate && !early);
             assert_eq!(last, t + h);
         }
+        status
+    }
+
+    /// `product`, fmi3GetDirectionalDerivative or fmi3GetAdjointDerivative, of the `unknowns`
+    /// in the `knowns` with `seed` into `out`, each passed with its own length.
+    pub fn jacobian_product(
+        &self,
+        product: JacobianProduct,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        out: &mut [f64],
+    ) -> fmi3Status {
+        unsafe {
+            product(
+                self.c,
+                unknowns.as_ptr(),
+                unknowns.len(),
+                knowns.as_ptr(),
+                knowns.len(),
+                seed.as_ptr(),
+                seed.len(),
+                out.as_mut_ptr(),
+                out.len(),
+            )
+        }
+    }
+
+    /// `get`, a function that fills an array of Float64 (the continuous states, their
+    /// derivatives or nominals, the event indicators), into an array of `n`.
+    pub fn fill(&self, get: Fill, n: usize) -> fmi3Status {
+        let mut values = vec![0.0; n];
+        unsafe { get(self.c, values.as_mut_ptr(), values.len()) }
+    }
+
+    /// `get`, fmi3GetNumberOfContinuousStates or fmi3GetNumberOfEventIndicators, which must
+    /// give `n`.
+    pub fn count(&self, get: Count, n: usize) -> fmi3Status {
+        let mut got = usize::MAX;
+        let status = unsafe { get(self.c, &mut got) };
+        assert_eq!(got, n);
         status
     }
 
@@ -335,20 +394,30 @@ pub fn table<M: FmuModel>() -> Vec<(&'static str, &'static str, &'static str, Ca
             "fmi3GetDirectionalDerivative",
             "Init S D T E",
             "Init Ev Cont T E",
-            |f| unsafe {
+            |f| {
                 let (unknown, known) = (first_derivative::<M>(), first_input::<M>());
-                let mut out = 0.0;
-                fmi3GetDirectionalDerivative::<M>(f.c, &unknown, 1, &known, 1, &1.0, 1, &mut out, 1)
+                f.jacobian_product(
+                    fmi3GetDirectionalDerivative::<M>,
+                    &[unknown],
+                    &[known],
+                    &[1.0],
+                    &mut [0.0],
+                )
             },
         ),
         (
             "fmi3GetAdjointDerivative",
             "Init S D T E",
             "Init Ev Cont T E",
-            |f| unsafe {
+            |f| {
                 let (unknown, known) = (first_derivative::<M>(), first_input::<M>());
-                let mut out = 0.0;
-                fmi3GetAdjointDerivative::<M>(f.c, &unknown, 1, &known, 1, &1.0, 1, &mut out, 1)
+                f.jacobian_product(
+                    fmi3GetAdjointDerivative::<M>,
+                    &[unknown],
+                    &[known],
+                    &[1.0],
+                    &mut [0.0],
+                )
             },
         ),
         // No structural parameters, no clocks' partitions, no discrete states to evaluate.
@@ -398,60 +467,26 @@ pub fn table<M: FmuModel>() -> Vec<(&'static str, &'static str, &'static str, Ca
             "fmi3GetContinuousStateDerivatives",
             NONE,
             "Init Ev Cont T E",
-            |f| unsafe {
-                let mut x = vec![0.0; M::nominals().len()];
-                fmi3GetContinuousStateDerivatives::<M>(f.c, x.as_mut_ptr(), x.len())
-            },
+            |f| f.fill(fmi3GetContinuousStateDerivatives::<M>, M::nominals().len()),
         ),
-        (
-            "fmi3GetEventIndicators",
-            NONE,
-            "Init Ev Cont T E",
-            |f| unsafe {
-                let mut z = vec![0.0; M::EVENT_INDICATORS];
-                fmi3GetEventIndicators::<M>(f.c, z.as_mut_ptr(), z.len())
-            },
-        ),
-        (
-            "fmi3GetContinuousStates",
-            NONE,
-            "Init Ev Cont T E",
-            |f| unsafe {
-                let mut x = vec![0.0; M::nominals().len()];
-                fmi3GetContinuousStates::<M>(f.c, x.as_mut_ptr(), x.len())
-            },
-        ),
+        ("fmi3GetEventIndicators", NONE, "Init Ev Cont T E", |f| {
+            f.fill(fmi3GetEventIndicators::<M>, M::EVENT_INDICATORS)
+        }),
+        ("fmi3GetContinuousStates", NONE, "Init Ev Cont T E", |f| {
+            f.fill(fmi3GetContinuousStates::<M>, M::nominals().len())
+        }),
         (
             "fmi3GetNominalsOfContinuousStates",
             NONE,
             "Init Ev Cont T E",
-            |f| unsafe {
-                let mut x = vec![0.0; M::nominals().len()];
-                fmi3GetNominalsOfContinuousStates::<M>(f.c, x.as_mut_ptr(), x.len())
-            },
+            |f| f.fill(fmi3GetNominalsOfContinuousStates::<M>, M::nominals().len()),
         ),
-        (
-            "fmi3GetNumberOfEventIndicators",
-            ALL_CS,
-            ALL_ME,
-            |f| unsafe {
-                let mut n = usize::MAX;
-                let status = fmi3GetNumberOfEventIndicators::<M>(f.c, &mut n);
-                assert_eq!(n, M::EVENT_INDICATORS);
-                status
-            },
-        ),
-        (
-            "fmi3GetNumberOfContinuousStates",
-            ALL_CS,
-            ALL_ME,
-            |f| unsafe {
-                let mut n = usize::MAX;
-                let status = fmi3GetNumberOfContinuousStates::<M>(f.c, &mut n);
-                assert_eq!(n, M::nominals().len());
-                status
-            },
-        ),
+        ("fmi3GetNumberOfEventIndicators", ALL_CS, ALL_ME, |f| {
+            f.count(fmi3GetNumberOfEventIndicators::<M>, M::EVENT_INDICATORS)
+        }),
+        ("fmi3GetNumberOfContinuousStates", ALL_CS, ALL_ME, |f| {
+            f.count(fmi3GetNumberOfContinuousStates::<M>, M::nominals().len())
+        }),
         ("fmi3EnterStepMode", NONE, NONE, |f| unsafe {
             fmi3EnterStepMode::<M>(f.c)
         }),

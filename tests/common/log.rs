@@ -6,8 +6,19 @@ use std::sync::Mutex;
 
 use wheelset_hunting::fmi2::types::*;
 
-/// Messages logged by one instance: (status, category, text).
-pub type Log = Mutex<Vec<(fmi2Status, String, String)>>;
+/// Messages logged by one instance: (status, category, text); `S` is the edition's status.
+pub type Log<S = fmi2Status> = Mutex<Vec<(S, String, String)>>;
+
+/// A C string the FMU passed, as text.
+pub(super) unsafe fn text_of(s: *const c_char) -> String {
+    CStr::from_ptr(s).to_string_lossy().into_owned()
+}
+
+/// Records a message into the [`Log`] behind `env` (the instance environment).
+pub(super) unsafe fn push<S>(env: *mut c_void, status: S, category: String, text: String) {
+    let log = &*(env as *const Log<S>);
+    log.lock().unwrap().push((status, category, text));
+}
 
 /// Logger that records the message. It reads the fifth argument as the format and the sixth
 /// as its single `%s` argument, which is how the FMU must call it. Stable Rust cannot define
@@ -21,15 +32,13 @@ unsafe extern "C" fn record(
     format: fmi2String,
     text: *const c_char,
 ) {
-    let log = &*(env as *const Log);
-    let format = CStr::from_ptr(format).to_string_lossy().into_owned();
+    let format = text_of(format);
     let text = if format == "%s" {
-        CStr::from_ptr(text).to_string_lossy().into_owned()
+        text_of(text)
     } else {
         format!("FORMAT IS NOT %s: {format}")
     };
-    let category = CStr::from_ptr(category).to_string_lossy().into_owned();
-    log.lock().unwrap().push((status, category, text));
+    push(env, status, text_of(category), text);
 }
 
 /// A logger of the form of [`record`]: the five fixed arguments and the one `%s` argument.
