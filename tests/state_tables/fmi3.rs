@@ -12,43 +12,20 @@ use wheelset_hunting::fmus::{frame, wheelset};
 use crate::common::fmi3::*;
 
 fn every_function_in_every_state<M: FmuModel>() {
-    let mut wrong = vec![];
-    let mut checked = 0;
-    for (kind, states) in [
-        (Kind::CoSimulation, CS_STATES),
-        (Kind::ModelExchange, ME_STATES),
-    ] {
-        for (name, cs, me, call) in table::<M>() {
-            let allowed = if kind == Kind::CoSimulation { cs } else { me };
-            for state in states {
-                let fmu = instance_in::<M>(kind, state);
-                let expected = if allowed.split(' ').any(|s| s == state) {
-                    fmi3OK
-                } else {
-                    fmi3Error
-                };
-                let got = call(&fmu);
-                if got != expected {
-                    wrong.push(format!(
-                        "{name} in {state} ({kind:?}): {got:?}, expected {expected:?}; {}",
-                        fmu.last_message()
-                    ));
-                } else if expected == fmi3Error && !fmu.last_message().contains(name) {
-                    wrong.push(format!(
-                        "{name} in {state} ({kind:?}): the refusal is not logged under its \
-                         name: {:?}",
-                        fmu.last_message()
-                    ));
-                }
-                checked += 1;
-            }
-        }
-    }
-    assert!(
-        wrong.is_empty(),
-        "{} of {checked} wrong:\n{}",
-        wrong.len(),
-        wrong.join("\n")
+    let rows: Vec<_> = table::<M>()
+        .into_iter()
+        .map(|(name, cs, me, call)| (name, cs, me, call, fmi3OK))
+        .collect();
+    let checked = super::check_in_every_state(
+        [
+            (Kind::CoSimulation, "CoSimulation", CS_STATES),
+            (Kind::ModelExchange, "ModelExchange", ME_STATES),
+        ],
+        &rows,
+        instance_in::<M>,
+        |call, fmu, _| call(fmu),
+        |fmu| fmu.last_message(),
+        fmi3Error,
     );
     // Every function that takes an instance, in every state of both interfaces.
     assert_eq!(table::<M>().len(), 39);

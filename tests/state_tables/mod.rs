@@ -104,6 +104,35 @@ fn own_state(fmu: &Fmu) -> (fmi2FMUstate, Vec<u8>) {
     (state, bytes)
 }
 
+/// Frees the FMU state `*s` unless it is null: what a call may have left, refused or not.
+fn free_if_any(f: &Fmu, s: &mut fmi2FMUstate) {
+    if !s.is_null() {
+        unsafe { fmi2FreeFMUstate(f.c, s) };
+    }
+}
+
+/// `get`, one of the fmi2Get*Status functions, of `kind` into a value that starts as `start`.
+fn status_of<T>(
+    f: &Fmu,
+    get: unsafe extern "C" fn(fmi2Component, fmi2StatusKind, *mut T) -> fmi2Status,
+    kind: fmi2StatusKind,
+    start: T,
+) -> fmi2Status {
+    let mut value = start;
+    unsafe { get(f.c, kind, &mut value) }
+}
+
+/// `get`, a function that fills an array of Reals (the continuous states, their derivatives
+/// or nominals, the event indicators), into an array of `n`.
+fn fill(
+    f: &Fmu,
+    get: unsafe extern "C" fn(fmi2Component, *mut fmi2Real, usize) -> fmi2Status,
+    n: usize,
+) -> fmi2Status {
+    let mut values = vec![0.0; n];
+    unsafe { get(f.c, values.as_mut_ptr(), values.len()) }
+}
+
 type Call = fn(&Fmu, fmi2Type) -> fmi2Status;
 
 /// (function, states where the standard allows it for CS, for ME, the call with valid
@@ -192,9 +221,7 @@ fn table() -> Vec<(&'static str, &'static str, &'static str, Call, fmi2Status)> 
             |f, _| unsafe {
                 let mut s: fmi2FMUstate = std::ptr::null_mut();
                 let status = fmi2GetFMUstate(f.c, &mut s);
-                if !s.is_null() {
-                    fmi2FreeFMUstate(f.c, &mut s);
-                }
+                free_if_any(f, &mut s);
                 status
             },
             fmi2OK,
@@ -218,9 +245,7 @@ fn table() -> Vec<(&'static str, &'static str, &'static str, Call, fmi2Status)> 
             |f, _| unsafe {
                 let (mut s, _) = own_state(f);
                 let status = fmi2FreeFMUstate(f.c, &mut s);
-                if !s.is_null() {
-                    fmi2FreeFMUstate(f.c, &mut s);
-                }
+                free_if_any(f, &mut s);
                 status
             },
             fmi2OK,
@@ -264,9 +289,7 @@ fn table() -> Vec<(&'static str, &'static str, &'static str, Call, fmi2Status)> 
                     bytes.len(),
                     &mut made,
                 );
-                if !made.is_null() {
-                    fmi2FreeFMUstate(f.c, &mut made);
-                }
+                free_if_any(f, &mut made);
                 fmi2FreeFMUstate(f.c, &mut s);
                 status
             },
@@ -317,50 +340,35 @@ fn table() -> Vec<(&'static str, &'static str, &'static str, Call, fmi2Status)> 
             "fmi2GetStatus",
             "C F T",
             "",
-            |f, _| unsafe {
-                let mut s = fmi2Fatal;
-                fmi2GetStatus(f.c, fmi2DoStepStatus, &mut s)
-            },
+            |f, _| status_of(f, fmi2GetStatus, fmi2DoStepStatus, fmi2Fatal),
             fmi2OK,
         ),
         (
             "fmi2GetRealStatus",
             "C F T",
             "",
-            |f, _| unsafe {
-                let mut t = 0.0;
-                fmi2GetRealStatus(f.c, fmi2LastSuccessfulTime, &mut t)
-            },
+            |f, _| status_of(f, fmi2GetRealStatus, fmi2LastSuccessfulTime, 0.0),
             fmi2OK,
         ),
         (
             "fmi2GetIntegerStatus",
             "C F T",
             "",
-            |f, _| unsafe {
-                let mut i = 0;
-                fmi2GetIntegerStatus(f.c, fmi2DoStepStatus, &mut i)
-            },
+            |f, _| status_of(f, fmi2GetIntegerStatus, fmi2DoStepStatus, 0),
             fmi2Discard,
         ),
         (
             "fmi2GetBooleanStatus",
             "C F T",
             "",
-            |f, _| unsafe {
-                let mut b = 0;
-                fmi2GetBooleanStatus(f.c, fmi2Terminated, &mut b)
-            },
+            |f, _| status_of(f, fmi2GetBooleanStatus, fmi2Terminated, 0),
             fmi2OK,
         ),
         (
             "fmi2GetStringStatus",
             "C F T",
             "",
-            |f, _| unsafe {
-                let mut s: fmi2String = std::ptr::null();
-                fmi2GetStringStatus(f.c, fmi2PendingStatus, &mut s)
-            },
+            |f, _| status_of(f, fmi2GetStringStatus, fmi2PendingStatus, std::ptr::null()),
             fmi2Discard,
         ),
         (
@@ -421,40 +429,28 @@ fn table() -> Vec<(&'static str, &'static str, &'static str, Call, fmi2Status)> 
             "fmi2GetDerivatives",
             "",
             "Init Ev Cont T E",
-            |f, _| unsafe {
-                let mut d = vec![0.0; state_count()];
-                fmi2GetDerivatives(f.c, d.as_mut_ptr(), d.len())
-            },
+            |f, _| fill(f, fmi2GetDerivatives, state_count()),
             fmi2OK,
         ),
         (
             "fmi2GetEventIndicators",
             "",
             "Init Ev Cont T E",
-            |f, _| unsafe {
-                let mut z = vec![0.0; Model::EVENT_INDICATORS];
-                fmi2GetEventIndicators(f.c, z.as_mut_ptr(), z.len())
-            },
+            |f, _| fill(f, fmi2GetEventIndicators, Model::EVENT_INDICATORS),
             fmi2OK,
         ),
         (
             "fmi2GetContinuousStates",
             "",
             "Init Ev Cont T E",
-            |f, _| unsafe {
-                let mut x = vec![0.0; state_count()];
-                fmi2GetContinuousStates(f.c, x.as_mut_ptr(), x.len())
-            },
+            |f, _| fill(f, fmi2GetContinuousStates, state_count()),
             fmi2OK,
         ),
         (
             "fmi2GetNominalsOfContinuousStates",
             "",
             "I Ev Cont T E",
-            |f, _| unsafe {
-                let mut n = vec![0.0; state_count()];
-                fmi2GetNominalsOfContinuousStates(f.c, n.as_mut_ptr(), n.len())
-            },
+            |f, _| fill(f, fmi2GetNominalsOfContinuousStates, state_count()),
             fmi2OK,
         ),
     ]
@@ -462,39 +458,58 @@ fn table() -> Vec<(&'static str, &'static str, &'static str, Call, fmi2Status)> 
 
 /// The check: every function of the table in every state of both interfaces.
 pub fn every_function_in_every_state_returns_what_the_standard_demands() {
+    let checked = check_in_every_state(
+        [
+            (fmi2CoSimulation, "CS", CS_STATES),
+            (fmi2ModelExchange, "ME", ME_STATES),
+        ],
+        &table(),
+        instance_in,
+        |call, fmu, kind| call(fmu, kind),
+        |fmu| fmu.last_message(),
+        fmi2Error,
+    );
+    assert_eq!(checked, 2 * 6 * table().len());
+}
+
+/// A state table checked (of either edition): each row (function, states where the standard
+/// allows it for CS, for ME, the call, the status when allowed) called on a fresh instance in
+/// every state of both interfaces (`interfaces`: the interface, its name in the report, its
+/// states; CS first). Where the row does not allow the state the call must return `error`
+/// and log the refusal under the function's name. Panics with all that is wrong; gives how
+/// many calls were checked.
+fn check_in_every_state<K: Copy, F, C, S: Copy + PartialEq + std::fmt::Debug>(
+    interfaces: [(K, &str, [&str; 6]); 2],
+    rows: &[(&str, &str, &str, C, S)],
+    instance_in: impl Fn(K, &str) -> F,
+    call: impl Fn(&C, &F, K) -> S,
+    last_message: impl Fn(&F) -> String,
+    error: S,
+) -> usize {
     let mut checked = 0;
     let mut wrong = vec![];
-    for (kind, states) in [
-        (fmi2CoSimulation, CS_STATES),
-        (fmi2ModelExchange, ME_STATES),
-    ] {
-        for (name, cs_allowed, me_allowed, call, when_allowed) in table() {
-            let allowed = if kind == fmi2CoSimulation {
-                cs_allowed
-            } else {
-                me_allowed
-            };
+    for (i, (kind, interface, states)) in interfaces.into_iter().enumerate() {
+        for (name, cs_allowed, me_allowed, row, when_allowed) in rows {
+            let allowed = if i == 0 { cs_allowed } else { me_allowed };
             for state in states {
                 let fmu = instance_in(kind, state);
                 let expected = if allowed.split(' ').any(|s| s == state) {
-                    when_allowed
+                    *when_allowed
                 } else {
-                    fmi2Error
+                    error
                 };
-                let got = call(&fmu, kind);
+                let got = call(row, &fmu, kind);
                 if got != expected {
                     wrong.push(format!(
-                        "{name} in {state} ({}): {got:?}, expected {expected:?}; {}",
-                        if kind == fmi2CoSimulation { "CS" } else { "ME" },
-                        fmu.last_message()
+                        "{name} in {state} ({interface}): {got:?}, expected {expected:?}; {}",
+                        last_message(&fmu)
                     ));
-                }
-                if expected == fmi2Error {
-                    assert!(
-                        fmu.last_message().contains(name),
-                        "{name} in {state}: the refusal is logged, got {:?}",
-                        fmu.last_message()
-                    );
+                } else if expected == error && !last_message(&fmu).contains(name) {
+                    wrong.push(format!(
+                        "{name} in {state} ({interface}): the refusal is not logged under its \
+                         name: {:?}",
+                        last_message(&fmu)
+                    ));
                 }
                 checked += 1;
             }
@@ -506,5 +521,5 @@ pub fn every_function_in_every_state_returns_what_the_standard_demands() {
         wrong.len(),
         wrong.join("\n")
     );
-    assert_eq!(checked, 2 * 6 * table().len());
+    checked
 }
