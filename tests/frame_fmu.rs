@@ -8,7 +8,7 @@ type Model = wheelset_hunting::fmus::frame::Values;
 mod common;
 mod state_tables;
 
-use std::ffi::{c_char, CString};
+use std::ffi::c_char;
 use std::sync::Mutex;
 
 use common::fmi2::*;
@@ -59,6 +59,17 @@ fn oscillator(m: f64, c: f64, k: f64, f0: f64, rate: f64, t: f64) -> (f64, f64) 
     (x, v)
 }
 
+/// [`started`] with constant reactions of the wheelsets: the front force and moment, the rear
+/// force and moment.
+fn loaded(front_force: f64, front_moment: f64, rear_force: f64, rear_moment: f64) -> Fmu {
+    started(&[
+        ("front_force_y", front_force),
+        ("front_moment_z", front_moment),
+        ("rear_force_y", rear_force),
+        ("rear_moment_z", rear_moment),
+    ])
+}
+
 /// The lateral mode: `m_f y'' + 2 cy2 y' + 2 ky2 y = F_front + F_rear`.
 fn lateral(force: f64, rate: f64, t: f64) -> (f64, f64) {
     oscillator(MASS, 2.0 * CY2, 2.0 * KY2, force, rate, t)
@@ -73,12 +84,7 @@ fn yaw(moment: f64, rate: f64, t: f64) -> (f64, f64) {
 #[test]
 fn constant_reactions_give_the_closed_form_response() {
     let (ff, mf, fr, mr) = (1500.0, 400.0, -600.0, 250.0);
-    let f = started(&[
-        ("front_force_y", ff),
-        ("front_moment_z", mf),
-        ("rear_force_y", fr),
-        ("rear_moment_z", mr),
-    ]);
+    let f = loaded(ff, mf, fr, mr);
     let h = 1e-3;
     let mut worst: f64 = 0.0;
     let y_scale = (ff + fr) / (2.0 * KY2);
@@ -135,12 +141,7 @@ fn ramped_reactions_follow_the_closed_form_response() {
 #[test]
 fn the_work_of_the_reactions_is_stored_or_dissipated() {
     let (ff, mf, fr, mr) = (1200.0, -300.0, 900.0, 100.0);
-    let f = started(&[
-        ("front_force_y", ff),
-        ("front_moment_z", mf),
-        ("rear_force_y", fr),
-        ("rear_moment_z", mr),
-    ]);
+    let f = loaded(ff, mf, fr, mr);
     let h = 1e-3;
     for i in 0..800 {
         assert_eq!(f.step(i as f64 * h, h), fmi2OK);
@@ -265,19 +266,8 @@ fn bad_calls_are_refused_with_a_message_and_leave_the_instance_usable() {
     // The wheelset's GUID is not the frame's: a master that pairs them gets no instance.
     let log: Box<Log> = Box::new(Mutex::new(Vec::new()));
     let callbacks = recording_callbacks(&log);
-    let wrong =
-        CString::new(<wheelset::Values as wheelset_hunting::fmi::model::FmuModel>::guid()).unwrap();
-    let c = unsafe {
-        fmi2Instantiate(
-            c"x".as_ptr(),
-            fmi2CoSimulation,
-            wrong.as_ptr(),
-            std::ptr::null(),
-            &callbacks,
-            fmi2False,
-            fmi2False,
-        )
-    };
+    let wrong = <wheelset::Values as wheelset_hunting::fmi::model::FmuModel>::guid();
+    let c = common::instantiate_c(c"x", fmi2CoSimulation, wrong, &callbacks, false);
     assert!(c.is_null());
     assert!(log.lock().unwrap()[0].2.contains("does not match"));
 }

@@ -394,18 +394,14 @@ fn reentrant_instance(r: &Reentry) -> fmi2Component {
         componentEnvironment: r as *const Reentry as *mut c_void,
         ..fmi2CallbackFunctions::SILENT
     };
-    let guid = CString::new(common::guid()).unwrap();
-    let c = unsafe {
-        fmi2Instantiate(
-            c"reentrant".as_ptr(),
-            fmi2CoSimulation,
-            guid.as_ptr(),
-            std::ptr::null(),
-            &callbacks,
-            fmi2False,
-            fmi2True, // every call is logged: the logger runs inside every call
-        )
-    };
+    // Logging on: every call is logged, so the logger runs inside every call.
+    let c = common::instantiate_c(
+        c"reentrant",
+        fmi2CoSimulation,
+        common::guid(),
+        &callbacks,
+        true,
+    );
     assert!(!c.is_null());
     r.component.store(c, Ordering::SeqCst);
     c

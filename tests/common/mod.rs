@@ -4,7 +4,7 @@
 //! points are compiled into that test binary from the same source as its shared library.
 #![allow(dead_code)]
 
-use std::ffi::{c_char, CString};
+use std::ffi::{c_char, CStr, CString};
 use std::sync::Mutex;
 
 pub mod fmi3;
@@ -37,6 +37,29 @@ pub const CONTACT_OPTIONS: [(&str, f64); 4] = [
     ("flange_clearance", 2e-3),
 ];
 
+/// fmi2Instantiate of the model as `kind`, named `name`, with `guid` and `callbacks`, no
+/// resource location and not visible, logging on or off: the instance or null.
+pub fn instantiate_c(
+    name: &CStr,
+    kind: fmi2Type,
+    guid: &str,
+    callbacks: &fmi2CallbackFunctions,
+    logging_on: bool,
+) -> fmi2Component {
+    let guid = CString::new(guid).unwrap();
+    unsafe {
+        fmi2Instantiate(
+            name.as_ptr(),
+            kind,
+            guid.as_ptr(),
+            std::ptr::null(),
+            callbacks,
+            fmi2False,
+            logging_on as fmi2Boolean,
+        )
+    }
+}
+
 pub struct Fmu {
     pub c: fmi2Component,
     pub log: Box<Log>,
@@ -59,18 +82,7 @@ impl Fmu {
         let log: Box<Log> = Box::new(Mutex::new(Vec::new()));
         let callbacks = recording_callbacks(&log);
         let name = CString::new(Model::INFO.identifier).unwrap();
-        let guid = CString::new(guid()).unwrap();
-        let c = unsafe {
-            fmi2Instantiate(
-                name.as_ptr(),
-                kind,
-                guid.as_ptr(),
-                std::ptr::null(),
-                &callbacks,
-                fmi2False,
-                logging_on as fmi2Boolean,
-            )
-        };
+        let c = instantiate_c(&name, kind, guid(), &callbacks, logging_on);
         assert!(
             !c.is_null(),
             "instantiation failed: {:?}",
