@@ -87,73 +87,72 @@ fn a_changed_value_reference_is_caught() {
     assert!(std::panic::catch_unwind(|| assert_references_kept(&committed, &moved)).is_err());
 }
 
+/// What is generated of each model: its folder below `modelDescription/` (and below
+/// `modelDescription/fmi3/`), its FMI 2.0 and FMI 3.0 descriptions, and its FMI 3.0
+/// `terminalsAndIcons.xml` where it has terminals.
+struct Generated {
+    folder: &'static str,
+    fmi2: fn() -> String,
+    fmi3: fn() -> String,
+    terminals: Option<fn() -> String>,
+}
+
+fn generated() -> [Generated; 3] {
+    use wheelset_hunting::fmi3::model_description::{
+        model_description as fmi3, terminals_and_icons,
+    };
+    [
+        Generated {
+            folder: "",
+            fmi2: model_description::<wheelset::Values>,
+            fmi3: fmi3::<wheelset::Values>,
+            terminals: Some(terminals_and_icons::<wheelset::Values>),
+        },
+        Generated {
+            folder: "BogieFrame",
+            fmi2: model_description::<frame::Values>,
+            fmi3: fmi3::<frame::Values>,
+            terminals: Some(terminals_and_icons::<frame::Values>),
+        },
+        Generated {
+            folder: "BogieHunting",
+            fmi2: model_description::<bogie::Values>,
+            fmi3: fmi3::<bogie::Values>,
+            terminals: None,
+        },
+    ]
+}
+
 #[test]
 fn model_descriptions_are_current() {
-    check_current(
-        &repo().join("modelDescription/modelDescription.xml"),
-        &model_description::<wheelset::Values>(),
-    );
-    check_current(
-        &repo().join("modelDescription/BogieFrame/modelDescription.xml"),
-        &model_description::<frame::Values>(),
-    );
-    check_current(
-        &repo().join("modelDescription/BogieHunting/modelDescription.xml"),
-        &model_description::<bogie::Values>(),
-    );
+    for model in generated() {
+        let dir = repo().join("modelDescription").join(model.folder);
+        check_current(&dir.join("modelDescription.xml"), &(model.fmi2)());
+    }
 }
 
 #[test]
 fn fmi3_descriptions_and_terminals_are_current() {
-    use wheelset_hunting::fmi3::model_description::{model_description, terminals_and_icons};
-    let dir = repo().join("modelDescription/fmi3");
-    check_current(
-        &dir.join("modelDescription.xml"),
-        &model_description::<wheelset::Values>(),
-    );
-    check_current(
-        &dir.join("terminalsAndIcons.xml"),
-        &terminals_and_icons::<wheelset::Values>(),
-    );
-    check_current(
-        &dir.join("BogieFrame/modelDescription.xml"),
-        &model_description::<frame::Values>(),
-    );
-    check_current(
-        &dir.join("BogieFrame/terminalsAndIcons.xml"),
-        &terminals_and_icons::<frame::Values>(),
-    );
-    check_current(
-        &dir.join("BogieHunting/modelDescription.xml"),
-        &model_description::<bogie::Values>(),
-    );
+    for model in generated() {
+        let dir = repo().join("modelDescription/fmi3").join(model.folder);
+        check_current(&dir.join("modelDescription.xml"), &(model.fmi3)());
+        if let Some(terminals) = model.terminals {
+            check_current(&dir.join("terminalsAndIcons.xml"), &terminals());
+        }
+    }
 }
 
 /// The same value references in both editions: a master's connections carry over.
 #[test]
 fn both_editions_share_the_value_references() {
-    use wheelset_hunting::fmi3::model_description::model_description as fmi3;
-    for (two, three) in [
-        (
-            model_description::<wheelset::Values>(),
-            fmi3::<wheelset::Values>(),
-        ),
-        (
-            model_description::<frame::Values>(),
-            fmi3::<frame::Values>(),
-        ),
-        (
-            model_description::<bogie::Values>(),
-            fmi3::<bogie::Values>(),
-        ),
-    ] {
-        let mut in_three = references(&three);
+    for model in generated() {
+        let mut in_three = references(&(model.fmi3)());
         assert_eq!(
             in_three.remove(0).0,
             "time",
             "FMI 3.0 adds the independent variable"
         );
-        assert_eq!(references(&two), in_three);
+        assert_eq!(references(&(model.fmi2)()), in_three);
     }
 }
 
@@ -224,9 +223,39 @@ fn header_source(edition: &str, families: &[(&str, &[&str])]) -> PathBuf {
     path
 }
 
+/// What both headers are: C with `size_t` for `usize`, only `stddef.h` included of the system's
+/// headers, usable from C++.
+fn c_config() -> cbindgen::Config {
+    cbindgen::Config {
+        language: cbindgen::Language::C,
+        usize_is_size_t: true,
+        no_includes: true,
+        sys_includes: vec!["stddef.h".into()],
+        cpp_compat: true,
+        ..Default::default()
+    }
+}
+
+/// The header cbindgen makes with `config` of the edition's types and entry points.
+fn generate_header(
+    config: cbindgen::Config,
+    edition: &str,
+    families: &[(&str, &[&str])],
+) -> String {
+    let mut out = Vec::new();
+    cbindgen::Builder::new()
+        .with_config(config)
+        // Only the FMI types and entry points: the rest of the crate is not C API.
+        .with_src(repo().join("src").join(edition).join("types.rs"))
+        .with_src(header_source(edition, families))
+        .generate()
+        .expect("cbindgen parses the crate")
+        .write(&mut out);
+    String::from_utf8(out).unwrap()
+}
+
 fn header() -> String {
     let config = cbindgen::Config {
-        language: cbindgen::Language::C,
         include_guard: Some("WHEELSET_HUNTING_H".into()),
         header: Some(
             "/* FMI 2.0 API (common, Co-Simulation, Model Exchange) of the WheelsetHunting, */\n\
@@ -234,22 +263,9 @@ fn header() -> String {
              /* Generated by cbindgen from src/fmi2 (tests/generated_files.rs): do not edit. */"
                 .into(),
         ),
-        usize_is_size_t: true,
-        no_includes: true,
-        sys_includes: vec!["stddef.h".into()],
-        cpp_compat: true,
-        ..Default::default()
+        ..c_config()
     };
-    let mut out = Vec::new();
-    cbindgen::Builder::new()
-        .with_config(config)
-        // Only the FMI types and entry points: the rest of the crate is not C API.
-        .with_src(repo().join("src/fmi2/types.rs"))
-        .with_src(header_source("fmi2", &[]))
-        .generate()
-        .expect("cbindgen parses the crate")
-        .write(&mut out);
-    String::from_utf8(out).unwrap()
+    generate_header(config, "fmi2", &[])
 }
 
 #[test]
@@ -273,7 +289,6 @@ fn fmi3_header() -> String {
         .collect();
     assert!(standard_types.iter().any(|t| t == "fmi3Status"));
     let mut config = cbindgen::Config {
-        language: cbindgen::Language::C,
         include_guard: Some("WHEELSET_HUNTING_FMI3_H".into()),
         header: Some(
             "/* FMI 3.0 API (common, Co-Simulation, Model Exchange, Scheduled Execution) of */\n\
@@ -281,26 +296,15 @@ fn fmi3_header() -> String {
              /* Generated by cbindgen from src/fmi3 (tests/generated_files.rs): do not edit. */"
                 .into(),
         ),
-        usize_is_size_t: true,
-        no_includes: true,
-        sys_includes: vec!["stddef.h".into()],
         includes: vec!["fmi3FunctionTypes.h".into()],
-        cpp_compat: true,
-        ..Default::default()
+        ..c_config()
     };
     config.export.exclude = standard_types;
-    let mut out = Vec::new();
-    cbindgen::Builder::new()
-        .with_config(config)
-        .with_src(repo().join("src/fmi3/types.rs"))
-        .with_src(header_source(
-            "fmi3",
-            &[("absent_types", &["get", "set", "type", "kind"])],
-        ))
-        .generate()
-        .expect("cbindgen parses the crate")
-        .write(&mut out);
-    String::from_utf8(out).unwrap()
+    generate_header(
+        config,
+        "fmi3",
+        &[("absent_types", &["get", "set", "type", "kind"])],
+    )
 }
 
 #[test]
