@@ -20,28 +20,33 @@ pub type Bogie = bogie::Values;
 /// The number of models behind [`dispatch!`].
 pub const MODELS: u8 = 3;
 
-/// Calls `api::$function` for the model numbered `$model` (0: wheelset, 1: bogie frame,
-/// else the monolithic bogie).
+/// Calls `wheelset_hunting::$edition::api::$function` for the model numbered `$model` (0:
+/// wheelset, 1: bogie frame, else the monolithic bogie): what [`dispatch!`] and
+/// [`dispatch3!`] expand to.
+#[macro_export]
+macro_rules! dispatch_in {
+    ($edition:ident, $model:expr, $function:ident($($arg:expr),* $(,)?)) => {
+        match $model {
+            0 => wheelset_hunting::$edition::api::$function::<$crate::Wheelset>($($arg),*),
+            1 => wheelset_hunting::$edition::api::$function::<$crate::Frame>($($arg),*),
+            _ => wheelset_hunting::$edition::api::$function::<$crate::Bogie>($($arg),*),
+        }
+    };
+}
+
+/// Calls `fmi2::api::$function` for the model numbered `$model` (see [`dispatch_in!`]).
 #[macro_export]
 macro_rules! dispatch {
-    ($model:expr, $function:ident($($arg:expr),* $(,)?)) => {
-        match $model {
-            0 => wheelset_hunting::fmi2::api::$function::<$crate::Wheelset>($($arg),*),
-            1 => wheelset_hunting::fmi2::api::$function::<$crate::Frame>($($arg),*),
-            _ => wheelset_hunting::fmi2::api::$function::<$crate::Bogie>($($arg),*),
-        }
+    ($($call:tt)*) => {
+        $crate::dispatch_in!(fmi2, $($call)*)
     };
 }
 
 /// Calls `fmi3::api::$function` for the model numbered `$model`, as [`dispatch!`] does.
 #[macro_export]
 macro_rules! dispatch3 {
-    ($model:expr, $function:ident($($arg:expr),* $(,)?)) => {
-        match $model {
-            0 => wheelset_hunting::fmi3::api::$function::<$crate::Wheelset>($($arg),*),
-            1 => wheelset_hunting::fmi3::api::$function::<$crate::Frame>($($arg),*),
-            _ => wheelset_hunting::fmi3::api::$function::<$crate::Bogie>($($arg),*),
-        }
+    ($($call:tt)*) => {
+        $crate::dispatch_in!(fmi3, $($call)*)
     };
 }
 
