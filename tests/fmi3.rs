@@ -161,35 +161,24 @@ fn adjoint_derivatives_are_the_transposed_directional_ones() {
         );
     }
     let (nu, nk) = (unknowns.len(), knowns.len());
+    // `product` with the unit seed `i` of `n` values, into `m` values.
+    let unit_product = |product: JacobianProduct, n: usize, i: usize, m: usize| -> Vec<f64> {
+        let mut seed = vec![0.0; n];
+        seed[i] = 1.0;
+        let mut out = vec![0.0; m];
+        let status = fmu.jacobian_product(product, &unknowns, &knowns, &seed, &mut out);
+        assert_eq!(status, fmi3OK);
+        out
+    };
     let mut by_columns = vec![vec![0.0; nk]; nu];
     for k in 0..nk {
-        let mut seed = vec![0.0; nk];
-        seed[k] = 1.0;
-        let mut column = vec![0.0; nu];
-        let status = fmu.jacobian_product(
-            fmi3GetDirectionalDerivative::<W>,
-            &unknowns,
-            &knowns,
-            &seed,
-            &mut column,
-        );
-        assert_eq!(status, fmi3OK);
+        let column = unit_product(fmi3GetDirectionalDerivative::<W>, nk, k, nu);
         for u in 0..nu {
             by_columns[u][k] = column[u];
         }
     }
     for (u, row_of_j) in by_columns.iter().enumerate() {
-        let mut seed = vec![0.0; nu];
-        seed[u] = 1.0;
-        let mut row = vec![0.0; nk];
-        let status = fmu.jacobian_product(
-            fmi3GetAdjointDerivative::<W>,
-            &unknowns,
-            &knowns,
-            &seed,
-            &mut row,
-        );
-        assert_eq!(status, fmi3OK);
+        let row = unit_product(fmi3GetAdjointDerivative::<W>, nu, u, nk);
         assert_eq!(&row, row_of_j, "row {u}");
     }
     // Mismatched lengths are refused: the adjoint seed has one value per unknown.

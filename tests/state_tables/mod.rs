@@ -96,12 +96,18 @@ fn instance_in(kind: fmi2Type, code: &str) -> Fmu {
     fmu
 }
 
-/// A state object of the instance itself and its bytes (FMU states belong to the instance
-/// that made them; another instance's handle is refused, tests/fmu_state.rs).
-fn own_state(fmu: &Fmu) -> (fmi2FMUstate, Vec<u8>) {
-    let state = fmu.get_state();
+/// `call` on a state object of the instance itself and its bytes (FMU states belong to the
+/// instance that made them; another instance's handle is refused, tests/fmu_state.rs); the
+/// state is freed after unless `call` freed it.
+fn on_own_state(
+    fmu: &Fmu,
+    call: impl FnOnce(&mut fmi2FMUstate, &[u8]) -> fmi2Status,
+) -> fmi2Status {
+    let mut state = fmu.get_state();
     let bytes = fmu.serialize(state);
-    (state, bytes)
+    let status = call(&mut state, &bytes);
+    free_if_any(fmu, &mut state);
+    status
 }
 
 /// Frees the FMU state `*s` unless it is null: what a call may have left, refused or not.
@@ -230,36 +236,25 @@ fn table() -> Vec<(&'static str, &'static str, &'static str, Call, fmi2Status)> 
             "fmi2SetFMUstate",
             ALL_CS,
             ALL_ME,
-            |f, _| unsafe {
-                let (mut s, _) = own_state(f);
-                let status = fmi2SetFMUstate(f.c, s);
-                fmi2FreeFMUstate(f.c, &mut s);
-                status
-            },
+            |f, _| on_own_state(f, |s, _| unsafe { fmi2SetFMUstate(f.c, *s) }),
             fmi2OK,
         ),
         (
             "fmi2FreeFMUstate",
             ALL_CS,
             ALL_ME,
-            |f, _| unsafe {
-                let (mut s, _) = own_state(f);
-                let status = fmi2FreeFMUstate(f.c, &mut s);
-                free_if_any(f, &mut s);
-                status
-            },
+            |f, _| on_own_state(f, |s, _| unsafe { fmi2FreeFMUstate(f.c, s) }),
             fmi2OK,
         ),
         (
             "fmi2SerializedFMUstateSize",
             ALL_CS,
             ALL_ME,
-            |f, _| unsafe {
-                let (mut s, _) = own_state(f);
-                let mut size = 0;
-                let status = fmi2SerializedFMUstateSize(f.c, s, &mut size);
-                fmi2FreeFMUstate(f.c, &mut s);
-                status
+            |f, _| {
+                on_own_state(f, |s, _| unsafe {
+                    let mut size = 0;
+                    fmi2SerializedFMUstateSize(f.c, *s, &mut size)
+                })
             },
             fmi2OK,
         ),
@@ -267,12 +262,11 @@ fn table() -> Vec<(&'static str, &'static str, &'static str, Call, fmi2Status)> 
             "fmi2SerializeFMUstate",
             ALL_CS,
             ALL_ME,
-            |f, _| unsafe {
-                let (mut s, bytes) = own_state(f);
-                let mut buffer = vec![0 as c_char; bytes.len()];
-                let status = fmi2SerializeFMUstate(f.c, s, buffer.as_mut_ptr(), buffer.len());
-                fmi2FreeFMUstate(f.c, &mut s);
-                status
+            |f, _| {
+                on_own_state(f, |s, bytes| unsafe {
+                    let mut buffer = vec![0 as c_char; bytes.len()];
+                    fmi2SerializeFMUstate(f.c, *s, buffer.as_mut_ptr(), buffer.len())
+                })
             },
             fmi2OK,
         ),
@@ -280,18 +274,18 @@ fn table() -> Vec<(&'static str, &'static str, &'static str, Call, fmi2Status)> 
             "fmi2DeSerializeFMUstate",
             ALL_CS,
             ALL_ME,
-            |f, _| unsafe {
-                let (mut s, bytes) = own_state(f);
-                let mut made: fmi2FMUstate = std::ptr::null_mut();
-                let status = fmi2DeSerializeFMUstate(
-                    f.c,
-                    bytes.as_ptr() as *const c_char,
-                    bytes.len(),
-                    &mut made,
-                );
-                free_if_any(f, &mut made);
-                fmi2FreeFMUstate(f.c, &mut s);
-                status
+            |f, _| {
+                on_own_state(f, |_, bytes| unsafe {
+                    let mut made: fmi2FMUstate = std::ptr::null_mut();
+                    let status = fmi2DeSerializeFMUstate(
+                        f.c,
+                        bytes.as_ptr() as *const c_char,
+                        bytes.len(),
+                        &mut made,
+                    );
+                    free_if_any(f, &mut made);
+                    status
+                })
             },
             fmi2OK,
         ),
