@@ -173,8 +173,8 @@ fn adjoint_derivatives_are_the_transposed_directional_ones() {
     let mut by_columns = vec![vec![0.0; nk]; nu];
     for k in 0..nk {
         let column = unit_product(fmi3GetDirectionalDerivative::<W>, nk, k, nu);
-        for u in 0..nu {
-            by_columns[u][k] = column[u];
+        for (row, value) in by_columns.iter_mut().zip(column) {
+            row[k] = value;
         }
     }
     for (u, row_of_j) in by_columns.iter().enumerate() {
