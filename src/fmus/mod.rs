@@ -46,11 +46,17 @@ pub fn guid<M: FmuModel>(cell: &'static OnceLock<[u8; 38]>) -> &'static str {
     std::str::from_utf8(bytes).expect("hex digits are ASCII")
 }
 
-/// The items of an [`FmuModel`] impl that every model writes the same way: its table
-/// `$table`, its GUID (a `static` of each model: a generic function's `static` would be
-/// shared by all models), and its state vector, the field `$state`.
-macro_rules! table_and_state {
-    ($table:ident, $state:ident) => {
+/// The items of an [`FmuModel`] impl that every model writes the same way: its table, its
+/// GUID (a `static` of each model: a generic function's `static` would be shared by all
+/// models), its state vector (a field of the values), its nominals, and the types of its
+/// equations, Jacobian and Jacobian rows.
+macro_rules! model_items {
+    (table: $table:ident, state: $state:ident, nominals: $nominals:expr,
+     system: $system:ty, jacobian: $jacobian:ty, gradient: $gradient:ty $(,)?) => {
+        type System = $system;
+        type Jacobian = $jacobian;
+        type Gradient = $gradient;
+
         fn variables() -> &'static [$crate::fmi::model::Variable<Self>] {
             &$table
         }
@@ -58,6 +64,10 @@ macro_rules! table_and_state {
         fn guid() -> &'static str {
             static GUID: std::sync::OnceLock<[u8; 38]> = std::sync::OnceLock::new();
             $crate::fmus::guid::<Self>(&GUID)
+        }
+
+        fn nominals() -> &'static [f64] {
+            &$nominals
         }
 
         fn state(&self) -> &[f64] {
@@ -69,7 +79,7 @@ macro_rules! table_and_state {
         }
     };
 }
-pub(crate) use table_and_state;
+pub(crate) use model_items;
 
 /// Start values of a generic point ([`FmuModel::generic_point`]): every state away from zero.
 pub const GENERIC_START: InitialState = InitialState {

@@ -10,7 +10,7 @@ pub mod documentation;
 use serde::{Deserialize, Serialize};
 
 use super::frame::{frame_parameters, start_state as frame_start_state, CENTRED};
-use super::wheelset::{contact_parameters, wheelset_parameters};
+use super::wheelset::{contact_parameters, damper_parameters, wheelset_parameters};
 use crate::fmi::model::{FmuModel, Integrator, ModelInfo, Variable};
 use crate::fmi::table::{self, start_values, units::*};
 use crate::integrator::OdeSystem;
@@ -140,14 +140,9 @@ impl FmuModel for Values {
     const EVENT_INDICATORS: usize = BOGIE_SWITCH_LEN;
 
     type Solver = Integrator<BOGIE_LEN, BOGIE_SWITCH_LEN>;
-    type System = BogieOnInputs;
-    type Jacobian = BogieJacobian;
-    type Gradient = BogieGradient;
-
-    super::table_and_state!(VARIABLES, x);
-
-    fn nominals() -> &'static [f64] {
-        &BOGIE_NOMINALS
+    super::model_items! {
+        table: VARIABLES, state: x, nominals: BOGIE_NOMINALS,
+        system: BogieOnInputs, jacobian: BogieJacobian, gradient: BogieGradient,
     }
 
     fn generic_point() -> Values {
@@ -312,8 +307,12 @@ table::table! {
     /// The bogie's variables.
     static VARIABLES: [Values];
     from 0 { wheelset_parameters!("front." front) }
+    from 10 { damper_parameters!("front." front damper_x "longitudinal") }
+    from 15 { damper_parameters!("front." front damper_y "lateral") }
     from 20 { contact_parameters!("front." front) }
     from 30 { wheelset_parameters!("rear." rear) }
+    from 40 { damper_parameters!("rear." rear damper_x "longitudinal") }
+    from 45 { damper_parameters!("rear." rear damper_y "lateral") }
     from 50 { contact_parameters!("rear." rear) }
     from 60 { frame_parameters!("frame." frame) }
     from 70 { start_values!("front." front_init FRONT) }

@@ -106,14 +106,9 @@ impl FmuModel for Values {
     const EVENT_INDICATORS: usize = 0;
 
     type Solver = Integrator<FRAME_LEN, 0>;
-    type System = Frame;
-    type Jacobian = FrameJacobian;
-    type Gradient = FrameGradient;
-
-    super::table_and_state!(VARIABLES, x);
-
-    fn nominals() -> &'static [f64] {
-        &FRAME_NOMINALS
+    super::model_items! {
+        table: VARIABLES, state: x, nominals: FRAME_NOMINALS,
+        system: Frame, jacobian: FrameJacobian, gradient: FrameGradient,
     }
 
     /// Moving, loaded by both wheelsets, with yaw dampers (none by default), so that every
@@ -194,6 +189,29 @@ macro_rules! frame_parameters {
 }
 pub(crate) use frame_parameters;
 
+/// The frame's motion at the wheelset on side `$side` (`+a` ahead for the front, `-a` for the
+/// rear: `$sign`), the inputs `frame_*` of that wheelset FMU.
+macro_rules! side_motion {
+    ($model:ty; $side:literal $position:ident $jacobian:ident $sign:literal) => {
+        table::table!(@rows $model;
+            output (concat!($side, "_y")) get(|v| v.motion(Position::$position).y) unit(M)
+                jacobian(|j| j.$jacobian[0]) uses("a"),
+                concat!("Lateral displacement of the frame at the ", $side, " wheelset, y ",
+                    $sign, " a*psi (to its frame_y)");
+            output (concat!($side, "_yd")) get(|v| v.motion(Position::$position).yd) unit(M_S)
+                jacobian(|j| j.$jacobian[1]) uses("a"),
+                concat!("Lateral velocity of the frame at the ", $side, " wheelset, yd ",
+                    $sign, " a*psid (to its frame_yd)");
+            output (concat!($side, "_psi")) get(|v| v.motion(Position::$position).psi)
+                unit(RAD) jacobian(|j| j.$jacobian[2]),
+                concat!("Yaw angle of the frame, for the ", $side, " wheelset (to its frame_psi)");
+            output (concat!($side, "_psid")) get(|v| v.motion(Position::$position).psid)
+                unit(RAD_S) jacobian(|j| j.$jacobian[3]),
+                concat!("Yaw rate of the frame, for the ", $side, " wheelset (to its frame_psid)");
+        )
+    };
+}
+
 table::table! {
     /// The bogie frame's variables, a `static` that the compiler builds, never allocated.
     static VARIABLES: [Values];
@@ -221,30 +239,10 @@ table::table! {
         output "E_diss" get(|v| v.x[E_SECONDARY]) unit(J) state(E_SECONDARY)
             jacobian(|_| unit(E_SECONDARY)),
             "Energy dissipated in the secondary dampers since the start";
-        output "front_y" get(|v| v.motion(Position::Front).y) unit(M)
-            jacobian(|j| j.front[0]) uses("a"),
-            "Lateral displacement of the frame at the front wheelset, y + a*psi (to its frame_y)";
-        output "front_yd" get(|v| v.motion(Position::Front).yd) unit(M_S)
-            jacobian(|j| j.front[1]) uses("a"),
-            "Lateral velocity of the frame at the front wheelset, yd + a*psid (to its frame_yd)";
-        output "front_psi" get(|v| v.motion(Position::Front).psi) unit(RAD)
-            jacobian(|j| j.front[2]),
-            "Yaw angle of the frame, for the front wheelset (to its frame_psi)";
-        output "front_psid" get(|v| v.motion(Position::Front).psid) unit(RAD_S)
-            jacobian(|j| j.front[3]),
-            "Yaw rate of the frame, for the front wheelset (to its frame_psid)";
-        output "rear_y" get(|v| v.motion(Position::Rear).y) unit(M)
-            jacobian(|j| j.rear[0]) uses("a"),
-            "Lateral displacement of the frame at the rear wheelset, y - a*psi (to its frame_y)";
-        output "rear_yd" get(|v| v.motion(Position::Rear).yd) unit(M_S)
-            jacobian(|j| j.rear[1]) uses("a"),
-            "Lateral velocity of the frame at the rear wheelset, yd - a*psid (to its frame_yd)";
-        output "rear_psi" get(|v| v.motion(Position::Rear).psi) unit(RAD)
-            jacobian(|j| j.rear[2]),
-            "Yaw angle of the frame, for the rear wheelset (to its frame_psi)";
-        output "rear_psid" get(|v| v.motion(Position::Rear).psid) unit(RAD_S)
-            jacobian(|j| j.rear[3]),
-            "Yaw rate of the frame, for the rear wheelset (to its frame_psid)";
+    }
+    from 21 { side_motion!("front" Front front "+") }
+    from 25 { side_motion!("rear" Rear rear "-") }
+    from 29 {
         derivative "der(y)" get(|v| v.frame().derivatives(&v.x)[YF]) of(YF) unit(M_S)
             jacobian(|j| j.derivatives[YF]), "Time derivative of y";
         derivative "der(yd)" get(|v| v.frame().derivatives(&v.x)[YDF]) of(YDF)

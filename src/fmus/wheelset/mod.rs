@@ -127,14 +127,9 @@ impl FmuModel for Values {
     const EVENT_INDICATORS: usize = SWITCH_LEN;
 
     type Solver = Integrator<STATE_LEN, SWITCH_LEN>;
-    type System = Wheelset;
-    type Jacobian = Jacobian;
-    type Gradient = Gradient;
-
-    super::table_and_state!(VARIABLES, x);
-
-    fn nominals() -> &'static [f64] {
-        &NOMINALS
+    super::model_items! {
+        table: VARIABLES, state: x, nominals: NOMINALS,
+        system: Wheelset, jacobian: Jacobian, gradient: Gradient,
     }
 
     /// Both dampers on a stroke away from the centre, where every term of eq. (4) acts, on a
@@ -215,46 +210,9 @@ pub fn by_name(name: &str) -> Option<&'static Variable<Values>> {
 const LINEAR_MODEL: &str = "m0 I0z b e r lambda Q chi kx ky damper_x.c damper_x.a \
     damper_x.alpha damper_x.beta damper_y.c damper_y.a damper_y.alpha damper_y.beta";
 
-/// Descriptions of the damper coefficients of eq. (4), `$side` damper.
-macro_rules! damper_text {
-    (c, $side:literal) => {
-        concat!(
-            "Linear viscous coefficient c of each ",
-            $side,
-            " damper, eq. (4)"
-        )
-    };
-    (a, $side:literal) => {
-        concat!(
-            "Coefficient a of the nonlinear term of each ",
-            $side,
-            " damper, eq. (4), in N*(s/m)^beta/m^alpha"
-        )
-    };
-    (alpha, $side:literal) => {
-        concat!("Stroke exponent alpha of each ", $side, " damper, eq. (4)")
-    };
-    (beta, $side:literal) => {
-        concat!(
-            "Stroke-rate exponent beta of each ",
-            $side,
-            " damper, eq. (4)"
-        )
-    };
-    (eps, $side:literal) => {
-        concat!(
-            "Asymmetry eps of each ",
-            $side,
-            " damper, eq. (4): the nonlinear force is \
-                 scaled by 1+eps on strokes away from centre, 1-eps towards it"
-        )
-    };
-}
-pub(crate) use damper_text;
-
-/// The parameters of one wheelset (eq. 1-4), named `$prefix` + name, in the
+/// The parameters of one wheelset (eq. 1-3) but its dampers, named `$prefix` + name, in the
 /// [`WheelsetParams`] field `$field` of the values: the wheelset FMU's (`""`, `params`) and
-/// each wheelset's of a bogie.
+/// each wheelset's of a bogie. Its two dampers follow, each a [`damper_parameters`].
 macro_rules! wheelset_parameters {
     ($model:ty; $prefix:literal $field:ident) => {{
         use $crate::fmi::table::units::*;
@@ -277,28 +235,36 @@ macro_rules! wheelset_parameters {
                 "Longitudinal stiffness of each elastic joint";
             parameter (concat!($prefix, "ky")) [$field.ky] unit(STIFFNESS) min(0.0),
                 "Lateral stiffness of each elastic joint";
-            parameter (concat!($prefix, "damper_x.c")) [$field.damper_x.c] unit(DAMPING) min(0.0),
-                $crate::fmus::wheelset::damper_text!(c, "longitudinal");
-            parameter (concat!($prefix, "damper_x.a")) [$field.damper_x.a] min(0.0), $crate::fmus::wheelset::damper_text!(a, "longitudinal");
-            parameter (concat!($prefix, "damper_x.alpha")) [$field.damper_x.alpha] min(0.0),
-                $crate::fmus::wheelset::damper_text!(alpha, "longitudinal");
-            parameter (concat!($prefix, "damper_x.beta")) [$field.damper_x.beta] min(0.0),
-                $crate::fmus::wheelset::damper_text!(beta, "longitudinal");
-            parameter (concat!($prefix, "damper_x.eps")) [$field.damper_x.eps] range(-1.0, 1.0),
-                $crate::fmus::wheelset::damper_text!(eps, "longitudinal");
-            parameter (concat!($prefix, "damper_y.c")) [$field.damper_y.c] unit(DAMPING) min(0.0),
-                $crate::fmus::wheelset::damper_text!(c, "lateral");
-            parameter (concat!($prefix, "damper_y.a")) [$field.damper_y.a] min(0.0), $crate::fmus::wheelset::damper_text!(a, "lateral");
-            parameter (concat!($prefix, "damper_y.alpha")) [$field.damper_y.alpha] min(0.0),
-                $crate::fmus::wheelset::damper_text!(alpha, "lateral");
-            parameter (concat!($prefix, "damper_y.beta")) [$field.damper_y.beta] min(0.0),
-                $crate::fmus::wheelset::damper_text!(beta, "lateral");
-            parameter (concat!($prefix, "damper_y.eps")) [$field.damper_y.eps] range(-1.0, 1.0),
-                $crate::fmus::wheelset::damper_text!(eps, "lateral");
         )
     }};
 }
 pub(crate) use wheelset_parameters;
+
+/// The five coefficients of eq. (4) of the damper `$damper` (`damper_x`, `damper_y`) of
+/// the wheelset whose parameters are `$field`, acting in `$direction`.
+macro_rules! damper_parameters {
+    ($model:ty; $prefix:literal $field:ident $damper:ident $direction:literal) => {{
+        use $crate::fmi::table::units::*;
+        $crate::fmi::table::table!(@rows $model;
+            parameter (concat!($prefix, stringify!($damper), ".c")) [$field.$damper.c]
+                unit(DAMPING) min(0.0),
+                concat!("Linear viscous coefficient c of each ", $direction, " damper, eq. (4)");
+            parameter (concat!($prefix, stringify!($damper), ".a")) [$field.$damper.a] min(0.0),
+                concat!("Coefficient a of the nonlinear term of each ", $direction,
+                    " damper, eq. (4), in N*(s/m)^beta/m^alpha");
+            parameter (concat!($prefix, stringify!($damper), ".alpha")) [$field.$damper.alpha]
+                min(0.0), concat!("Stroke exponent alpha of each ", $direction, " damper, eq. (4)");
+            parameter (concat!($prefix, stringify!($damper), ".beta")) [$field.$damper.beta]
+                min(0.0),
+                concat!("Stroke-rate exponent beta of each ", $direction, " damper, eq. (4)");
+            parameter (concat!($prefix, stringify!($damper), ".eps")) [$field.$damper.eps]
+                range(-1.0, 1.0),
+                concat!("Asymmetry eps of each ", $direction, " damper, eq. (4): the nonlinear \
+                    force is scaled by 1+eps on strokes away from centre, 1-eps towards it");
+        )
+    }};
+}
+pub(crate) use damper_parameters;
 
 /// The contact parameters beyond the paper (saturated creep, the flange) of one wheelset, as
 /// [`wheelset_parameters`].
@@ -329,6 +295,8 @@ table::table! {
     /// The wheelset's variables, a `static` that the compiler builds, never allocated.
     static VARIABLES: [Values];
     from 0 { wheelset_parameters!("" params) }
+    from 10 { damper_parameters!("" params damper_x "longitudinal") }
+    from 15 { damper_parameters!("" params damper_y "lateral") }
     from 20 { start_values!("" init 0) }
     from 30 {
         input "frame_y" [frame.y] unit(M),
