@@ -48,11 +48,16 @@ pub fn guid<M: FmuModel>(cell: &'static OnceLock<[u8; 38]>) -> &'static str {
 
 /// The items of an [`FmuModel`] impl that every model writes the same way: its table, its
 /// GUID (a `static` of each model: a generic function's `static` would be shared by all
-/// models), its state vector (a field of the values), its nominals, and the types of its
-/// equations, Jacobian and Jacobian rows.
+/// models), its state vector (a field of the values, `$states` long), its nominals, its
+/// switching functions (the event indicators, `$switching`), the integrator for both, and
+/// the types of its equations, Jacobian and Jacobian rows.
 macro_rules! model_items {
-    (table: $table:ident, state: $state:ident, nominals: $nominals:expr,
+    (table: $table:ident, state: $state:ident[$states:expr], nominals: $nominals:expr,
+     switching: $switching:expr,
      system: $system:ty, jacobian: $jacobian:ty, gradient: $gradient:ty $(,)?) => {
+        const EVENT_INDICATORS: usize = $switching;
+
+        type Solver = $crate::fmi::model::Integrator<$states, $switching>;
         type System = $system;
         type Jacobian = $jacobian;
         type Gradient = $gradient;

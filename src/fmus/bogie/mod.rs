@@ -11,7 +11,7 @@ use serde::{Deserialize, Serialize};
 
 use super::frame::{frame_parameters, start_state as frame_start_state, CENTRED};
 use super::wheelset::{contact_parameters, damper_parameters, wheelset_parameters};
-use crate::fmi::model::{FmuModel, Integrator, ModelInfo, Variable};
+use crate::fmi::model::{FmuModel, ModelInfo, Variable};
 use crate::fmi::table::{self, start_values, units::*};
 use crate::integrator::OdeSystem;
 use crate::model::bogie::{
@@ -137,11 +137,8 @@ impl FmuModel for Values {
         icon: super::frame::icon::SHAPES,
         terminals: &[],
     };
-    const EVENT_INDICATORS: usize = BOGIE_SWITCH_LEN;
-
-    type Solver = Integrator<BOGIE_LEN, BOGIE_SWITCH_LEN>;
     super::model_items! {
-        table: VARIABLES, state: x, nominals: BOGIE_NOMINALS,
+        table: VARIABLES, state: x[BOGIE_LEN], nominals: BOGIE_NOMINALS, switching: BOGIE_SWITCH_LEN,
         system: BogieOnInputs, jacobian: BogieJacobian, gradient: BogieGradient,
     }
 

@@ -6,7 +6,7 @@ pub mod icon;
 
 use serde::{Deserialize, Serialize};
 
-use crate::fmi::model::{FmuModel, Integrator, ModelInfo, Terminal, Variable};
+use crate::fmi::model::{FmuModel, ModelInfo, Terminal, Variable};
 use crate::fmi::table::{self, start_values, units::*};
 use crate::model::frame::{
     Frame, FrameGradient, FrameJacobian, FrameParams, Position, Reaction, E_SECONDARY, FRAME_LEN,
@@ -102,12 +102,9 @@ impl FmuModel for Values {
         icon: icon::SHAPES,
         terminals: &[side_terminal!("front"), side_terminal!("rear")],
     };
-    /// The secondary dampers are linear: nothing to switch.
-    const EVENT_INDICATORS: usize = 0;
-
-    type Solver = Integrator<FRAME_LEN, 0>;
+    // The secondary dampers are linear: nothing to switch.
     super::model_items! {
-        table: VARIABLES, state: x, nominals: FRAME_NOMINALS,
+        table: VARIABLES, state: x[FRAME_LEN], nominals: FRAME_NOMINALS, switching: 0,
         system: Frame, jacobian: FrameJacobian, gradient: FrameGradient,
     }
 

@@ -7,7 +7,7 @@ pub mod icon;
 use serde::{Deserialize, Serialize};
 use std::cell::OnceCell;
 
-use crate::fmi::model::{FmuModel, Integrator, ModelInfo, Terminal, Variable};
+use crate::fmi::model::{FmuModel, ModelInfo, Terminal, Variable};
 use crate::fmi::table::{self, start_values, units::*};
 use crate::model::wheelset::{Gradient, Jacobian, E_DISS, NOMINALS, PSI, PSID, SWITCH_LEN, Y, YD};
 use crate::model::{linear, unit};
@@ -122,13 +122,11 @@ impl FmuModel for Values {
             },
         ],
     };
-    /// One per switching function of the damper law (zero stroke and zero stroke rate of
-    /// each damper), so that a Model Exchange solver restarts at each kink.
-    const EVENT_INDICATORS: usize = SWITCH_LEN;
-
-    type Solver = Integrator<STATE_LEN, SWITCH_LEN>;
+    // One event indicator per switching function of the damper law (zero stroke and zero
+    // stroke rate of each damper) and of the contact, so that a Model Exchange solver
+    // restarts at each kink.
     super::model_items! {
-        table: VARIABLES, state: x, nominals: NOMINALS,
+        table: VARIABLES, state: x[STATE_LEN], nominals: NOMINALS, switching: SWITCH_LEN,
         system: Wheelset, jacobian: Jacobian, gradient: Gradient,
     }
 
