@@ -268,35 +268,22 @@ macro_rules! wheelset_derivatives {
 }
 
 /// The six event indicators of the wheelset whose first is indicator `$first`, named
-/// `switching.$which.` + the wheelset FMU's names.
+/// `switching.$which.` + the wheelset FMU's names, in its order.
 macro_rules! wheelset_indicators {
     ($model:ty; $which:literal $first:literal) => {
-        table::table!(@rows $model;
-            local (concat!("switching.", $which, ".damper_y_stroke"))
-                get(|v| v.bogie().switching(&v.x)[$first]) unit(M) indicator($first),
-                concat!("Event indicator 0 of the ", $which,
-                    " wheelset (as the wheelset FMU's switching.damper_y_stroke)");
-            local (concat!("switching.", $which, ".damper_y_rate"))
-                get(|v| v.bogie().switching(&v.x)[$first + 1]) unit(M_S) indicator($first + 1),
-                concat!("Event indicator 1 of the ", $which,
-                    " wheelset (as the wheelset FMU's switching.damper_y_rate)");
-            local (concat!("switching.", $which, ".damper_x_stroke"))
-                get(|v| v.bogie().switching(&v.x)[$first + 2]) unit(M) indicator($first + 2),
-                concat!("Event indicator 2 of the ", $which,
-                    " wheelset (as the wheelset FMU's switching.damper_x_stroke)");
-            local (concat!("switching.", $which, ".damper_x_rate"))
-                get(|v| v.bogie().switching(&v.x)[$first + 3]) unit(M_S) indicator($first + 3),
-                concat!("Event indicator 3 of the ", $which,
-                    " wheelset (as the wheelset FMU's switching.damper_x_rate)");
-            local (concat!("switching.", $which, ".flange"))
-                get(|v| v.bogie().switching(&v.x)[$first + 4]) unit(M) indicator($first + 4),
-                concat!("Event indicator 4 of the ", $which,
-                    " wheelset (as the wheelset FMU's switching.flange)");
-            local (concat!("switching.", $which, ".saturation"))
-                get(|v| v.bogie().switching(&v.x)[$first + 5]) indicator($first + 5),
-                concat!("Event indicator 5 of the ", $which,
-                    " wheelset (as the wheelset FMU's switching.saturation)");
-        )
+        wheelset_indicators!(@rows $model; $which $first;
+            damper_y_stroke 0 (unit(M)), damper_y_rate 1 (unit(M_S)),
+            damper_x_stroke 2 (unit(M)), damper_x_rate 3 (unit(M_S)),
+            flange 4 (unit(M)), saturation 5 ())
+    };
+    (@rows $model:ty; $which:literal $first:literal;
+     $($name:ident $k:literal ($($unit:tt)*)),*) => {
+        table::table!(@rows $model; $(
+            local (concat!("switching.", $which, ".", stringify!($name)))
+                get(|v| v.bogie().switching(&v.x)[$first + $k]) $($unit)* indicator($first + $k),
+                concat!("Event indicator ", $k, " of the ", $which,
+                    " wheelset (as the wheelset FMU's switching.", stringify!($name), ")");
+        )*)
     };
 }
 
