@@ -43,6 +43,12 @@ def fmu_argument(parser, default: Path, what: str, flag: str = "--fmu", aliases=
     alias(parser, *aliases, dest=flag.lstrip("-").replace("-", "_"), type=existing_file)
 
 
+def number_argument(parser, flag: str, default, what: str, type=float, aliases=()):
+    """A number option whose help ends with its default."""
+    parser.add_argument(flag, type=type, default=default, help=f"{what} (default: %(default)s)")
+    alias(parser, *aliases, dest=flag.lstrip("-").replace("-", "_"), type=type)
+
+
 def alias(parser, *flags, dest: str, **kwargs):
     """Old spellings of an option, still accepted but not shown in the help."""
     if flags:

@@ -11,7 +11,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from wheelset_hunting import bogie_ssp as bs
-from wheelset_hunting.cli.common import alias, fmu_argument, keyword_default
+from wheelset_hunting.cli.common import fmu_argument, keyword_default, number_argument
 
 
 def default(name):
@@ -26,18 +26,14 @@ def add_arguments(parser):
     fmu_argument(parser, default("frame_fmu"), "the bogie-frame .fmu", flag="--frame-fmu")
     parser.add_argument("--no-frame", action="store_true",
                         help="the two wheelsets alone, unconnected (no frame FMU)")
-    parser.add_argument("--v", type=float, default=default("v"),
-                        help="speed in m/s (default: %(default)s)")
-    parser.add_argument("--front-y0", type=float, default=default("front_y0"),
-                        help="initial lateral displacement of the front wheelset in m "
-                             "(default: %(default)s)")
-    parser.add_argument("--step", type=float, default=default("step"),
-                        help="communication step of the .ssp's default experiment in s "
-                             "(default: %(default)s)")
-    parser.add_argument("--stop-time", type=float, default=default("t_end"),
-                        help="end of the .ssp's default experiment (and of --compare's runs) "
-                             "in s (default: %(default)s)")
-    alias(parser, "--t-end", dest="stop_time", type=float)
+    number_argument(parser, "--v", default("v"), "speed in m/s")
+    number_argument(parser, "--front-y0", default("front_y0"),
+                    "initial lateral displacement of the front wheelset in m")
+    number_argument(parser, "--step", default("step"),
+                    "communication step of the .ssp's default experiment in s")
+    number_argument(parser, "--stop-time", default("t_end"),
+                    "end of the .ssp's default experiment (and of --compare's runs) in s",
+                    aliases=("--t-end",))
     parser.add_argument("--ssv", choices=("inline", "files"), default=default("ssv"),
                         help="parameter values inside the .ssd or as .ssv files "
                              "(default: %(default)s)")

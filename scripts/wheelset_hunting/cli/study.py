@@ -14,7 +14,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from wheelset_hunting.cli.common import field_default, float_list, fmu_argument
+from wheelset_hunting.cli.common import field_default, float_list, fmu_argument, number_argument
 from wheelset_hunting.study.options import DEFAULT_CHI, Options
 
 
@@ -35,16 +35,16 @@ def common_options(parser, limits=True, chi_default=DEFAULT_CHI):
     fmu_argument(parser, default("fmu"), "the wheelset .fmu")
     if limits:
         limit_options(parser)
-    parser.add_argument("--top-speed", type=float, default=default("top_speed"),
-                        help="top speed of every sweep in m/s; 'inf' in the results means not "
-                             "reached up to it (default: %(default)s)")
-    parser.add_argument("--sweep-step", type=float, default=default("sweep_step"),
-                        help="speed step of the bifurcation sweeps in m/s (default: %(default)s)")
+    number_argument(parser, "--top-speed", default("top_speed"),
+                    "top speed of every sweep in m/s; 'inf' in the results means not reached "
+                    "up to it")
+    number_argument(parser, "--sweep-step", default("sweep_step"),
+                    "speed step of the bifurcation sweeps in m/s")
     parser.add_argument("--scheduler", default=default("scheduler"),
                         help="'local' (a LocalCluster), 'serial' (no dask), or the address of a "
                              "running dask scheduler, tcp://host:8786 (default: %(default)s)")
-    parser.add_argument("--workers", type=int, default=default("workers"),
-                        help="LocalCluster worker processes (default: %(default)s)")
+    number_argument(parser, "--workers", default("workers"), "LocalCluster worker processes",
+                    type=int)
     parser.add_argument("--cache", type=Path, default=default("cache"),
                         help="cache folder (default: OUT/cache)")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
@@ -52,9 +52,8 @@ def common_options(parser, limits=True, chi_default=DEFAULT_CHI):
 
 def limit_options(parser):
     """The amplitude and force limits of the reproduction and the map."""
-    parser.add_argument("--amplitude-limit", type=float, default=default("amplitude_limit"),
-                        help="limit of the steady amplitude of y in mm, the flange clearance "
-                             "(default: %(default)s)")
+    number_argument(parser, "--amplitude-limit", default("amplitude_limit"),
+                    "limit of the steady amplitude of y in mm, the flange clearance")
     parser.add_argument("--axle-load", type=float, default=default("axle_load"),
                         help="axle load P in N for Prud'homme's limit 10 kN + P/3 (default: "
                              "the FMU's start value of Q)")
