@@ -70,18 +70,17 @@ def license_is_accepted(expression: str, accepted) -> bool:
     met with accepted licenses alone."""
     tokens = re.findall(r"\(|\)|[^\s()]+", expression.replace("/", " OR "))
 
-    def parse(i):
-        value, i = term(i)
-        while i < len(tokens) and tokens[i] == "OR":
-            right, i = term(i + 1)
-            value = value or right
-        return value, i
+    # The operators, the loosest first: each joins operands of the next level, atoms last.
+    levels = (("OR", any), ("AND", all))
 
-    def term(i):
-        value, i = atom(i)
-        while i < len(tokens) and tokens[i] == "AND":
-            right, i = atom(i + 1)
-            value = value and right
+    def parse(i, level=0):
+        if level == len(levels):
+            return atom(i)
+        word, combine = levels[level]
+        value, i = parse(i, level + 1)
+        while i < len(tokens) and tokens[i] == word:
+            right, i = parse(i + 1, level + 1)
+            value = combine((value, right))
         return value, i
 
     def atom(i):
