@@ -98,41 +98,49 @@ def phase_planes(out, runs):
     return _save(fig, out, "fig12_phase_planes.png")
 
 
+def _panel_per_law(laws, draw, xlabel, ylabel, legend_size, title):
+    """A row of panels, one per law, each drawn by `draw(ax, law)`, labelled and titled by
+    its law; the figure, titled `title`."""
+    fig, axes = plt.subplots(1, len(laws), figsize=(4.2 * len(laws), 4))
+    for ax, law in zip(axes, laws):
+        draw(ax, law)
+        ax.set_xlabel(xlabel)
+        ax.set_ylabel(ylabel)
+        ax.set_title(LABELS[law], fontsize=9)
+        ax.legend(fontsize=legend_size)
+        ax.grid(alpha=0.3)
+    fig.suptitle(title)
+    return fig
+
+
 def loops(out, cycles, laws):
     """Fig. 13: force-stroke loops of the lateral damper in the stable regime, chi = 50,
     100, 400."""
-    fig, axes = plt.subplots(1, len(laws), figsize=(4.2 * len(laws), 4))
-    for ax, law in zip(axes, laws):
+    def draw(ax, law):
         for chi in FIGURE_CHI:
             c = cycles[(law, chi)]
             if "loop" not in c:
                 continue
             ax.plot(c["loop"]["y"] * 1e3, c["loop"]["Fy"] / 1e3, lw=1, label=f"chi = {chi:g}")
-        ax.set_xlabel("stroke y [mm]")
-        ax.set_ylabel("Fy [kN]")
-        ax.set_title(LABELS[law], fontsize=9)
-        ax.legend(fontsize=8)
-        ax.grid(alpha=0.3)
-    fig.suptitle("Fig. 13: force-displacement loops of the lateral damper (stable regimes)")
+
+    fig = _panel_per_law(laws, draw, "stroke y [mm]", "Fy [kN]", 8,
+                         "Fig. 13: force-displacement loops of the lateral damper (stable regimes)")
     return _save(fig, out, "fig13_loops.png")
 
 
 def energy(out, table):
     """Fig. 14a: energy per cycle of one lateral damper vs chi: measured loop area, closed
     form and eq. (7) at the measured amplitude and frequency."""
-    laws = [law for law in LAW_ORDER if law != "none"]
-    fig, axes = plt.subplots(1, len(laws), figsize=(4.2 * len(laws), 4))
-    for ax, law in zip(axes, laws):
+    def draw(ax, law):
         t = table[table.law == law]
         ax.plot(t.chi, t.energy_lateral_J, "o-", color=COLORS[law], label="measured (loop area)")
         ax.plot(t.chi, t.energy_closed_form_J, "k--", label="closed form (harmonic)")
         ax.plot(t.chi, t.energy_eq7_J, "k:", label="eq. (7) as printed")
-        ax.set_xlabel("chi")
-        ax.set_ylabel("energy per cycle [J]")
-        ax.set_title(LABELS[law], fontsize=9)
-        ax.legend(fontsize=7)
-        ax.grid(alpha=0.3)
-    fig.suptitle("Fig. 14a: dissipated energy per cycle (one lateral damper, stable regimes)")
+
+    laws = [law for law in LAW_ORDER if law != "none"]
+    fig = _panel_per_law(laws, draw, "chi", "energy per cycle [J]", 7,
+                         "Fig. 14a: dissipated energy per cycle (one lateral damper, stable "
+                         "regimes)")
     return _save(fig, out, "fig14a_energy.png")
 
 
