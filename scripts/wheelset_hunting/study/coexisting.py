@@ -8,7 +8,7 @@ import itertools
 import math
 from dataclasses import dataclass
 
-from wheelset_hunting.study.limits import exceeds
+from wheelset_hunting.study.limits import bisect, exceeds
 from wheelset_hunting.study.settings import Settings
 from wheelset_hunting.study.settling import Point, settle
 from wheelset_hunting.study.simulator import Simulator
@@ -99,15 +99,16 @@ def lowest_cycle_speed(sim: Simulator, values: dict, branch: list[Point], v_line
     capped = lo < v_linear < hi
     if capped:
         hi = v_linear
-    runs = 0
-    while hi - lo > s.limit_tol:
-        mid = 0.5 * (lo + hi)
+
+    def holds(mid):
+        nonlocal found
         point, history = settle(sim, values, mid, found[0], s)
-        runs += 1
         if holds_cycle(point, history, s):
-            hi, found = mid, (point.state, point.amplitude_y, mid)
-        else:
-            lo = mid
+            found = (point.state, point.amplitude_y, mid)
+            return True, True
+        return False, True
+
+    lo, hi, runs, _ = bisect(lo, hi, holds, lambda lo, hi, runs: hi - lo > s.limit_tol)
     state, amplitude, v_cycle = found
     how = f"grid {s.sweep_step:g} m/s, bisection to {s.limit_tol:g} m/s ({runs} runs)"
     if capped and v_cycle > v_linear:
@@ -142,16 +143,10 @@ def unstable_cycle(sim: Simulator, values: dict, v: float, cycle_state: dict,
     trend of the amplitude of y (`exceeds`). The slow amplitude dynamics is one-dimensional,
     so the starts that grow and those that decay are separated by the unstable cycle; the
     bracket is refined until its width is `rel_tol` of its upper end."""
-    lo, hi = lower_amplitude, cycle_amplitude
-    runs = undecided = 0
-    while hi - lo > rel_tol * hi and runs < 40:
-        mid = 0.5 * (lo + hi)
+    def grows(mid):
         start = {name: x * (mid / cycle_amplitude) for name, x in cycle_state.items()}
-        grows, decided = exceeds(sim, values, v, start, mid, s)
-        runs += 1
-        undecided += not decided
-        if grows:
-            hi = mid
-        else:
-            lo = mid
+        return exceeds(sim, values, v, start, mid, s)
+
+    lo, hi, runs, undecided = bisect(lower_amplitude, cycle_amplitude, grows,
+                                     lambda lo, hi, runs: hi - lo > rel_tol * hi and runs < 40)
     return UnstableCycle(v, 0.5 * (lo + hi), lo, hi, runs, undecided)

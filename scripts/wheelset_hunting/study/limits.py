@@ -120,6 +120,23 @@ def start_on_limit(sim: Simulator, ordered, i, key, limit, s: Settings) -> dict:
     return sim.lateral_start(limit if key == "amplitude_y" else s.amplitude_limit)
 
 
+def bisect(lo: float, hi: float, over, go_on) -> tuple[float, float, int, int]:
+    """Bisection of the bracket [lo, hi] of a crossing while `go_on(lo, hi, runs)`: each run
+    `over(mid)` -> (over, decided) says on which side the midpoint lies (over: it becomes the
+    upper end). Returns (lo, hi, runs, undecided), `undecided` the runs not decided."""
+    runs = undecided = 0
+    while go_on(lo, hi, runs):
+        mid = 0.5 * (lo + hi)
+        over_mid, decided = over(mid)
+        runs += 1
+        undecided += not decided
+        if over_mid:
+            hi = mid
+        else:
+            lo = mid
+    return lo, hi, runs, undecided
+
+
 @dataclass
 class LimitSpeed:
     """The lowest speed of a branch over a limit, and how it was found."""
@@ -175,27 +192,22 @@ def limit_speed(sim: Simulator, values: dict, branch: list[Point], key: str, lim
     i, below = bracket
     if i == 0:
         return LimitSpeed(ordered[0].v, f"exceeded already at the lowest speed {ordered[0].v:g} m/s")
-    lo, hi = ordered[below].v, ordered[i].v
     start = start_on_limit(sim, ordered, i, key, limit, s)
     branch_start = ordered[i].state
-    runs = undecided = 0
-    while hi - lo > s.limit_tol and lo < lowest:
-        mid = 0.5 * (lo + hi)
+
+    def over(mid):
         if key == "amplitude_y":
             over_mid, decided = exceeds(sim, values, mid, start, limit, s)
             if not over_mid and below_hopf(mid) and branch_start:
                 point = steady_state(sim, values, mid, branch_start, s)
                 over_mid, decided = point.settled_cycle(limit), True
-        else:
-            # |Y| does not follow the amplitude of y closely enough from a scaled start for
-            # the trend test: settle, or go until |Y| is clearly past the limit.
-            over_mid, decided = steady_force_exceeds(sim, values, mid, start, limit, s)
-        runs += 1
-        undecided += not decided
-        if over_mid:
-            hi = mid
-        else:
-            lo = mid
+            return over_mid, decided
+        # |Y| does not follow the amplitude of y closely enough from a scaled start for the
+        # trend test: settle, or go until |Y| is clearly past the limit.
+        return steady_force_exceeds(sim, values, mid, start, limit, s)
+
+    lo, hi, runs, undecided = bisect(ordered[below].v, ordered[i].v, over,
+                                     lambda lo, hi, runs: hi - lo > s.limit_tol and lo < lowest)
     how = f"grid {s.sweep_step:g} m/s, bisection to {s.limit_tol:g} m/s ({runs} runs"
     how += f", {undecided} decided by extrapolation at {s.t_max:g} s)" if undecided else ")"
     if hi - lo > s.limit_tol:
