@@ -373,3 +373,23 @@ pub(crate) unsafe fn write_array<M: FmuModel, S: From<Status>>(
         write(inst, c_array(values, n, "the array")?)
     })
 }
+
+/// The body of `fmi2CompletedIntegratorStep` and `fmi3CompletedIntegratorStep`: without
+/// discrete states an integrator step asks for neither an event nor the end (`no`, the
+/// edition's false).
+///
+/// # Safety
+/// The out-pointers are valid for writes.
+pub(crate) unsafe fn completed_integrator_step<M: FmuModel, B: Copy, S: From<Status>>(
+    c: Handle,
+    (function, allowed): (&'static str, Allowed),
+    enter_event_mode: *mut B,
+    terminate_simulation: *mut B,
+    no: B,
+) -> S {
+    guard::<M, _>(c, function, allowed, |_| {
+        write_out(enter_event_mode, no, "enterEventMode")?;
+        write_out(terminate_simulation, no, "terminateSimulation")?;
+        Ok(Status::Ok)
+    })
+}

@@ -7,7 +7,7 @@ use quick_xml::events::{BytesDecl, Event};
 use quick_xml::Writer;
 
 use super::logging::Category;
-use super::model::FmuModel;
+use super::model::{FmuModel, Variable};
 use super::simulation::{DEFAULT_START_TIME, DEFAULT_TOLERANCE};
 
 /// A unit as SI base-unit exponents `(kg, m, s, rad)`, with display units and their factors
@@ -216,6 +216,21 @@ pub fn write_log_categories(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
         Ok(())
     })?;
     Ok(())
+}
+
+/// The attributes of a variable's type element that both editions write alike, in their
+/// order: `unit`, `displayUnit`, `min`, `max`, `start` (each where the row has it).
+pub fn type_attributes<M: FmuModel>(var: &Variable<M>) -> Vec<(&'static str, String)> {
+    [
+        ("unit", var.unit.map(str::to_string)),
+        ("displayUnit", var.display_unit.map(str::to_string)),
+        ("min", var.min.map(|x| var.format(x))),
+        ("max", var.max.map(|x| var.format(x))),
+        ("start", var.start().map(|x| var.format(x))),
+    ]
+    .into_iter()
+    .filter_map(|(key, value)| Some((key, value?)))
+    .collect()
 }
 
 /// A description as text: the XML declaration, what `write` writes, a final newline.

@@ -10,9 +10,10 @@ use std::ffi::{c_char, CStr};
 use super::types::*;
 use crate::fmi::base::{Allowed, Failure, Kind, State, States, Status, Version};
 use crate::fmi::calls::{
-    deserialize_state, free_fmu_state, get_fmu_state, get_none, get_values, instance_name,
-    instantiate, output_derivatives, read_array, serialize_state, serialized_size,
-    set_debug_logging, set_fmu_state, set_none, set_values, unsupported, write_array,
+    completed_integrator_step, deserialize_state, free_fmu_state, get_fmu_state, get_none,
+    get_values, instance_name, instantiate, output_derivatives, read_array, serialize_state,
+    serialized_size, set_debug_logging, set_fmu_state, set_none, set_values, unsupported,
+    write_array,
 };
 use crate::fmi::guard::{self, c_array, c_array_mut, entry_point, guard, write_out};
 use crate::fmi::instance::{Instance, Product};
@@ -572,11 +573,8 @@ crate::entry_points! { $ export_fmi2, fmi2, fmi2;
         terminateSimulation: *mut fmi2Boolean,
     ) -> fmi2Status {
         let _ = noSetFMUStatePriorToCurrentPoint;
-        guard::<M, _>(c, entry_point!(), CONTINUOUS, |_| {
-            write_out(enterEventMode, fmi2False, "enterEventMode")?;
-            write_out(terminateSimulation, fmi2False, "terminateSimulation")?;
-            Ok(Status::Ok)
-        })
+        let call = (entry_point!(), CONTINUOUS);
+        completed_integrator_step::<M, _, _>(c, call, enterEventMode, terminateSimulation, fmi2False)
     }
 
     /// # Safety

@@ -6,7 +6,9 @@ use quick_xml::events::Event;
 use quick_xml::Writer;
 
 use crate::fmi::base::Version;
-use crate::fmi::description::{self, provenance, write_units_categories_experiment};
+use crate::fmi::description::{
+    self, provenance, type_attributes, write_units_categories_experiment,
+};
 use crate::fmi::model::{Causality, FmuModel, Variable};
 use crate::fmi::table::{initial_dependencies, run_time_dependencies};
 
@@ -121,22 +123,7 @@ fn write_variable<M: FmuModel>(w: &mut Writer<Vec<u8>>, var: &Variable<M>) -> io
             ("variability", var.variability.as_str()),
         ])
         .write_inner_content(|w| {
-            let mut attributes: Vec<(&str, String)> = vec![];
-            if let Some(unit) = var.unit {
-                attributes.push(("unit", unit.to_string()));
-            }
-            if let Some(display) = var.display_unit {
-                attributes.push(("displayUnit", display.to_string()));
-            }
-            if let Some(min) = var.min {
-                attributes.push(("min", var.format(min)));
-            }
-            if let Some(max) = var.max {
-                attributes.push(("max", var.format(max)));
-            }
-            if let Some(start) = var.start() {
-                attributes.push(("start", var.format(start)));
-            }
+            let mut attributes = type_attributes(var);
             if let Some(k) = var.derivative_of {
                 attributes.push(("derivative", state_variable_index::<M>(k).to_string()));
             }

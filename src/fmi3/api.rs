@@ -17,10 +17,10 @@ use super::model_description::TIME_REFERENCE;
 use super::types::*;
 use crate::fmi::base::{Allowed, Failure, Kind, Outcome, State, States, Status, Version};
 use crate::fmi::calls::{
-    deserialize_state, free_fmu_state, get_fmu_state, get_none, get_values, instance_name,
-    instantiate, no_variables_of_type, output_derivatives, read_array, scalars, serialize_state,
-    serialized_size, set_debug_logging, set_fmu_state, set_none, set_values, unsupported,
-    write_array,
+    completed_integrator_step, deserialize_state, free_fmu_state, get_fmu_state, get_none,
+    get_values, instance_name, instantiate, no_variables_of_type, output_derivatives, read_array,
+    scalars, serialize_state, serialized_size, set_debug_logging, set_fmu_state, set_none,
+    set_values, unsupported, write_array,
 };
 use crate::fmi::guard::{self, c_array, c_array_mut, entry_point, guard, write_out};
 use crate::fmi::instance::{Instance, Product};
@@ -892,11 +892,8 @@ crate::entry_points! { $ export_fmi3_functions, fmi3, fmi3;
         terminateSimulation: *mut fmi3Boolean,
     ) -> fmi3Status {
         let _ = noSetFMUStatePriorToCurrentPoint;
-        guard::<M, _>(instance, entry_point!(), CONTINUOUS, |_| {
-            write_out(enterEventMode, false, "enterEventMode")?;
-            write_out(terminateSimulation, false, "terminateSimulation")?;
-            Ok(Status::Ok)
-        })
+        let call = (entry_point!(), CONTINUOUS);
+        completed_integrator_step::<M, _, _>(instance, call, enterEventMode, terminateSimulation, false)
     }
 
     /// # Safety

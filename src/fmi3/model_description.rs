@@ -8,7 +8,9 @@ use std::io;
 use quick_xml::Writer;
 
 use crate::fmi::base::Version;
-use crate::fmi::description::{provenance, render, write_units_categories_experiment};
+use crate::fmi::description::{
+    provenance, render, type_attributes, write_units_categories_experiment,
+};
 use crate::fmi::model::{by_name, Causality, FmuModel, Terminal, Variable};
 use crate::fmi::table::{initial_dependencies, run_time_dependencies};
 
@@ -106,21 +108,10 @@ fn write_variable<M: FmuModel>(w: &mut Writer<Vec<u8>>, var: &Variable<M>) -> io
         ("causality", var.causality.as_str().to_string()),
         ("variability", var.variability.as_str().to_string()),
     ];
-    let mut optional = |key, value: Option<String>| {
-        if let Some(value) = value {
-            attributes.push((key, value));
-        }
-    };
-    optional("unit", var.unit.map(str::to_string));
-    optional("displayUnit", var.display_unit.map(str::to_string));
-    optional("min", var.min.map(|x| var.format(x)));
-    optional("max", var.max.map(|x| var.format(x)));
-    optional("start", var.start().map(|x| var.format(x)));
-    optional(
-        "derivative",
-        var.derivative_of
-            .map(|k| state_reference::<M>(k).to_string()),
-    );
+    attributes.extend(type_attributes(var));
+    if let Some(k) = var.derivative_of {
+        attributes.push(("derivative", state_reference::<M>(k).to_string()));
+    }
     w.create_element(var.value_type.name(Version::Fmi3))
         .with_attributes(attributes.iter().map(|(k, v)| (*k, v.as_str())))
         .write_empty()?;

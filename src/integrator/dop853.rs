@@ -301,13 +301,8 @@ impl RungeKuttaPair for DormandPrince853 {
         [[0.0; N]; 16]
     }
 
-    fn c() -> &'static [f64] {
-        &C
-    }
-
-    fn a() -> &'static [&'static [f64]] {
-        &A
-    }
+    const NODES: &'static [f64] = &C;
+    const COEFFICIENTS: &'static [&'static [f64]] = &A;
 
     /// The combined estimate of DOP853: the 5th-order error, scaled down where the 3rd-order
     /// one is much larger (Hairer, Norsett & Wanner, section II.10).
@@ -356,7 +351,7 @@ impl RungeKuttaPair for DormandPrince853 {
 
 #[cfg(test)]
 mod tests {
-    use super::super::order_conditions::{nodes_are_row_sums, Trees};
+    use super::super::order_conditions::{assert_dense_output_order, nodes_are_row_sums, Trees};
     use super::*;
 
     fn b() -> Vec<f64> {
@@ -381,15 +376,6 @@ mod tests {
     /// it returns its weights b_j(theta), which must have order 7 at every theta.
     #[test]
     fn the_dense_output_has_order_seven() {
-        let trees = Trees::new(&A, 8);
-        let units: [[f64; 16]; 16] =
-            std::array::from_fn(|j| std::array::from_fn(|i| (i == j) as u8 as f64));
-        let mut x1 = [0.0; 16];
-        x1[..12].copy_from_slice(A[12]);
-        let dense = DormandPrince853::dense_coefficients(&units, 1.0, &[0.0; 16], &x1);
-        for theta in [0.1, 0.37, 0.5, 0.83] {
-            assert_eq!(trees.order(&dense.at(theta), theta), 7, "theta = {theta}");
-        }
-        assert_eq!(dense.at(1.0), x1);
+        assert_dense_output_order::<DormandPrince853, 16>(&A, 8, A[12], 7);
     }
 }

@@ -77,13 +77,8 @@ impl RungeKuttaPair for DormandPrince54 {
         [[0.0; N]; 7]
     }
 
-    fn c() -> &'static [f64] {
-        &C
-    }
-
-    fn a() -> &'static [&'static [f64]] {
-        &A
-    }
+    const NODES: &'static [f64] = &C;
+    const COEFFICIENTS: &'static [&'static [f64]] = &A;
 
     fn error_norm<const N: usize>(k: &[[f64; N]], h: f64, scale: &[f64; N]) -> f64 {
         let sum: f64 = (0..N)
@@ -116,7 +111,7 @@ impl RungeKuttaPair for DormandPrince54 {
 
 #[cfg(test)]
 mod tests {
-    use super::super::order_conditions::{nodes_are_row_sums, Trees};
+    use super::super::order_conditions::{assert_dense_output_order, nodes_are_row_sums, Trees};
     use super::*;
 
     #[test]
@@ -133,15 +128,6 @@ mod tests {
 
     #[test]
     fn the_dense_output_has_order_four() {
-        let trees = Trees::new(&A, 6);
-        let units: [[f64; 7]; 7] =
-            std::array::from_fn(|j| std::array::from_fn(|i| (i == j) as u8 as f64));
-        let mut x1 = [0.0; 7];
-        x1[..6].copy_from_slice(A[6]);
-        let dense = DormandPrince54::dense_coefficients(&units, 1.0, &[0.0; 7], &x1);
-        for theta in [0.1, 0.37, 0.5, 0.83] {
-            assert_eq!(trees.order(&dense.at(theta), theta), 4, "theta = {theta}");
-        }
-        assert_eq!(dense.at(1.0), x1);
+        assert_dense_output_order::<DormandPrince54, 7>(&A, 6, A[6], 4);
     }
 }

@@ -122,9 +122,9 @@ pub trait RungeKuttaPair: Copy + std::fmt::Debug + Default + PartialEq + 'static
 
     fn zero_stages<const N: usize>() -> Self::Stages<N>;
     /// Nodes: stage `s` is evaluated at `t + c[s] * h`.
-    fn c() -> &'static [f64];
+    const NODES: &'static [f64];
     /// Lower triangle of the coefficients: row `s` has `s` entries.
-    fn a() -> &'static [&'static [f64]];
+    const COEFFICIENTS: &'static [&'static [f64]];
     /// The error of a step of size `h` with stages `k` (the first `STAGES + 1`), as the RMS of
     /// its components relative to `scale`.
     fn error_norm<const N: usize>(k: &[[f64; N]], h: f64, scale: &[f64; N]) -> f64;
@@ -380,7 +380,7 @@ impl<const N: usize, P: RungeKuttaPair> EmbeddedRk<N, P> {
         k1: &[f64; N],
         h: f64,
     ) -> Trial<N, P> {
-        let (c, a) = (P::c(), P::a());
+        let (c, a) = (P::NODES, P::COEFFICIENTS);
         let mut stages = P::zero_stages::<N>();
         let k = stages.as_mut();
         k[0] = *k1;
@@ -417,7 +417,7 @@ impl<const N: usize, P: RungeKuttaPair> EmbeddedRk<N, P> {
         if let Some(dense) = trial.dense {
             return dense;
         }
-        let (c, a) = (P::c(), P::a());
+        let (c, a) = (P::NODES, P::COEFFICIENTS);
         let k = trial.stages.as_mut();
         for s in P::STAGES + 1..P::STAGES + 1 + P::DENSE_STAGES {
             let xs = combine(x, h, a[s], &k[..s]);

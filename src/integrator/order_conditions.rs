@@ -104,6 +104,32 @@ pub fn nodes_are_row_sums(a: &[&[f64]], c: &[f64]) -> bool {
         .all(|(row, c)| (row.iter().sum::<f64>() - c).abs() < 1e-14)
 }
 
+/// The dense output of pair `P` has order `order` at every theta tried, and ends the step
+/// at theta = 1. It is linear in the stages: with `K` stages the unit vectors, h = 1 and the
+/// step from 0 to the weights `b` it returns its weights b_j(theta), whose order the trees
+/// of the tableau `a` (counted up to `depth` nodes) give.
+pub fn assert_dense_output_order<P: super::RungeKuttaPair, const K: usize>(
+    a: &[&[f64]],
+    depth: usize,
+    b: &[f64],
+    order: usize,
+) {
+    let trees = Trees::new(a, depth);
+    let units: [[f64; K]; K] =
+        std::array::from_fn(|j| std::array::from_fn(|i| (i == j) as u8 as f64));
+    let mut x1 = [0.0; K];
+    x1[..b.len()].copy_from_slice(b);
+    let dense = P::dense_coefficients(&units, 1.0, &[0.0; K], &x1);
+    for theta in [0.1, 0.37, 0.5, 0.83] {
+        assert_eq!(
+            trees.order(&dense.at(theta), theta),
+            order,
+            "theta = {theta}"
+        );
+    }
+    assert_eq!(dense.at(1.0), x1);
+}
+
 #[test]
 fn the_trees_are_counted_right() {
     let trees = Trees::new(&[&[], &[0.5]], 9);

@@ -65,16 +65,12 @@ impl Default for FrameParams {
     }
 }
 
-/// Frame states `[y_f, yd_f, psi_f, psid_f, e_diss_secondary]`.
-pub const FRAME_LEN: usize = 5;
-pub const YF: usize = 0;
-pub const YDF: usize = 1;
-pub const PSIF: usize = 2;
-pub const PSIDF: usize = 3;
-/// Energy dissipated in the secondary dampers [J].
-pub const E_SECONDARY: usize = 4;
-/// Typical magnitudes of the frame states (the absolute tolerances scale with them).
-pub const FRAME_NOMINALS: [f64; FRAME_LEN] = [1e-3, 1e-2, 1e-3, 1e-2, 1.0];
+/// Frame states `[y_f, yd_f, psi_f, psid_f, e_diss_secondary]`: laid out as a wheelset's
+/// (the last, the energy dissipated in the secondary dampers [J]), with the same nominals.
+pub use super::wheelset::{
+    E_DISS as E_SECONDARY, NOMINALS as FRAME_NOMINALS, PSI as PSIF, PSID as PSIDF,
+    STATE_LEN as FRAME_LEN, Y as YF, YD as YDF,
+};
 
 /// Inputs, in the order of the frame FMU's table: the reactions of the front and the rear
 /// wheelset.
