@@ -68,7 +68,6 @@ fn named(code: &str, parent: &str, modules: &BTreeSet<String>) -> BTreeSet<Strin
                             found.insert(full);
                         }
                     }
-                    continue;
                 }
             }
             for segment in rest.split("::") {
@@ -209,18 +208,31 @@ fn no_module_reaches_itself() {
 /// The scan itself: a loop and a forbidden edge are found where they are.
 #[test]
 fn the_scan_reads_paths_as_modules() {
-    let modules: BTreeSet<String> = ["fmi", "fmi::guard", "fmi2", "fmi2::types", "fmus::frame"]
-        .into_iter()
-        .map(String::from)
-        .collect();
+    let modules: BTreeSet<String> = [
+        "fmi",
+        "fmi::guard",
+        "fmi::icon",
+        "fmi2",
+        "fmi2::types",
+        "fmus::frame",
+    ]
+    .into_iter()
+    .map(String::from)
+    .collect();
     let code =
         "use crate::fmi2::types::*; let x = super::guard::no_panic(f); $crate::fmus::frame::X; \
-                use crate::fmi::{guard, base};";
+                use crate::fmi::{guard, base}; use crate::fmi::icon::{Shape, SIZE};";
     let found = named(code, "fmi", &modules);
-    let expected: BTreeSet<String> = ["fmi2::types", "fmi::guard", "fmus::frame"]
-        .into_iter()
-        .map(String::from)
-        .collect();
+    let expected: BTreeSet<String> = [
+        "fmi2::types",
+        "fmi::guard",
+        "fmus::frame",
+        "fmi",
+        "fmi::icon",
+    ]
+    .into_iter()
+    .map(String::from)
+    .collect();
     assert_eq!(found, expected);
     assert_eq!(
         module_of(Path::new("fmus/wheelset/mod.rs")),
