@@ -260,3 +260,118 @@ fn variable_dependencies_are_those_of_the_model_structure() {
         fmi3Error
     );
 }
+
+/// As in FMI 2.0: at 1e15 s a double resolves 0.125 s, and a step of 1 ms is refused with
+/// that reason instead of returning OK without moving the time.
+#[test]
+fn a_step_below_the_resolution_of_the_time_is_refused() {
+    type W = wheelset::Values;
+    let fmu = Fmu::<W>::instantiate(Kind::CoSimulation);
+    unsafe {
+        assert_eq!(
+            fmi3EnterInitializationMode::<W>(fmu.c, true, 1e-8, 1e15, false, 0.0),
+            fmi3OK
+        );
+        assert_eq!(fmi3ExitInitializationMode::<W>(fmu.c), fmi3OK);
+    }
+    let y = by_name::<W>("y").unwrap().vr;
+    let before = fmu.get(y);
+    assert_eq!(fmu.step(1e15, 1e-3), fmi3Error);
+    assert!(
+        fmu.last_message().contains("resolves only"),
+        "{}",
+        fmu.last_message()
+    );
+    assert_eq!(fmu.get(TIME_REFERENCE), (fmi3OK, 1e15));
+    assert_eq!(fmu.get(y), before);
+}
+
+/// The serialized state of an FMI 2.0 instance with an input derivative set
+/// (`fmi2SetRealInputDerivatives(v, 1, 1000)`) was accepted by an FMI 3.0 instance of the
+/// same library, whose steps then ramped `v` with no function to stop it. Such a state is
+/// refused with the reason; the same state without the derivative is accepted.
+#[test]
+fn an_fmi3_instance_refuses_a_state_with_fmi2_input_derivatives() {
+    use wheelset_hunting::fmi2::api as two;
+    use wheelset_hunting::fmi2::types::*;
+    type W = wheelset::Values;
+    let v = by_name::<W>("v").unwrap().vr;
+    let serialized = |rate: f64| -> Vec<u8> {
+        let name = std::ffi::CString::new("fmi2").unwrap();
+        let guid =
+            std::ffi::CString::new(<W as wheelset_hunting::fmi::model::FmuModel>::guid()).unwrap();
+        let callbacks = fmi2CallbackFunctions::SILENT;
+        unsafe {
+            let c = two::fmi2Instantiate::<W>(
+                name.as_ptr(),
+                fmi2CoSimulation,
+                guid.as_ptr(),
+                std::ptr::null(),
+                &callbacks,
+                fmi2False,
+                fmi2False,
+            );
+            assert!(!c.is_null());
+            assert_eq!(two::fmi2EnterInitializationMode::<W>(c), fmi2Status::fmi2OK);
+            assert_eq!(two::fmi2ExitInitializationMode::<W>(c), fmi2Status::fmi2OK);
+            let status = two::fmi2SetRealInputDerivatives::<W>(c, &v, 1, &1, &rate);
+            assert_eq!(status, fmi2Status::fmi2OK);
+            let mut state = std::ptr::null_mut();
+            assert_eq!(two::fmi2GetFMUstate::<W>(c, &mut state), fmi2Status::fmi2OK);
+            let mut size = 0;
+            let status = two::fmi2SerializedFMUstateSize::<W>(c, state, &mut size);
+            assert_eq!(status, fmi2Status::fmi2OK);
+            let mut bytes = vec![0u8; size];
+            let status = two::fmi2SerializeFMUstate::<W>(c, state, bytes.as_mut_ptr().cast(), size);
+            assert_eq!(status, fmi2Status::fmi2OK);
+            two::fmi2FreeInstance::<W>(c);
+            bytes
+        }
+    };
+    let fmu = Fmu::<W>::instantiate(Kind::CoSimulation);
+    let deserialize = |bytes: &[u8]| unsafe {
+        let mut state = std::ptr::null_mut();
+        fmi3DeserializeFMUState::<W>(fmu.c, bytes.as_ptr(), bytes.len(), &mut state)
+    };
+    assert_eq!(deserialize(&serialized(1000.0)), fmi3Error);
+    assert!(
+        fmu.last_message().contains("input derivatives"),
+        "{}",
+        fmu.last_message()
+    );
+    assert_eq!(deserialize(&serialized(0.0)), fmi3OK);
+}
+
+/// The accessors of the types the models have no variables of check `nValues` against the
+/// references as the Float64 and Int32 ones do: no references but three values was OK.
+#[test]
+fn accessors_of_absent_types_check_the_number_of_values() {
+    type W = wheelset::Values;
+    let fmu = Fmu::<W>::instantiate(Kind::CoSimulation);
+    let mut values = [0i64; 3];
+    let refs: [u32; 0] = [];
+    let status =
+        unsafe { fmi3GetInt64::<W>(fmu.c, refs.as_ptr(), 0, values.as_mut_ptr(), values.len()) };
+    assert_eq!(status, fmi3Error);
+    assert!(
+        fmu.last_message().contains("nValues = 3"),
+        "{}",
+        fmu.last_message()
+    );
+    let mut sizes = [0usize; 3];
+    let mut binaries = [std::ptr::null(); 3];
+    let status = unsafe {
+        fmi3GetBinary::<W>(
+            fmu.c,
+            refs.as_ptr(),
+            0,
+            sizes.as_mut_ptr(),
+            binaries.as_mut_ptr(),
+            3,
+        )
+    };
+    assert_eq!(status, fmi3Error);
+    // Matching lengths with no references are still a call that does nothing.
+    let status = unsafe { fmi3GetInt64::<W>(fmu.c, refs.as_ptr(), 0, values.as_mut_ptr(), 0) };
+    assert_eq!(status, fmi3OK);
+}

@@ -316,6 +316,47 @@ fn a_far_target_does_not_raise_the_minimum_step() {
     assert!(reached > 1.0, "stopped at {reached} s: {message}");
 }
 
+/// Far from t = 0 a double cannot hold a short step: at 1e15 s it resolves 0.125 s, so a
+/// step of 1 ms would leave the time where it was while returning OK (as it did). It is
+/// refused with the resolution in the message, and nothing moves; near 0 the same step runs.
+#[test]
+fn a_step_below_the_resolution_of_the_time_is_refused() {
+    let fmu = Fmu::started(1e-8, 1.0, &[]);
+    for (start, accepted) in [(1e15, false), (1e6, true)] {
+        unsafe {
+            assert_eq!(fmi2Reset(fmu.c), fmi2OK);
+            assert_eq!(
+                fmi2SetupExperiment(fmu.c, fmi2True, 1e-8, start, fmi2False, 0.0),
+                fmi2OK
+            );
+            assert_eq!(fmi2EnterInitializationMode(fmu.c), fmi2OK);
+            assert_eq!(fmi2ExitInitializationMode(fmu.c), fmi2OK);
+        }
+        let y_before = fmu.get("y");
+        let status = fmu.step(start, 1e-3);
+        let mut time = f64::NAN;
+        unsafe {
+            assert_eq!(
+                fmi2GetRealStatus(fmu.c, fmi2LastSuccessfulTime, &mut time),
+                fmi2OK
+            )
+        };
+        if accepted {
+            assert_eq!(status, fmi2OK, "{}", fmu.last_message());
+            assert_eq!(time, start + 1e-3);
+            assert_ne!(fmu.get("y"), y_before);
+        } else {
+            assert_eq!(status, fmi2Error);
+            assert!(
+                fmu.last_message().contains("resolves only"),
+                "{}",
+                fmu.last_message()
+            );
+            assert_eq!((time, fmu.get("y")), (start, y_before), "nothing moved");
+        }
+    }
+}
+
 #[test]
 fn an_unusable_tolerance_is_clamped_with_a_warning() {
     for (asked, used) in [

@@ -160,38 +160,41 @@ pub(crate) fn no_variables_of_type(kind: &str, refs: &[u32]) -> Outcome {
     }
 }
 
-/// Body of the getters of the types this FMU has no variables of.
+/// Body of the getters of the types this FMU has no variables of; the lengths are
+/// (references, values), which FMI 2.0 gives as one.
 ///
 /// # Safety
-/// `vr` and `value` hold `nvr` elements.
+/// `vr` holds `nvr` elements, `value` `n_values`.
 pub(crate) unsafe fn get_none<M: FmuModel, T, S: From<Status>>(
     c: Handle,
     (function, allowed): (&'static str, Allowed),
     vr: *const u32,
-    nvr: usize,
+    (nvr, n_values): (usize, usize),
     value: *mut T,
     kind: &str,
 ) -> S {
     guard::<M, _>(c, function, allowed, |_| {
-        c_array_mut(value, nvr, "value")?;
+        scalars(nvr, n_values)?;
+        c_array_mut(value, n_values, "value")?;
         no_variables_of_type(kind, c_array(vr, nvr, "vr")?)
     })
 }
 
-/// Body of the setters of the types this FMU has no variables of.
+/// Body of the setters of the types this FMU has no variables of, as [`get_none`].
 ///
 /// # Safety
-/// `vr` and `value` hold `nvr` elements.
+/// `vr` holds `nvr` elements, `value` `n_values`.
 pub(crate) unsafe fn set_none<M: FmuModel, T, S: From<Status>>(
     c: Handle,
     (function, allowed): (&'static str, Allowed),
     vr: *const u32,
-    nvr: usize,
+    (nvr, n_values): (usize, usize),
     value: *const T,
     kind: &str,
 ) -> S {
     guard::<M, _>(c, function, allowed, |_| {
-        c_array(value, nvr, "value")?;
+        scalars(nvr, n_values)?;
+        c_array(value, n_values, "value")?;
         no_variables_of_type(kind, c_array(vr, nvr, "vr")?)
     })
 }
@@ -300,7 +303,8 @@ pub(crate) unsafe fn deserialize_state<M: FmuModel, S: From<Status>>(
     guard::<M, _>(c, function, allowed, |inst| {
         let slot = handle_slot(FMUstate)?;
         let bytes = c_array(serializedState, size, "serializedState")?;
-        let sim = deserialize::<M>(bytes, inst.sim.kind).map_err(Failure::rejected)?;
+        let sim =
+            deserialize::<M>(bytes, (inst.sim.kind, inst.version)).map_err(Failure::rejected)?;
         inst.saved.store(slot, sim)?;
         Ok(Status::Ok)
     })

@@ -10,7 +10,7 @@ use std::collections::BTreeMap;
 
 use serde::{Deserialize, Serialize};
 
-use super::base::{fnv1a_128, Allowed, Failure, Handle, Kind, State, Status};
+use super::base::{fnv1a_128, Allowed, Failure, Handle, Kind, State, Status, Version};
 use super::model::{inputs, FmuModel, Solver};
 use super::simulation::{rounding_slack, Simulation, MAX_TOLERANCE, MIN_TOLERANCE};
 use crate::integrator::Statistics;
@@ -333,8 +333,12 @@ pub fn payload(bytes: &[u8]) -> Option<&[u8]> {
     bytes.get(HEADER_LEN..bytes.len().checked_sub(CHECKSUM_LEN)?)
 }
 
-/// A state from bytes for an instance of interface `kind`, or why the bytes are not one.
-pub fn deserialize<M: FmuModel>(bytes: &[u8], kind: Kind) -> Result<Simulation<M>, String> {
+/// A state from bytes for an instance of interface `kind` made by the functions of
+/// `edition`, or why the bytes are not one.
+pub fn deserialize<M: FmuModel>(
+    bytes: &[u8],
+    (kind, edition): (Kind, Version),
+) -> Result<Simulation<M>, String> {
     if bytes.len() < HEADER_LEN + CHECKSUM_LEN || &bytes[..8] != MAGIC {
         return Err("not a serialized state of this FMU (no WHSTATE header)".into());
     }
@@ -367,6 +371,15 @@ pub fn deserialize<M: FmuModel>(bytes: &[u8], kind: Kind) -> Result<Simulation<M
             "the state was taken from a {:?} instance, this one is {kind:?}",
             sim.kind
         ));
+    }
+    // Input derivatives are FMI 2.0's (fmi2SetRealInputDerivatives): an FMI 3.0 instance has
+    // no function to read or clear them, so its steps would ramp inputs for good.
+    if edition == Version::Fmi3 && sim.input_rates.iter().any(|&r| r != 0.0) {
+        return Err(
+            "the state carries input derivatives (fmi2SetRealInputDerivatives), which \
+                    an FMI 3.0 instance can neither hold nor clear: serialize it without them"
+                .into(),
+        );
     }
     Ok(sim)
 }

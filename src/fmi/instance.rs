@@ -286,6 +286,17 @@ impl<M: FmuModel> Instance<M> {
             )));
         }
         let target = current + step;
+        // A double holds the time to about eps*|t|: far from 0 a short step would not move it
+        // (or move it by another amount), and the master's clock would drift from the FMU's.
+        let resolution = f64::EPSILON * sim.time.abs();
+        if target <= sim.time || resolution > 1e-3 * step {
+            return Err(Failure::rejected(format!(
+                "the step of {step} s cannot be taken at t = {} s: the time there resolves only \
+                 {resolution:.1e} s; take steps of at least {:.1e} s or start nearer t = 0",
+                sim.time,
+                1e3 * resolution
+            )));
+        }
         if let Some(stop) = sim.stop_time {
             if target > stop + slack {
                 return Err(Failure::rejected(format!(

@@ -251,7 +251,14 @@ crate::entry_points! { $ export_fmi2, fmi2, fmi2;
         nvr: usize,
         value: *mut fmi2Boolean,
     ) -> fmi2Status {
-        get_none::<M, _, _>(c, (entry_point!(), READABLE), vr, nvr, value, "Boolean")
+        get_none::<M, _, _>(
+            c,
+            (entry_point!(), READABLE),
+            vr,
+            (nvr, nvr),
+            value,
+            "Boolean",
+        )
     }
 
     /// # Safety
@@ -262,7 +269,14 @@ crate::entry_points! { $ export_fmi2, fmi2, fmi2;
         nvr: usize,
         value: *mut fmi2String,
     ) -> fmi2Status {
-        get_none::<M, _, _>(c, (entry_point!(), READABLE), vr, nvr, value, "String")
+        get_none::<M, _, _>(
+            c,
+            (entry_point!(), READABLE),
+            vr,
+            (nvr, nvr),
+            value,
+            "String",
+        )
     }
 
     /// # Safety
@@ -284,7 +298,14 @@ crate::entry_points! { $ export_fmi2, fmi2, fmi2;
         nvr: usize,
         value: *const fmi2Boolean,
     ) -> fmi2Status {
-        set_none::<M, _, _>(c, (entry_point!(), WRITABLE), vr, nvr, value, "Boolean")
+        set_none::<M, _, _>(
+            c,
+            (entry_point!(), WRITABLE),
+            vr,
+            (nvr, nvr),
+            value,
+            "Boolean",
+        )
     }
 
     /// # Safety
@@ -295,7 +316,14 @@ crate::entry_points! { $ export_fmi2, fmi2, fmi2;
         nvr: usize,
         value: *const fmi2String,
     ) -> fmi2Status {
-        set_none::<M, _, _>(c, (entry_point!(), WRITABLE), vr, nvr, value, "String")
+        set_none::<M, _, _>(
+            c,
+            (entry_point!(), WRITABLE),
+            vr,
+            (nvr, nvr),
+            value,
+            "String",
+        )
     }
 
     /// FMU states belong to the instance that made them. `*FMUstate` must be NULL (a new state is

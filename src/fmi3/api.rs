@@ -120,12 +120,11 @@ macro_rules! absent_types {
                 values: *mut $type,
                 nValues: usize,
             ) -> fmi3Status {
-                let _ = nValues;
                 get_none::<M, _, _>(
                     instance,
                     (entry_point!(), ANY),
                     valueReferences,
-                    nValueReferences,
+                    (nValueReferences, nValues),
                     values,
                     $kind,
                 )
@@ -140,12 +139,11 @@ macro_rules! absent_types {
                 values: *const $type,
                 nValues: usize,
             ) -> fmi3Status {
-                let _ = nValues;
                 set_none::<M, _, _>(
                     instance,
                     (entry_point!(), WRITABLE),
                     valueReferences,
-                    nValueReferences,
+                    (nValueReferences, nValues),
                     values,
                     $kind,
                 )
@@ -556,12 +554,12 @@ crate::entry_points! { $ export_fmi3_functions, fmi3, fmi3;
         values: *mut fmi3Binary,
         nValues: usize,
     ) -> fmi3Status {
-        let _ = (valueSizes, nValues);
+        let _ = valueSizes;
         get_none::<M, _, _>(
             instance,
             (entry_point!(), ANY),
             valueReferences,
-            nValueReferences,
+            (nValueReferences, nValues),
             values,
             "Binary",
         )
@@ -577,12 +575,12 @@ crate::entry_points! { $ export_fmi3_functions, fmi3, fmi3;
         values: *const fmi3Binary,
         nValues: usize,
     ) -> fmi3Status {
-        let _ = (valueSizes, nValues);
+        let _ = valueSizes;
         set_none::<M, _, _>(
             instance,
             (entry_point!(), WRITABLE),
             valueReferences,
-            nValueReferences,
+            (nValueReferences, nValues),
             values,
             "Binary",
         )
@@ -600,7 +598,7 @@ crate::entry_points! { $ export_fmi3_functions, fmi3, fmi3;
             instance,
             (entry_point!(), ANY),
             valueReferences,
-            nValueReferences,
+            (nValueReferences, nValueReferences),
             values,
             "Clock",
         )
@@ -618,7 +616,7 @@ crate::entry_points! { $ export_fmi3_functions, fmi3, fmi3;
             instance,
             (entry_point!(), ANY),
             valueReferences,
-            nValueReferences,
+            (nValueReferences, nValueReferences),
             values,
             "Clock",
         )
