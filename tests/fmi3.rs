@@ -375,3 +375,18 @@ fn accessors_of_absent_types_check_the_number_of_values() {
     let status = unsafe { fmi3GetInt64::<W>(fmu.c, refs.as_ptr(), 0, values.as_mut_ptr(), 0) };
     assert_eq!(status, fmi3OK);
 }
+
+/// An FMI 3.0 refusal names the states as FMI 3.0 does; it said "not allowed in state
+/// InitializationMode (allowed in: StepComplete)", FMI 2.0's names.
+#[test]
+fn fmi3_refusals_name_the_fmi3_modes() {
+    type W = wheelset::Values;
+    let fmu = Fmu::<W>::instantiate(Kind::CoSimulation);
+    assert_eq!(fmu.init(), fmi3OK);
+    assert_eq!(fmu.step(0.0, 1e-3), fmi3Error);
+    let message = fmu.last_message();
+    assert!(
+        message.contains("not allowed in state Initialization Mode (allowed in: Step Mode)"),
+        "{message}"
+    );
+}

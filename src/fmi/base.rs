@@ -46,6 +46,27 @@ pub enum State {
 }
 
 impl State {
+    /// The state as `edition`'s standard names it (FMI 2.0's state machine figures, FMI
+    /// 3.0's modes).
+    pub fn name(self, edition: Version) -> &'static str {
+        use State::*;
+        match (edition, self) {
+            (_, Instantiated) => "Instantiated",
+            (Version::Fmi2, InitializationMode) => "InitializationMode",
+            (Version::Fmi2, StepComplete) => "StepComplete",
+            (Version::Fmi2, StepFailed) => "StepFailed",
+            (Version::Fmi2, EventMode) => "EventMode",
+            (Version::Fmi2, ContinuousTimeMode) => "ContinuousTimeMode",
+            (Version::Fmi3, InitializationMode) => "Initialization Mode",
+            (Version::Fmi3, StepComplete) => "Step Mode",
+            (Version::Fmi3, StepFailed) => "Step Mode after a discarded step",
+            (Version::Fmi3, EventMode) => "Event Mode",
+            (Version::Fmi3, ContinuousTimeMode) => "Continuous-Time Mode",
+            (_, Terminated) => "Terminated",
+            (_, Error) => "Error",
+        }
+    }
+
     pub const ALL: [State; 8] = [
         State::Instantiated,
         State::InitializationMode,
@@ -79,11 +100,12 @@ impl States {
         self.0 & (1 << state as u16) != 0
     }
 
-    pub fn names(self) -> String {
+    /// The states of the set as `edition`'s standard names them.
+    pub fn names(self, edition: Version) -> String {
         State::ALL
             .into_iter()
             .filter(|s| self.contains(*s))
-            .map(|s| format!("{s:?}"))
+            .map(|s| s.name(edition))
             .collect::<Vec<_>>()
             .join(", ")
     }

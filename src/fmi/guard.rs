@@ -271,9 +271,9 @@ fn run<M: FmuModel>(
                 )
             } else {
                 format!(
-                    "illegal call sequence: not allowed in state {:?} (allowed in: {})",
-                    instance.sim.state,
-                    states.names()
+                    "illegal call sequence: not allowed in state {} (allowed in: {})",
+                    instance.sim.state.name(instance.version),
+                    states.names(instance.version)
                 )
             }));
         }
