@@ -297,20 +297,10 @@ fn an_fmi3_instance_refuses_a_state_with_fmi2_input_derivatives() {
     type W = wheelset::Values;
     let v = by_name::<W>("v").unwrap().vr;
     let serialized = |rate: f64| -> Vec<u8> {
-        let name = std::ffi::CString::new("fmi2").unwrap();
-        let guid =
-            std::ffi::CString::new(<W as wheelset_hunting::fmi::model::FmuModel>::guid()).unwrap();
+        let guid = <W as wheelset_hunting::fmi::model::FmuModel>::guid();
         let callbacks = fmi2CallbackFunctions::SILENT;
         unsafe {
-            let c = two::fmi2Instantiate::<W>(
-                name.as_ptr(),
-                fmi2CoSimulation,
-                guid.as_ptr(),
-                std::ptr::null(),
-                &callbacks,
-                fmi2False,
-                fmi2False,
-            );
+            let c = common::instantiate_c(c"fmi2", fmi2CoSimulation, guid, &callbacks, false);
             assert!(!c.is_null());
             assert_eq!(two::fmi2EnterInitializationMode::<W>(c), fmi2Status::fmi2OK);
             assert_eq!(two::fmi2ExitInitializationMode::<W>(c), fmi2Status::fmi2OK);

@@ -251,14 +251,8 @@ crate::entry_points! { $ export_fmi2, fmi2, fmi2;
         nvr: usize,
         value: *mut fmi2Boolean,
     ) -> fmi2Status {
-        get_none::<M, _, _>(
-            c,
-            (entry_point!(), READABLE),
-            vr,
-            (nvr, nvr),
-            value,
-            "Boolean",
-        )
+        let call = (entry_point!(), READABLE);
+        get_none::<M, _, _>(c, call, vr, (nvr, nvr), value, "Boolean")
     }
 
     /// # Safety
@@ -269,14 +263,8 @@ crate::entry_points! { $ export_fmi2, fmi2, fmi2;
         nvr: usize,
         value: *mut fmi2String,
     ) -> fmi2Status {
-        get_none::<M, _, _>(
-            c,
-            (entry_point!(), READABLE),
-            vr,
-            (nvr, nvr),
-            value,
-            "String",
-        )
+        let call = (entry_point!(), READABLE);
+        get_none::<M, _, _>(c, call, vr, (nvr, nvr), value, "String")
     }
 
     /// # Safety
@@ -298,14 +286,8 @@ crate::entry_points! { $ export_fmi2, fmi2, fmi2;
         nvr: usize,
         value: *const fmi2Boolean,
     ) -> fmi2Status {
-        set_none::<M, _, _>(
-            c,
-            (entry_point!(), WRITABLE),
-            vr,
-            (nvr, nvr),
-            value,
-            "Boolean",
-        )
+        let call = (entry_point!(), WRITABLE);
+        set_none::<M, _, _>(c, call, vr, (nvr, nvr), value, "Boolean")
     }
 
     /// # Safety
@@ -316,14 +298,8 @@ crate::entry_points! { $ export_fmi2, fmi2, fmi2;
         nvr: usize,
         value: *const fmi2String,
     ) -> fmi2Status {
-        set_none::<M, _, _>(
-            c,
-            (entry_point!(), WRITABLE),
-            vr,
-            (nvr, nvr),
-            value,
-            "String",
-        )
+        let call = (entry_point!(), WRITABLE);
+        set_none::<M, _, _>(c, call, vr, (nvr, nvr), value, "String")
     }
 
     /// FMU states belong to the instance that made them. `*FMUstate` must be NULL (a new state is
