@@ -173,20 +173,26 @@ fn invocation_body(text: &str, opening: &str) -> String {
     panic!("unclosed {opening}")
 }
 
+/// An edition's `api.rs`, and the items of its main `entry_points!` block (after the block's
+/// `$ export_...;` head: `export_fmi2`, `export_fmi3_functions`).
+fn api_and_entry_point_items(edition: &str) -> (String, String) {
+    let source = std::fs::read_to_string(repo().join("src").join(edition).join("api.rs")).unwrap();
+    let opening = format!("crate::entry_points! {{ $ export_{edition}");
+    let items = invocation_body(&source, &opening)
+        .split_once(';')
+        .unwrap()
+        .1
+        .to_string();
+    (source, items)
+}
+
 /// The entry points of an edition as cbindgen reads them: the functions inside the
 /// `entry_points!` blocks of its `api.rs` (where each is written once), marked `#[no_mangle]`
 /// as its export macro marks them. `families` expands the one `macro_rules!` of rows there
 /// (FMI 3.0's accessors of absent types, its clock functions): the macro's name, then its
 /// template's placeholders in row order.
 fn entry_points(edition: &str, families: &[(&str, &[&str])]) -> String {
-    let source = std::fs::read_to_string(repo().join("src").join(edition).join("api.rs")).unwrap();
-    // The block's opening up to its export macro's name, `export_fmi2` or `export_fmi3_functions`.
-    let opening = format!("crate::entry_points! {{ $ export_{edition}");
-    let mut items = invocation_body(&source, &opening)
-        .split_once(';')
-        .unwrap()
-        .1
-        .to_string();
+    let (source, mut items) = api_and_entry_point_items(edition);
     for (family, placeholders) in families {
         let rule = invocation_body(&source, &format!("macro_rules! {family} {{"));
         let template = rule
@@ -347,13 +353,8 @@ fn exported_functions_have_the_standard_signatures() {
 /// `entry_points!` are held to rustfmt's layout here.
 #[test]
 fn the_entry_points_are_formatted_as_rustfmt_would() {
-    for (edition, export) in [("fmi2", "export_fmi2"), ("fmi3", "export_fmi3_functions")] {
-        let source =
-            std::fs::read_to_string(repo().join("src").join(edition).join("api.rs")).unwrap();
-        let body = invocation_body(&source, &format!("crate::entry_points! {{ $ {export},"));
-        let items: String = body
-            .split_once(';')
-            .unwrap()
+    for edition in ["fmi2", "fmi3"] {
+        let items: String = api_and_entry_point_items(edition)
             .1
             .trim_start_matches('\n')
             .lines()

@@ -96,8 +96,7 @@ pub(crate) unsafe fn instantiate<M: FmuModel>(
 /// `categories` holds `n` strings.
 pub(crate) unsafe fn set_debug_logging<M: FmuModel, S: From<Status>>(
     c: Handle,
-    function: &'static str,
-    allowed: Allowed,
+    (function, allowed): (&'static str, Allowed),
     on: bool,
     n: usize,
     categories: *const *const c_char,
@@ -160,31 +159,14 @@ pub(crate) fn no_variables_of_type(kind: &str, refs: &[u32]) -> Outcome {
     }
 }
 
-/// Body of the getters of the types this FMU has no variables of; the lengths are
-/// (references, values), which FMI 2.0 gives as one.
+/// Body of the getters and setters of the types this FMU has no variables of: the
+/// arguments are checked as for a real call (a getter's values are only checked, never
+/// written), then any reference is refused. The lengths are (references, values), which
+/// FMI 2.0 gives as one.
 ///
 /// # Safety
 /// `vr` holds `nvr` elements, `value` `n_values`.
-pub(crate) unsafe fn get_none<M: FmuModel, T, S: From<Status>>(
-    c: Handle,
-    (function, allowed): (&'static str, Allowed),
-    vr: *const u32,
-    (nvr, n_values): (usize, usize),
-    value: *mut T,
-    kind: &str,
-) -> S {
-    guard::<M, _>(c, function, allowed, |_| {
-        scalars(nvr, n_values)?;
-        c_array_mut(value, n_values, "value")?;
-        no_variables_of_type(kind, c_array(vr, nvr, "vr")?)
-    })
-}
-
-/// Body of the setters of the types this FMU has no variables of, as [`get_none`].
-///
-/// # Safety
-/// `vr` holds `nvr` elements, `value` `n_values`.
-pub(crate) unsafe fn set_none<M: FmuModel, T, S: From<Status>>(
+pub(crate) unsafe fn no_values<M: FmuModel, T, S: From<Status>>(
     c: Handle,
     (function, allowed): (&'static str, Allowed),
     vr: *const u32,

@@ -62,9 +62,9 @@ pub struct Logger {
 }
 
 /// The master's logging function with its environment, as the edition that made the
-/// instance calls it. The master's callback may be used from whichever thread calls the
-/// FMU (the standard lets it), and the FMU calls it only from inside such a call: hence
-/// `Send` and `Sync`, which each edition asserts for its raw pointers.
+/// instance calls it ([`MasterLogger`] holds both). The master's callback may be used from
+/// whichever thread calls the FMU (the standard lets it), and the FMU calls it only from
+/// inside such a call: hence `Send` and `Sync`.
 pub trait Sink: Debug + Send + Sync {
     /// One message; all strings are NUL-terminated and outlive the call.
     fn send(&self, status: Status, instance_name: &CStr, category: &CStr, message: &CStr);
@@ -124,8 +124,9 @@ impl Logger {
         self.enabled.load(Ordering::Relaxed) & category.bit() != 0
     }
 
-    /// Sends `message` if `category` is on. The message goes through `"%s"`: it is never a
-    /// format string, whatever characters it holds.
+    /// Sends `message` if `category` is on, as text: the edition's [`Sink`] never hands it
+    /// to the master as a format string, whatever characters it holds (FMI 2.0 passes it
+    /// through `"%s"`).
     pub fn log(&self, status: Status, category: Category, message: &str) {
         if !self.enabled(category) {
             return;

@@ -10,10 +10,9 @@ use std::ffi::{c_char, CStr};
 use super::types::*;
 use crate::fmi::base::{Allowed, Failure, Kind, State, States, Status, Version};
 use crate::fmi::calls::{
-    completed_integrator_step, deserialize_state, free_fmu_state, get_fmu_state, get_none,
-    get_values, instance_name, instantiate, output_derivatives, read_array, serialize_state,
-    serialized_size, set_debug_logging, set_fmu_state, set_none, set_values, unsupported,
-    write_array,
+    completed_integrator_step, deserialize_state, free_fmu_state, get_fmu_state, get_values,
+    instance_name, instantiate, no_values, output_derivatives, read_array, serialize_state,
+    serialized_size, set_debug_logging, set_fmu_state, set_values, unsupported, write_array,
 };
 use crate::fmi::guard::{self, c_array, c_array_mut, entry_point, guard, write_out};
 use crate::fmi::instance::{Instance, Product};
@@ -155,8 +154,7 @@ crate::entry_points! { $ export_fmi2, fmi2, fmi2;
     ) -> fmi2Status {
         set_debug_logging::<M, _>(
             c,
-            entry_point!(),
-            ANY,
+            (entry_point!(), ANY),
             to_bool(loggingOn),
             nCategories,
             categories,
@@ -252,7 +250,7 @@ crate::entry_points! { $ export_fmi2, fmi2, fmi2;
         value: *mut fmi2Boolean,
     ) -> fmi2Status {
         let call = (entry_point!(), READABLE);
-        get_none::<M, _, _>(c, call, vr, (nvr, nvr), value, "Boolean")
+        no_values::<M, _, _>(c, call, vr, (nvr, nvr), value.cast_const(), "Boolean")
     }
 
     /// # Safety
@@ -264,7 +262,7 @@ crate::entry_points! { $ export_fmi2, fmi2, fmi2;
         value: *mut fmi2String,
     ) -> fmi2Status {
         let call = (entry_point!(), READABLE);
-        get_none::<M, _, _>(c, call, vr, (nvr, nvr), value, "String")
+        no_values::<M, _, _>(c, call, vr, (nvr, nvr), value.cast_const(), "String")
     }
 
     /// # Safety
@@ -287,7 +285,7 @@ crate::entry_points! { $ export_fmi2, fmi2, fmi2;
         value: *const fmi2Boolean,
     ) -> fmi2Status {
         let call = (entry_point!(), WRITABLE);
-        set_none::<M, _, _>(c, call, vr, (nvr, nvr), value, "Boolean")
+        no_values::<M, _, _>(c, call, vr, (nvr, nvr), value, "Boolean")
     }
 
     /// # Safety
@@ -299,7 +297,7 @@ crate::entry_points! { $ export_fmi2, fmi2, fmi2;
         value: *const fmi2String,
     ) -> fmi2Status {
         let call = (entry_point!(), WRITABLE);
-        set_none::<M, _, _>(c, call, vr, (nvr, nvr), value, "String")
+        no_values::<M, _, _>(c, call, vr, (nvr, nvr), value, "String")
     }
 
     /// FMU states belong to the instance that made them. `*FMUstate` must be NULL (a new state is

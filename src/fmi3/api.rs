@@ -17,10 +17,10 @@ use super::model_description::TIME_REFERENCE;
 use super::types::*;
 use crate::fmi::base::{Allowed, Failure, Kind, Outcome, State, States, Status, Version};
 use crate::fmi::calls::{
-    completed_integrator_step, deserialize_state, free_fmu_state, get_fmu_state, get_none,
-    get_values, instance_name, instantiate, no_variables_of_type, output_derivatives, read_array,
-    scalars, serialize_state, serialized_size, set_debug_logging, set_fmu_state, set_none,
-    set_values, unsupported, write_array,
+    completed_integrator_step, deserialize_state, free_fmu_state, get_fmu_state, get_values,
+    instance_name, instantiate, no_values, no_variables_of_type, output_derivatives, read_array,
+    scalars, serialize_state, serialized_size, set_debug_logging, set_fmu_state, set_values,
+    unsupported, write_array,
 };
 use crate::fmi::guard::{self, c_array, c_array_mut, entry_point, guard, write_out};
 use crate::fmi::instance::{Instance, Product};
@@ -120,12 +120,12 @@ macro_rules! absent_types {
                 values: *mut $type,
                 nValues: usize,
             ) -> fmi3Status {
-                get_none::<M, _, _>(
+                no_values::<M, _, _>(
                     instance,
                     (entry_point!(), ANY),
                     valueReferences,
                     (nValueReferences, nValues),
-                    values,
+                    values.cast_const(),
                     $kind,
                 )
             }
@@ -139,7 +139,7 @@ macro_rules! absent_types {
                 values: *const $type,
                 nValues: usize,
             ) -> fmi3Status {
-                set_none::<M, _, _>(
+                no_values::<M, _, _>(
                     instance,
                     (entry_point!(), WRITABLE),
                     valueReferences,
@@ -297,8 +297,7 @@ crate::entry_points! { $ export_fmi3_functions, fmi3, fmi3;
     ) -> fmi3Status {
         set_debug_logging::<M, _>(
             instance,
-            entry_point!(),
-            ANY,
+            (entry_point!(), ANY),
             loggingOn,
             nCategories,
             categories,
@@ -555,12 +554,12 @@ crate::entry_points! { $ export_fmi3_functions, fmi3, fmi3;
         nValues: usize,
     ) -> fmi3Status {
         let _ = valueSizes;
-        get_none::<M, _, _>(
+        no_values::<M, _, _>(
             instance,
             (entry_point!(), ANY),
             valueReferences,
             (nValueReferences, nValues),
-            values,
+            values.cast_const(),
             "Binary",
         )
     }
@@ -576,7 +575,7 @@ crate::entry_points! { $ export_fmi3_functions, fmi3, fmi3;
         nValues: usize,
     ) -> fmi3Status {
         let _ = valueSizes;
-        set_none::<M, _, _>(
+        no_values::<M, _, _>(
             instance,
             (entry_point!(), WRITABLE),
             valueReferences,
@@ -594,12 +593,12 @@ crate::entry_points! { $ export_fmi3_functions, fmi3, fmi3;
         nValueReferences: usize,
         values: *mut fmi3Clock,
     ) -> fmi3Status {
-        get_none::<M, _, _>(
+        no_values::<M, _, _>(
             instance,
             (entry_point!(), ANY),
             valueReferences,
             (nValueReferences, nValueReferences),
-            values,
+            values.cast_const(),
             "Clock",
         )
     }
@@ -612,7 +611,7 @@ crate::entry_points! { $ export_fmi3_functions, fmi3, fmi3;
         nValueReferences: usize,
         values: *const fmi3Clock,
     ) -> fmi3Status {
-        set_none::<M, _, _>(
+        no_values::<M, _, _>(
             instance,
             (entry_point!(), ANY),
             valueReferences,
