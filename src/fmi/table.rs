@@ -181,11 +181,20 @@ pub(crate) mod checks {
     use super::*;
     use crate::fmi::model::{by_reference, inputs, ValueType};
 
-    /// Unique references and names; setters that write what the getters read and nothing
-    /// else; names in `uses` that exist; one variable per state and per derivative.
+    /// Unique references and names; units and display units that `UnitDefinitions`
+    /// declares; setters that write what the getters read and nothing else; names in `uses`
+    /// that exist; one variable per state and per derivative.
     pub fn table_is_consistent<M: FmuModel>() {
         let vars = M::variables();
         for (i, a) in vars.iter().enumerate() {
+            if let Some(unit) = a.unit {
+                assert!(
+                    crate::fmi::description::unit_is_declared(unit, a.display_unit),
+                    "{}: unit {unit} / display unit {:?} is not in UnitDefinitions",
+                    a.name,
+                    a.display_unit
+                );
+            }
             for b in &vars[i + 1..] {
                 assert_ne!(a.vr, b.vr, "{} and {}", a.name, b.name);
                 assert_ne!(a.name, b.name);
