@@ -13,7 +13,15 @@ import argparse
 import importlib
 import sys
 
-from wheelset_hunting.cli.common import UsageError
+from wheelset_hunting.errors import FmuRefused, UsageError
+
+
+class Parser(argparse.ArgumentParser):
+    """An argument parser whose errors are one line, `PROG: error: MESSAGE`, and exit status
+    2 (argparse's own print the usage first; `--help` still shows it)."""
+
+    def error(self, message):
+        self.exit(2, f"{self.prog}: error: {message}\n")
 
 COMMANDS = {
     "simulate": "simulate",
@@ -36,10 +44,11 @@ COMMANDS = {
 
 def build_parser() -> argparse.ArgumentParser:
     """The parser of `wheelset-hunting` with every subcommand."""
-    parser = argparse.ArgumentParser(
+    parser = Parser(
         prog="wheelset-hunting", description=__doc__.split("\n\n")[0],
         epilog="`wheelset-hunting COMMAND --help` describes each command and its options.")
-    commands = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+    commands = parser.add_subparsers(dest="command", required=True, metavar="COMMAND",
+                                     parser_class=Parser)
     for name, module_name in COMMANDS.items():
         module = importlib.import_module(f"wheelset_hunting.cli.{module_name}")
         summary = module.__doc__.strip().split("\n\n")[0].replace("\n", " ")
@@ -58,5 +67,5 @@ def main(argv=None) -> None:
     del args._run, args._parser, args.command
     try:
         run(args)
-    except UsageError as error:
+    except (UsageError, FmuRefused) as error:
         parser.error(str(error))

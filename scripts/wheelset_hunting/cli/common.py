@@ -9,8 +9,7 @@ import inspect
 from pathlib import Path
 
 
-class UsageError(Exception):
-    """Bad input found after parsing: reported as an argparse error of the subcommand."""
+from wheelset_hunting.errors import FmuRefused, UsageError  # noqa: F401 (the commands' errors)
 
 
 def existing_file(text: str) -> Path:

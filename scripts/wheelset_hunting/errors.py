@@ -1,0 +1,16 @@
+"""The two errors a command line reports as one line and exit status 2, never as a traceback.
+
+Everything else that escapes a command is a defect of this package and keeps its traceback.
+"""
+
+from __future__ import annotations
+
+
+class UsageError(Exception):
+    """Bad input found after parsing (a value out of range, a file that is not an FMU, a
+    combination of options that cannot run): the message says which input and why."""
+
+
+class FmuRefused(Exception):
+    """An FMU refused a call: the message is the FMU's own reason (what it logged), with the
+    instance and the call, e.g. "wheelset: fmi2SetReal refused: chi must be >= 0 (got -5)"."""
