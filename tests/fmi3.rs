@@ -15,12 +15,13 @@ mod common;
 use wheelset_hunting::fmi::base::Kind;
 
 use wheelset_hunting::fmi::model::by_name;
+use wheelset_hunting::fmi::model::FmuModel;
 use wheelset_hunting::fmi2::types::fmi2Status;
 use wheelset_hunting::fmi3::api::*;
 use wheelset_hunting::fmi3::model_description::TIME_REFERENCE;
 use wheelset_hunting::fmi3::types::fmi3Status::*;
 use wheelset_hunting::fmi3::types::*;
-use wheelset_hunting::fmus::{frame, wheelset};
+use wheelset_hunting::fmus::{bogie, frame, wheelset};
 
 use common::fmi3::*;
 
@@ -214,24 +215,47 @@ fn adjoint_derivatives_are_the_transposed_directional_ones() {
     }
 }
 
-/// `fmi3GetVariableDependencies` gives the run-time dependencies of `ModelStructure`.
-#[test]
-fn variable_dependencies_are_those_of_the_model_structure() {
-    type W = wheelset::Values;
-    let fmu = instance_in::<W>(Kind::CoSimulation, "S");
-    let xml = wheelset_hunting::fmi3::model_description::model_description::<W>();
-    let fy = by_name::<W>("Fy").unwrap().vr;
-    let mut n = 0;
-    assert_eq!(
-        unsafe { fmi3GetNumberOfVariableDependencies::<W>(fmu.c, fy, &mut n) },
-        fmi3OK
-    );
+/// The entries of `ModelStructure` in an FMI 3.0 description: (element, value reference,
+/// the value references of its `dependencies`), read from the XML text.
+fn model_structure(xml: &str) -> Vec<(String, u32, Vec<u32>)> {
+    let structure = &xml[xml.find("<ModelStructure>").unwrap()..];
+    let attribute = |element: &str, name: &str| {
+        let from = element
+            .find(&format!(" {name}=\""))
+            .map(|i| i + name.len() + 3)?;
+        let to = element[from..].find('"')? + from;
+        Some(element[from..to].to_string())
+    };
+    structure
+        .split('<')
+        .filter_map(|element| {
+            let name = element.split_whitespace().next()?;
+            let vr = attribute(element, "valueReference")?.parse().ok()?;
+            let deps = attribute(element, "dependencies")
+                .unwrap_or_else(|| panic!("{name} {vr} declares no dependencies"));
+            let deps = deps
+                .split_whitespace()
+                .map(|d| d.parse().unwrap())
+                .collect();
+            Some((name.to_string(), vr, deps))
+        })
+        .collect()
+}
+
+/// What fmi3GetNumberOfVariableDependencies and fmi3GetVariableDependencies give for `vr`:
+/// the independents, or the status of a refusal.
+fn dependencies_of<M: FmuModel>(fmu: &Fmu<M>, vr: u32) -> Result<Vec<u32>, fmi3Status> {
+    let mut n = usize::MAX;
+    let status = unsafe { fmi3GetNumberOfVariableDependencies::<M>(fmu.c, vr, &mut n) };
+    if status != fmi3OK {
+        return Err(status);
+    }
     let (mut dependent, mut independents, mut elements, mut kinds) =
-        (vec![9; n], vec![0u32; n], vec![9; n], vec![0; n]);
+        (vec![9; n], vec![u32::MAX; n], vec![9; n], vec![0; n]);
     let status = unsafe {
-        fmi3GetVariableDependencies::<W>(
+        fmi3GetVariableDependencies::<M>(
             fmu.c,
-            fy,
+            vr,
             dependent.as_mut_ptr(),
             independents.as_mut_ptr(),
             elements.as_mut_ptr(),
@@ -239,25 +263,87 @@ fn variable_dependencies_are_those_of_the_model_structure() {
             n,
         )
     };
-    assert_eq!(status, fmi3OK);
-    let listed = independents
-        .iter()
-        .map(u32::to_string)
-        .collect::<Vec<_>>()
-        .join(" ");
-    assert!(
-        xml.contains(&format!(
-            "<Output valueReference=\"{fy}\" dependencies=\"{listed}\""
-        )),
-        "{listed}"
-    );
-    assert_eq!(dependent, vec![0; n]);
+    assert_eq!(status, fmi3OK, "vr {vr}: {}", fmu.last_message());
+    // Scalars: element index 0, the whole variable; and no structure is claimed.
+    assert_eq!((dependent, elements), (vec![0; n], vec![0; n]));
     assert_eq!(kinds, vec![fmi3Dependent; n]);
-    // A parameter has no run-time dependencies to ask for.
-    let m0 = by_name::<W>("m0").unwrap().vr;
+    Ok(independents)
+}
+
+/// The standard's section on `fmi3GetVariableDependencies`: before
+/// `fmi3ExitInitializationMode` the initial dependencies (`InitialUnknown`), after it the
+/// run-time ones (`Output`, `ContinuousStateDerivative`, `EventIndicator`). Every entry of
+/// each model's generated description, in both phases and both interface types.
+fn dependencies_follow_the_model_structure<M: FmuModel>() {
+    let xml = wheelset_hunting::fmi3::model_description::model_description::<M>();
+    let entries = model_structure(&xml);
+    let indicators = entries.iter().filter(|e| e.0 == "EventIndicator").count();
+    assert_eq!(indicators, M::EVENT_INDICATORS);
+    let initial = |e: &(String, u32, Vec<u32>)| e.0 == "InitialUnknown";
+    for (kind, codes) in [
+        (Kind::CoSimulation, ["I", "Init", "S", "T"]),
+        (Kind::ModelExchange, ["I", "Init", "Cont", "T"]),
+    ] {
+        for code in codes {
+            let fmu = instance_in::<M>(kind, code);
+            let phase_initial = matches!(code, "I" | "Init");
+            for entry in entries.iter().filter(|e| initial(e) == phase_initial) {
+                assert_eq!(
+                    dependencies_of(&fmu, entry.1).as_ref(),
+                    Ok(&entry.2),
+                    "{kind:?} {code}: {} {}",
+                    entry.0,
+                    entry.1
+                );
+            }
+            // A variable with no entry of this phase is refused, with the reason.
+            let listed = |vr: u32| {
+                entries
+                    .iter()
+                    .any(|e| e.1 == vr && initial(e) == phase_initial)
+            };
+            for var in M::variables().iter().filter(|v| !listed(v.vr)) {
+                assert_eq!(
+                    dependencies_of(&fmu, var.vr),
+                    Err(fmi3Error),
+                    "{}",
+                    var.name
+                );
+                assert!(
+                    fmu.last_message().contains(var.name),
+                    "{}",
+                    fmu.last_message()
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn variable_dependencies_are_those_of_the_model_structure() {
+    dependencies_follow_the_model_structure::<wheelset::Values>();
+    dependencies_follow_the_model_structure::<frame::Values>();
+    dependencies_follow_the_model_structure::<bogie::Values>();
+}
+
+/// The event indicators' dependencies, derived by perturbation, against their definitions:
+/// the lateral dampers' stroke is y - frame_y, the flange's |y - track_y| - clearance.
+#[test]
+fn event_indicators_depend_on_what_their_switching_functions_read() {
+    type W = wheelset::Values;
+    let fmu = instance_in::<W>(Kind::ModelExchange, "Cont");
+    let vr = |name| by_name::<W>(name).unwrap().vr;
+    let sorted = |mut v: Vec<u32>| {
+        v.sort_unstable();
+        v
+    };
     assert_eq!(
-        unsafe { fmi3GetNumberOfVariableDependencies::<W>(fmu.c, m0, &mut n) },
-        fmi3Error
+        dependencies_of(&fmu, vr("switching.damper_y_stroke")),
+        Ok(sorted(vec![vr("y"), vr("frame_y")]))
+    );
+    assert_eq!(
+        dependencies_of(&fmu, vr("switching.flange")),
+        Ok(sorted(vec![vr("y"), vr("track_y")]))
     );
 }
 

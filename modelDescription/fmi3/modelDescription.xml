@@ -180,11 +180,11 @@
     <InitialUnknown valueReference="62" dependencies="0 2 3 4 5 6 7 8 9" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="63" dependencies="0 2 3 4 5 8 9" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="90" dependencies="20 35 81 82" dependenciesKind="dependent dependent dependent dependent"/>
-    <EventIndicator valueReference="70"/>
-    <EventIndicator valueReference="71"/>
-    <EventIndicator valueReference="72"/>
-    <EventIndicator valueReference="73"/>
-    <EventIndicator valueReference="74"/>
-    <EventIndicator valueReference="75"/>
+    <EventIndicator valueReference="70" dependencies="30 40" dependenciesKind="dependent dependent"/>
+    <EventIndicator valueReference="71" dependencies="31 41" dependenciesKind="dependent dependent"/>
+    <EventIndicator valueReference="72" dependencies="32 42" dependenciesKind="dependent dependent"/>
+    <EventIndicator valueReference="73" dependencies="33 43" dependenciesKind="dependent dependent"/>
+    <EventIndicator valueReference="74" dependencies="35 40" dependenciesKind="dependent dependent"/>
+    <EventIndicator valueReference="75" dependencies="34 35 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -113,11 +113,16 @@ pub const fn numbered<M: FmuModel, const N: usize>(
 }
 
 /// Table positions of the states and inputs `var` depends on at run time
-/// (`ModelStructure/Outputs` and `/Derivatives`): the non-zero entries of its Jacobian row at
-/// [`FmuModel::generic_point`], where every term of the equations acts.
+/// (`ModelStructure/Outputs`, `/Derivatives` and FMI 3.0's `/EventIndicator`): the non-zero
+/// entries of its Jacobian row at [`FmuModel::generic_point`], where every term of the
+/// equations acts; for an event indicator, which has no Jacobian row, the knowns whose
+/// change moves it there.
 pub fn run_time_dependencies<M: FmuModel>(var: &Variable<M>) -> Vec<usize> {
     let Some(row) = var.jacobian else {
-        return Vec::new();
+        return var
+            .event_indicator
+            .map(indicator_dependencies::<M>)
+            .unwrap_or_default();
     };
     let gradient = row(&M::generic_point().jacobian());
     M::variables()
@@ -128,6 +133,41 @@ pub fn run_time_dependencies<M: FmuModel>(var: &Variable<M>) -> Vec<usize> {
                 .jacobian_column()
                 .is_some_and(|c| gradient.as_ref()[c] != 0.0)
         })
+        .map(|(i, _)| i)
+        .collect()
+}
+
+/// The states and inputs that move event indicator `k` at the generic point. A known that
+/// does not enter the switching function cannot change it at all, so any change, however
+/// small, is a dependency; the step is large enough that none that enters is lost.
+fn indicator_dependencies<M: FmuModel>(k: usize) -> Vec<usize> {
+    let indicator = |point: &M| {
+        let mut out = vec![0.0; M::EVENT_INDICATORS];
+        point.event_indicators(&mut out);
+        out[k]
+    };
+    let generic = M::generic_point();
+    let at_generic = indicator(&generic);
+    let moved = |known: &Variable<M>| {
+        let mut point = generic.clone();
+        match (known.state, known.set) {
+            (Some(s), _) => {
+                let x = &mut point.state_mut()[s];
+                *x += 1e-3 * x.abs().max(M::nominals()[s]);
+            }
+            (None, Some(set)) => {
+                let x = (known.get)(&point);
+                set(&mut point, x + 1e-3 * x.abs().max(1.0));
+                point.parameters_changed();
+            }
+            (None, None) => return false,
+        }
+        indicator(&point) != at_generic
+    };
+    M::variables()
+        .iter()
+        .enumerate()
+        .filter(|(_, known)| known.jacobian_column().is_some() && moved(known))
         .map(|(i, _)| i)
         .collect()
 }

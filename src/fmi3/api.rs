@@ -26,7 +26,7 @@ use crate::fmi::guard::{self, c_array, c_array_mut, entry_point, guard, write_ou
 use crate::fmi::instance::{Instance, Product};
 use crate::fmi::logging::{Logger, MasterLogger, Sink};
 use crate::fmi::model::{by_reference, FmuModel};
-use crate::fmi::table::run_time_dependencies;
+use crate::fmi::table::{initial_dependencies, run_time_dependencies};
 
 use State::{
     ContinuousTimeMode as Cont, Error as E, EventMode as Ev, InitializationMode as Init,
@@ -175,23 +175,35 @@ macro_rules! export_fmi3 {
     };
 }
 
-/// The run-time dependencies of an output or state derivative (those of
-/// `ModelStructure`), as value references.
-fn dependencies<M: FmuModel>(vr: u32) -> Result<Vec<u32>, Failure> {
+/// The dependencies `ModelStructure` declares for `vr`, as value references: before
+/// `fmi3ExitInitializationMode` those of an `InitialUnknown`, after it those of an
+/// `Output`, a `ContinuousStateDerivative` or an `EventIndicator` (the standard's
+/// "initial" and "runtime" dependencies).
+fn dependencies<M: FmuModel>(vr: u32, state: State) -> Result<Vec<u32>, Failure> {
     let var = by_reference::<M>(vr)
         .ok_or_else(|| Failure::rejected(format!("unknown value reference {vr}")))?;
-    if var.jacobian.is_none() {
-        return Err(Failure::rejected(format!(
-            "{} is neither an output nor a state derivative: ModelStructure lists no \
-             dependencies of it",
-            var.name
-        )));
-    }
+    let initial = matches!(state, State::Instantiated | State::InitializationMode);
+    let found = if initial {
+        if !var.is_initial_unknown() {
+            return Err(Failure::rejected(format!(
+                "{} is not an InitialUnknown: before fmi3ExitInitializationMode only those have \
+                 dependencies in ModelStructure",
+                var.name
+            )));
+        }
+        initial_dependencies(var)
+    } else {
+        if var.jacobian.is_none() && var.event_indicator.is_none() {
+            return Err(Failure::rejected(format!(
+                "{} is neither an output, a state derivative nor an event indicator: after \
+                 fmi3ExitInitializationMode ModelStructure lists no dependencies of it",
+                var.name
+            )));
+        }
+        run_time_dependencies(var)
+    };
     let table = M::variables();
-    Ok(run_time_dependencies(var)
-        .into_iter()
-        .map(|i| table[i].vr)
-        .collect())
+    Ok(found.into_iter().map(|i| table[i].vr).collect())
 }
 
 /// The body of both derivative functions: `seed` has one value per known (directional) or
@@ -628,10 +640,10 @@ crate::entry_points! { $ export_fmi3_functions, fmi3, fmi3;
         valueReference: fmi3ValueReference,
         nDependencies: *mut usize,
     ) -> fmi3Status {
-        guard::<M, _>(instance, entry_point!(), ANY, |_| {
+        guard::<M, _>(instance, entry_point!(), ANY, |inst| {
             write_out(
                 nDependencies,
-                dependencies::<M>(valueReference)?.len(),
+                dependencies::<M>(valueReference, inst.sim.state)?.len(),
                 "nDependencies",
             )?;
             Ok(Status::Ok)
@@ -649,8 +661,8 @@ crate::entry_points! { $ export_fmi3_functions, fmi3, fmi3;
         dependencyKinds: *mut fmi3DependencyKind,
         nDependencies: usize,
     ) -> fmi3Status {
-        guard::<M, _>(instance, entry_point!(), ANY, |_| {
-            let found = dependencies::<M>(dependent)?;
+        guard::<M, _>(instance, entry_point!(), ANY, |inst| {
+            let found = dependencies::<M>(dependent, inst.sim.state)?;
             if found.len() != nDependencies {
                 return Err(Failure::rejected(format!(
                     "the variable has {} dependencies (fmi3GetNumberOfVariableDependencies), \

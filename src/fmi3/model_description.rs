@@ -177,10 +177,7 @@ fn write_structure<M: FmuModel>(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
                 .collect();
             indicators.sort_by_key(|v| v.event_indicator);
             for var in indicators {
-                let vr = var.vr.to_string();
-                w.create_element("EventIndicator")
-                    .with_attribute(("valueReference", vr.as_str()))
-                    .write_empty()?;
+                write_unknown(w, "EventIndicator", var, &run_time_dependencies(var))?;
             }
             Ok(())
         })?;

@@ -265,17 +265,17 @@
     <InitialUnknown valueReference="152" dependencies="81" dependenciesKind="dependent"/>
     <InitialUnknown valueReference="153" dependencies="2 8 9 10 11 12 13 14 15 16 17 18 19 32 38 39 40 41 42 43 44 45 46 47 48 49 61 62 65 66 67 70 71 72 73 74 75 76 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="154" dependencies="64 66 67 79 81" dependenciesKind="dependent dependent dependent dependent dependent"/>
-    <EventIndicator valueReference="170"/>
-    <EventIndicator valueReference="171"/>
-    <EventIndicator valueReference="172"/>
-    <EventIndicator valueReference="173"/>
-    <EventIndicator valueReference="174"/>
-    <EventIndicator valueReference="175"/>
-    <EventIndicator valueReference="176"/>
-    <EventIndicator valueReference="177"/>
-    <EventIndicator valueReference="178"/>
-    <EventIndicator valueReference="179"/>
-    <EventIndicator valueReference="180"/>
-    <EventIndicator valueReference="181"/>
+    <EventIndicator valueReference="170" dependencies="100 114 116" dependenciesKind="dependent dependent dependent"/>
+    <EventIndicator valueReference="171" dependencies="101 115 117" dependenciesKind="dependent dependent dependent"/>
+    <EventIndicator valueReference="172" dependencies="102 116" dependenciesKind="dependent dependent"/>
+    <EventIndicator valueReference="173" dependencies="103 117" dependenciesKind="dependent dependent"/>
+    <EventIndicator valueReference="174" dependencies="100" dependenciesKind="dependent"/>
+    <EventIndicator valueReference="175" dependencies="89 100 101 102 103" dependenciesKind="dependent dependent dependent dependent dependent"/>
+    <EventIndicator valueReference="176" dependencies="107 114 116" dependenciesKind="dependent dependent dependent"/>
+    <EventIndicator valueReference="177" dependencies="108 115 117" dependenciesKind="dependent dependent dependent"/>
+    <EventIndicator valueReference="178" dependencies="109 116" dependenciesKind="dependent dependent"/>
+    <EventIndicator valueReference="179" dependencies="110 117" dependenciesKind="dependent dependent"/>
+    <EventIndicator valueReference="180" dependencies="107" dependenciesKind="dependent"/>
+    <EventIndicator valueReference="181" dependencies="89 107 108 109 110" dependenciesKind="dependent dependent dependent dependent dependent"/>
   </ModelStructure>
 </fmiModelDescription>
