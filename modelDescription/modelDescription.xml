@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="WheelsetHunting" guid="{b63d892e-8034-6f03-6a9c-1ccdd03b7ccf}" description="Railway wheelset with elastic joints and linear or nonlinear (displacement-dependent) anti-hunting dampers; linear creep forces (the paper), or saturated creep and flange contact as options" version="0.1.0" generationTool="wheelset_hunting 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="6">
+<fmiModelDescription fmiVersion="2.0" modelName="WheelsetHunting" guid="{09ac3763-14fd-b70e-b16c-8e2629d04bda}" description="Railway wheelset with elastic joints and linear or nonlinear (displacement-dependent) anti-hunting dampers; linear creep forces (the paper), or saturated creep and flange contact as options" version="0.1.0" generationTool="wheelset_hunting 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="6">
   <ModelExchange modelIdentifier="WheelsetHunting" completedIntegratorStepNotNeeded="true" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="WheelsetHunting" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -74,60 +74,60 @@
   <DefaultExperiment startTime="0.0" stopTime="20.0" tolerance="1e-8" stepSize="0.001"/>
   <ModelVariables>
     <!-- index 1 -->
-    <ScalarVariable name="m0" valueReference="0" description="Wheelset mass (must be &gt; 0)" causality="parameter" variability="fixed">
-      <Real unit="kg" min="0.0" start="1500.0"/>
+    <ScalarVariable name="m0" valueReference="0" description="Wheelset mass" causality="parameter" variability="fixed">
+      <Real unit="kg" min="1.0" max="1000000000000000.0" start="1500.0"/>
     </ScalarVariable>
     <!-- index 2 -->
-    <ScalarVariable name="I0z" valueReference="1" description="Central yaw moment of inertia of the wheelset (must be &gt; 0)" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" min="0.0" start="874.0"/>
+    <ScalarVariable name="I0z" valueReference="1" description="Central yaw moment of inertia of the wheelset" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" min="1.0" max="1000000000000000.0" start="874.0"/>
     </ScalarVariable>
     <!-- index 3 -->
-    <ScalarVariable name="b" valueReference="2" description="Lateral semi-spacing of the longitudinal springs and dampers, their yaw arm (&gt; 0)" causality="parameter" variability="fixed">
-      <Real unit="m" displayUnit="mm" min="0.0" start="1.0"/>
+    <ScalarVariable name="b" valueReference="2" description="Lateral semi-spacing of the longitudinal springs and dampers, their yaw arm" causality="parameter" variability="fixed">
+      <Real unit="m" displayUnit="mm" min="0.01" max="100.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 4 -->
-    <ScalarVariable name="e" valueReference="3" description="Half the lateral distance between the wheel-rail contact points (&gt; 0)" causality="parameter" variability="fixed">
-      <Real unit="m" displayUnit="mm" min="0.0" start="0.75"/>
+    <ScalarVariable name="e" valueReference="3" description="Half the lateral distance between the wheel-rail contact points" causality="parameter" variability="fixed">
+      <Real unit="m" displayUnit="mm" min="0.01" max="100.0" start="0.75"/>
     </ScalarVariable>
     <!-- index 5 -->
-    <ScalarVariable name="r" valueReference="4" description="Nominal rolling radius (&gt; 0)" causality="parameter" variability="fixed">
-      <Real unit="m" displayUnit="mm" min="0.0" start="0.46"/>
+    <ScalarVariable name="r" valueReference="4" description="Nominal rolling radius" causality="parameter" variability="fixed">
+      <Real unit="m" displayUnit="mm" min="0.01" max="100.0" start="0.46"/>
     </ScalarVariable>
     <!-- index 6 -->
     <ScalarVariable name="lambda" valueReference="5" description="Equivalent conicity of the wheel treads" causality="parameter" variability="fixed">
-      <Real min="0.0" start="0.13"/>
+      <Real min="0.0" max="1.0" start="0.13"/>
     </ScalarVariable>
     <!-- index 7 -->
-    <ScalarVariable name="Q" valueReference="6" description="Axle load (the paper prints 75,000 kN; it is 75 kN) (&gt; 0)" causality="parameter" variability="fixed">
-      <Real unit="N" displayUnit="kN" min="0.0" start="75000.0"/>
+    <ScalarVariable name="Q" valueReference="6" description="Axle load (the paper prints 75,000 kN; it is 75 kN)" causality="parameter" variability="fixed">
+      <Real unit="N" displayUnit="kN" min="1000.0" max="10000000.0" start="75000.0"/>
     </ScalarVariable>
     <!-- index 8 -->
     <ScalarVariable name="chi" valueReference="7" description="Creep (pseudo-sliding) coefficient, equal lateral and longitudinal, eq. (1); the paper covers 50 to 400; tunable during the run (wet or dry rail)" causality="parameter" variability="tunable">
-      <Real min="0.0" start="100.0"/>
+      <Real min="0.0" max="10000.0" start="100.0"/>
     </ScalarVariable>
     <!-- index 9 -->
     <ScalarVariable name="kx" valueReference="8" description="Longitudinal stiffness of each elastic joint" causality="parameter" variability="fixed">
-      <Real unit="N/m" displayUnit="kN/mm" min="0.0" start="900000.0"/>
+      <Real unit="N/m" displayUnit="kN/mm" min="0.0" max="1000000000000000.0" start="900000.0"/>
     </ScalarVariable>
     <!-- index 10 -->
     <ScalarVariable name="ky" valueReference="9" description="Lateral stiffness of each elastic joint" causality="parameter" variability="fixed">
-      <Real unit="N/m" displayUnit="kN/mm" min="0.0" start="543000.0"/>
+      <Real unit="N/m" displayUnit="kN/mm" min="0.0" max="1000000000000000.0" start="543000.0"/>
     </ScalarVariable>
     <!-- index 11 -->
     <ScalarVariable name="damper_x.c" valueReference="10" description="Linear viscous coefficient c of each longitudinal damper, eq. (4)" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" min="0.0" start="500.0"/>
+      <Real unit="N.s/m" min="0.0" max="1000000000000000.0" start="500.0"/>
     </ScalarVariable>
     <!-- index 12 -->
     <ScalarVariable name="damper_x.a" valueReference="11" description="Coefficient a of the nonlinear term of each longitudinal damper, eq. (4), in N*(s/m)^beta/m^alpha" causality="parameter" variability="fixed">
-      <Real min="0.0" start="600000000.0"/>
+      <Real min="0.0" max="1000000000000000.0" start="600000000.0"/>
     </ScalarVariable>
     <!-- index 13 -->
     <ScalarVariable name="damper_x.alpha" valueReference="12" description="Stroke exponent alpha of each longitudinal damper, eq. (4)" causality="parameter" variability="fixed">
-      <Real min="0.0" start="1.1"/>
+      <Real min="0.0" max="4.0" start="1.1"/>
     </ScalarVariable>
     <!-- index 14 -->
     <ScalarVariable name="damper_x.beta" valueReference="13" description="Stroke-rate exponent beta of each longitudinal damper, eq. (4)" causality="parameter" variability="fixed">
-      <Real min="0.0" start="2.0"/>
+      <Real min="0.0" max="4.0" start="2.0"/>
     </ScalarVariable>
     <!-- index 15 -->
     <ScalarVariable name="damper_x.eps" valueReference="14" description="Asymmetry eps of each longitudinal damper, eq. (4): the nonlinear force is scaled by 1+eps on strokes away from centre, 1-eps towards it" causality="parameter" variability="fixed">
@@ -135,19 +135,19 @@
     </ScalarVariable>
     <!-- index 16 -->
     <ScalarVariable name="damper_y.c" valueReference="15" description="Linear viscous coefficient c of each lateral damper, eq. (4)" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" min="0.0" start="500.0"/>
+      <Real unit="N.s/m" min="0.0" max="1000000000000000.0" start="500.0"/>
     </ScalarVariable>
     <!-- index 17 -->
     <ScalarVariable name="damper_y.a" valueReference="16" description="Coefficient a of the nonlinear term of each lateral damper, eq. (4), in N*(s/m)^beta/m^alpha" causality="parameter" variability="fixed">
-      <Real min="0.0" start="600000000.0"/>
+      <Real min="0.0" max="1000000000000000.0" start="600000000.0"/>
     </ScalarVariable>
     <!-- index 18 -->
     <ScalarVariable name="damper_y.alpha" valueReference="17" description="Stroke exponent alpha of each lateral damper, eq. (4)" causality="parameter" variability="fixed">
-      <Real min="0.0" start="1.1"/>
+      <Real min="0.0" max="4.0" start="1.1"/>
     </ScalarVariable>
     <!-- index 19 -->
     <ScalarVariable name="damper_y.beta" valueReference="18" description="Stroke-rate exponent beta of each lateral damper, eq. (4)" causality="parameter" variability="fixed">
-      <Real min="0.0" start="2.0"/>
+      <Real min="0.0" max="4.0" start="2.0"/>
     </ScalarVariable>
     <!-- index 20 -->
     <ScalarVariable name="damper_y.eps" valueReference="19" description="Asymmetry eps of each lateral damper, eq. (4): the nonlinear force is scaled by 1+eps on strokes away from centre, 1-eps towards it" causality="parameter" variability="fixed">
@@ -155,47 +155,47 @@
     </ScalarVariable>
     <!-- index 21 -->
     <ScalarVariable name="y0" valueReference="20" description="Start value of the lateral displacement y" causality="parameter" variability="fixed">
-      <Real unit="m" displayUnit="mm" start="0.005"/>
+      <Real unit="m" displayUnit="mm" min="-1.0" max="1.0" start="0.005"/>
     </ScalarVariable>
     <!-- index 22 -->
     <ScalarVariable name="yd0" valueReference="21" description="Start value of the lateral velocity yd" causality="parameter" variability="fixed">
-      <Real unit="m/s" displayUnit="mm/s" start="0.0"/>
+      <Real unit="m/s" displayUnit="mm/s" min="-50.0" max="50.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 23 -->
     <ScalarVariable name="psi0" valueReference="22" description="Start value of the yaw angle psi" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="mrad" start="0.0"/>
+      <Real unit="rad" displayUnit="mrad" min="-1.0" max="1.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 24 -->
     <ScalarVariable name="psid0" valueReference="23" description="Start value of the yaw rate psid" causality="parameter" variability="fixed">
-      <Real unit="rad/s" displayUnit="mrad/s" start="0.0"/>
+      <Real unit="rad/s" displayUnit="mrad/s" min="-50.0" max="50.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 25 -->
     <ScalarVariable name="frame_y" valueReference="30" description="Lateral displacement of the bogie frame at the wheelset" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" start="0.0"/>
+      <Real unit="m" displayUnit="mm" min="-1.0" max="1.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 26 -->
     <ScalarVariable name="frame_yd" valueReference="31" description="Lateral velocity of the bogie frame" causality="input" variability="continuous">
-      <Real unit="m/s" displayUnit="mm/s" start="0.0"/>
+      <Real unit="m/s" displayUnit="mm/s" min="-50.0" max="50.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 27 -->
     <ScalarVariable name="frame_psi" valueReference="32" description="Yaw angle of the bogie frame" causality="input" variability="continuous">
-      <Real unit="rad" displayUnit="mrad" start="0.0"/>
+      <Real unit="rad" displayUnit="mrad" min="-1.0" max="1.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 28 -->
     <ScalarVariable name="frame_psid" valueReference="33" description="Yaw rate of the bogie frame" causality="input" variability="continuous">
-      <Real unit="rad/s" displayUnit="mrad/s" start="0.0"/>
+      <Real unit="rad/s" displayUnit="mrad/s" min="-50.0" max="50.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 29 -->
-    <ScalarVariable name="v" valueReference="34" description="Forward speed of the vehicle (must be &gt; 0)" causality="input" variability="continuous">
-      <Real unit="m/s" displayUnit="km/h" min="0.0" start="83.33"/>
+    <ScalarVariable name="v" valueReference="34" description="Forward speed of the vehicle" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="km/h" min="1.0" max="300.0" start="83.33"/>
     </ScalarVariable>
     <!-- index 30 -->
     <ScalarVariable name="track_y" valueReference="35" description="Lateral alignment irregularity of the track under the wheelset; the conicity term of eq. (1) sees y - track_y" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" start="0.0"/>
+      <Real unit="m" displayUnit="mm" min="-1.0" max="1.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 31 -->
     <ScalarVariable name="track_yd" valueReference="36" description="Time rate of track_y (v times the rail&apos;s yaw). It does not enter the creep forces: the rail&apos;s lateral velocity and its yaw cancel in the lateral creepage" causality="input" variability="continuous">
-      <Real unit="m/s" displayUnit="mm/s" start="0.0"/>
+      <Real unit="m/s" displayUnit="mm/s" min="-50.0" max="50.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 32 -->
     <ScalarVariable name="y" valueReference="40" description="Lateral displacement of the wheelset centre from the track centreline" causality="output" variability="continuous">
@@ -306,16 +306,16 @@
       <Real/>
     </ScalarVariable>
     <!-- index 59 -->
-    <ScalarVariable name="mu" valueReference="80" description="Friction coefficient of the saturated creep law (&gt; 0)" causality="parameter" variability="fixed">
-      <Real min="0.0" start="0.3"/>
+    <ScalarVariable name="mu" valueReference="80" description="Friction coefficient of the saturated creep law" causality="parameter" variability="fixed">
+      <Real min="0.01" max="2.0" start="0.3"/>
     </ScalarVariable>
     <!-- index 60 -->
     <ScalarVariable name="flange_stiffness" valueReference="81" description="Lateral stiffness k0 of the flange contact; 0: no flange (the paper); the classic single-wheelset value is 1.823e7 N/m" causality="parameter" variability="fixed">
-      <Real unit="N/m" displayUnit="kN/mm" min="0.0" start="0.0"/>
+      <Real unit="N/m" displayUnit="kN/mm" min="0.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 61 -->
     <ScalarVariable name="flange_clearance" valueReference="82" description="Lateral clearance delta before the flange touches" causality="parameter" variability="fixed">
-      <Real unit="m" displayUnit="mm" min="0.0" start="0.0091"/>
+      <Real unit="m" displayUnit="mm" min="0.0" max="0.1" start="0.0091"/>
     </ScalarVariable>
     <!-- index 62 -->
     <ScalarVariable name="creep_law" valueReference="83" description="Creep law: 0 = linear, eq. (1) (the paper); 1 = saturated, Johnson-Vermeulen on each wheel with normal load Q/2: T = chi*Q*xi*phi(u)/u, u = chi*Q*|xi|/(mu*Q/2), phi = u - u^2/3 + u^3/27 below u = 3 and 1 above" causality="parameter" variability="fixed">

@@ -244,9 +244,21 @@ fn do_step_checks_its_arguments() {
 
 #[test]
 fn a_solution_that_stops_being_finite_is_an_error_and_reset_recovers() {
-    // A positive but absurd speed makes the creep damping 2*chi*Q/v overflow.
-    let fmu = Fmu::started(1e-8, 1.0, &[("v", 1e-310)]);
-    assert_eq!(fmu.step(0.0, 0.01), fmi2Error);
+    // Far above the critical speed, without dampers or flange, the linear hunting motion
+    // grows without bound until it overflows (every value is inside its range).
+    let fmu = Fmu::started(
+        1e-8,
+        1e4,
+        &[
+            ("v", 300.0),
+            ("y0", 0.01),
+            ("damper_y.c", 0.0),
+            ("damper_y.a", 0.0),
+            ("damper_x.c", 0.0),
+            ("damper_x.a", 0.0),
+        ],
+    );
+    assert_eq!(fmu.step(0.0, 1e4), fmi2Error);
     assert!(
         fmu.last_message().contains("finite"),
         "{}",

@@ -231,11 +231,11 @@ fn bad_calls_are_refused_with_a_message_and_leave_the_instance_usable() {
     assert_eq!(f.step(0.0, 1e-3), fmi2Error);
     assert!(f.last_message().contains("illegal call sequence"));
     for (name, value, expected) in [
-        ("mass", 0.0, "mass must be > 0"),
-        ("a", -1.0, "a must be > 0"),
+        ("mass", 0.0, "mass must be >= 1"),
+        ("a", -1.0, "a must be >= 0.01"),
         ("ky2", f64::NAN, "must be finite"),
         ("front_force_y", f64::INFINITY, "must be finite"),
-        ("front_y", 1.0, "cannot be set"),
+        ("front_y", 1.0, "front_y is an output and cannot be set"),
         ("lateral_frequency", 1.0, "cannot be set"),
     ] {
         assert_eq!(f.set(name, value), fmi2Error, "{name}");

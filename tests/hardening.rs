@@ -15,6 +15,7 @@ use common::{vr, Fmu};
 use wheelset_hunting::fmi::base::{Kind, State, Status};
 use wheelset_hunting::fmi::fmu_state::serialize;
 use wheelset_hunting::fmi::guard;
+use wheelset_hunting::fmi::model as variables;
 use wheelset_hunting::fmi::simulation::{Simulation, MAX_TOLERANCE, MIN_TOLERANCE};
 use wheelset_hunting::fmi2::api;
 use wheelset_hunting::fmus::frame;
@@ -236,8 +237,8 @@ fn forged_states_with_a_valid_checksum_are_refused_and_change_nothing() {
 #[test]
 fn a_ramp_that_would_leave_its_range_refuses_the_step() {
     let fmu = Fmu::started(1e-8, 10.0, &[]);
-    assert_eq!(fmu.set("v", 1.0), fmi2OK);
-    let (v, order, rate) = (vr("v"), 1, -2.0);
+    assert_eq!(fmu.set("v", 3.0), fmi2OK);
+    let (v, order, rate) = (vr("v"), 1, -4.0);
     unsafe {
         assert_eq!(
             fmi2SetRealInputDerivatives(fmu.c, &v, 1, &order, &rate),
@@ -252,9 +253,9 @@ fn a_ramp_that_would_leave_its_range_refuses_the_step() {
         "{message}"
     );
     assert_eq!(snapshot(&fmu), before, "a refused step changes nothing");
-    // The ramp still applies, to a step it fits in: v ends at 1 - 2 * 0.25.
+    // The ramp still applies, to a step it fits in: v ends at 3 - 4 * 0.25.
     assert_eq!(fmu.step(0.0, 0.25), fmi2OK);
-    assert_eq!(fmu.get("v"), 0.5);
+    assert_eq!(fmu.get("v"), 2.0);
     // Nothing is left out of range: setting another input and the own state both work.
     assert_eq!(fmu.set("frame_y", 1e-3), fmi2OK);
     let state = fmu.get_state();
@@ -566,4 +567,94 @@ fn deserialize_writes_only_into_a_live_state_of_this_instance() {
     assert_eq!(memory, [0x5au8; 256]);
     unsafe { assert_eq!(fmi2FreeFMUstate(fmu.c, &mut late), fmi2OK) };
     assert_eq!(saved_states(&fmu), 0);
+}
+
+/// Issue 26, defect 3: values that passed a bare "> 0" or ">= 0" and gave NaN at once, or
+/// made the first step fail, are refused where they are set, with the range they left; the
+/// range is the description's `min` and `max`.
+#[test]
+fn values_outside_their_physical_range_are_refused_where_they_are_set() {
+    let xml = wheelset_hunting::fmi2::model_description::model_description::<Model>();
+    for (name, value, bound) in [
+        ("mu", 1e-320, ">= 0.01"),
+        ("damper_y.alpha", 1e300, "<= 4"),
+        ("v", 1e-300, ">= 1"),
+        ("Q", 1e307, "<= 10000000"),
+        ("chi", 1e300, "<= 10000"),
+        ("m0", 1e-300, ">= 1"),
+        ("flange_stiffness", 1e300, "<= 1e15"),
+        ("frame_y", 1e308, "<= 1"),
+    ] {
+        let fmu = Fmu::instantiate(false);
+        assert_eq!(fmu.set(name, value), fmi2Error, "{name} = {value}");
+        let message = fmu.last_message();
+        assert!(
+            message.contains(&format!("{name} must be {bound}")),
+            "{message}"
+        );
+        // The instance keeps its default and initializes.
+        assert_eq!(fmu.setup(1e-8, 1.0), fmi2OK);
+        unsafe {
+            assert_eq!(fmi2EnterInitializationMode(fmu.c), fmi2OK);
+            assert_eq!(fmi2ExitInitializationMode(fmu.c), fmi2OK);
+        }
+        let var = variables::by_name::<Model>(name).unwrap();
+        let row = xml
+            .lines()
+            .find(|l| l.contains(&format!("name=\"{name}\"")))
+            .unwrap();
+        let next = xml.lines().skip_while(|l| *l != row).nth(1).unwrap();
+        let attribute = |key: &str| -> f64 {
+            let from = next.find(&format!(" {key}=\"")).unwrap() + key.len() + 3;
+            next[from..from + next[from..].find('"').unwrap()]
+                .parse()
+                .unwrap()
+        };
+        assert_eq!(
+            (attribute("min"), attribute("max")),
+            (var.min.unwrap(), var.max.unwrap())
+        );
+    }
+}
+
+/// Issue 26, defect 3: a getter or derivative never returns a value that is not finite with
+/// OK. States far out of any motion (Model Exchange lets the master set them) make the creep
+/// forces overflow: Discard, which tells the master to retry with a smaller step.
+#[test]
+fn no_value_that_is_not_finite_is_returned_with_ok() {
+    let fmu = Fmu::instantiate_as(fmi2ModelExchange, false);
+    unsafe {
+        assert_eq!(fmu.setup(1e-8, 1.0), fmi2OK);
+        assert_eq!(fmi2EnterInitializationMode(fmu.c), fmi2OK);
+        assert_eq!(fmi2ExitInitializationMode(fmu.c), fmi2OK);
+        assert_eq!(fmi2EnterContinuousTimeMode(fmu.c), fmi2OK);
+        let states = [1e307, 1e307, 1e307, 1e307, 0.0];
+        assert_eq!(fmi2SetContinuousStates(fmu.c, states.as_ptr(), 5), fmi2OK);
+        let mut derivatives = [0.0; 5];
+        assert_eq!(
+            fmi2GetDerivatives(fmu.c, derivatives.as_mut_ptr(), 5),
+            fmi2Discard
+        );
+        assert!(derivatives.iter().any(|x| !x.is_finite()));
+        assert!(
+            fmu.last_message().contains("no finite value"),
+            "{}",
+            fmu.last_message()
+        );
+        let mut y_force = 0.0;
+        assert_eq!(fmi2GetReal(fmu.c, &vr("Y"), 1, &mut y_force), fmi2Discard);
+        assert!(
+            fmu.last_message().contains("Y is"),
+            "{}",
+            fmu.last_message()
+        );
+        // Back inside, the same instance answers with OK.
+        let states = [1e-3, 0.0, 0.0, 0.0, 0.0];
+        assert_eq!(fmi2SetContinuousStates(fmu.c, states.as_ptr(), 5), fmi2OK);
+        assert_eq!(
+            fmi2GetDerivatives(fmu.c, derivatives.as_mut_ptr(), 5),
+            fmi2OK
+        );
+        assert_eq!(fmi2GetReal(fmu.c, &vr("Y"), 1, &mut y_force), fmi2OK);
+    }
 }

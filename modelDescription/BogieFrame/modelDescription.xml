@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="BogieFrame" guid="{6bad312d-0b45-8555-cd55-9e7e6c7d3110}" description="Bogie frame, lateral and yaw, on a secondary suspension to a fixed carbody, loaded by the suspension reactions of two wheelsets" version="0.1.0" generationTool="wheelset_hunting 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="BogieFrame" guid="{00b86be2-3fa6-1039-b82d-5740788b3fa6}" description="Bogie frame, lateral and yaw, on a secondary suspension to a fixed carbody, loaded by the suspension reactions of two wheelsets" version="0.1.0" generationTool="wheelset_hunting 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="BogieFrame" completedIntegratorStepNotNeeded="true" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="BogieFrame" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -74,68 +74,68 @@
   <DefaultExperiment startTime="0.0" stopTime="20.0" tolerance="1e-8" stepSize="0.001"/>
   <ModelVariables>
     <!-- index 1 -->
-    <ScalarVariable name="mass" valueReference="0" description="Frame mass m_f (must be &gt; 0)" causality="parameter" variability="fixed">
-      <Real unit="kg" min="0.0" start="2600.0"/>
+    <ScalarVariable name="mass" valueReference="0" description="Frame mass m_f" causality="parameter" variability="fixed">
+      <Real unit="kg" min="1.0" max="1000000000000000.0" start="2600.0"/>
     </ScalarVariable>
     <!-- index 2 -->
-    <ScalarVariable name="yaw_inertia" valueReference="1" description="Yaw moment of inertia I_fz of the frame (must be &gt; 0)" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" min="0.0" start="1400.0"/>
+    <ScalarVariable name="yaw_inertia" valueReference="1" description="Yaw moment of inertia I_fz of the frame" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" min="1.0" max="1000000000000000.0" start="1400.0"/>
     </ScalarVariable>
     <!-- index 3 -->
-    <ScalarVariable name="a" valueReference="2" description="Semi-wheelbase: the front wheelset sits at +a, the rear one at -a (must be &gt; 0)" causality="parameter" variability="fixed">
-      <Real unit="m" displayUnit="mm" min="0.0" start="1.25"/>
+    <ScalarVariable name="a" valueReference="2" description="Semi-wheelbase: the front wheelset sits at +a, the rear one at -a" causality="parameter" variability="fixed">
+      <Real unit="m" displayUnit="mm" min="0.01" max="100.0" start="1.25"/>
     </ScalarVariable>
     <!-- index 4 -->
     <ScalarVariable name="ky2" valueReference="3" description="Lateral stiffness of each of the two secondary springs" causality="parameter" variability="fixed">
-      <Real unit="N/m" displayUnit="kN/mm" min="0.0" start="150000.0"/>
+      <Real unit="N/m" displayUnit="kN/mm" min="0.0" max="1000000000000000.0" start="150000.0"/>
     </ScalarVariable>
     <!-- index 5 -->
     <ScalarVariable name="cy2" valueReference="4" description="Lateral coefficient of each of the two secondary dampers" causality="parameter" variability="tunable">
-      <Real unit="N.s/m" min="0.0" start="20000.0"/>
+      <Real unit="N.s/m" min="0.0" max="1000000000000000.0" start="20000.0"/>
     </ScalarVariable>
     <!-- index 6 -->
     <ScalarVariable name="kx2" valueReference="5" description="Longitudinal stiffness of each of the two secondary springs, at +/-b2: yaw stiffness 2*b2^2*kx2" causality="parameter" variability="fixed">
-      <Real unit="N/m" displayUnit="kN/mm" min="0.0" start="150000.0"/>
+      <Real unit="N/m" displayUnit="kN/mm" min="0.0" max="1000000000000000.0" start="150000.0"/>
     </ScalarVariable>
     <!-- index 7 -->
     <ScalarVariable name="cx2" valueReference="6" description="Longitudinal coefficient of each of the two secondary (yaw) dampers, at +/-b2" causality="parameter" variability="tunable">
-      <Real unit="N.s/m" min="0.0" start="0.0"/>
+      <Real unit="N.s/m" min="0.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 8 -->
-    <ScalarVariable name="b2" valueReference="7" description="Lateral semi-spacing of the secondary springs and dampers (must be &gt; 0)" causality="parameter" variability="fixed">
-      <Real unit="m" displayUnit="mm" min="0.0" start="1.0"/>
+    <ScalarVariable name="b2" valueReference="7" description="Lateral semi-spacing of the secondary springs and dampers" causality="parameter" variability="fixed">
+      <Real unit="m" displayUnit="mm" min="0.01" max="100.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 9 -->
     <ScalarVariable name="y0" valueReference="8" description="Start value of the lateral displacement y" causality="parameter" variability="fixed">
-      <Real unit="m" displayUnit="mm" start="0.0"/>
+      <Real unit="m" displayUnit="mm" min="-1.0" max="1.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 10 -->
     <ScalarVariable name="yd0" valueReference="9" description="Start value of the lateral velocity yd" causality="parameter" variability="fixed">
-      <Real unit="m/s" displayUnit="mm/s" start="0.0"/>
+      <Real unit="m/s" displayUnit="mm/s" min="-50.0" max="50.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 11 -->
     <ScalarVariable name="psi0" valueReference="10" description="Start value of the yaw angle psi" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="mrad" start="0.0"/>
+      <Real unit="rad" displayUnit="mrad" min="-1.0" max="1.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 12 -->
     <ScalarVariable name="psid0" valueReference="11" description="Start value of the yaw rate psid" causality="parameter" variability="fixed">
-      <Real unit="rad/s" displayUnit="mrad/s" start="0.0"/>
+      <Real unit="rad/s" displayUnit="mrad/s" min="-50.0" max="50.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 13 -->
     <ScalarVariable name="front_force_y" valueReference="12" description="Lateral force of the front wheelset&apos;s primary suspension on the frame, at +a (the wheelset FMU&apos;s frame_force_y)" causality="input" variability="continuous">
-      <Real unit="N" displayUnit="kN" start="0.0"/>
+      <Real unit="N" displayUnit="kN" min="-1000000000000.0" max="1000000000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 14 -->
     <ScalarVariable name="front_moment_z" valueReference="13" description="Yaw moment of the front wheelset&apos;s primary suspension on the frame (the wheelset FMU&apos;s frame_moment_z)" causality="input" variability="continuous">
-      <Real unit="N.m" displayUnit="kN.m" start="0.0"/>
+      <Real unit="N.m" displayUnit="kN.m" min="-1000000000000.0" max="1000000000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 15 -->
     <ScalarVariable name="rear_force_y" valueReference="14" description="Lateral force of the rear wheelset&apos;s primary suspension on the frame, at -a" causality="input" variability="continuous">
-      <Real unit="N" displayUnit="kN" start="0.0"/>
+      <Real unit="N" displayUnit="kN" min="-1000000000000.0" max="1000000000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 16 -->
     <ScalarVariable name="rear_moment_z" valueReference="15" description="Yaw moment of the rear wheelset&apos;s primary suspension on the frame" causality="input" variability="continuous">
-      <Real unit="N.m" displayUnit="kN.m" start="0.0"/>
+      <Real unit="N.m" displayUnit="kN.m" min="-1000000000000.0" max="1000000000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 17 -->
     <ScalarVariable name="y" valueReference="16" description="Lateral displacement y_f of the frame centre" causality="output" variability="continuous">

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="BogieHunting" guid="{ca35818f-8471-7ef0-624b-67eef0297c0b}" description="Bogie of two wheelsets (the paper&apos;s, with their dampers and contact options) on a frame with secondary suspension, as one unit: the reference for co-simulations of the wheelset and frame FMUs" version="0.1.0" generationTool="wheelset_hunting 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="12">
+<fmiModelDescription fmiVersion="2.0" modelName="BogieHunting" guid="{4a7b61e8-3ffd-c177-4afa-eeda105b5633}" description="Bogie of two wheelsets (the paper&apos;s, with their dampers and contact options) on a frame with secondary suspension, as one unit: the reference for co-simulations of the wheelset and frame FMUs" version="0.1.0" generationTool="wheelset_hunting 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="12">
   <ModelExchange modelIdentifier="BogieHunting" completedIntegratorStepNotNeeded="true" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="BogieHunting" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -74,60 +74,60 @@
   <DefaultExperiment startTime="0.0" stopTime="2.0" tolerance="1e-8" stepSize="0.001"/>
   <ModelVariables>
     <!-- index 1 -->
-    <ScalarVariable name="front.m0" valueReference="0" description="Wheelset mass (must be &gt; 0)" causality="parameter" variability="fixed">
-      <Real unit="kg" min="0.0" start="1500.0"/>
+    <ScalarVariable name="front.m0" valueReference="0" description="Wheelset mass" causality="parameter" variability="fixed">
+      <Real unit="kg" min="1.0" max="1000000000000000.0" start="1500.0"/>
     </ScalarVariable>
     <!-- index 2 -->
-    <ScalarVariable name="front.I0z" valueReference="1" description="Central yaw moment of inertia of the wheelset (must be &gt; 0)" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" min="0.0" start="874.0"/>
+    <ScalarVariable name="front.I0z" valueReference="1" description="Central yaw moment of inertia of the wheelset" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" min="1.0" max="1000000000000000.0" start="874.0"/>
     </ScalarVariable>
     <!-- index 3 -->
-    <ScalarVariable name="front.b" valueReference="2" description="Lateral semi-spacing of the longitudinal springs and dampers, their yaw arm (&gt; 0)" causality="parameter" variability="fixed">
-      <Real unit="m" displayUnit="mm" min="0.0" start="1.0"/>
+    <ScalarVariable name="front.b" valueReference="2" description="Lateral semi-spacing of the longitudinal springs and dampers, their yaw arm" causality="parameter" variability="fixed">
+      <Real unit="m" displayUnit="mm" min="0.01" max="100.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 4 -->
-    <ScalarVariable name="front.e" valueReference="3" description="Half the lateral distance between the wheel-rail contact points (&gt; 0)" causality="parameter" variability="fixed">
-      <Real unit="m" displayUnit="mm" min="0.0" start="0.75"/>
+    <ScalarVariable name="front.e" valueReference="3" description="Half the lateral distance between the wheel-rail contact points" causality="parameter" variability="fixed">
+      <Real unit="m" displayUnit="mm" min="0.01" max="100.0" start="0.75"/>
     </ScalarVariable>
     <!-- index 5 -->
-    <ScalarVariable name="front.r" valueReference="4" description="Nominal rolling radius (&gt; 0)" causality="parameter" variability="fixed">
-      <Real unit="m" displayUnit="mm" min="0.0" start="0.46"/>
+    <ScalarVariable name="front.r" valueReference="4" description="Nominal rolling radius" causality="parameter" variability="fixed">
+      <Real unit="m" displayUnit="mm" min="0.01" max="100.0" start="0.46"/>
     </ScalarVariable>
     <!-- index 6 -->
     <ScalarVariable name="front.lambda" valueReference="5" description="Equivalent conicity of the wheel treads" causality="parameter" variability="fixed">
-      <Real min="0.0" start="0.13"/>
+      <Real min="0.0" max="1.0" start="0.13"/>
     </ScalarVariable>
     <!-- index 7 -->
-    <ScalarVariable name="front.Q" valueReference="6" description="Axle load (the paper prints 75,000 kN; it is 75 kN) (&gt; 0)" causality="parameter" variability="fixed">
-      <Real unit="N" displayUnit="kN" min="0.0" start="75000.0"/>
+    <ScalarVariable name="front.Q" valueReference="6" description="Axle load (the paper prints 75,000 kN; it is 75 kN)" causality="parameter" variability="fixed">
+      <Real unit="N" displayUnit="kN" min="1000.0" max="10000000.0" start="75000.0"/>
     </ScalarVariable>
     <!-- index 8 -->
     <ScalarVariable name="front.chi" valueReference="7" description="Creep (pseudo-sliding) coefficient, equal lateral and longitudinal, eq. (1); the paper covers 50 to 400; tunable during the run (wet or dry rail)" causality="parameter" variability="tunable">
-      <Real min="0.0" start="100.0"/>
+      <Real min="0.0" max="10000.0" start="100.0"/>
     </ScalarVariable>
     <!-- index 9 -->
     <ScalarVariable name="front.kx" valueReference="8" description="Longitudinal stiffness of each elastic joint" causality="parameter" variability="fixed">
-      <Real unit="N/m" displayUnit="kN/mm" min="0.0" start="900000.0"/>
+      <Real unit="N/m" displayUnit="kN/mm" min="0.0" max="1000000000000000.0" start="900000.0"/>
     </ScalarVariable>
     <!-- index 10 -->
     <ScalarVariable name="front.ky" valueReference="9" description="Lateral stiffness of each elastic joint" causality="parameter" variability="fixed">
-      <Real unit="N/m" displayUnit="kN/mm" min="0.0" start="543000.0"/>
+      <Real unit="N/m" displayUnit="kN/mm" min="0.0" max="1000000000000000.0" start="543000.0"/>
     </ScalarVariable>
     <!-- index 11 -->
     <ScalarVariable name="front.damper_x.c" valueReference="10" description="Linear viscous coefficient c of each longitudinal damper, eq. (4)" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" min="0.0" start="500.0"/>
+      <Real unit="N.s/m" min="0.0" max="1000000000000000.0" start="500.0"/>
     </ScalarVariable>
     <!-- index 12 -->
     <ScalarVariable name="front.damper_x.a" valueReference="11" description="Coefficient a of the nonlinear term of each longitudinal damper, eq. (4), in N*(s/m)^beta/m^alpha" causality="parameter" variability="fixed">
-      <Real min="0.0" start="600000000.0"/>
+      <Real min="0.0" max="1000000000000000.0" start="600000000.0"/>
     </ScalarVariable>
     <!-- index 13 -->
     <ScalarVariable name="front.damper_x.alpha" valueReference="12" description="Stroke exponent alpha of each longitudinal damper, eq. (4)" causality="parameter" variability="fixed">
-      <Real min="0.0" start="1.1"/>
+      <Real min="0.0" max="4.0" start="1.1"/>
     </ScalarVariable>
     <!-- index 14 -->
     <ScalarVariable name="front.damper_x.beta" valueReference="13" description="Stroke-rate exponent beta of each longitudinal damper, eq. (4)" causality="parameter" variability="fixed">
-      <Real min="0.0" start="2.0"/>
+      <Real min="0.0" max="4.0" start="2.0"/>
     </ScalarVariable>
     <!-- index 15 -->
     <ScalarVariable name="front.damper_x.eps" valueReference="14" description="Asymmetry eps of each longitudinal damper, eq. (4): the nonlinear force is scaled by 1+eps on strokes away from centre, 1-eps towards it" causality="parameter" variability="fixed">
@@ -135,95 +135,95 @@
     </ScalarVariable>
     <!-- index 16 -->
     <ScalarVariable name="front.damper_y.c" valueReference="15" description="Linear viscous coefficient c of each lateral damper, eq. (4)" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" min="0.0" start="500.0"/>
+      <Real unit="N.s/m" min="0.0" max="1000000000000000.0" start="500.0"/>
     </ScalarVariable>
     <!-- index 17 -->
     <ScalarVariable name="front.damper_y.a" valueReference="16" description="Coefficient a of the nonlinear term of each lateral damper, eq. (4), in N*(s/m)^beta/m^alpha" causality="parameter" variability="fixed">
-      <Real min="0.0" start="600000000.0"/>
+      <Real min="0.0" max="1000000000000000.0" start="600000000.0"/>
     </ScalarVariable>
     <!-- index 18 -->
     <ScalarVariable name="front.damper_y.alpha" valueReference="17" description="Stroke exponent alpha of each lateral damper, eq. (4)" causality="parameter" variability="fixed">
-      <Real min="0.0" start="1.1"/>
+      <Real min="0.0" max="4.0" start="1.1"/>
     </ScalarVariable>
     <!-- index 19 -->
     <ScalarVariable name="front.damper_y.beta" valueReference="18" description="Stroke-rate exponent beta of each lateral damper, eq. (4)" causality="parameter" variability="fixed">
-      <Real min="0.0" start="2.0"/>
+      <Real min="0.0" max="4.0" start="2.0"/>
     </ScalarVariable>
     <!-- index 20 -->
     <ScalarVariable name="front.damper_y.eps" valueReference="19" description="Asymmetry eps of each lateral damper, eq. (4): the nonlinear force is scaled by 1+eps on strokes away from centre, 1-eps towards it" causality="parameter" variability="fixed">
       <Real min="-1.0" max="1.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 21 -->
-    <ScalarVariable name="front.mu" valueReference="20" description="Friction coefficient of the saturated creep law (&gt; 0)" causality="parameter" variability="fixed">
-      <Real min="0.0" start="0.3"/>
+    <ScalarVariable name="front.mu" valueReference="20" description="Friction coefficient of the saturated creep law" causality="parameter" variability="fixed">
+      <Real min="0.01" max="2.0" start="0.3"/>
     </ScalarVariable>
     <!-- index 22 -->
     <ScalarVariable name="front.flange_stiffness" valueReference="21" description="Lateral stiffness k0 of the flange contact; 0: no flange (the paper); the classic single-wheelset value is 1.823e7 N/m" causality="parameter" variability="fixed">
-      <Real unit="N/m" displayUnit="kN/mm" min="0.0" start="0.0"/>
+      <Real unit="N/m" displayUnit="kN/mm" min="0.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 23 -->
     <ScalarVariable name="front.flange_clearance" valueReference="22" description="Lateral clearance delta before the flange touches" causality="parameter" variability="fixed">
-      <Real unit="m" displayUnit="mm" min="0.0" start="0.0091"/>
+      <Real unit="m" displayUnit="mm" min="0.0" max="0.1" start="0.0091"/>
     </ScalarVariable>
     <!-- index 24 -->
     <ScalarVariable name="front.creep_law" valueReference="23" description="Creep law: 0 = linear, eq. (1) (the paper); 1 = saturated, Johnson-Vermeulen on each wheel with normal load Q/2: T = chi*Q*xi*phi(u)/u, u = chi*Q*|xi|/(mu*Q/2), phi = u - u^2/3 + u^3/27 below u = 3 and 1 above" causality="parameter" variability="fixed">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
     <!-- index 25 -->
-    <ScalarVariable name="rear.m0" valueReference="30" description="Wheelset mass (must be &gt; 0)" causality="parameter" variability="fixed">
-      <Real unit="kg" min="0.0" start="1500.0"/>
+    <ScalarVariable name="rear.m0" valueReference="30" description="Wheelset mass" causality="parameter" variability="fixed">
+      <Real unit="kg" min="1.0" max="1000000000000000.0" start="1500.0"/>
     </ScalarVariable>
     <!-- index 26 -->
-    <ScalarVariable name="rear.I0z" valueReference="31" description="Central yaw moment of inertia of the wheelset (must be &gt; 0)" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" min="0.0" start="874.0"/>
+    <ScalarVariable name="rear.I0z" valueReference="31" description="Central yaw moment of inertia of the wheelset" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" min="1.0" max="1000000000000000.0" start="874.0"/>
     </ScalarVariable>
     <!-- index 27 -->
-    <ScalarVariable name="rear.b" valueReference="32" description="Lateral semi-spacing of the longitudinal springs and dampers, their yaw arm (&gt; 0)" causality="parameter" variability="fixed">
-      <Real unit="m" displayUnit="mm" min="0.0" start="1.0"/>
+    <ScalarVariable name="rear.b" valueReference="32" description="Lateral semi-spacing of the longitudinal springs and dampers, their yaw arm" causality="parameter" variability="fixed">
+      <Real unit="m" displayUnit="mm" min="0.01" max="100.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="rear.e" valueReference="33" description="Half the lateral distance between the wheel-rail contact points (&gt; 0)" causality="parameter" variability="fixed">
-      <Real unit="m" displayUnit="mm" min="0.0" start="0.75"/>
+    <ScalarVariable name="rear.e" valueReference="33" description="Half the lateral distance between the wheel-rail contact points" causality="parameter" variability="fixed">
+      <Real unit="m" displayUnit="mm" min="0.01" max="100.0" start="0.75"/>
     </ScalarVariable>
     <!-- index 29 -->
-    <ScalarVariable name="rear.r" valueReference="34" description="Nominal rolling radius (&gt; 0)" causality="parameter" variability="fixed">
-      <Real unit="m" displayUnit="mm" min="0.0" start="0.46"/>
+    <ScalarVariable name="rear.r" valueReference="34" description="Nominal rolling radius" causality="parameter" variability="fixed">
+      <Real unit="m" displayUnit="mm" min="0.01" max="100.0" start="0.46"/>
     </ScalarVariable>
     <!-- index 30 -->
     <ScalarVariable name="rear.lambda" valueReference="35" description="Equivalent conicity of the wheel treads" causality="parameter" variability="fixed">
-      <Real min="0.0" start="0.13"/>
+      <Real min="0.0" max="1.0" start="0.13"/>
     </ScalarVariable>
     <!-- index 31 -->
-    <ScalarVariable name="rear.Q" valueReference="36" description="Axle load (the paper prints 75,000 kN; it is 75 kN) (&gt; 0)" causality="parameter" variability="fixed">
-      <Real unit="N" displayUnit="kN" min="0.0" start="75000.0"/>
+    <ScalarVariable name="rear.Q" valueReference="36" description="Axle load (the paper prints 75,000 kN; it is 75 kN)" causality="parameter" variability="fixed">
+      <Real unit="N" displayUnit="kN" min="1000.0" max="10000000.0" start="75000.0"/>
     </ScalarVariable>
     <!-- index 32 -->
     <ScalarVariable name="rear.chi" valueReference="37" description="Creep (pseudo-sliding) coefficient, equal lateral and longitudinal, eq. (1); the paper covers 50 to 400; tunable during the run (wet or dry rail)" causality="parameter" variability="tunable">
-      <Real min="0.0" start="100.0"/>
+      <Real min="0.0" max="10000.0" start="100.0"/>
     </ScalarVariable>
     <!-- index 33 -->
     <ScalarVariable name="rear.kx" valueReference="38" description="Longitudinal stiffness of each elastic joint" causality="parameter" variability="fixed">
-      <Real unit="N/m" displayUnit="kN/mm" min="0.0" start="900000.0"/>
+      <Real unit="N/m" displayUnit="kN/mm" min="0.0" max="1000000000000000.0" start="900000.0"/>
     </ScalarVariable>
     <!-- index 34 -->
     <ScalarVariable name="rear.ky" valueReference="39" description="Lateral stiffness of each elastic joint" causality="parameter" variability="fixed">
-      <Real unit="N/m" displayUnit="kN/mm" min="0.0" start="543000.0"/>
+      <Real unit="N/m" displayUnit="kN/mm" min="0.0" max="1000000000000000.0" start="543000.0"/>
     </ScalarVariable>
     <!-- index 35 -->
     <ScalarVariable name="rear.damper_x.c" valueReference="40" description="Linear viscous coefficient c of each longitudinal damper, eq. (4)" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" min="0.0" start="500.0"/>
+      <Real unit="N.s/m" min="0.0" max="1000000000000000.0" start="500.0"/>
     </ScalarVariable>
     <!-- index 36 -->
     <ScalarVariable name="rear.damper_x.a" valueReference="41" description="Coefficient a of the nonlinear term of each longitudinal damper, eq. (4), in N*(s/m)^beta/m^alpha" causality="parameter" variability="fixed">
-      <Real min="0.0" start="600000000.0"/>
+      <Real min="0.0" max="1000000000000000.0" start="600000000.0"/>
     </ScalarVariable>
     <!-- index 37 -->
     <ScalarVariable name="rear.damper_x.alpha" valueReference="42" description="Stroke exponent alpha of each longitudinal damper, eq. (4)" causality="parameter" variability="fixed">
-      <Real min="0.0" start="1.1"/>
+      <Real min="0.0" max="4.0" start="1.1"/>
     </ScalarVariable>
     <!-- index 38 -->
     <ScalarVariable name="rear.damper_x.beta" valueReference="43" description="Stroke-rate exponent beta of each longitudinal damper, eq. (4)" causality="parameter" variability="fixed">
-      <Real min="0.0" start="2.0"/>
+      <Real min="0.0" max="4.0" start="2.0"/>
     </ScalarVariable>
     <!-- index 39 -->
     <ScalarVariable name="rear.damper_x.eps" valueReference="44" description="Asymmetry eps of each longitudinal damper, eq. (4): the nonlinear force is scaled by 1+eps on strokes away from centre, 1-eps towards it" causality="parameter" variability="fixed">
@@ -231,139 +231,139 @@
     </ScalarVariable>
     <!-- index 40 -->
     <ScalarVariable name="rear.damper_y.c" valueReference="45" description="Linear viscous coefficient c of each lateral damper, eq. (4)" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" min="0.0" start="500.0"/>
+      <Real unit="N.s/m" min="0.0" max="1000000000000000.0" start="500.0"/>
     </ScalarVariable>
     <!-- index 41 -->
     <ScalarVariable name="rear.damper_y.a" valueReference="46" description="Coefficient a of the nonlinear term of each lateral damper, eq. (4), in N*(s/m)^beta/m^alpha" causality="parameter" variability="fixed">
-      <Real min="0.0" start="600000000.0"/>
+      <Real min="0.0" max="1000000000000000.0" start="600000000.0"/>
     </ScalarVariable>
     <!-- index 42 -->
     <ScalarVariable name="rear.damper_y.alpha" valueReference="47" description="Stroke exponent alpha of each lateral damper, eq. (4)" causality="parameter" variability="fixed">
-      <Real min="0.0" start="1.1"/>
+      <Real min="0.0" max="4.0" start="1.1"/>
     </ScalarVariable>
     <!-- index 43 -->
     <ScalarVariable name="rear.damper_y.beta" valueReference="48" description="Stroke-rate exponent beta of each lateral damper, eq. (4)" causality="parameter" variability="fixed">
-      <Real min="0.0" start="2.0"/>
+      <Real min="0.0" max="4.0" start="2.0"/>
     </ScalarVariable>
     <!-- index 44 -->
     <ScalarVariable name="rear.damper_y.eps" valueReference="49" description="Asymmetry eps of each lateral damper, eq. (4): the nonlinear force is scaled by 1+eps on strokes away from centre, 1-eps towards it" causality="parameter" variability="fixed">
       <Real min="-1.0" max="1.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 45 -->
-    <ScalarVariable name="rear.mu" valueReference="50" description="Friction coefficient of the saturated creep law (&gt; 0)" causality="parameter" variability="fixed">
-      <Real min="0.0" start="0.3"/>
+    <ScalarVariable name="rear.mu" valueReference="50" description="Friction coefficient of the saturated creep law" causality="parameter" variability="fixed">
+      <Real min="0.01" max="2.0" start="0.3"/>
     </ScalarVariable>
     <!-- index 46 -->
     <ScalarVariable name="rear.flange_stiffness" valueReference="51" description="Lateral stiffness k0 of the flange contact; 0: no flange (the paper); the classic single-wheelset value is 1.823e7 N/m" causality="parameter" variability="fixed">
-      <Real unit="N/m" displayUnit="kN/mm" min="0.0" start="0.0"/>
+      <Real unit="N/m" displayUnit="kN/mm" min="0.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 47 -->
     <ScalarVariable name="rear.flange_clearance" valueReference="52" description="Lateral clearance delta before the flange touches" causality="parameter" variability="fixed">
-      <Real unit="m" displayUnit="mm" min="0.0" start="0.0091"/>
+      <Real unit="m" displayUnit="mm" min="0.0" max="0.1" start="0.0091"/>
     </ScalarVariable>
     <!-- index 48 -->
     <ScalarVariable name="rear.creep_law" valueReference="53" description="Creep law: 0 = linear, eq. (1) (the paper); 1 = saturated, Johnson-Vermeulen on each wheel with normal load Q/2: T = chi*Q*xi*phi(u)/u, u = chi*Q*|xi|/(mu*Q/2), phi = u - u^2/3 + u^3/27 below u = 3 and 1 above" causality="parameter" variability="fixed">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="frame.mass" valueReference="60" description="Frame mass m_f (must be &gt; 0)" causality="parameter" variability="fixed">
-      <Real unit="kg" min="0.0" start="2600.0"/>
+    <ScalarVariable name="frame.mass" valueReference="60" description="Frame mass m_f" causality="parameter" variability="fixed">
+      <Real unit="kg" min="1.0" max="1000000000000000.0" start="2600.0"/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="frame.yaw_inertia" valueReference="61" description="Yaw moment of inertia I_fz of the frame (must be &gt; 0)" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" min="0.0" start="1400.0"/>
+    <ScalarVariable name="frame.yaw_inertia" valueReference="61" description="Yaw moment of inertia I_fz of the frame" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" min="1.0" max="1000000000000000.0" start="1400.0"/>
     </ScalarVariable>
     <!-- index 51 -->
-    <ScalarVariable name="frame.a" valueReference="62" description="Semi-wheelbase: the front wheelset sits at +a, the rear one at -a (must be &gt; 0)" causality="parameter" variability="fixed">
-      <Real unit="m" displayUnit="mm" min="0.0" start="1.25"/>
+    <ScalarVariable name="frame.a" valueReference="62" description="Semi-wheelbase: the front wheelset sits at +a, the rear one at -a" causality="parameter" variability="fixed">
+      <Real unit="m" displayUnit="mm" min="0.01" max="100.0" start="1.25"/>
     </ScalarVariable>
     <!-- index 52 -->
     <ScalarVariable name="frame.ky2" valueReference="63" description="Lateral stiffness of each of the two secondary springs" causality="parameter" variability="fixed">
-      <Real unit="N/m" displayUnit="kN/mm" min="0.0" start="150000.0"/>
+      <Real unit="N/m" displayUnit="kN/mm" min="0.0" max="1000000000000000.0" start="150000.0"/>
     </ScalarVariable>
     <!-- index 53 -->
     <ScalarVariable name="frame.cy2" valueReference="64" description="Lateral coefficient of each of the two secondary dampers" causality="parameter" variability="tunable">
-      <Real unit="N.s/m" min="0.0" start="20000.0"/>
+      <Real unit="N.s/m" min="0.0" max="1000000000000000.0" start="20000.0"/>
     </ScalarVariable>
     <!-- index 54 -->
     <ScalarVariable name="frame.kx2" valueReference="65" description="Longitudinal stiffness of each of the two secondary springs, at +/-b2: yaw stiffness 2*b2^2*kx2" causality="parameter" variability="fixed">
-      <Real unit="N/m" displayUnit="kN/mm" min="0.0" start="150000.0"/>
+      <Real unit="N/m" displayUnit="kN/mm" min="0.0" max="1000000000000000.0" start="150000.0"/>
     </ScalarVariable>
     <!-- index 55 -->
     <ScalarVariable name="frame.cx2" valueReference="66" description="Longitudinal coefficient of each of the two secondary (yaw) dampers, at +/-b2" causality="parameter" variability="tunable">
-      <Real unit="N.s/m" min="0.0" start="0.0"/>
+      <Real unit="N.s/m" min="0.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 56 -->
-    <ScalarVariable name="frame.b2" valueReference="67" description="Lateral semi-spacing of the secondary springs and dampers (must be &gt; 0)" causality="parameter" variability="fixed">
-      <Real unit="m" displayUnit="mm" min="0.0" start="1.0"/>
+    <ScalarVariable name="frame.b2" valueReference="67" description="Lateral semi-spacing of the secondary springs and dampers" causality="parameter" variability="fixed">
+      <Real unit="m" displayUnit="mm" min="0.01" max="100.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 57 -->
     <ScalarVariable name="front.y0" valueReference="70" description="Start value of the lateral displacement y" causality="parameter" variability="fixed">
-      <Real unit="m" displayUnit="mm" start="0.005"/>
+      <Real unit="m" displayUnit="mm" min="-1.0" max="1.0" start="0.005"/>
     </ScalarVariable>
     <!-- index 58 -->
     <ScalarVariable name="front.yd0" valueReference="71" description="Start value of the lateral velocity yd" causality="parameter" variability="fixed">
-      <Real unit="m/s" displayUnit="mm/s" start="0.0"/>
+      <Real unit="m/s" displayUnit="mm/s" min="-50.0" max="50.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 59 -->
     <ScalarVariable name="front.psi0" valueReference="72" description="Start value of the yaw angle psi" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="mrad" start="0.0"/>
+      <Real unit="rad" displayUnit="mrad" min="-1.0" max="1.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 60 -->
     <ScalarVariable name="front.psid0" valueReference="73" description="Start value of the yaw rate psid" causality="parameter" variability="fixed">
-      <Real unit="rad/s" displayUnit="mrad/s" start="0.0"/>
+      <Real unit="rad/s" displayUnit="mrad/s" min="-50.0" max="50.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 61 -->
     <ScalarVariable name="rear.y0" valueReference="74" description="Start value of the lateral displacement y" causality="parameter" variability="fixed">
-      <Real unit="m" displayUnit="mm" start="0.0"/>
+      <Real unit="m" displayUnit="mm" min="-1.0" max="1.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 62 -->
     <ScalarVariable name="rear.yd0" valueReference="75" description="Start value of the lateral velocity yd" causality="parameter" variability="fixed">
-      <Real unit="m/s" displayUnit="mm/s" start="0.0"/>
+      <Real unit="m/s" displayUnit="mm/s" min="-50.0" max="50.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 63 -->
     <ScalarVariable name="rear.psi0" valueReference="76" description="Start value of the yaw angle psi" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="mrad" start="0.0"/>
+      <Real unit="rad" displayUnit="mrad" min="-1.0" max="1.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 64 -->
     <ScalarVariable name="rear.psid0" valueReference="77" description="Start value of the yaw rate psid" causality="parameter" variability="fixed">
-      <Real unit="rad/s" displayUnit="mrad/s" start="0.0"/>
+      <Real unit="rad/s" displayUnit="mrad/s" min="-50.0" max="50.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 65 -->
     <ScalarVariable name="frame.y0" valueReference="78" description="Start value of the lateral displacement y" causality="parameter" variability="fixed">
-      <Real unit="m" displayUnit="mm" start="0.0"/>
+      <Real unit="m" displayUnit="mm" min="-1.0" max="1.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 66 -->
     <ScalarVariable name="frame.yd0" valueReference="79" description="Start value of the lateral velocity yd" causality="parameter" variability="fixed">
-      <Real unit="m/s" displayUnit="mm/s" start="0.0"/>
+      <Real unit="m/s" displayUnit="mm/s" min="-50.0" max="50.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 67 -->
     <ScalarVariable name="frame.psi0" valueReference="80" description="Start value of the yaw angle psi" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="mrad" start="0.0"/>
+      <Real unit="rad" displayUnit="mrad" min="-1.0" max="1.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 68 -->
     <ScalarVariable name="frame.psid0" valueReference="81" description="Start value of the yaw rate psid" causality="parameter" variability="fixed">
-      <Real unit="rad/s" displayUnit="mrad/s" start="0.0"/>
+      <Real unit="rad/s" displayUnit="mrad/s" min="-50.0" max="50.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 69 -->
     <ScalarVariable name="front.track_y" valueReference="85" description="Lateral alignment of the track under the front wheelset" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" start="0.0"/>
+      <Real unit="m" displayUnit="mm" min="-1.0" max="1.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 70 -->
     <ScalarVariable name="front.track_yd" valueReference="86" description="Time rate of front.track_y" causality="input" variability="continuous">
-      <Real unit="m/s" displayUnit="mm/s" start="0.0"/>
+      <Real unit="m/s" displayUnit="mm/s" min="-50.0" max="50.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 71 -->
     <ScalarVariable name="rear.track_y" valueReference="87" description="Lateral alignment of the track under the rear wheelset (the front one&apos;s 2a/v earlier on one alignment)" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" start="0.0"/>
+      <Real unit="m" displayUnit="mm" min="-1.0" max="1.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 72 -->
     <ScalarVariable name="rear.track_yd" valueReference="88" description="Time rate of rear.track_y" causality="input" variability="continuous">
-      <Real unit="m/s" displayUnit="mm/s" start="0.0"/>
+      <Real unit="m/s" displayUnit="mm/s" min="-50.0" max="50.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 73 -->
-    <ScalarVariable name="v" valueReference="89" description="Forward speed of the bogie (must be &gt; 0)" causality="input" variability="continuous">
-      <Real unit="m/s" displayUnit="km/h" min="0.0" start="30.0"/>
+    <ScalarVariable name="v" valueReference="89" description="Forward speed of the bogie" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="km/h" min="1.0" max="300.0" start="30.0"/>
     </ScalarVariable>
     <!-- index 74 -->
     <ScalarVariable name="front.y" valueReference="100" description="Lateral displacement of the front wheelset" causality="output" variability="continuous">

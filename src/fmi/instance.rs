@@ -212,10 +212,55 @@ impl<M: FmuModel> Instance<M> {
     }
 
     pub fn get<T: Scalar>(&self, references: &[u32], values: &mut [T]) -> Outcome {
+        let mut status = Status::Ok;
         for (vr, out) in references.iter().zip(values.iter_mut()) {
-            *out = T::from_f64((self.typed::<T>(*vr)?.get)(&self.sim.values));
+            let var = self.typed::<T>(*vr)?;
+            let value = (var.get)(&self.sim.values);
+            *out = T::from_f64(value);
+            if !value.is_finite() {
+                status = status.max(self.not_finite(var, value)?);
+            }
         }
-        Ok(Status::Ok)
+        Ok(status)
+    }
+
+    /// A value that is not finite is never returned with OK. A calculated parameter's
+    /// infinity or NaN has a meaning its description states (no critical speed up to the
+    /// scan's end, no eigenvalues): a warning that says it. Anything else means the
+    /// values in the instance give no solution: Discard in Model Exchange, where the
+    /// master may retry with smaller steps, Error in Co-Simulation.
+    fn not_finite(&self, var: &Variable<M>, value: f64) -> Outcome {
+        if var.causality == Causality::CalculatedParameter {
+            self.log(
+                Status::Warning,
+                Category::StatusWarning,
+                &format!("{} is {value}: {}", var.name, var.description),
+            );
+            return Ok(Status::Warning);
+        }
+        Err(self.no_finite_value(&format!("{} is {value}", var.name)))
+    }
+
+    fn no_finite_value(&self, what: &str) -> Failure {
+        Failure {
+            status: match self.sim.kind {
+                Kind::ModelExchange => Status::Discard,
+                Kind::CoSimulation => Status::Error,
+            },
+            message: format!(
+                "{what}: the parameters, inputs and states of this instance give no finite \
+                 value"
+            ),
+            next_state: None,
+        }
+    }
+
+    /// `out`, the values of `what`, are all finite ([`Instance::not_finite`]).
+    fn all_finite(&self, what: &str, out: &[f64]) -> Outcome {
+        match out.iter().position(|x| !x.is_finite()) {
+            None => Ok(Status::Ok),
+            Some(k) => Err(self.no_finite_value(&format!("{what} {k} is {}", out[k]))),
+        }
     }
 
     /// Sets all values or none: every value is checked, then the whole set is checked
@@ -230,10 +275,15 @@ impl<M: FmuModel> Instance<M> {
             let var = self.typed::<T>(*vr)?;
             let value = &value.to_f64();
             let setter = var.set.ok_or_else(|| {
+                let causality = var.causality.as_str();
+                let article = if causality.starts_with(['a', 'e', 'i', 'o', 'u']) {
+                    "an"
+                } else {
+                    "a"
+                };
                 Failure::rejected(format!(
-                    "{} is a {} and cannot be set",
-                    var.name,
-                    var.causality.as_str()
+                    "{} is {article} {causality} and cannot be set",
+                    var.name
                 ))
             })?;
             let is_input = var.causality == Causality::Input;
@@ -454,7 +504,7 @@ impl<M: FmuModel> Instance<M> {
             }
             *value = along(row.as_ref(), &direction);
         }
-        Ok(Status::Ok)
+        self.all_finite("output derivative", out)
     }
 
     /// The block of the analytical Jacobian with a row per unknown (outputs, state
@@ -493,6 +543,9 @@ impl<M: FmuModel> Instance<M> {
         seed: &[f64],
         out: &mut [f64],
     ) -> Outcome {
+        if let Some(k) = seed.iter().position(|x| !x.is_finite()) {
+            return Err(Failure::rejected(format!("seed {k} is {}", seed[k])));
+        }
         let block = self.jacobian_block(unknowns, knowns)?;
         match product {
             Product::Directional => {
@@ -506,7 +559,7 @@ impl<M: FmuModel> Instance<M> {
                 }
             }
         }
-        Ok(Status::Ok)
+        self.all_finite("sensitivity", out)
     }
 
     // Model Exchange.
@@ -542,13 +595,13 @@ impl<M: FmuModel> Instance<M> {
     pub fn get_derivatives(&self, out: &mut [f64]) -> Outcome {
         exact_length("derivatives", out.len(), M::nominals().len())?;
         self.sim.values.derivatives(out);
-        Ok(Status::Ok)
+        self.all_finite("state derivative", out)
     }
 
     pub fn get_event_indicators(&self, out: &mut [f64]) -> Outcome {
         exact_length("event indicators", out.len(), M::EVENT_INDICATORS)?;
         self.sim.values.event_indicators(out);
-        Ok(Status::Ok)
+        self.all_finite("event indicator", out)
     }
 
     pub fn get_nominals(&self, out: &mut [f64]) -> Outcome {

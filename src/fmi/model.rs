@@ -380,8 +380,6 @@ pub struct Variable<M: FmuModel> {
     pub description: &'static str,
     pub min: Option<f64>,
     pub max: Option<f64>,
-    /// The value must exceed `min` (declared as `min`, which FMI makes inclusive).
-    pub min_exclusive: bool,
     pub get: Getter<M>,
     /// `None` for outputs and calculated parameters.
     pub set: Option<Setter<M>>,
@@ -422,7 +420,6 @@ impl<M: FmuModel> Variable<M> {
             description,
             min: None,
             max: None,
-            min_exclusive: false,
             get: |_| f64::NAN,
             set: None,
             state: None,
@@ -545,16 +542,9 @@ impl<M: FmuModel> Variable<M> {
         self
     }
 
-    pub const fn min(mut self, min: f64) -> Variable<M> {
-        self.min = Some(min);
-        self
-    }
-
-    /// Must be > 0: a mass, a length the equations divide by, the speed.
-    pub const fn positive(mut self) -> Variable<M> {
-        self.min = Some(0.0);
-        self.min_exclusive = true;
-        self
+    /// The physical range of a settable variable ([`crate::fmi::table::ranges`]).
+    pub const fn within(self, (min, max): (f64, f64)) -> Variable<M> {
+        self.range(min, max)
     }
 
     /// Column of this variable in a row of the Jacobian ([`FmuModel::Gradient`]): states
@@ -590,13 +580,12 @@ impl<M: FmuModel> Variable<M> {
     /// Whether `value` lies in the declared range. A zero where the start value is not zero
     /// is what a master sends that ignores start values: the message says what to do.
     pub fn check_range(&self, value: f64) -> Result<(), String> {
-        let below = |min: f64| value < min || (self.min_exclusive && value <= min);
         let bound = if !value.is_finite() {
             "finite".to_string()
-        } else if let Some(min) = self.min.filter(|&min| below(min)) {
-            format!("{} {min}", if self.min_exclusive { ">" } else { ">=" })
+        } else if let Some(min) = self.min.filter(|&min| value < min) {
+            format!(">= {}", short(min))
         } else if let Some(max) = self.max.filter(|&max| value > max) {
-            format!("<= {max}")
+            format!("<= {}", short(max))
         } else {
             return Ok(());
         };
@@ -606,7 +595,22 @@ impl<M: FmuModel> Variable<M> {
             }
             _ => String::new(),
         };
-        Err(format!("{} must be {bound} (got {value}){hint}", self.name))
+        Err(format!(
+            "{} must be {bound} (got {}){hint}",
+            self.name,
+            short(value)
+        ))
+    }
+}
+
+/// A number as a message shows it: as written when that is short, else in exponent form
+/// (1e-300, not three hundred zeros).
+fn short(x: f64) -> String {
+    let plain = x.to_string();
+    if plain.len() <= 12 {
+        plain
+    } else {
+        format!("{x:e}")
     }
 }
 

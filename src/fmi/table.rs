@@ -30,12 +30,51 @@ pub mod units {
     pub const FREQUENCY: Unit = Some(("Hz", ""));
 }
 
+/// The physical ranges of the settable variables, `(min, max)` in SI units, each row's
+/// `within(...)`: the description's `min` and `max` say them, and every setter, the
+/// initialization and a restored FMU state refuse a value outside. Wide enough for every
+/// railway vehicle and for the "immovable body" of the tests (1e14 kg, N/m, N.s/m); narrow
+/// enough that no product in the equations overflows or underflows to a NaN (a speed of
+/// 1e-300 m/s, a friction coefficient of 1e-320 did).
+pub mod ranges {
+    pub type Range = (f64, f64);
+    pub const MASS: Range = (1.0, 1e15);
+    pub const INERTIA: Range = (1.0, 1e15);
+    /// Semi-spacings, rolling radius, semi-wheelbase.
+    pub const LENGTH: Range = (0.01, 100.0);
+    /// Equivalent conicity: real treads are 0.02 to 0.5.
+    pub const CONICITY: Range = (0.0, 1.0);
+    /// Axle load: 75 kN in the paper, about 350 kN on heavy-haul lines.
+    pub const AXLE_LOAD: Range = (1e3, 1e7);
+    /// Creep coefficient: the paper covers 50 to 400; 0 switches creep off.
+    pub const CREEP: Range = (0.0, 1e4);
+    pub const STIFFNESS: Range = (0.0, 1e15);
+    pub const DAMPING: Range = (0.0, 1e15);
+    /// The coefficient `a` of eq. (4), whose unit follows alpha and beta.
+    pub const DAMPER_COEFFICIENT: Range = (0.0, 1e15);
+    /// The exponents of eq. (4): the paper's laws use 0 to 1.
+    pub const EXPONENT: Range = (0.0, 4.0);
+    /// Wet rail with leaves to sanded dry rail is 0.02 to 0.6.
+    pub const FRICTION: Range = (0.01, 2.0);
+    pub const CLEARANCE: Range = (0.0, 0.1);
+    /// Forward speed: below 1 m/s linear creep theory does not hold (the creepages divide
+    /// by v), and 300 m/s is twice the rail speed record.
+    pub const SPEED: Range = (1.0, 300.0);
+    /// Lateral displacements: far beyond any flange clearance.
+    pub const LATERAL: Range = (-1.0, 1.0);
+    pub const LATERAL_RATE: Range = (-50.0, 50.0);
+    pub const ANGLE: Range = (-1.0, 1.0);
+    pub const ANGULAR_RATE: Range = (-50.0, 50.0);
+    /// Suspension forces and moments between bodies.
+    pub const FORCE: Range = (-1e12, 1e12);
+}
+
 /// Declares a model's variable table: one row per variable, in sections that each start at a
 /// value reference; within a section the references count up by one. A row is
 /// `kind "name" [field.path] key(args)..., "description";` where `kind` is a constructor of
 /// [`Variable`] (`parameter`, `input`, `output`, `derivative`, `calculated`), the optional
 /// `[field.path]` of the values gives the getter and the setter, and each `key(args)` is a
-/// builder method (`unit(M)`, `positive()`, `get(|v| ...)`, `jacobian(|j| ...)`, ...).
+/// builder method (`unit(M)`, `within(ranges::MASS)`, `get(|v| ...)`, `jacobian(|j| ...)`, ...).
 /// A section may instead be written by a macro, `{ start_values!("" init 0) }`: rows that
 /// several tables share, with a prefix of their names (`"front."`) and their field.
 ///
@@ -73,16 +112,19 @@ pub(crate) use table;
 /// name: `from 20 { start_values!("" init 0) }`.
 macro_rules! start_values {
     ($model:ty; $prefix:literal $field:ident $first:expr) => {{
+        use $crate::fmi::table::ranges;
         use $crate::fmi::table::units::{M, M_S, RAD, RAD_S};
         $crate::fmi::table::table!(@rows $model;
-            parameter (concat!($prefix, "y0")) [$field.y0] unit(M) start_of($first),
+            parameter (concat!($prefix, "y0")) [$field.y0] unit(M) within(ranges::LATERAL) start_of($first),
                 "Start value of the lateral displacement y";
-            parameter (concat!($prefix, "yd0")) [$field.yd0] unit(M_S) start_of($first + 1),
+            parameter (concat!($prefix, "yd0")) [$field.yd0] unit(M_S) within(ranges::LATERAL_RATE)
+                start_of($first + 1),
                 "Start value of the lateral velocity yd";
-            parameter (concat!($prefix, "psi0")) [$field.psi0] unit(RAD) start_of($first + 2),
+            parameter (concat!($prefix, "psi0")) [$field.psi0] unit(RAD) within(ranges::ANGLE)
+                start_of($first + 2),
                 "Start value of the yaw angle psi";
             parameter (concat!($prefix, "psid0")) [$field.psid0] unit(RAD_S)
-                start_of($first + 3), "Start value of the yaw rate psid";
+                within(ranges::ANGULAR_RATE) start_of($first + 3), "Start value of the yaw rate psid";
         )
     }};
 }
@@ -248,15 +290,14 @@ pub(crate) mod checks {
         for var in vars.iter().filter(|v| v.set.is_some()) {
             let default = M::default();
             let start = (var.get)(&default);
+            // Every settable variable has a physical range (`ranges`).
+            let (Some(min), Some(max)) = (var.min, var.max) else {
+                panic!("{} has no range", var.name)
+            };
             // A value no default has; for an Integer, another whole number in its range.
             let probe = match var.value_type {
-                ValueType::Real => 0.123_456,
+                ValueType::Real => min + 0.123_456 * (max - min),
                 ValueType::Integer => {
-                    assert!(
-                        var.min.is_some() && var.max.is_some(),
-                        "{} has a range",
-                        var.name
-                    );
                     assert!(var.unit.is_none(), "{}: an Integer has no unit", var.name);
                     assert_eq!(start.fract(), 0.0, "{}", var.name);
                     if Some(start) == var.max {

@@ -69,9 +69,24 @@ fn a_value_out_of_range_is_named_with_its_bound_and_a_zero_gets_a_hint() {
     };
     assert_eq!(
         check("v", 0.0),
-        "v must be > 0 (got 0): give v a start value (this FMU's is 83.33)"
+        "v must be >= 1 (got 0): give v a start value (this FMU's is 83.33)"
     );
-    assert_eq!(check("v", -10.0), "v must be > 0 (got -10)");
+    assert_eq!(check("v", -10.0), "v must be >= 1 (got -10)");
+    // Issue 26: values that passed a bare "> 0" or ">= 0" and gave NaN at once.
+    assert_eq!(check("v", 1e-300), "v must be >= 1 (got 1e-300)");
+    assert_eq!(check("mu", 1e-320), "mu must be >= 0.01 (got 1e-320)");
+    assert_eq!(check("m0", 1e-300), "m0 must be >= 1 (got 1e-300)");
+    assert_eq!(check("Q", 1e307), "Q must be <= 10000000 (got 1e307)");
+    assert_eq!(check("chi", 1e300), "chi must be <= 10000 (got 1e300)");
+    assert_eq!(
+        check("damper_y.alpha", 1e300),
+        "damper_y.alpha must be <= 4 (got 1e300)"
+    );
+    assert_eq!(
+        check("flange_stiffness", 1e300),
+        "flange_stiffness must be <= 1e15 (got 1e300)"
+    );
+    assert_eq!(check("frame_y", 1e308), "frame_y must be <= 1 (got 1e308)");
     assert_eq!(check("v", f64::NAN), "v must be finite (got NaN)");
     assert_eq!(check("chi", -1.0), "chi must be >= 0 (got -1)");
     assert_eq!(

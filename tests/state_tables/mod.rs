@@ -25,6 +25,12 @@ fn an_input() -> u32 {
     inputs::<Model>().next().expect("the model has inputs").vr
 }
 
+/// A value of the first input inside its range, the middle of it.
+fn an_input_value() -> f64 {
+    let input = inputs::<Model>().next().expect("the model has inputs");
+    0.5 * (input.min.unwrap() + input.max.unwrap())
+}
+
 /// Value reference of the model's first output.
 fn an_output() -> u32 {
     Model::variables()
@@ -203,7 +209,7 @@ fn table() -> Vec<(&'static str, &'static str, &'static str, Call, fmi2Status)> 
             "fmi2SetReal",
             "I Init C",
             "I Init Ev Cont",
-            |f, _| unsafe { fmi2SetReal(f.c, &an_input(), 1, &80.0) },
+            |f, _| unsafe { fmi2SetReal(f.c, &an_input(), 1, &an_input_value()) },
             fmi2OK,
         ),
         (

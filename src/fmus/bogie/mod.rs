@@ -12,7 +12,7 @@ use serde::{Deserialize, Serialize};
 use super::frame::{frame_parameters, start_state as frame_start_state, CENTRED};
 use super::wheelset::{contact_parameters, damper_parameters, wheelset_parameters};
 use crate::fmi::model::{FmuModel, ModelInfo, Variable};
-use crate::fmi::table::{self, start_values, units::*};
+use crate::fmi::table::{self, ranges, start_values, units::*};
 use crate::integrator::OdeSystem;
 use crate::model::bogie::{
     Bogie, BogieGradient, BogieJacobian, Position, BOGIE_LEN, BOGIE_NOMINALS, BOGIE_SWITCH_LEN,
@@ -303,14 +303,14 @@ table::table! {
     from 74 { start_values!("rear." rear_init REAR) }
     from 78 { start_values!("frame." frame_init FRAME) }
     from 85 {
-        input "front.track_y" [front_track.y] unit(M),
+        input "front.track_y" [front_track.y] unit(M) within(ranges::LATERAL),
             "Lateral alignment of the track under the front wheelset";
-        input "front.track_yd" [front_track.yd] unit(M_S), "Time rate of front.track_y";
-        input "rear.track_y" [rear_track.y] unit(M),
+        input "front.track_yd" [front_track.yd] unit(M_S) within(ranges::LATERAL_RATE), "Time rate of front.track_y";
+        input "rear.track_y" [rear_track.y] unit(M) within(ranges::LATERAL),
             "Lateral alignment of the track under the rear wheelset (the front one's 2a/v \
              earlier on one alignment)";
-        input "rear.track_yd" [rear_track.yd] unit(M_S), "Time rate of rear.track_y";
-        input "v" [v] unit(SPEED) positive(), "Forward speed of the bogie (must be > 0)";
+        input "rear.track_yd" [rear_track.yd] unit(M_S) within(ranges::LATERAL_RATE), "Time rate of rear.track_y";
+        input "v" [v] unit(SPEED) within(ranges::SPEED), "Forward speed of the bogie";
     }
     from 100 { wheelset_outputs!("front." "front" FRONT Front front) }
     from 107 { wheelset_outputs!("rear." "rear" REAR Rear rear) }

@@ -7,7 +7,7 @@ pub mod icon;
 use serde::{Deserialize, Serialize};
 
 use crate::fmi::model::{FmuModel, ModelInfo, Terminal, Variable};
-use crate::fmi::table::{self, start_values, units::*};
+use crate::fmi::table::{self, ranges, start_values, units::*};
 use crate::model::frame::{
     Frame, FrameGradient, FrameJacobian, FrameParams, Position, Reaction, E_SECONDARY, FRAME_LEN,
     FRAME_NOMINALS, PSIDF, PSIF, YDF, YF,
@@ -163,24 +163,24 @@ pub fn by_name(name: &str) -> Option<&'static Variable<Values>> {
 /// frame's of a bogie.
 macro_rules! frame_parameters {
     ($model:ty; $prefix:literal $field:ident) => {{
-        use $crate::fmi::table::units::*;
+        use $crate::fmi::table::{ranges, units::*};
         $crate::fmi::table::table!(@rows $model;
-            parameter (concat!($prefix, "mass")) [$field.mass] unit(KG) positive(), "Frame mass m_f (must be > 0)";
-            parameter (concat!($prefix, "yaw_inertia")) [$field.yaw_inertia] unit(KG_M2) positive(),
-                "Yaw moment of inertia I_fz of the frame (must be > 0)";
-            parameter (concat!($prefix, "a")) [$field.semi_wheelbase] unit(M) positive(),
-                "Semi-wheelbase: the front wheelset sits at +a, the rear one at -a (must be > 0)";
-            parameter (concat!($prefix, "ky2")) [$field.ky2] unit(STIFFNESS) min(0.0),
+            parameter (concat!($prefix, "mass")) [$field.mass] unit(KG) within(ranges::MASS), "Frame mass m_f";
+            parameter (concat!($prefix, "yaw_inertia")) [$field.yaw_inertia] unit(KG_M2) within(ranges::INERTIA),
+                "Yaw moment of inertia I_fz of the frame";
+            parameter (concat!($prefix, "a")) [$field.semi_wheelbase] unit(M) within(ranges::LENGTH),
+                "Semi-wheelbase: the front wheelset sits at +a, the rear one at -a";
+            parameter (concat!($prefix, "ky2")) [$field.ky2] unit(STIFFNESS) within(ranges::STIFFNESS),
                 "Lateral stiffness of each of the two secondary springs";
-            parameter (concat!($prefix, "cy2")) [$field.cy2] unit(DAMPING) tunable() min(0.0),
+            parameter (concat!($prefix, "cy2")) [$field.cy2] unit(DAMPING) tunable() within(ranges::DAMPING),
                 "Lateral coefficient of each of the two secondary dampers";
-            parameter (concat!($prefix, "kx2")) [$field.kx2] unit(STIFFNESS) min(0.0),
+            parameter (concat!($prefix, "kx2")) [$field.kx2] unit(STIFFNESS) within(ranges::STIFFNESS),
                 "Longitudinal stiffness of each of the two secondary springs, at +/-b2: yaw \
                  stiffness 2*b2^2*kx2";
-            parameter (concat!($prefix, "cx2")) [$field.cx2] unit(DAMPING) tunable() min(0.0),
+            parameter (concat!($prefix, "cx2")) [$field.cx2] unit(DAMPING) tunable() within(ranges::DAMPING),
                 "Longitudinal coefficient of each of the two secondary (yaw) dampers, at +/-b2";
-            parameter (concat!($prefix, "b2")) [$field.b2] unit(M) positive(),
-                "Lateral semi-spacing of the secondary springs and dampers (must be > 0)";
+            parameter (concat!($prefix, "b2")) [$field.b2] unit(M) within(ranges::LENGTH),
+                "Lateral semi-spacing of the secondary springs and dampers";
         )
     }};
 }
@@ -215,15 +215,15 @@ table::table! {
     from 0 { frame_parameters!("" params) }
     from 8 { start_values!("" init 0) }
     from 12 {
-        input "front_force_y" [front.force_y] unit(FORCE),
+        input "front_force_y" [front.force_y] unit(FORCE) within(ranges::FORCE),
             "Lateral force of the front wheelset's primary suspension on the frame, at +a \
              (the wheelset FMU's frame_force_y)";
-        input "front_moment_z" [front.moment_z] unit(NM),
+        input "front_moment_z" [front.moment_z] unit(NM) within(ranges::FORCE),
             "Yaw moment of the front wheelset's primary suspension on the frame (the wheelset \
              FMU's frame_moment_z)";
-        input "rear_force_y" [rear.force_y] unit(FORCE),
+        input "rear_force_y" [rear.force_y] unit(FORCE) within(ranges::FORCE),
             "Lateral force of the rear wheelset's primary suspension on the frame, at -a";
-        input "rear_moment_z" [rear.moment_z] unit(NM),
+        input "rear_moment_z" [rear.moment_z] unit(NM) within(ranges::FORCE),
             "Yaw moment of the rear wheelset's primary suspension on the frame";
         output "y" get(|v| v.x[YF]) unit(M) state(YF) jacobian(|_| unit(YF)),
             "Lateral displacement y_f of the frame centre";

@@ -8,7 +8,7 @@ use serde::{Deserialize, Serialize};
 use std::cell::OnceCell;
 
 use crate::fmi::model::{FmuModel, ModelInfo, Terminal, Variable};
-use crate::fmi::table::{self, start_values, units::*};
+use crate::fmi::table::{self, ranges, start_values, units::*};
 use crate::model::wheelset::{Gradient, Jacobian, E_DISS, NOMINALS, PSI, PSID, SWITCH_LEN, Y, YD};
 use crate::model::{linear, unit};
 use crate::model::{
@@ -213,25 +213,25 @@ const LINEAR_MODEL: &str = "m0 I0z b e r lambda Q chi kx ky damper_x.c damper_x.
 /// each wheelset's of a bogie. Its two dampers follow, each a [`damper_parameters`].
 macro_rules! wheelset_parameters {
     ($model:ty; $prefix:literal $field:ident) => {{
-        use $crate::fmi::table::units::*;
+        use $crate::fmi::table::{ranges, units::*};
         $crate::fmi::table::table!(@rows $model;
-            parameter (concat!($prefix, "m0")) [$field.m0] unit(KG) positive(), "Wheelset mass (must be > 0)";
-            parameter (concat!($prefix, "I0z")) [$field.i0z] unit(KG_M2) positive(),
-                "Central yaw moment of inertia of the wheelset (must be > 0)";
-            parameter (concat!($prefix, "b")) [$field.b] unit(M) positive(),
-                "Lateral semi-spacing of the longitudinal springs and dampers, their yaw arm (> 0)";
-            parameter (concat!($prefix, "e")) [$field.e] unit(M) positive(),
-                "Half the lateral distance between the wheel-rail contact points (> 0)";
-            parameter (concat!($prefix, "r")) [$field.r] unit(M) positive(), "Nominal rolling radius (> 0)";
-            parameter (concat!($prefix, "lambda")) [$field.lambda] min(0.0), "Equivalent conicity of the wheel treads";
-            parameter (concat!($prefix, "Q")) [$field.q] unit(FORCE) positive(),
-                "Axle load (the paper prints 75,000 kN; it is 75 kN) (> 0)";
-            parameter (concat!($prefix, "chi")) [$field.chi] tunable() min(0.0),
+            parameter (concat!($prefix, "m0")) [$field.m0] unit(KG) within(ranges::MASS), "Wheelset mass";
+            parameter (concat!($prefix, "I0z")) [$field.i0z] unit(KG_M2) within(ranges::INERTIA),
+                "Central yaw moment of inertia of the wheelset";
+            parameter (concat!($prefix, "b")) [$field.b] unit(M) within(ranges::LENGTH),
+                "Lateral semi-spacing of the longitudinal springs and dampers, their yaw arm";
+            parameter (concat!($prefix, "e")) [$field.e] unit(M) within(ranges::LENGTH),
+                "Half the lateral distance between the wheel-rail contact points";
+            parameter (concat!($prefix, "r")) [$field.r] unit(M) within(ranges::LENGTH), "Nominal rolling radius";
+            parameter (concat!($prefix, "lambda")) [$field.lambda] within(ranges::CONICITY), "Equivalent conicity of the wheel treads";
+            parameter (concat!($prefix, "Q")) [$field.q] unit(FORCE) within(ranges::AXLE_LOAD),
+                "Axle load (the paper prints 75,000 kN; it is 75 kN)";
+            parameter (concat!($prefix, "chi")) [$field.chi] tunable() within(ranges::CREEP),
                 "Creep (pseudo-sliding) coefficient, equal lateral and longitudinal, eq. (1); \
                  the paper covers 50 to 400; tunable during the run (wet or dry rail)";
-            parameter (concat!($prefix, "kx")) [$field.kx] unit(STIFFNESS) min(0.0),
+            parameter (concat!($prefix, "kx")) [$field.kx] unit(STIFFNESS) within(ranges::STIFFNESS),
                 "Longitudinal stiffness of each elastic joint";
-            parameter (concat!($prefix, "ky")) [$field.ky] unit(STIFFNESS) min(0.0),
+            parameter (concat!($prefix, "ky")) [$field.ky] unit(STIFFNESS) within(ranges::STIFFNESS),
                 "Lateral stiffness of each elastic joint";
         )
     }};
@@ -242,18 +242,19 @@ pub(crate) use wheelset_parameters;
 /// the wheelset whose parameters are `$field`, acting in `$direction`.
 macro_rules! damper_parameters {
     ($model:ty; $prefix:literal $field:ident $damper:ident $direction:literal) => {{
-        use $crate::fmi::table::units::*;
+        use $crate::fmi::table::{ranges, units::*};
         $crate::fmi::table::table!(@rows $model;
             parameter (concat!($prefix, stringify!($damper), ".c")) [$field.$damper.c]
-                unit(DAMPING) min(0.0),
+                unit(DAMPING) within(ranges::DAMPING),
                 concat!("Linear viscous coefficient c of each ", $direction, " damper, eq. (4)");
-            parameter (concat!($prefix, stringify!($damper), ".a")) [$field.$damper.a] min(0.0),
+            parameter (concat!($prefix, stringify!($damper), ".a")) [$field.$damper.a]
+                within(ranges::DAMPER_COEFFICIENT),
                 concat!("Coefficient a of the nonlinear term of each ", $direction,
                     " damper, eq. (4), in N*(s/m)^beta/m^alpha");
             parameter (concat!($prefix, stringify!($damper), ".alpha")) [$field.$damper.alpha]
-                min(0.0), concat!("Stroke exponent alpha of each ", $direction, " damper, eq. (4)");
+                within(ranges::EXPONENT), concat!("Stroke exponent alpha of each ", $direction, " damper, eq. (4)");
             parameter (concat!($prefix, stringify!($damper), ".beta")) [$field.$damper.beta]
-                min(0.0),
+                within(ranges::EXPONENT),
                 concat!("Stroke-rate exponent beta of each ", $direction, " damper, eq. (4)");
             parameter (concat!($prefix, stringify!($damper), ".eps")) [$field.$damper.eps]
                 range(-1.0, 1.0),
@@ -268,14 +269,14 @@ pub(crate) use damper_parameters;
 /// [`wheelset_parameters`].
 macro_rules! contact_parameters {
     ($model:ty; $prefix:literal $field:ident) => {{
-        use $crate::fmi::table::units::*;
+        use $crate::fmi::table::{ranges, units::*};
         $crate::fmi::table::table!(@rows $model;
-            parameter (concat!($prefix, "mu")) [$field.contact.mu] positive(),
-                "Friction coefficient of the saturated creep law (> 0)";
-            parameter (concat!($prefix, "flange_stiffness")) [$field.contact.flange_stiffness] unit(STIFFNESS) min(0.0),
+            parameter (concat!($prefix, "mu")) [$field.contact.mu] within(ranges::FRICTION),
+                "Friction coefficient of the saturated creep law";
+            parameter (concat!($prefix, "flange_stiffness")) [$field.contact.flange_stiffness] unit(STIFFNESS) within(ranges::STIFFNESS),
                 "Lateral stiffness k0 of the flange contact; 0: no flange (the paper); the classic \
                  single-wheelset value is 1.823e7 N/m";
-            parameter (concat!($prefix, "flange_clearance")) [$field.contact.flange_clearance] unit(M) min(0.0),
+            parameter (concat!($prefix, "flange_clearance")) [$field.contact.flange_clearance] unit(M) within(ranges::CLEARANCE),
                 "Lateral clearance delta before the flange touches";
             parameter (concat!($prefix, "creep_law")) integer() range(0.0, 1.0)
                 access(|v| f64::from(v.$field.contact.creep_law as i32),
@@ -297,16 +298,16 @@ table::table! {
     from 15 { damper_parameters!("" params damper_y "lateral") }
     from 20 { start_values!("" init 0) }
     from 30 {
-        input "frame_y" [frame.y] unit(M),
+        input "frame_y" [frame.y] unit(M) within(ranges::LATERAL),
             "Lateral displacement of the bogie frame at the wheelset";
-        input "frame_yd" [frame.yd] unit(M_S), "Lateral velocity of the bogie frame";
-        input "frame_psi" [frame.psi] unit(RAD), "Yaw angle of the bogie frame";
-        input "frame_psid" [frame.psid] unit(RAD_S), "Yaw rate of the bogie frame";
-        input "v" [v] unit(SPEED) positive(), "Forward speed of the vehicle (must be > 0)";
-        input "track_y" [track.y] unit(M),
+        input "frame_yd" [frame.yd] unit(M_S) within(ranges::LATERAL_RATE), "Lateral velocity of the bogie frame";
+        input "frame_psi" [frame.psi] unit(RAD) within(ranges::ANGLE), "Yaw angle of the bogie frame";
+        input "frame_psid" [frame.psid] unit(RAD_S) within(ranges::ANGULAR_RATE), "Yaw rate of the bogie frame";
+        input "v" [v] unit(SPEED) within(ranges::SPEED), "Forward speed of the vehicle";
+        input "track_y" [track.y] unit(M) within(ranges::LATERAL),
             "Lateral alignment irregularity of the track under the wheelset; the conicity term \
              of eq. (1) sees y - track_y";
-        input "track_yd" [track.yd] unit(M_S),
+        input "track_yd" [track.yd] unit(M_S) within(ranges::LATERAL_RATE),
             "Time rate of track_y (v times the rail's yaw). It does not enter the creep forces: \
              the rail's lateral velocity and its yaw cancel in the lateral creepage";
     }
