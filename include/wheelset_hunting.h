@@ -7,10 +7,17 @@
 
 #include <stddef.h>
 
+/* The standard's types where its headers are at hand, else the same of our own. */
+#if !defined(fmi2FunctionTypes_h) && defined(__has_include)
+#if __has_include("fmi2FunctionTypes.h")
+#include "fmi2FunctionTypes.h"
+#endif
+#endif
+#ifndef fmi2FunctionTypes_h
 /**
  * Status returned by every function.
  */
-typedef enum fmi2Status {
+typedef enum {
   fmi2OK,
   fmi2Warning,
   fmi2Discard,
@@ -37,7 +44,7 @@ typedef void *fmi2ComponentEnvironment;
  */
 typedef void (*fmi2CallbackLogger)(fmi2ComponentEnvironment componentEnvironment,
                                    fmi2String instanceName,
-                                   enum fmi2Status status,
+                                   fmi2Status status,
                                    fmi2String category,
                                    fmi2String message,
                                    ...);
@@ -46,14 +53,13 @@ typedef void *(*fmi2CallbackAllocateMemory)(size_t nobj, size_t size);
 
 typedef void (*fmi2CallbackFreeMemory)(void *obj);
 
-typedef void (*fmi2StepFinished)(fmi2ComponentEnvironment componentEnvironment,
-                                 enum fmi2Status status);
+typedef void (*fmi2StepFinished)(fmi2ComponentEnvironment componentEnvironment, fmi2Status status);
 
 /**
  * Callbacks handed over by `fmi2Instantiate`. The FMU copies them; it allocates with Rust's
  * allocator (`canNotUseMemoryManagementFunctions="true"`).
  */
-typedef struct fmi2CallbackFunctions {
+typedef struct {
   fmi2CallbackLogger logger;
   fmi2CallbackAllocateMemory allocateMemory;
   fmi2CallbackFreeMemory freeMemory;
@@ -81,7 +87,7 @@ typedef unsigned int fmi2StatusKind;
 /**
  * What `fmi2NewDiscreteStates` reports (Model Exchange).
  */
-typedef struct fmi2EventInfo {
+typedef struct {
   fmi2Boolean newDiscreteStatesNeeded;
   fmi2Boolean terminateSimulation;
   fmi2Boolean nominalsOfContinuousStatesChanged;
@@ -105,6 +111,8 @@ typedef struct fmi2EventInfo {
 #define fmi2LastSuccessfulTime 2
 
 #define fmi2Terminated 3
+
+#endif /* fmi2FunctionTypes_h */
 
 #ifdef __cplusplus
 extern "C" {
@@ -130,7 +138,7 @@ fmi2Component fmi2Instantiate(fmi2String instanceName,
                               fmi2Type fmuType,
                               fmi2String fmuGUID,
                               fmi2String fmuResourceLocation,
-                              const struct fmi2CallbackFunctions *functions,
+                              const fmi2CallbackFunctions *functions,
                               fmi2Boolean visible,
                               fmi2Boolean loggingOn);
 
@@ -149,117 +157,114 @@ void fmi2FreeInstance(fmi2Component c);
  * # Safety
  * As for every function taking an instance.
  */
-enum fmi2Status fmi2SetDebugLogging(fmi2Component c,
-                                    fmi2Boolean loggingOn,
-                                    size_t nCategories,
-                                    const fmi2String *categories);
+fmi2Status fmi2SetDebugLogging(fmi2Component c,
+                               fmi2Boolean loggingOn,
+                               size_t nCategories,
+                               const fmi2String *categories);
 
 /**
  * # Safety
  * As for every function taking an instance.
  */
-enum fmi2Status fmi2SetupExperiment(fmi2Component c,
-                                    fmi2Boolean toleranceDefined,
-                                    fmi2Real tolerance,
-                                    fmi2Real startTime,
-                                    fmi2Boolean stopTimeDefined,
-                                    fmi2Real stopTime);
+fmi2Status fmi2SetupExperiment(fmi2Component c,
+                               fmi2Boolean toleranceDefined,
+                               fmi2Real tolerance,
+                               fmi2Real startTime,
+                               fmi2Boolean stopTimeDefined,
+                               fmi2Real stopTime);
 
 /**
  * # Safety
  * As for every function taking an instance.
  */
-enum fmi2Status fmi2EnterInitializationMode(fmi2Component c);
+fmi2Status fmi2EnterInitializationMode(fmi2Component c);
 
 /**
  * # Safety
  * As for every function taking an instance.
  */
-enum fmi2Status fmi2ExitInitializationMode(fmi2Component c);
+fmi2Status fmi2ExitInitializationMode(fmi2Component c);
 
 /**
  * # Safety
  * As for every function taking an instance.
  */
-enum fmi2Status fmi2Terminate(fmi2Component c);
+fmi2Status fmi2Terminate(fmi2Component c);
 
 /**
  * # Safety
  * As for every function taking an instance.
  */
-enum fmi2Status fmi2Reset(fmi2Component c);
+fmi2Status fmi2Reset(fmi2Component c);
 
 /**
  * # Safety
  * `vr` and `value` must hold `nvr` elements (null is rejected).
  */
-enum fmi2Status fmi2GetReal(fmi2Component c,
-                            const fmi2ValueReference *vr,
-                            size_t nvr,
-                            fmi2Real *value);
+fmi2Status fmi2GetReal(fmi2Component c, const fmi2ValueReference *vr, size_t nvr, fmi2Real *value);
 
 /**
  * # Safety
  * `vr` and `value` must hold `nvr` elements (null is rejected).
  */
-enum fmi2Status fmi2SetReal(fmi2Component c,
-                            const fmi2ValueReference *vr,
-                            size_t nvr,
-                            const fmi2Real *value);
+fmi2Status fmi2SetReal(fmi2Component c,
+                       const fmi2ValueReference *vr,
+                       size_t nvr,
+                       const fmi2Real *value);
 
 /**
  * # Safety
  * `vr` and `value` must hold `nvr` elements (null is rejected).
  */
-enum fmi2Status fmi2GetInteger(fmi2Component c,
-                               const fmi2ValueReference *vr,
-                               size_t nvr,
-                               fmi2Integer *value);
+fmi2Status fmi2GetInteger(fmi2Component c,
+                          const fmi2ValueReference *vr,
+                          size_t nvr,
+                          fmi2Integer *value);
 
 /**
  * # Safety
  * `vr` and `value` must hold `nvr` elements (null is rejected).
  */
-enum fmi2Status fmi2GetBoolean(fmi2Component c,
-                               const fmi2ValueReference *vr,
-                               size_t nvr,
-                               fmi2Boolean *value);
+fmi2Status fmi2GetBoolean(fmi2Component c,
+                          const fmi2ValueReference *vr,
+                          size_t nvr,
+                          fmi2Boolean *value);
 
 /**
  * # Safety
  * `vr` and `value` must hold `nvr` elements (null is rejected).
  */
-enum fmi2Status fmi2GetString(fmi2Component c,
-                              const fmi2ValueReference *vr,
-                              size_t nvr,
-                              fmi2String *value);
+fmi2Status fmi2GetString(fmi2Component c,
+                         const fmi2ValueReference *vr,
+                         size_t nvr,
+                         fmi2String *value);
 
 /**
  * # Safety
  * `vr` and `value` must hold `nvr` elements (null is rejected).
  */
-enum fmi2Status fmi2SetInteger(fmi2Component c,
-                               const fmi2ValueReference *vr,
-                               size_t nvr,
-                               const fmi2Integer *value);
+fmi2Status fmi2SetInteger(fmi2Component c,
+                          const fmi2ValueReference *vr,
+                          size_t nvr,
+                          const fmi2Integer *value);
 
 /**
  * # Safety
  * `vr` and `value` must hold `nvr` elements (null is rejected).
  */
-enum fmi2Status fmi2SetBoolean(fmi2Component c,
-                               const fmi2ValueReference *vr,
-                               size_t nvr,
-                               const fmi2Boolean *value);
+fmi2Status fmi2SetBoolean(fmi2Component c,
+                          const fmi2ValueReference *vr,
+                          size_t nvr,
+                          const fmi2Boolean *value);
 
 /**
  * # Safety
  * `vr` and `value` must hold `nvr` elements (null is rejected).
  */
-enum fmi2Status fmi2SetString(fmi2Component c,
-                              const fmi2ValueReference *vr,
-                              size_t nvr,
-                              const fmi2String *value);
+fmi2Status fmi2SetString(fmi2Component c,
+                         const fmi2ValueReference *vr,
+                         size_t nvr,
+                         const fmi2String *value);
 
 /**
  * FMU states belong to the instance that made them. `*FMUstate` must be NULL (a new state is
@@ -269,13 +274,13 @@ enum fmi2Status fmi2SetString(fmi2Component c,
  * # Safety
  * As for every function taking an instance; `FMUstate` is valid for reads and writes.
  */
-enum fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate *FMUstate);
+fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate *FMUstate);
 
 /**
  * # Safety
  * As for every function taking an instance; `FMUstate` is a handle, looked up, not trusted.
  */
-enum fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate FMUstate);
+fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate FMUstate);
 
 /**
  * Frees a live state of this instance and sets `*FMUstate` to NULL; NULL is a no-op; any
@@ -284,22 +289,22 @@ enum fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate FMUstate);
  * # Safety
  * As for every function taking an instance; `FMUstate` is valid for reads and writes.
  */
-enum fmi2Status fmi2FreeFMUstate(fmi2Component c, fmi2FMUstate *FMUstate);
+fmi2Status fmi2FreeFMUstate(fmi2Component c, fmi2FMUstate *FMUstate);
 
 /**
  * # Safety
  * As for every function taking an instance.
  */
-enum fmi2Status fmi2SerializedFMUstateSize(fmi2Component c, fmi2FMUstate FMUstate, size_t *size);
+fmi2Status fmi2SerializedFMUstateSize(fmi2Component c, fmi2FMUstate FMUstate, size_t *size);
 
 /**
  * # Safety
  * As for every function taking an instance; `serializedState` holds `size` bytes.
  */
-enum fmi2Status fmi2SerializeFMUstate(fmi2Component c,
-                                      fmi2FMUstate FMUstate,
-                                      fmi2Byte *serializedState,
-                                      size_t size);
+fmi2Status fmi2SerializeFMUstate(fmi2Component c,
+                                 fmi2FMUstate FMUstate,
+                                 fmi2Byte *serializedState,
+                                 size_t size);
 
 /**
  * Checks the bytes (header, GUID, checksum, and every field for consistency with this
@@ -310,150 +315,150 @@ enum fmi2Status fmi2SerializeFMUstate(fmi2Component c,
  * # Safety
  * As for every function taking an instance; `serializedState` holds `size` bytes.
  */
-enum fmi2Status fmi2DeSerializeFMUstate(fmi2Component c,
-                                        const fmi2Byte *serializedState,
-                                        size_t size,
-                                        fmi2FMUstate *FMUstate);
+fmi2Status fmi2DeSerializeFMUstate(fmi2Component c,
+                                   const fmi2Byte *serializedState,
+                                   size_t size,
+                                   fmi2FMUstate *FMUstate);
 
 /**
  * # Safety
  * As for every function taking an instance; arrays hold the lengths given.
  */
-enum fmi2Status fmi2GetDirectionalDerivative(fmi2Component c,
-                                             const fmi2ValueReference *vUnknown_ref,
-                                             size_t nUnknown,
-                                             const fmi2ValueReference *vKnown_ref,
-                                             size_t nKnown,
-                                             const fmi2Real *dvKnown,
-                                             fmi2Real *dvUnknown);
+fmi2Status fmi2GetDirectionalDerivative(fmi2Component c,
+                                        const fmi2ValueReference *vUnknown_ref,
+                                        size_t nUnknown,
+                                        const fmi2ValueReference *vKnown_ref,
+                                        size_t nKnown,
+                                        const fmi2Real *dvKnown,
+                                        fmi2Real *dvUnknown);
 
 /**
  * # Safety
  * As for every function taking an instance.
  */
-enum fmi2Status fmi2SetRealInputDerivatives(fmi2Component c,
-                                            const fmi2ValueReference *vr,
-                                            size_t nvr,
-                                            const fmi2Integer *order,
-                                            const fmi2Real *value);
+fmi2Status fmi2SetRealInputDerivatives(fmi2Component c,
+                                       const fmi2ValueReference *vr,
+                                       size_t nvr,
+                                       const fmi2Integer *order,
+                                       const fmi2Real *value);
 
 /**
  * # Safety
  * As for every function taking an instance; arrays hold `nvr` elements.
  */
-enum fmi2Status fmi2GetRealOutputDerivatives(fmi2Component c,
-                                             const fmi2ValueReference *vr,
-                                             size_t nvr,
-                                             const fmi2Integer *order,
-                                             fmi2Real *value);
+fmi2Status fmi2GetRealOutputDerivatives(fmi2Component c,
+                                        const fmi2ValueReference *vr,
+                                        size_t nvr,
+                                        const fmi2Integer *order,
+                                        fmi2Real *value);
 
 /**
  * # Safety
  * As for every function taking an instance.
  */
-enum fmi2Status fmi2DoStep(fmi2Component c,
-                           fmi2Real currentCommunicationPoint,
-                           fmi2Real communicationStepSize,
-                           fmi2Boolean noSetFMUStatePriorToCurrentPoint);
+fmi2Status fmi2DoStep(fmi2Component c,
+                      fmi2Real currentCommunicationPoint,
+                      fmi2Real communicationStepSize,
+                      fmi2Boolean noSetFMUStatePriorToCurrentPoint);
 
 /**
  * # Safety
  * As for every function taking an instance.
  */
-enum fmi2Status fmi2CancelStep(fmi2Component c);
+fmi2Status fmi2CancelStep(fmi2Component c);
 
 /**
  * # Safety
  * `value` must be valid for writes (null is rejected).
  */
-enum fmi2Status fmi2GetStatus(fmi2Component c, fmi2StatusKind s, enum fmi2Status *value);
+fmi2Status fmi2GetStatus(fmi2Component c, fmi2StatusKind s, fmi2Status *value);
 
 /**
  * # Safety
  * `value` must be valid for writes (null is rejected).
  */
-enum fmi2Status fmi2GetRealStatus(fmi2Component c, fmi2StatusKind s, fmi2Real *value);
+fmi2Status fmi2GetRealStatus(fmi2Component c, fmi2StatusKind s, fmi2Real *value);
 
 /**
  * # Safety
  * `value` must be valid for writes (null is rejected).
  */
-enum fmi2Status fmi2GetIntegerStatus(fmi2Component c, fmi2StatusKind s, fmi2Integer *value);
+fmi2Status fmi2GetIntegerStatus(fmi2Component c, fmi2StatusKind s, fmi2Integer *value);
 
 /**
  * # Safety
  * `value` must be valid for writes (null is rejected).
  */
-enum fmi2Status fmi2GetBooleanStatus(fmi2Component c, fmi2StatusKind s, fmi2Boolean *value);
+fmi2Status fmi2GetBooleanStatus(fmi2Component c, fmi2StatusKind s, fmi2Boolean *value);
 
 /**
  * # Safety
  * `value` must be valid for writes (null is rejected).
  */
-enum fmi2Status fmi2GetStringStatus(fmi2Component c, fmi2StatusKind s, fmi2String *value);
+fmi2Status fmi2GetStringStatus(fmi2Component c, fmi2StatusKind s, fmi2String *value);
 
 /**
  * # Safety
  * As for every function taking an instance.
  */
-enum fmi2Status fmi2EnterEventMode(fmi2Component c);
+fmi2Status fmi2EnterEventMode(fmi2Component c);
 
 /**
  * # Safety
  * As for every function taking an instance; `eventInfo` is valid for writes.
  */
-enum fmi2Status fmi2NewDiscreteStates(fmi2Component c, struct fmi2EventInfo *eventInfo);
+fmi2Status fmi2NewDiscreteStates(fmi2Component c, fmi2EventInfo *eventInfo);
 
 /**
  * # Safety
  * As for every function taking an instance.
  */
-enum fmi2Status fmi2EnterContinuousTimeMode(fmi2Component c);
+fmi2Status fmi2EnterContinuousTimeMode(fmi2Component c);
 
 /**
  * # Safety
  * As for every function taking an instance; the out-pointers are valid for writes.
  */
-enum fmi2Status fmi2CompletedIntegratorStep(fmi2Component c,
-                                            fmi2Boolean noSetFMUStatePriorToCurrentPoint,
-                                            fmi2Boolean *enterEventMode,
-                                            fmi2Boolean *terminateSimulation);
+fmi2Status fmi2CompletedIntegratorStep(fmi2Component c,
+                                       fmi2Boolean noSetFMUStatePriorToCurrentPoint,
+                                       fmi2Boolean *enterEventMode,
+                                       fmi2Boolean *terminateSimulation);
 
 /**
  * # Safety
  * As for every function taking an instance.
  */
-enum fmi2Status fmi2SetTime(fmi2Component c, fmi2Real time);
+fmi2Status fmi2SetTime(fmi2Component c, fmi2Real time);
 
 /**
  * # Safety
  * As for every function taking an instance; `x` holds `nx` values.
  */
-enum fmi2Status fmi2SetContinuousStates(fmi2Component c, const fmi2Real *x, size_t nx);
+fmi2Status fmi2SetContinuousStates(fmi2Component c, const fmi2Real *x, size_t nx);
 
 /**
  * # Safety
  * As for every function taking an instance; `derivatives` holds `nx` values.
  */
-enum fmi2Status fmi2GetDerivatives(fmi2Component c, fmi2Real *derivatives, size_t nx);
+fmi2Status fmi2GetDerivatives(fmi2Component c, fmi2Real *derivatives, size_t nx);
 
 /**
  * # Safety
  * As for every function taking an instance; `eventIndicators` holds `ni` values.
  */
-enum fmi2Status fmi2GetEventIndicators(fmi2Component c, fmi2Real *eventIndicators, size_t ni);
+fmi2Status fmi2GetEventIndicators(fmi2Component c, fmi2Real *eventIndicators, size_t ni);
 
 /**
  * # Safety
  * As for every function taking an instance; `x` holds `nx` values.
  */
-enum fmi2Status fmi2GetContinuousStates(fmi2Component c, fmi2Real *x, size_t nx);
+fmi2Status fmi2GetContinuousStates(fmi2Component c, fmi2Real *x, size_t nx);
 
 /**
  * # Safety
  * As for every function taking an instance; `x_nominal` holds `nx` values.
  */
-enum fmi2Status fmi2GetNominalsOfContinuousStates(fmi2Component c, fmi2Real *x_nominal, size_t nx);
+fmi2Status fmi2GetNominalsOfContinuousStates(fmi2Component c, fmi2Real *x_nominal, size_t nx);
 
 #ifdef __cplusplus
 }  // extern "C"
