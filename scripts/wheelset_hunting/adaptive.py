@@ -61,9 +61,11 @@ from pathlib import Path
 
 import numpy as np
 
-from wheelset_hunting import topology
+from wheelset_hunting import topology, units as checked
+from wheelset_hunting.cli.common import checked_number
 from wheelset_hunting.coupling import RECORDED, Unit, bogie_units
-from wheelset_hunting.fmu import TOLERANCE, Fmu, instantiate
+from wheelset_hunting.errors import UsageError
+from wheelset_hunting.fmu import TOLERANCE, Fmu
 
 GROWTH_LIMIT = 2.0
 SHRINK_LIMIT = 0.2
@@ -71,7 +73,7 @@ SAFETY = 0.9
 REFUSED_STEP_SHRINK = 0.25
 
 
-class UnitRefused(ValueError):
+class UnitRefused(UsageError, ValueError):
     """A unit that the adaptive master cannot run (no FMU state, no variable steps)."""
 
 
@@ -318,24 +320,24 @@ def cosimulate(units: dict[str, Unit] | None = None,
     recorded = RECORDED if recorded is None else recorded
     connections = [c if isinstance(c, topology.Connection) else topology.Connection.parse(*c)
                    for c in connections]
+    tol = checked_number(tol, "the tolerance", positive=True)
+    t_end = checked_number(t_end, "the end time", positive=True)
+    checked.check(units, connections, recorded)
     check_units(units)
     if first_step is None:
         first_step = default_first_step(units) or t_end / 1000
     max_step = t_end if max_step is None else max_step
     min_step = 1e-9 * t_end if min_step is None else min_step
-    live = {}
-    states = None
-    try:
-        for name, unit in units.items():
-            live[name] = instantiate(unit.fmu, name, unit.start_values, tolerance, quiet=True)
+    for value, what in ((first_step, "the first step"), (max_step, "the largest step"),
+                        (min_step, "the smallest step")):
+        checked_number(value, what, positive=True)
+    with checked.instances(units, tolerance) as live:
         states = FmuStates(live)
-        return _run(live, states, resolve(live, connections), tol, t_end, first_step,
-                    max_step, min_step, recorded)
-    finally:
-        if states is not None:
+        try:
+            return _run(live, states, resolve(live, connections), tol, t_end, first_step,
+                        max_step, min_step, recorded)
+        finally:
             states.free()
-        for fmu in live.values():
-            fmu.free()
 
 
 def _step_all(live, t, h):

@@ -27,8 +27,10 @@ import subprocess
 
 import numpy as np
 
-from wheelset_hunting import topology
-from wheelset_hunting.fmu import Fmu, instantiate, physical_parameters
+from wheelset_hunting import topology, units as checked
+from wheelset_hunting.coupling import communication_points
+from wheelset_hunting.errors import UsageError
+from wheelset_hunting.fmu import Fmu, physical_parameters
 from wheelset_hunting.laws import PAPER_Y0
 from wheelset_hunting.paths import FRAME_FMU, REFERENCE_BINARY
 
@@ -86,32 +88,48 @@ def track_at(track, t):
     return np.array([np.interp(t, time, y), np.interp(t, time, yd)])
 
 
+def units(fmu_path, *, v, front_y0=PAPER_Y0, rear_y0=0.0, wheelset=None, frame=None,
+          frame_fmu=FRAME_FMU) -> dict[str, checked.Unit]:
+    """The three units of the bogie with their start values."""
+    checked.description(frame_fmu, topology.FRAME)  # before its start values are read
+    common = dict(wheelset or {}, v=v)
+    y0 = {"front": front_y0, "rear": rear_y0}
+    bogie = {side: checked.Unit(fmu_path, dict(common, y0=y0[side])) for side in topology.SIDES}
+    bogie[topology.FRAME] = checked.Unit(frame_fmu, frame_parameters(frame, frame_fmu))
+    return bogie
+
+
+def check(fmu_path, *, frame_fmu=FRAME_FMU, tolerance=1e-10, **values):
+    """Before anything else runs (the reference, a table of masters): the FMUs, names and
+    values of the bogie checked, and each value set on an instance of its FMU. UsageError or
+    FmuRefused (the FMU's own reason) if one does not fit."""
+    checked.probe(units(fmu_path, frame_fmu=frame_fmu, **values), topology.connections(),
+                  tolerance=tolerance)
+
+
 def cosimulate(fmu_path, method, h, t_end, *, v, front_y0=PAPER_Y0, rear_y0=0.0,
                wheelset=None, frame=None, track=None, frame_fmu=FRAME_FMU, tolerance=1e-10):
     """Runs the co-simulated bogie (two wheelset FMUs, one frame FMU) at speed v; returns
-    {time, front.y, rear.y, frame.y, frame.psi} at the communication points. `track` =
-    (time, track_y, track_yd) under the front wheelset; the rear one meets it 2a/v later. The
-    track is known in advance, so each step gets its exact chord as a ramp."""
-    frame_params = frame_parameters(frame, frame_fmu)
-    common = dict(wheelset or {}, v=v)
-    y0 = {"front": front_y0, "rear": rear_y0}
-    instances = []
-    try:
-        for side in topology.SIDES:
-            instances.append(instantiate(fmu_path, side, dict(common, y0=y0[side]), tolerance))
-        instances.append(instantiate(frame_fmu, topology.FRAME, frame_params, tolerance))
-        return _master(method, h, t_end, v, track, frame_params["a"], *instances)
-    finally:
-        for fmu in instances:
-            fmu.free()
+    {time, front.y, rear.y, frame.y, frame.psi} at the communication points
+    (`coupling.communication_points`). `track` = (time, track_y, track_yd) under the front
+    wheelset; the rear one meets it 2a/v later. The track is known in advance, so each step
+    gets its exact chord as a ramp."""
+    if method not in METHODS:
+        raise UsageError(f"unknown method {method!r} (methods: {', '.join(METHODS)})")
+    times = communication_points(h, t_end)
+    bogie = units(fmu_path, v=v, front_y0=front_y0, rear_y0=rear_y0, wheelset=wheelset,
+                  frame=frame, frame_fmu=frame_fmu)
+    checked.check(bogie, topology.connections())
+    a = bogie[topology.FRAME].start_values["a"]
+    with checked.instances(bogie, tolerance) as live:
+        return _master(method, times, v, track, a, *live.values())
 
 
-def _master(method, h, t_end, v, track, a, front_fmu, rear_fmu, frame_fmu):
+def _master(method, times, v, track, a, front_fmu, rear_fmu, frame_fmu):
     front, rear, body = Wheelset(front_fmu), Wheelset(rear_fmu), Frame(frame_fmu)
     wheelsets = {"front": front, "rear": rear}
     units = (front_fmu, rear_fmu, frame_fmu)
-    steps = int(round(t_end / h))
-    out = {k: np.empty(steps + 1) for k in ("time", "front.y", "rear.y", "frame.y", "frame.psi")}
+    out = {k: np.empty(len(times)) for k in ("time", "front.y", "rear.y", "frame.y", "frame.psi")}
 
     def record(k, t):
         out["time"][k] = t
@@ -130,8 +148,7 @@ def _master(method, h, t_end, v, track, a, front_fmu, rear_fmu, frame_fmu):
     send_motion()
     send_reactions()
     record(0, 0.0)
-    for k in range(steps):
-        t = k * h
+    for k, (t, h) in enumerate(zip(times[:-1], np.diff(times))):
         if track is not None:
             for ws, delay in ((front, 0.0), (rear, 2 * a / v)):
                 now, then = track_at(track, t - delay), track_at(track, t + h - delay)
@@ -169,9 +186,7 @@ def _master(method, h, t_end, v, track, a, front_fmu, rear_fmu, frame_fmu):
                 ws.set_frame(before[side], (body.motion(side) - before[side]) / h)
                 ws.fmu.step(t, h)  # ends the step with the inputs at the new motion
             send_reactions()
-        else:
-            raise ValueError(f"unknown method {method!r}")
-        record(k + 1, (k + 1) * h)
+        record(k + 1, times[k + 1])
     return out
 
 

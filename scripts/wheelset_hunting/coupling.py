@@ -15,26 +15,19 @@ per unit, which settles any chain without an algebraic loop).
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
-from pathlib import Path
+import math
 
 import numpy as np
 
-from wheelset_hunting import topology
-from wheelset_hunting.fmu import instantiate
+from wheelset_hunting import topology, units as checked
+from wheelset_hunting.cli.common import checked_number
+from wheelset_hunting.errors import UsageError
 from wheelset_hunting.laws import PAPER_Y0
+from wheelset_hunting.units import Unit  # noqa: F401 (a unit of this master, as before)
 
 BOGIE_SPEED = 30.0
 """The bogie case [m/s]: just under the bogie's linear critical speed (31.5 m/s) with the
 paper's dampers and the frame FMU's defaults (no secondary yaw damper)."""
-
-
-@dataclass
-class Unit:
-    """One FMU to instantiate: its file and the start values it gets (by name)."""
-
-    fmu: Path
-    start_values: dict = field(default_factory=dict)
 
 
 def bogie_units(wheelset_fmu=topology.WHEELSET_FMU, frame_fmu=topology.FRAME_FMU,
@@ -50,29 +43,56 @@ def bogie_units(wheelset_fmu=topology.WHEELSET_FMU, frame_fmu=topology.FRAME_FMU
 
 RECORDED = ["front.y", "rear.y", "frame.y", "frame.psi"]
 
+SAME_TIME = 1e-9
+"""Relative to a step: an end time this close to a multiple of the step is that multiple."""
+
+
+def communication_points(h, t_end) -> np.ndarray:
+    """0, h, 2h, ... up to t_end, and t_end itself: where h does not divide t_end the last
+    step is shorter than h. Shorter rather than refused because the FMUs take any step size
+    (canHandleVariableCommunicationStepSize) and the run then ends where it was asked to;
+    the points are k h, not sums of h, so that they carry no rounding drift."""
+    h = checked_number(h, "the communication step", positive=True)
+    t_end = checked_number(t_end, "the end time", positive=True)
+    n = round(t_end / h)
+    if n < 1 or abs(n * h - t_end) > SAME_TIME * h:
+        n = math.floor(t_end / h) + 1
+    return np.append(h * np.arange(n), t_end)
+
+
+def check_variable_steps(descriptions, times):
+    """A UsageError if the steps differ (a shorter last step) and a unit cannot take that."""
+    steps = np.diff(times)
+    if steps.max() - steps.min() <= SAME_TIME * steps.max():
+        return
+    for name, md in descriptions.items():
+        if not md.coSimulation.canHandleVariableCommunicationStepSize:
+            raise UsageError(
+                f"the step {steps[0]:g} s does not divide the end time {times[-1]:g} s, and "
+                f"{name} cannot take the shorter last step (its modelDescription does not "
+                "declare canHandleVariableCommunicationStepSize)")
+
 
 def cosimulate(units: dict[str, Unit] | None = None,
                connections: list[topology.Connection] | None = None, h=1e-3, t_end=2.0,
                extrapolate=True, recorded=None, tolerance=1e-8):
     """Runs the coupled system; returns {"time": ..., "unit.variable": ...} at every
-    communication point for the `recorded` outputs. A connection is a
-    `topology.Connection` or a pair ("unit.output", "unit.input")."""
+    communication point (`communication_points`: the last is t_end) for the `recorded`
+    outputs. A connection is a `topology.Connection` or a pair ("unit.output",
+    "unit.input"). Bad units, names or values are a UsageError before anything is
+    instantiated; a refusal of an FMU is FmuRefused with its reason."""
     units = bogie_units() if units is None else units
     connections = topology.connections() if connections is None else connections
     recorded = RECORDED if recorded is None else recorded
     links = [c if isinstance(c, topology.Connection) else topology.Connection.parse(*c)
              for c in connections]
-    live = {}
-    try:
-        for name, unit in units.items():
-            live[name] = instantiate(unit.fmu, name, unit.start_values, tolerance)
-        return _run(live, links, h, t_end, extrapolate, recorded)
-    finally:
-        for fmu in live.values():
-            fmu.free()
+    times = communication_points(h, t_end)
+    check_variable_steps(checked.check(units, links, recorded), times)
+    with checked.instances(units, tolerance) as live:
+        return _run(live, links, times, extrapolate, recorded)
 
 
-def _run(live, links, h, t_end, extrapolate, recorded):
+def _run(live, links, times, extrapolate, recorded):
     def ref(unit, variable):
         return live[unit], live[unit].refs[variable]
 
@@ -88,9 +108,8 @@ def _run(live, links, h, t_end, extrapolate, recorded):
                     (rate,) = source.slave.getRealOutputDerivatives([out_ref], [1])
                     target.slave.setRealInputDerivatives([in_ref], [1], [rate])
 
-    steps = int(round(t_end / h))
-    result = {"time": h * np.arange(steps + 1)}
-    result.update({q: np.empty(steps + 1) for q in recorded})
+    result = {"time": times}
+    result.update({q: np.empty(len(times)) for q in recorded})
 
     def record(k):
         for q, (unit, ref) in zip(recorded, watched):
@@ -98,9 +117,9 @@ def _run(live, links, h, t_end, extrapolate, recorded):
 
     transfer()
     record(0)
-    for k in range(steps):
+    for k, (t, h) in enumerate(zip(times[:-1], np.diff(times))):
         for unit in live.values():
-            unit.step(k * h, h)
+            unit.step(t, h)
         transfer()
         record(k + 1)
     return result

@@ -7,20 +7,24 @@ monolithic Rust reference (run at 1e-4 s) for communication steps h = 1e-4 .. 1e
 
 from __future__ import annotations
 
-from wheelset_hunting.cli.common import alias, fmu_argument
+from wheelset_hunting.cli.common import FmuRefused, Number, UsageError, alias, fmu_argument
 from wheelset_hunting.coupling import BOGIE_SPEED
 from wheelset_hunting.paths import FRAME_FMU, WHEELSET_FMU
+
+REFERENCE_STEP = 1e-4
+"""The step of the monolithic reference; each master's points are compared at its samples."""
 
 
 def add_arguments(parser):
     fmu_argument(parser, WHEELSET_FMU, "the wheelset .fmu (front and rear)")
     fmu_argument(parser, FRAME_FMU, "the bogie-frame .fmu", flag="--frame-fmu")
-    parser.add_argument("--v", type=float, default=BOGIE_SPEED,
+    parser.add_argument("--v", type=Number(), default=BOGIE_SPEED,
                         help="speed in m/s; the default frame has no yaw damper: linear critical "
                              "speed 31.5 m/s (default: %(default)s)")
-    parser.add_argument("--stop-time", type=float, default=2.0,
-                        help="end of each run in s (default: %(default)s)")
-    alias(parser, "--t-end", dest="stop_time", type=float)
+    parser.add_argument("--stop-time", type=Number(positive=True), default=2.0,
+                        help="end of each run in s, a multiple of the reference's step "
+                             f"{REFERENCE_STEP:g} s (default: %(default)s)")
+    alias(parser, "--t-end", dest="stop_time", type=Number(positive=True))
 
 
 def run(args):
@@ -28,7 +32,12 @@ def run(args):
 
     from wheelset_hunting import bogie_cosim as bc
 
-    ref = bc.reference(args.stop_time, 1e-4, v=args.v)
+    samples = args.stop_time / REFERENCE_STEP
+    if abs(samples - round(samples)) > 1e-6:
+        raise UsageError(f"--stop-time {args.stop_time:g} is not a multiple of the reference's "
+                         f"step {REFERENCE_STEP:g} s")
+    bc.check(str(args.fmu), v=args.v, frame_fmu=str(args.frame_fmu))
+    ref = bc.reference(args.stop_time, REFERENCE_STEP, v=args.v)
     print(f"v = {args.v} m/s, {args.stop_time} s, paper's displacement-dependent dampers, "
           "front y0 = 5 mm")
     print("| h [s] | " + " | ".join(bc.METHODS) + " |")
@@ -40,7 +49,7 @@ def run(args):
                 result = bc.cosimulate(str(args.fmu), method, h, args.stop_time, v=args.v,
                                        frame_fmu=str(args.frame_fmu))
                 error = bc.coupling_error(result, ref)
-            except Exception as failure:  # noqa: BLE001 - a diverging master is a result too
+            except FmuRefused as failure:  # a diverging master (a refused step) is a result too
                 error = float("inf")
                 print(f"  {method} at h = {h}: {failure}")
             table[method].append(error)

@@ -14,26 +14,30 @@ from __future__ import annotations
 from pathlib import Path
 
 from wheelset_hunting import adaptive, coupling
-from wheelset_hunting.cli.common import alias, keyword_default
+from wheelset_hunting.cli.common import Number, alias, keyword_default
 
 
 def add_arguments(parser):
-    parser.add_argument("--stop-time", type=float, default=keyword_default(coupling.cosimulate, "t_end"),
+    parser.add_argument("--stop-time", type=Number(positive=True),
+                        default=keyword_default(coupling.cosimulate, "t_end"),
                         help="end of the run in s (default: %(default)s)")
-    alias(parser, "--t-end", dest="stop_time", type=float)
-    parser.add_argument("--step", type=float, default=keyword_default(coupling.cosimulate, "h"),
-                        help="fixed communication step in s (default: %(default)s)")
-    alias(parser, "--h", dest="step", type=float)
+    alias(parser, "--t-end", dest="stop_time", type=Number(positive=True))
+    parser.add_argument("--step", type=Number(positive=True),
+                        default=keyword_default(coupling.cosimulate, "h"),
+                        help="fixed communication step in s; where it does not divide the end "
+                             "time, the last step is shorter (default: %(default)s)")
+    alias(parser, "--h", dest="step", type=Number(positive=True))
     parser.add_argument("--no-extrapolate", action="store_true",
                         help="fixed step: hold the inputs over the step instead of ramping them "
                              "with the output derivatives")
     parser.add_argument("--adaptive", action="store_true",
                         help="error-controlled communication step (rollback of every unit) "
                              "instead of the fixed step")
-    parser.add_argument("--tolerance", type=float, default=keyword_default(adaptive.cosimulate, "tol"),
+    parser.add_argument("--tolerance", type=Number(positive=True),
+                        default=keyword_default(adaptive.cosimulate, "tol"),
                         help="with --adaptive: the tolerance of the coupling error estimate "
                              "(default: %(default)s)")
-    alias(parser, "--tol", dest="tolerance", type=float)
+    alias(parser, "--tol", dest="tolerance", type=Number(positive=True))
     parser.add_argument("--out", type=Path, default=None,
                         help="folder for result.csv and summary.json (default: none written)")
 
@@ -60,9 +64,10 @@ def run(args):
                                       extrapolate=not args.no_extrapolate, recorded=recorded)
         result = adaptive.Result(signals, 0, 0, time.perf_counter() - started,
                                  np.diff(signals["time"]))
+    reached = result.signals["time"][-1]  # the time of the last point, not the one asked for
     for q in recorded:
         signal = result.signals[q]
-        print(f"{q:10s} at {args.stop_time:g} s: {signal[-1]: .4e}, "
+        print(f"{q:10s} at {reached:g} s: {signal[-1]: .4e}, "
               f"peak |.| {np.abs(signal).max():.4e}")
     summary = result.summary()
     print(f"{summary['steps']} steps ({summary['rejected']} rejected), mean step "
