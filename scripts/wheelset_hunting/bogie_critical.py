@@ -69,6 +69,7 @@ from pathlib import Path
 
 import numpy as np
 
+from wheelset_hunting.errors import UsageError
 from wheelset_hunting.fmu import start_values
 from wheelset_hunting.laws import PAPER_Y0, V_300, law_values
 from wheelset_hunting.paths import OUT, WHEELSET_FMU
@@ -420,7 +421,7 @@ def run(s: an.Settings, chis, vehicles_to_run: dict[str, dict], out: Path,
     """Every critical speed of both laws for these chi and vehicles; writes
     `out/bogie_critical.csv` and `bogie_critical.png`; returns the rows."""
     if not BINARY.exists():
-        sys.exit(f"{BINARY} is missing: cargo build --release --bin bogie-reference")
+        raise UsageError(f"{BINARY} is missing: cargo build --release --bin bogie-reference")
     out.mkdir(parents=True, exist_ok=True)
     rows = []
     for law in STUDY_LAWS:

@@ -42,8 +42,10 @@ from pathlib import Path
 
 import numpy as np
 
-from wheelset_hunting import bogie_cosim, topology
-from wheelset_hunting.coupling import BOGIE_SPEED
+from wheelset_hunting import bogie_cosim, topology, units as checked
+from wheelset_hunting.cli.common import checked_number
+from wheelset_hunting.coupling import BOGIE_SPEED, SAME_TIME
+from wheelset_hunting.errors import FmuRefused, UsageError
 from wheelset_hunting.fmu import INTEGER_TYPES
 from wheelset_hunting.laws import PAPER_Y0
 from wheelset_hunting.paths import FRAME_FMU as DEFAULT_FRAME
@@ -70,6 +72,8 @@ FRAME_OUTPUTS = ([n for side in topology.SIDES for n in topology.frame_motion_at
                  + list(topology.FRAME_STATES) + ["E_diss"])
 FRAME_INPUTS = [n for side in topology.SIDES for n in topology.frame_reactions_at(side)]
 NANOSECONDS = 1_000_000_000
+MASTERS = "libcosim and fmpy's simulate_ssp"
+"""The masters of an .ssp: both load FMI 2.0 FMUs only (libcosimpy crashes on FMI 3.0)."""
 
 
 def _q(prefix, tag):
@@ -201,7 +205,7 @@ def integer_variables(variables) -> dict[str, set[str]]:
 
 
 def check_against_fmus(variables, sets):
-    """Raises ValueError unless every connector and every bound name is a variable of its FMU
+    """Raises UsageError unless every connector and every bound name is a variable of its FMU
     (`variables`: `fmu_variables`) with a fitting causality: libcosim only logs a warning for
     a binding it cannot apply ("SSP parameter set front: ... No such variable") and runs on."""
     causality = {comp: {name: v.causality for name, v in vs.items()}
@@ -223,7 +227,7 @@ def check_against_fmus(variables, sets):
             if causality[comp].get(name) != "output":
                 problems.append(f"{comp}.{name} observed but is {causality[comp].get(name)}")
     if problems:
-        raise ValueError("the SSD does not fit the FMUs: " + "; ".join(problems))
+        raise UsageError("the SSD does not fit the FMUs: " + "; ".join(problems))
 
 
 def write_ssp(path=DEFAULT_SSP, wheelset_fmu=DEFAULT_WHEELSET, frame_fmu=DEFAULT_FRAME,
@@ -232,10 +236,20 @@ def write_ssp(path=DEFAULT_SSP, wheelset_fmu=DEFAULT_WHEELSET, frame_fmu=DEFAULT
     """Writes the bogie .ssp; returns its path. frame_fmu=None: the two wheelsets alone, no
     connections (their frame inputs keep their start values 0)."""
     path = Path(path)
+    checked_number(step, "the step", positive=True)
+    checked_number(t_end, "the end time", positive=True)
+    fmus = topology.fmu_files(wheelset_fmu, frame_fmu or DEFAULT_FRAME)
+    for name, fmu in fmus.items():
+        checked.description(fmu, name, master=MASTERS)
     values = dict(v=v, front_y0=front_y0, rear_y0=rear_y0, wheelset=wheelset, frame=frame,
                   frame_fmu=frame_fmu or DEFAULT_FRAME)
     variables = fmu_variables(wheelset_fmu, frame_fmu)
-    check_against_fmus(variables, parameter_sets(**values))
+    sets = parameter_sets(**values)
+    check_against_fmus(variables, sets)
+    # libcosim aborts the whole process when an FMU refuses a bound value: the FMUs say
+    # first, each on an instance of its own.
+    checked.probe({name: checked.Unit(fmu, sets[name]) for name, fmu in fmus.items()
+                   if name in variables}, connections(frame_fmu is not None))
     path.parent.mkdir(parents=True, exist_ok=True)
     ssd, ssv_files = system_structure(step=step, t_end=t_end, with_frame=frame_fmu is not None,
                                       ssv=ssv, integers=integer_variables(variables), **values)
@@ -250,6 +264,142 @@ def write_ssp(path=DEFAULT_SSP, wheelset_fmu=DEFAULT_WHEELSET, frame_fmu=DEFAULT
 
 
 # ---------------------------------------------------------------------------------------------
+# What the schema cannot check: the .ssp against its FMUs, before a master gets it
+
+
+def _ssp_error(ssp_path, text):
+    return UsageError(f"{ssp_path}: {text}")
+
+
+def _open_ssd(ssp_path):
+    """The parsed SystemStructure.ssd and the archive's file names, or a UsageError saying
+    why the file is not an .ssp."""
+    ssp_path = Path(ssp_path)
+    if not ssp_path.is_file():
+        raise _ssp_error(ssp_path, "does not exist")
+    if not zipfile.is_zipfile(ssp_path):
+        raise _ssp_error(ssp_path, "is not an .ssp (not a zip archive)")
+    with zipfile.ZipFile(ssp_path) as z:
+        names = set(z.namelist())
+        if "SystemStructure.ssd" not in names:
+            raise _ssp_error(ssp_path, "is not an .ssp (no SystemStructure.ssd in it)")
+        text = z.read("SystemStructure.ssd")
+    try:
+        return ET.fromstring(text), names
+    except ET.ParseError as error:
+        raise _ssp_error(ssp_path, f"SystemStructure.ssd is not well-formed XML ({error})") from None
+
+
+def _bound_values(ssp_path, comp, names) -> dict:
+    """{name: value} of a component's parameter bindings, inline or from an .ssv in the
+    archive."""
+    values = {}
+    for binding in comp.iter(_q("ssd", "ParameterBinding")):
+        source = binding.get("source")
+        if source is None:
+            sets = binding.iter(_q("ssv", "ParameterSet"))
+        else:
+            if source not in names:
+                raise _ssp_error(ssp_path, f"{comp.get('name')}'s parameter binding {source} is "
+                                 "not in the archive")
+            with zipfile.ZipFile(ssp_path) as z:
+                try:
+                    sets = [ET.fromstring(z.read(source))]
+                except ET.ParseError as error:
+                    raise _ssp_error(ssp_path, f"{source} is not well-formed XML ({error})") \
+                        from None
+        for pset in sets:
+            for p in pset.iter(_q("ssv", "Parameter")):
+                typed = [(child.tag, child.get("value")) for child in p]
+                if len(typed) != 1 or typed[0][0] not in (_q("ssv", "Real"), _q("ssv", "Integer")):
+                    raise _ssp_error(ssp_path, f"{comp.get('name')}.{p.get('name')} is bound "
+                                     "to neither one Real nor one Integer value")
+                tag, value = typed[0]
+                try:
+                    values[p.get("name")] = int(value) if tag == _q("ssv", "Integer") else float(value)
+                except (TypeError, ValueError):
+                    raise _ssp_error(ssp_path, f"{comp.get('name')}.{p.get('name')} is bound to "
+                                     f"{value!r}, not a number") from None
+    return values
+
+
+def check_ssp(ssp_path, t_end=None, step=None):
+    """Raises UsageError (or FmuRefused, the FMU's own reason) unless the .ssp can run: a zip
+    with a well-formed SSD whose every component's FMU is in the archive and an FMI 2.0 FMU
+    for this machine, every connector a variable of its FMU of the connector's kind and unit,
+    every connection between declared connectors of components (output to input, same
+    unit), every bound value inside its FMU's declared range and accepted by an instance of
+    the FMU, and the end time and step (the SSD's default experiment, or those given)
+    finite and > 0. The masters abort or fail obscurely on any of these."""
+    root, names = _open_ssd(ssp_path)
+    units, connectors = {}, {}
+    with tempfile.TemporaryDirectory() as tmp:
+        for comp in root.iter(_q("ssd", "Component")):
+            name, source = comp.get("name"), comp.get("source")
+            if source not in names:
+                raise _ssp_error(ssp_path, f"component {name}'s FMU {source} is not in the archive")
+            with zipfile.ZipFile(ssp_path) as z:
+                fmu = Path(z.extract(source, tmp))
+            md = checked.description(fmu, f"{Path(ssp_path).name}: {name} ({source})",
+                                     master=MASTERS)
+            variables = {v.name: v for v in md.modelVariables}
+            connectors[name] = {}
+            for c in comp.iter(_q("ssd", "Connector")):
+                cname, kind = c.get("name"), c.get("kind")
+                variable = variables.get(cname)
+                if variable is None:
+                    raise _ssp_error(ssp_path, f"connector {name}.{cname}: {md.modelName} has "
+                                     "no such variable")
+                if variable.causality != kind:
+                    raise _ssp_error(ssp_path, f"connector {name}.{cname} is of kind {kind}, "
+                                     f"the variable is {checked._a(variable.causality)}")
+                declared = [t.get("unit") for t in c if t.get("unit")]
+                if declared and variable.unit and declared[0] != variable.unit:
+                    raise _ssp_error(ssp_path, f"connector {name}.{cname} is in {declared[0]}, "
+                                     f"the variable in {variable.unit}")
+                connectors[name][cname] = kind
+            units[name] = checked.Unit(fmu, _bound_values(ssp_path, comp, names))
+        links = []
+        for c in root.iter(_q("ssd", "Connection")):
+            ends = ((c.get("startElement"), c.get("startConnector")),
+                    (c.get("endElement"), c.get("endConnector")))
+            for element, connector in ends:
+                if connector not in connectors.get(element, {}):
+                    raise _ssp_error(ssp_path, f"a connection names {element}.{connector}, "
+                                     "which is no connector of a component")
+            links.append(topology.Connection(*ends[0], *ends[1]))
+        try:
+            checked.probe(units, links)
+        except (UsageError, FmuRefused) as error:
+            raise type(error)(f"{ssp_path}: {error}") from None
+    experiment = root.find(_q("ssd", "DefaultExperiment"))
+    fixed = root.find(f".//{_q('osp', 'FixedStepAlgorithm')}")
+    if t_end is None and experiment is not None and experiment.get("stopTime"):
+        t_end = experiment.get("stopTime")
+    if step is None and fixed is not None:
+        step = fixed.get("baseStepSize")
+    for value, what in ((t_end, "the end time"), (step, "the step")):
+        if value is not None:
+            try:
+                checked_number(value, what, positive=True)
+            except ValueError:
+                raise _ssp_error(ssp_path, f"{what} {value!r} is not a number") from None
+
+
+def whole_steps(t_end, step, master=MASTERS) -> int:
+    """The number of steps of the .ssp's masters, which run only whole steps (libcosim's
+    fixed-step algorithm has one step size); a UsageError where `step` does not divide
+    `t_end`."""
+    t_end = checked_number(t_end, "the end time", positive=True)
+    step = checked_number(step, "the step", positive=True)
+    steps = round(t_end / step)
+    if steps < 1 or abs(steps * step - t_end) > SAME_TIME * step:
+        raise UsageError(f"the step {step:g} s does not divide the end time {t_end:g} s: "
+                         f"{master} run whole steps only")
+    return steps
+
+
+# ---------------------------------------------------------------------------------------------
 # Validation against the SSP 1.0 schema
 
 
@@ -257,11 +407,13 @@ def validate(ssp_path):
     """Validates the SystemStructure.ssd of an .ssp (and any .ssv in it) against the SSP 1.0
     XSDs, twice: pyssp-standard (xmlschema, the XSD 1.1 variant of the SSD schema that the
     standard also publishes) and fmpy's read_ssd (lxml, the XSD 1.0 schema). Raises on the
-    first violation; returns the list of files checked."""
+    first violation; returns the list of files checked. `check_ssp` first: what the schema
+    cannot see (a value the FMU refuses, a connector it does not have) fails it too."""
     from fmpy.ssp.ssd import read_ssd, read_ssv
     from pyssp_standard.ssd import SSD
     from pyssp_standard.ssv import SSV
 
+    check_ssp(ssp_path)
     checked = []
     read_ssd(str(ssp_path), validate=True)  # lxml + fmpy/ssp/schema/SystemStructureDescription.xsd
     with tempfile.TemporaryDirectory() as tmp, zipfile.ZipFile(ssp_path) as z:
@@ -312,9 +464,10 @@ def run_libcosim(ssp_path, t_end=2.0, step=1e-3, signals=SIGNALS, log_level="WAR
 
     log_output_level(CosimLogLevel[log_level])
 
+    steps = whole_steps(t_end, step)
+    check_ssp(ssp_path, t_end, step)  # libcosim aborts the process on a refused value
     refs = _value_references(ssp_path)
     h = int(round(step * NANOSECONDS))
-    steps = int(round(t_end / step))
     execution = CosimExecution.from_ssp_file(str(ssp_path), step_size=h)
     index = {info.name.decode(): info.index for info in execution.slave_infos()}
     observer = CosimObserver.create_time_series(buffer_size=steps + 2)
@@ -365,7 +518,8 @@ def run_fmpy_ssp(ssp_path, t_end=2.0, step=1e-3, signals=SIGNALS):
     (t = 0) are not in its result. Returns {"time", "front.y", ...} at h, 2h, ..., t_end."""
     from fmpy.ssp.simulation import simulate_ssp
 
-    steps = int(round(t_end / step))
+    steps = whole_steps(t_end, step)
+    check_ssp(ssp_path, t_end, step)
     # Its loop runs while time < stop_time with time += step: stop half a step early so that
     # rounding cannot add a step.
     result = simulate_ssp(str(ssp_path), stop_time=(steps - 0.5) * step, step_size=step,

@@ -36,6 +36,7 @@ from fmpy.cross_check.validate_vendor_repo import (validate_cross_check_result, 
                                                    validate_test_fmu)
 
 from wheelset_hunting import ecos, track
+from wheelset_hunting.errors import UsageError
 from wheelset_hunting.fmu import start_values
 from wheelset_hunting.paths import (FMI3_FRAME_FMU, FMI3_WHEELSET_FMU, FRAME_FMU,
                                     WHEELSET_FMU)
@@ -181,6 +182,13 @@ def write(out: Path, test_models: list[TestModel]) -> dict[tuple, bool]:
     """Writes the folder for the test models (of either FMI version); returns
     {(fmi_version, interface, importer, model): passed}."""
     out = Path(out)
+    if out.exists() and not out.is_dir():
+        raise UsageError(f"{out} is a file, not a folder for the cross-check layout")
+    if out.is_dir() and any(out.iterdir()) and not {"fmus", "results"} & {
+            p.name for p in out.iterdir()}:
+        # The folder is replaced as a whole: never one that holds anything else.
+        raise UsageError(f"{out} is not empty and holds no cross-check layout (fmus/, "
+                         "results/): not deleting it")
     shutil.rmtree(out, ignore_errors=True)
     verdicts = {}
     for model in test_models:

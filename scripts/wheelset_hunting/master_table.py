@@ -30,6 +30,8 @@ from pathlib import Path
 import numpy as np
 
 from wheelset_hunting import adaptive, bogie_cosim, bogie_ssp, coupling, ecos, topology
+from wheelset_hunting.cli.common import checked_number
+from wheelset_hunting.errors import UsageError
 from wheelset_hunting.coupling import BOGIE_SPEED
 from wheelset_hunting.laws import PAPER_Y0
 from wheelset_hunting.paths import FRAME_FMU, MONOLITHIC_FMU, WHEELSET_FMU
@@ -183,12 +185,30 @@ def measure_adaptive(tol, ref, *, t_end=2.0, v=BOGIE_SPEED, front_y0=PAPER_Y0,
                        result.rejected, result.mean_step_s)
 
 
+def check(t_end, v, front_y0, wheelset_fmu, frame_fmu, tolerances=()):
+    """Before the reference and the masters run: a table of runs that each fail on the same
+    bad input would only say "diverges" everywhere (the runs count a failure as a result)."""
+    checked_number(t_end, "the end time", positive=True)
+    for tol in tolerances:
+        checked_number(tol, "a tolerance", positive=True)
+    bogie_cosim.check(str(wheelset_fmu), v=v, front_y0=front_y0, frame_fmu=frame_fmu,
+                      tolerance=FMU_TOLERANCE)
+
+
 def measure(t_end=2.0, *, v=BOGIE_SPEED, front_y0=PAPER_Y0, steps=None, tolerances=TOLERANCES,
             masters=FIXED_STEP_MASTERS, source="auto", wheelset_fmu=WHEELSET_FMU,
             frame_fmu=FRAME_FMU, progress=None) -> tuple[str, list[Measurement]]:
     """Every master at every step of `steps` (default bogie_cosim.STEPS) and the adaptive
     master at every tolerance; returns the reference used and the measurements."""
     steps = bogie_cosim.STEPS if steps is None else steps
+    check(t_end, v, front_y0, wheelset_fmu, frame_fmu, tolerances)
+    for h in steps:
+        checked_number(h, "a step", positive=True)
+        if {"libcosim", "fmpy simulate_ssp"} & set(masters):
+            bogie_ssp.whole_steps(t_end, h)
+    unknown = sorted(set(masters) - set(FIXED_STEP_MASTERS))
+    if unknown:
+        raise UsageError(f"unknown masters {unknown} (masters: {', '.join(FIXED_STEP_MASTERS)})")
     source = reference_source(source)
     ref = reference(t_end, v=v, front_y0=front_y0, source=source)
     common = dict(t_end=t_end, v=v, front_y0=front_y0, wheelset_fmu=wheelset_fmu,
@@ -246,6 +266,8 @@ def hunting_cycle(v=35.0, t_end=40.0, window=5.0, tol=1e-4, source="auto",
     """The adaptive master above the bogie's linear critical speed: the amplitude of the
     hunting cycle (the larger peak |y| of the two wheelsets, as `bogie_critical`) over the
     last `window` seconds of `t_end`, against the reference's; and each wheelset's."""
+    check(t_end, v, PAPER_Y0, wheelset_fmu, frame_fmu, [tol])
+    checked_number(window, "the window", positive=True)
     source = reference_source(source)
     ref = reference(t_end, v=v, source=source, dt=1e-3)
     units = coupling.bogie_units(wheelset_fmu, frame_fmu, v=v)

@@ -43,7 +43,7 @@ def _a(word: str) -> str:
     return f"{'an' if word[:1] in 'aeiou' else 'a'} {word}"
 
 
-def description(fmu, unit: str, fmi_version: str = FMI_VERSION):
+def description(fmu, unit: str, fmi_version: str = FMI_VERSION, master: str = "this master"):
     """The modelDescription of the FMU that `unit` runs, or a UsageError saying why that file
     cannot run here (missing, not an FMU, another FMI edition, no binary for this machine)."""
     import fmpy
@@ -63,8 +63,8 @@ def description(fmu, unit: str, fmi_version: str = FMI_VERSION):
     except (SyntaxError, ValueError, KeyError) as error:  # lxml's XMLSyntaxError is a SyntaxError
         raise UsageError(f"{where}: its modelDescription.xml cannot be read ({error})") from None
     if md.fmiVersion != fmi_version:
-        raise UsageError(f"{where} is an FMI {md.fmiVersion} FMU: this master runs FMI "
-                         f"{fmi_version} FMUs only")
+        raise UsageError(f"{where} is an FMI {md.fmiVersion} FMU: {master} can run only FMI "
+                         f"{fmi_version} FMUs")
     if md.coSimulation is None:
         raise UsageError(f"{where} has no Co-Simulation interface")
     binary = (f"binaries/{fmpy.platform}/{md.coSimulation.modelIdentifier}"
@@ -101,7 +101,8 @@ def check_values(md, unit: str, values: dict):
 
 def check_connections(descriptions: dict, connections, recorded=()):
     """A UsageError unless each connection runs from an output of a unit to an input of
-    another, and each recorded "unit.variable" names a variable of a unit."""
+    another in the same physical unit, and each recorded "unit.variable" names a variable of
+    a unit."""
 
     def variable(unit, name, context):
         if unit not in descriptions:
@@ -114,10 +115,16 @@ def check_connections(descriptions: dict, connections, recorded=()):
 
     for c in connections:
         context = f"connection {c.source}.{c.output} -> {c.target}.{c.input}"
+        ends = []
         for unit, name, wanted in ((c.source, c.output, "output"), (c.target, c.input, "input")):
-            causality = variable(unit, name, context).causality
-            if causality != wanted:
-                raise UsageError(f"{context}: {unit}.{name} is {_a(causality)}, not {_a(wanted)}")
+            ends.append(variable(unit, name, context))
+            if ends[-1].causality != wanted:
+                raise UsageError(f"{context}: {unit}.{name} is {_a(ends[-1].causality)}, "
+                                 f"not {_a(wanted)}")
+        # A master hands the number on as it is: both ends must mean the same unit.
+        if ends[0].unit and ends[1].unit and ends[0].unit != ends[1].unit:
+            raise UsageError(f"{context}: the output is in {ends[0].unit}, the input in "
+                             f"{ends[1].unit}")
     for q in recorded:
         unit, _, name = q.partition(".")
         variable(unit, name, f"recorded {q!r}")

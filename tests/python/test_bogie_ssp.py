@@ -9,6 +9,7 @@ import pytest
 
 from wheelset_hunting import bogie_cosim as bc
 from wheelset_hunting import bogie_ssp as bs
+from wheelset_hunting.errors import UsageError
 from wheelset_hunting.paths import REFERENCE_BINARY
 
 T_END = 2.0
@@ -128,7 +129,7 @@ def test_fmpy_ssp_runs_the_same_file(fmu_path, frame_fmu, tmp_path, reference, l
 
 def test_a_binding_the_fmu_does_not_have_is_refused(fmu_path, tmp_path):
     """libcosim would only log a warning for it and run with the FMU's default."""
-    with pytest.raises(ValueError, match="front.chii bound"):
+    with pytest.raises(UsageError, match="front.chii bound"):
         bs.write_ssp(tmp_path / "typo.ssp", fmu_path, None, wheelset={"chii": 200.0})
 
 
@@ -152,5 +153,5 @@ def test_an_integer_parameter_is_bound_as_an_integer(fmu_path, tmp_path):
     saturated = np.abs(run["front.y"] - runs[1])[:-10].max()
     assert saturated < 1e-12 * 0.004
     assert np.abs(run["front.y"] - runs[0]).max() > 1e3 * saturated + 1e-9
-    with pytest.raises(ValueError, match="front.creep_law is an Integer"):
+    with pytest.raises(UsageError, match="front.creep_law is an Integer"):
         bs.write_ssp(tmp_path / "half.ssp", fmu_path, None, wheelset={"creep_law": 1.5})

@@ -12,17 +12,33 @@ import argparse
 from pathlib import Path
 
 from wheelset_hunting import bogie_critical as bc
-from wheelset_hunting.cli.common import UsageError, float_list
-from wheelset_hunting.paths import WHEELSET_FMU
+from wheelset_hunting.cli.common import Number, UsageError
+from wheelset_hunting.paths import FRAME_FMU, WHEELSET_FMU
 
 
 def frame_value(text):
     """NAME=VALUE -> (NAME, float)."""
-    name, _, value = text.partition("=")
-    try:
-        return name, float(value)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected NAME=VALUE, got {text!r}") from None
+    name, equals, value = text.partition("=")
+    if not (name and equals):
+        raise argparse.ArgumentTypeError(f"expected NAME=VALUE, got {text!r}")
+    return name, Number()(value)
+
+
+def check_values(chis, frame):
+    """The Rust reference takes any number: the FMUs of the same models say which values the
+    models accept (their declared ranges, then an instance of each)."""
+    from wheelset_hunting import units
+    from wheelset_hunting.fmu import physical_parameters
+
+    units.description(FRAME_FMU, "frame")
+    known = physical_parameters(FRAME_FMU)
+    unknown = sorted(set(frame) - set(known))
+    if unknown:
+        raise UsageError(f"--frame: the frame has no parameter {', '.join(unknown)} "
+                         f"(parameters: {', '.join(known)})")
+    units.probe({"frame": units.Unit(FRAME_FMU, frame)})
+    for chi in chis:
+        units.probe({"wheelset": units.Unit(WHEELSET_FMU, {"chi": chi})})
 
 
 def add_arguments(parser):
@@ -31,7 +47,7 @@ def add_arguments(parser):
     parser.add_argument("--quick", action="store_true",
                         help="coarse sweeps (5 m/s, downward only), looser bisections, chi = "
                              + ",".join(f"{c:g}" for c in bc.QUICK_CHIS))
-    parser.add_argument("--chi", type=float_list, default=None,
+    parser.add_argument("--chi", type=Number(many=True), default=None,
                         help="creep coefficients, comma-separated (default: "
                              + ",".join(f"{c:g}" for c in bc.CHIS) + "; with --quick "
                              + ",".join(f"{c:g}" for c in bc.QUICK_CHIS) + ")")
@@ -48,12 +64,15 @@ def add_arguments(parser):
 def run(args):
     import time
 
-    for needed in (WHEELSET_FMU, bc.BINARY):
+    for needed in (WHEELSET_FMU, FRAME_FMU, bc.BINARY):
         if not needed.is_file():
             raise UsageError(f"{needed} does not exist (scripts/build_fmu.sh and cargo build "
                              "--release --bin bogie-reference build it)")
     settings = bc.QUICK if args.quick else bc.SETTINGS
     chis = args.chi or list(bc.QUICK_CHIS if args.quick else bc.CHIS)
+    check_values(chis, dict(args.frame))
+    if args.out.exists() and not args.out.is_dir():
+        raise UsageError(f"--out {args.out} is a file, not a folder")
     started = time.perf_counter()
     rows = bc.run(settings, chis, bc.vehicles(dict(args.frame), not args.no_wheelset), args.out)
     print(bc.markdown_table(rows))

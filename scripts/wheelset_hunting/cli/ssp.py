@@ -11,7 +11,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from wheelset_hunting import bogie_ssp as bs
-from wheelset_hunting.cli.common import fmu_argument, keyword_default, number_argument
+from wheelset_hunting.cli.common import Number, fmu_argument, keyword_default, number_argument
 
 
 def default(name):
@@ -26,14 +26,15 @@ def add_arguments(parser):
     fmu_argument(parser, default("frame_fmu"), "the bogie-frame .fmu", flag="--frame-fmu")
     parser.add_argument("--no-frame", action="store_true",
                         help="the two wheelsets alone, unconnected (no frame FMU)")
-    number_argument(parser, "--v", default("v"), "speed in m/s")
+    number_argument(parser, "--v", default("v"), "speed in m/s", type=Number())
     number_argument(parser, "--front-y0", default("front_y0"),
-                    "initial lateral displacement of the front wheelset in m")
+                    "initial lateral displacement of the front wheelset in m", type=Number())
     number_argument(parser, "--step", default("step"),
-                    "communication step of the .ssp's default experiment in s")
+                    "communication step of the .ssp's default experiment in s",
+                    type=Number(positive=True))
     number_argument(parser, "--stop-time", default("t_end"),
                     "end of the .ssp's default experiment (and of --compare's runs) in s",
-                    aliases=("--t-end",))
+                    type=Number(positive=True), aliases=("--t-end",))
     parser.add_argument("--ssv", choices=("inline", "files"), default=default("ssv"),
                         help="parameter values inside the .ssd or as .ssv files "
                              "(default: %(default)s)")
@@ -50,7 +51,7 @@ def run(args):
                         ssv=args.ssv)
     print(f"wrote {path}")
     if args.validate:
-        print("valid against the SSP 1.0 schema:", ", ".join(bs.validate(path)))
+        print("valid against the SSP 1.0 schema and its FMUs:", ", ".join(bs.validate(path)))
     if args.compare:
         from wheelset_hunting import master_table
 
