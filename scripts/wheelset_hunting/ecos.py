@@ -27,6 +27,7 @@ from typing import Callable
 import numpy as np
 
 from wheelset_hunting import topology
+from wheelset_hunting.errors import UsageError
 
 
 def load():
@@ -58,8 +59,22 @@ def simulate(models: dict[str, Path], connections: list[topology.Connection],
     if given, is {"instance::name": value} set at communication point k, held over the step
     after it. Returns {"time", key: ...} for each of `signals` ({key: (instance, variable)})
     at every communication point from 0 to t_end."""
+    from wheelset_hunting import units
+    from wheelset_hunting.coupling import communication_points
+
+    steps = len(communication_points(step, t_end)) - 1
+    if not np.isclose(steps * step, t_end, rtol=0, atol=1e-9 * step):
+        raise UsageError(f"the step {step:g} s does not divide the end time {t_end:g} s: Ecos "
+                         "runs whole steps only")
+    # Ecos runs on when an FMU refuses a start value or has no variable of that name (the
+    # instance keeps its default): both are refused here first, the values of an FMI 2.0
+    # FMU also on an instance of it (FMI 3.0 ones: their declared ranges only).
+    bogie = {name: units.Unit(fmu, values.get(name, {})) for name, fmu in models.items()}
+    descriptions = units.check(bogie, connections, [".".join(s) for s in signals.values()],
+                               editions=("2.0", "3.0"), master="Ecos")
+    units.probe({name: unit for name, unit in bogie.items()
+                 if descriptions[name].fmiVersion == units.FMI_VERSION})
     ecospy = load()
-    steps = int(round(t_end / step))
     with ecospy.EcosSimulationStructure() as structure:
         for instance, fmu in models.items():
             structure.add_model(instance, str(fmu))

@@ -43,9 +43,10 @@ def _a(word: str) -> str:
     return f"{'an' if word[:1] in 'aeiou' else 'a'} {word}"
 
 
-def description(fmu, unit: str, fmi_version: str = FMI_VERSION, master: str = "this master"):
+def description(fmu, unit: str, editions=(FMI_VERSION,), master: str = "this master"):
     """The modelDescription of the FMU that `unit` runs, or a UsageError saying why that file
-    cannot run here (missing, not an FMU, another FMI edition, no binary for this machine)."""
+    cannot run here (missing, not an FMU, an FMI edition not in `editions`, no binary for this
+    machine)."""
     import fmpy
 
     path = Path(fmu)
@@ -62,12 +63,13 @@ def description(fmu, unit: str, fmi_version: str = FMI_VERSION, master: str = "t
         md = fmpy.read_model_description(str(path), validate=False)
     except (SyntaxError, ValueError, KeyError) as error:  # lxml's XMLSyntaxError is a SyntaxError
         raise UsageError(f"{where}: its modelDescription.xml cannot be read ({error})") from None
-    if md.fmiVersion != fmi_version:
+    if md.fmiVersion not in editions:
         raise UsageError(f"{where} is an FMI {md.fmiVersion} FMU: {master} can run only FMI "
-                         f"{fmi_version} FMUs")
+                         f"{' and '.join(editions)} FMUs")
     if md.coSimulation is None:
         raise UsageError(f"{where} has no Co-Simulation interface")
-    binary = (f"binaries/{fmpy.platform}/{md.coSimulation.modelIdentifier}"
+    platform = fmpy.platform if md.fmiVersion == "2.0" else fmpy.platform_tuple
+    binary = (f"binaries/{platform}/{md.coSimulation.modelIdentifier}"
               f"{fmpy.sharedLibraryExtension}")
     if binary not in names:
         raise UsageError(f"{where} has no binary for this machine ({binary})")
@@ -130,10 +132,12 @@ def check_connections(descriptions: dict, connections, recorded=()):
         variable(unit, name, f"recorded {q!r}")
 
 
-def check(units: dict[str, Unit], connections=(), recorded=()) -> dict:
+def check(units: dict[str, Unit], connections=(), recorded=(), editions=(FMI_VERSION,),
+          master: str = "this master") -> dict:
     """Every check of this module that needs no instance, over all units; returns their
     modelDescriptions by unit."""
-    descriptions = {name: description(unit.fmu, name) for name, unit in units.items()}
+    descriptions = {name: description(unit.fmu, name, editions, master)
+                    for name, unit in units.items()}
     for name, unit in units.items():
         check_values(descriptions[name], name, unit.start_values)
     check_connections(descriptions, connections, recorded)
