@@ -287,7 +287,8 @@ def _open_ssd(ssp_path):
     try:
         return ET.fromstring(text), names
     except ET.ParseError as error:
-        raise _ssp_error(ssp_path, f"SystemStructure.ssd is not well-formed XML ({error})") from None
+        raise _ssp_error(ssp_path,
+                         f"SystemStructure.ssd is not well-formed XML ({error})") from None
 
 
 def _bound_values(ssp_path, comp, names) -> dict:
@@ -315,8 +316,9 @@ def _bound_values(ssp_path, comp, names) -> dict:
                     raise _ssp_error(ssp_path, f"{comp.get('name')}.{p.get('name')} is bound "
                                      "to neither one Real nor one Integer value")
                 tag, value = typed[0]
+                number = int if tag == _q("ssv", "Integer") else float
                 try:
-                    values[p.get("name")] = int(value) if tag == _q("ssv", "Integer") else float(value)
+                    values[p.get("name")] = number(value)
                 except (TypeError, ValueError):
                     raise _ssp_error(ssp_path, f"{comp.get('name')}.{p.get('name')} is bound to "
                                      f"{value!r}, not a number") from None

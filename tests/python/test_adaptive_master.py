@@ -13,6 +13,7 @@ import pytest
 import scipy.linalg
 
 from wheelset_hunting import adaptive, coupling, master_table, topology
+from wheelset_hunting import units as checked_units
 from wheelset_hunting.fmu import instantiate, start_values
 from wheelset_hunting.laws import damper
 from wheelset_hunting.paths import REPO
@@ -88,7 +89,7 @@ def test_a_unit_without_state_support_is_refused(fmu_path, frame_fmu, tmp_path, 
     def no_instance(*args, **kwargs):
         raise AssertionError("a unit was instantiated before the refusal")
 
-    monkeypatch.setattr(adaptive, "instantiate", no_instance)
+    monkeypatch.setattr(checked_units, "instantiate", no_instance)
     with pytest.raises(adaptive.UnitRefused,
                        match=r"unit 'rear' .*NoStates\.fmu.* canGetAndSetFMUstate"):
         adaptive.cosimulate(units, tol=1e-4, t_end=0.01)

@@ -322,7 +322,8 @@ MALFORMED = {
                                                            'endConnector="frame_q"', 1)),
                               "front.frame_q, which is no connector"),
     "connector of the wrong kind": (dict(ssd=lambda t: t.replace(
-        '<ssd:Connector name="frame_y" kind="input"', '<ssd:Connector name="frame_y" kind="output"', 1)),
+        '<ssd:Connector name="frame_y" kind="input"',
+        '<ssd:Connector name="frame_y" kind="output"', 1)),
         "connector front.frame_y is of kind output"),
     "connector in another unit": (dict(ssd=lambda t: t.replace(
         '<ssd:Connector name="frame_y" kind="input">\n            <ssc:Real />',

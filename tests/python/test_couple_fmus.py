@@ -8,6 +8,7 @@ import pytest
 
 from wheelset_hunting import bogie_cosim as bc
 from wheelset_hunting import coupling as cf
+from wheelset_hunting.errors import UsageError
 
 T_END = 2.0
 
@@ -37,6 +38,6 @@ def test_generic_master_is_the_bogie_master(fmu_path, frame_fmu, reference, extr
 
 def test_an_unknown_connection_name_is_an_error(fmu_path, frame_fmu):
     units = {"front": cf.Unit(fmu_path), "frame": cf.Unit(frame_fmu)}
-    with pytest.raises(KeyError, match="frame_bogus"):
+    with pytest.raises(UsageError, match="front .WheelsetHunting. has no variable 'frame_bogus'"):
         cf.cosimulate(units, [("frame.front_y", "front.frame_bogus")], t_end=0.01,
                       recorded=["front.y"])
