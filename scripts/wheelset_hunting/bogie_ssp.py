@@ -354,7 +354,7 @@ def check_ssp(ssp_path, t_end=None, step=None):
                                      "no such variable")
                 if variable.causality != kind:
                     raise _ssp_error(ssp_path, f"connector {name}.{cname} is of kind {kind}, "
-                                     f"the variable is {checked._a(variable.causality)}")
+                                     f"the variable is {checked.article(variable.causality)}")
                 declared = [t.get("unit") for t in c if t.get("unit")]
                 if declared and variable.unit and declared[0] != variable.unit:
                     raise _ssp_error(ssp_path, f"connector {name}.{cname} is in {declared[0]}, "

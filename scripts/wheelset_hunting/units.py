@@ -39,7 +39,8 @@ class Unit:
     start_values: dict = field(default_factory=dict)
 
 
-def _a(word: str) -> str:
+def article(word: str) -> str:
+    """A causality in a sentence: "an output", "a parameter"."""
     return f"{'an' if word[:1] in 'aeiou' else 'a'} {word}"
 
 
@@ -86,7 +87,7 @@ def check_values(md, unit: str, values: dict):
         if variable is None:
             raise UsageError(f"{unit}: {md.modelName} has no variable {name!r}")
         if variable.causality not in ("parameter", "input"):
-            raise UsageError(f"{unit}.{name} is {_a(variable.causality)} of {md.modelName}: "
+            raise UsageError(f"{unit}.{name} is {article(variable.causality)} of {md.modelName}: "
                              "only a parameter or an input takes a start value")
         number = float(value)
         if not math.isfinite(number):
@@ -121,8 +122,8 @@ def check_connections(descriptions: dict, connections, recorded=()):
         for unit, name, wanted in ((c.source, c.output, "output"), (c.target, c.input, "input")):
             ends.append(variable(unit, name, context))
             if ends[-1].causality != wanted:
-                raise UsageError(f"{context}: {unit}.{name} is {_a(ends[-1].causality)}, "
-                                 f"not {_a(wanted)}")
+                raise UsageError(f"{context}: {unit}.{name} is {article(ends[-1].causality)}, "
+                                 f"not {article(wanted)}")
         # A master hands the number on as it is: both ends must mean the same unit.
         if ends[0].unit and ends[1].unit and ends[0].unit != ends[1].unit:
             raise UsageError(f"{context}: the output is in {ends[0].unit}, the input in "
