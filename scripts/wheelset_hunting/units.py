@@ -6,7 +6,7 @@ to libcosim, Ecos or the Rust reference: bogie_ssp, master_table) asks here firs
 file an FMI 2.0 Co-Simulation FMU with a binary for this machine, has it every variable
 named in the start values and the connections, with the causality the use needs, and are
 the values inside the ranges its modelDescription declares. The FMU itself is the one
-authority on its ranges (`v` declares min 0 but must be > 0), so `probe` also sets the
+authority on its ranges (its rules may span several values), so `probe` also sets the
 values on an instance and initialises it; its refusal comes back as FmuRefused with what
 the FMU logged.
 

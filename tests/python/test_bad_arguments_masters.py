@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 
 from wheelset_hunting import adaptive, bogie_cosim, bogie_ssp, coupling, cross_check, ecos
-from wheelset_hunting import master_table
+from wheelset_hunting import master_table, units
 from wheelset_hunting.errors import FmuRefused, UsageError
 from wheelset_hunting.paths import FMI3_FRAME_FMU, FMI3_WHEELSET_FMU, FRAME_FMU, REPO, WHEELSET_FMU
 
@@ -171,8 +171,8 @@ def bogie_with(**changes):
 
 
 BAD_UNITS = {
-    "refused start value": (dict(rear=coupling.Unit(WHEELSET_FMU, {"v": 0.0})), FmuRefused,
-                            ("rear", "v", "0")),
+    "start value below its min": (dict(rear=coupling.Unit(WHEELSET_FMU, {"v": 0.0})),
+                                  UsageError, ("rear.v", "0")),
     "value below its min": (dict(front=coupling.Unit(WHEELSET_FMU, {"v": -30.0})), UsageError,
                             ("front.v", "-30")),
     "unknown name": (dict(front=coupling.Unit(WHEELSET_FMU, {"vv": 30.0})), UsageError,
@@ -194,7 +194,7 @@ def _check(error, words):
 @pytest.mark.parametrize("master", ["fixed step", "adaptive"])
 def test_a_master_leaves_nothing_behind(scratch, case, master):
     """Defect 9: each error says what is wrong, and leaves no extracted folder and no
-    instance (with v = 0 the FMU refuses fmi2SetReal after two units are initialised)."""
+    instance."""
     changes, kind, words = BAD_UNITS[case]
     with pytest.raises(kind) as error:
         if master == "adaptive":
@@ -202,6 +202,20 @@ def test_a_master_leaves_nothing_behind(scratch, case, master):
         else:
             coupling.cosimulate(bogie_with(**changes), t_end=0.01)
     _check(error, words)
+    assert scratch() == ([], 0)
+
+
+@pytest.mark.parametrize("master", ["fixed step", "adaptive"])
+def test_a_refusal_of_the_fmu_itself_frees_the_instances_made_before(scratch, master,
+                                                                     monkeypatch):
+    """Defect 9's first case: the FMU refuses fmi2SetReal after two units are initialised.
+    The description's ranges now catch v = 0 first, so that check is skipped here to reach
+    the FMU's own refusal."""
+    monkeypatch.setattr(units, "check_values", lambda *args, **kwargs: None)
+    with pytest.raises(FmuRefused) as error:
+        run = adaptive.cosimulate if master == "adaptive" else coupling.cosimulate
+        run(bogie_with(rear=coupling.Unit(WHEELSET_FMU, {"v": 0.0})), t_end=0.01)
+    _check(error, ("rear", "v", "0"))
     assert scratch() == ([], 0)
 
 
@@ -246,7 +260,7 @@ def test_the_run_ends_at_the_end_time(scratch, h, points):
 
 
 def test_bogie_cosim_leaves_nothing_behind(scratch):
-    for kwargs, kind, words in [(dict(v=0.0), FmuRefused, ("front", "v", "0")),
+    for kwargs, kind, words in [(dict(v=0.0), UsageError, ("front", "v", "0")),
                                 (dict(v=30.0, frame_fmu=FMI3_FRAME_FMU), UsageError, ("FMI 3.0",)),
                                 (dict(v=30.0, wheelset={"chii": 1.0}), UsageError, ("chii",))]:
         with pytest.raises(kind) as error:
@@ -260,7 +274,7 @@ def test_bogie_cosim_leaves_nothing_behind(scratch):
 def test_ecos_does_not_run_past_a_refused_value(scratch):
     """Ecos keeps the FMU's default where the FMU refuses a value or has no such name."""
     signals = {"y": ("m", "y")}
-    with pytest.raises(FmuRefused) as error:
+    with pytest.raises(UsageError) as error:
         ecos.simulate({"m": WHEELSET_FMU}, [], {"m": {"v": 0.0}}, signals, 0.01, 1e-3)
     _check(error, ("m", "v", "0"))
     with pytest.raises(UsageError, match="no variable 'vv'"):
@@ -271,7 +285,7 @@ def test_ecos_does_not_run_past_a_refused_value(scratch):
 def test_the_table_of_masters_checks_before_it_runs(scratch):
     """Every master of the table counts a failure as "diverges": a bad value must stop it
     before the reference runs, not fill the table with failures."""
-    with pytest.raises(FmuRefused) as error:
+    with pytest.raises(UsageError) as error:
         master_table.measure(0.01, v=0.0, steps=[1e-3], tolerances=[])
     _check(error, ("v", "0"))
     assert scratch() == ([], 0)
@@ -334,7 +348,7 @@ MALFORMED = {
                          add={"resources/BogieFrame.fmu": FMI3_FRAME_FMU.read_bytes()}),
                     "is an FMI 3.0 FMU: libcosim"),
     "v below its min": (dict(ssd=speed(-1.0)), "front.v = -1.0"),
-    "v refused by the FMU": (dict(ssd=speed(0.0)), "front: fmi2SetReal refused"),
+    "v just below its min": (dict(ssd=speed(0.0)), "front.v = 0.0 is below its minimum"),
     "bound to text": (dict(ssd=speed("fast")), "'fast', not a number"),
 }
 
@@ -389,7 +403,7 @@ def test_libcosim_never_gets_a_value_that_aborts_it(good_ssp, tmp_path, value):
 
 @pytest.mark.parametrize("kwargs, kind, words", [
     (dict(v=-1.0), UsageError, ("front.v", "-1")),
-    (dict(v=0.0), FmuRefused, ("v", "0")),
+    (dict(v=0.0), UsageError, ("v", "0")),
     (dict(step=0.0, t_end=-1.0), UsageError, ("the step",)),
     (dict(t_end=float("inf")), UsageError, ("the end time", "finite")),
     (dict(wheelset_fmu=FMI3_WHEELSET_FMU), UsageError, ("FMI 3.0", "libcosim")),

@@ -158,10 +158,10 @@ def test_illegal_calls_raise_and_leave_the_instance_usable(unpacked, description
     printed = capsys.readouterr().out
     assert "illegal call sequence" in printed
     assert "v must be finite (got NaN)" in printed
-    assert "v must be > 0 (got -10)" in printed
+    assert "v must be >= 1 (got -10)" in printed
     # A master that ignores start values and sends zeros is told what to do.
-    assert "v must be > 0 (got 0): give v a start value" in printed
-    assert "m0 must be > 0 (got 0): give m0 a start value" in printed
+    assert "v must be >= 1 (got 0): give v a start value" in printed
+    assert "m0 must be >= 1 (got 0): give m0 a start value" in printed
     assert "unknown value reference 123456" in printed
     assert "fixed parameter" in printed
 
