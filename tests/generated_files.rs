@@ -286,7 +286,9 @@ fn header() -> String {
     let generated = generate_header(config, "fmi2", &[]);
     let (start, end) = ("#include <stddef.h>\n", "#ifdef __cplusplus\n");
     let types_from = generated.find(start).expect("stddef.h is included") + start.len();
-    let types_to = generated.find(end).expect("the functions are in extern \"C\"");
+    let types_to = generated
+        .find(end)
+        .expect("the functions are in extern \"C\"");
     format!(
         "{}\n\
          /* The standard's types where its headers are at hand, else the same of our own. */\n\

@@ -658,3 +658,29 @@ fn no_value_that_is_not_finite_is_returned_with_ok() {
         assert_eq!(fmi2GetReal(fmu.c, &vr("Y"), 1, &mut y_force), fmi2OK);
     }
 }
+
+/// Issue 26, defect 3: a calculated parameter whose inf has a meaning (no critical speed: a
+/// cylindrical tread, lambda = 0, has no kinematic coupling) comes with a warning that says
+/// it, never with OK; in both editions.
+#[test]
+fn an_infinite_critical_speed_comes_with_a_warning() {
+    let fmu = Fmu::started(1e-8, 1.0, &[("lambda", 0.0)]);
+    let mut v_crit = 0.0;
+    let status = unsafe { fmi2GetReal(fmu.c, &vr("v_crit_linear"), 1, &mut v_crit) };
+    assert_eq!((status, v_crit), (fmi2Warning, f64::INFINITY));
+    assert!(
+        fmu.last_message().contains("v_crit_linear is inf"),
+        "{}",
+        fmu.last_message()
+    );
+
+    use wheelset_hunting::fmi3::api::{fmi3GetFloat64, fmi3SetFloat64};
+    use wheelset_hunting::fmi3::types::fmi3Status;
+    let fmu3 = common::fmi3::Fmu::<Model>::instantiate(Kind::CoSimulation);
+    let (lambda, v_crit_vr) = (vr("lambda"), vr("v_crit_linear"));
+    let status = unsafe {
+        fmi3SetFloat64::<Model>(fmu3.c, &lambda, 1, &0.0, 1);
+        fmi3GetFloat64::<Model>(fmu3.c, &v_crit_vr, 1, &mut v_crit, 1)
+    };
+    assert_eq!((status, v_crit), (fmi3Status::fmi3Warning, f64::INFINITY));
+}

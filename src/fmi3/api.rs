@@ -490,10 +490,11 @@ crate::entry_points! { $ export_fmi3_functions, fmi3, fmi3;
             scalars(nValueReferences, nValues)?;
             let refs = c_array(valueReferences, nValueReferences, "valueReferences")?;
             let out = c_array_mut(values, nValues, "values")?;
+            let mut status = Status::Ok;
             for (vr, value) in refs.iter().zip(out.iter_mut()) {
-                get_one(inst, *vr, value)?;
+                status = status.max(get_one(inst, *vr, value)?);
             }
-            Ok(Status::Ok)
+            Ok(status)
         })
     }
 

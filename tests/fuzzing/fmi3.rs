@@ -16,6 +16,9 @@ use crate::common::fmi3::*;
 /// ones: random calls with random arguments on instances of both interfaces; nothing may
 /// panic (the guard would log "internal error") and a clean run must work afterwards.
 pub fn random_fmi3_call_sequences_never_panic() {
+    let _alone = super::ALONE
+        .lock()
+        .unwrap_or_else(|poisoned| poisoned.into_inner());
     type W = wheelset::Values;
     let calls: usize = std::env::var("FUZZ_CALLS")
         .ok()
@@ -67,7 +70,19 @@ pub fn random_fmi3_call_sequences_never_panic() {
                         fmi3SetFloat64::<W>(fmu.c, &vr, 1, &x, 1);
                     }
                     2 => {
-                        fmu.get(vr);
+                        // Issue 26: never a value that is not finite with OK.
+                        let (status, value) = fmu.get(vr);
+                        assert!(status != fmi3OK || value.is_finite(), "vr {vr}: {value}");
+                        let mut derivatives = [0.0; 16];
+                        let n = W::nominals().len();
+                        if fmi3GetContinuousStateDerivatives::<W>(
+                            fmu.c,
+                            derivatives.as_mut_ptr(),
+                            n,
+                        ) == fmi3OK
+                        {
+                            assert!(derivatives[..n].iter().all(|d| d.is_finite()));
+                        }
                     }
                     3 => {
                         let h = [1e-3, 0.1, x][pick(3) % 3];

@@ -180,8 +180,9 @@ impl Session {
         } else {
             BAD_STEPS[rng.below(BAD_STEPS.len())]
         };
-        unsafe {
-            match rng.below(30) {
+        let op = rng.below(30);
+        let status = unsafe {
+            match op {
                 0 => fmi2SetupExperiment(
                     c,
                     rng.below(2) as i32,
@@ -348,7 +349,17 @@ impl Session {
                     fmi2SetDebugLogging(c, rng.below(2) as i32, k.min(names.len()), names.as_ptr())
                 }
             }
+        };
+        // Issue 26: a getter or derivative never returns a value that is not finite with OK.
+        let fills_out = matches!(op, 6 | 7 | 17 | 19 | 23..=25);
+        if status == fmi2OK && fills_out && !out_ptr.is_null() {
+            assert!(
+                out[..n].iter().all(|x| x.is_finite()),
+                "call {op} returned OK with {:?}",
+                &out[..n]
+            );
         }
+        status
     }
 
     /// Steps the integrator of this instance took so far.
@@ -396,8 +407,16 @@ fn fuzz(seed: u64, calls: usize) -> [usize; 6] {
     counts
 }
 
-/// The check. It must run alone in its test binary: the allocation count is global.
+/// Held by each driver while it runs: the allocation count is global to the test binary,
+/// so no other test of it may allocate meanwhile (tests/fuzz.rs runs both drivers).
+pub static ALONE: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
+/// The check. It must run alone in its test binary ([`ALONE`]): the allocation count is
+/// global.
 pub fn random_call_sequences_never_crash_panic_or_leak() {
+    let _alone = ALONE
+        .lock()
+        .unwrap_or_else(|poisoned| poisoned.into_inner());
     let calls: usize = std::env::var("FUZZ_CALLS")
         .ok()
         .and_then(|s| s.parse().ok())
