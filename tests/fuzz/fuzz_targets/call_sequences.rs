@@ -6,8 +6,8 @@
 //! between instances and models: FMU-state handles, serialized bytes (possibly damaged),
 //! null and misaligned pointers, wrong lengths, special reals.
 //!
-//! Checked on every call: no fmi2Fatal or fmi2Pending, every log message formatted by "%s"
-//! and none reporting a panic; AddressSanitizer and LeakSanitizer check every access and that
+//! Checked on every call: no fmi2Fatal or fmi2Pending, no value that is not finite returned
+//! with OK, every log message formatted by "%s" and none reporting a panic; AddressSanitizer and LeakSanitizer check every access and that
 //! nothing outlives the instances freed at the end.
 #![no_main]
 
@@ -290,6 +290,11 @@ impl Session {
             }
         };
         check(status);
+        // Issue 26: a getter or derivative never returns a value that is not finite with OK.
+        let fills_out = matches!(op % 32, 11 | 12 | 16 | 22 | 26);
+        if status == fmi2OK && fills_out && !out_ptr.is_null() {
+            assert!(out[..n].iter().all(|x| x.is_finite()), "{:?}", &out[..n]);
+        }
     }
 
     /// One FMI 3.0 call on `c`, with the same kinds of arguments.
