@@ -35,7 +35,12 @@ cost as much time as the tasks, and they hold no number of the tables). It runs 
 namespaces and once on a 2-worker LocalCluster, each from nothing (no cache). Every task's
 whole result must be equal (np.testing.assert_equal: bit for bit, time histories included),
 every CSV byte for byte, critical_speeds.parquet exactly: the same FMU bytes compute the same
-numbers on any host.
+numbers on any host. The exceptions are the two numbers the study computes with numpy's
+eigenvalues, which go through LAPACK (`LAPACK_FIELDS`): OpenBLAS picks its kernel by the CPU,
+or by OPENBLAS_CORETYPE where that is set, and kernels differ in the last bits. Those are
+compared at `LAPACK_RTOL`; the local run's workers are given another kernel on purpose
+(`OTHER_KERNEL`), so that the test sees a heterogeneous cluster on every machine, whatever
+the calling environment sets.
 
 Both runs use a copy of build/WheelsetHunting.fmu taken at the start, so that a rebuild during
 the test cannot make them differ. Teardown, after a failure too, kills the process groups of
@@ -80,6 +85,19 @@ SWEEP_STEP = 10.0
 TOP_SPEED = 100.0
 """A small but whole reproduction (every kind of task, 10 rows of critical speeds): the
 options given to study.py."""
+LAPACK_FIELDS = {"frequency_linear_hz", "v_python"}
+"""Results of numpy's eig (analysis.hunting_mode, the Python cross-check of the FMU's
+eigenvalues). The FMU has no output for them: its omega_c is eq. (8)'s undamped pulsation,
+not the hunting frequency of a damped law at v_sim."""
+LAPACK_RTOL = 1e-11
+"""Two OpenBLAS kernels give eigenvalues a few ulp apart (7e-16 relative seen on the
+frequency); v_python's bisection stops at a bracket of 1e-12 of the speed, and a last-bit
+difference can flip the sign test at one midpoint next to the root, which moves the result
+by up to about that bracket."""
+OTHER_KERNEL = "Prescott"
+"""OPENBLAS_CORETYPE of the local run's workers: the oldest x86-64 kernel, which differs from
+what OpenBLAS picks on any AVX machine (the hosts run with a clean environment). Ignored where
+numpy's BLAS is not a DYNAMIC_ARCH OpenBLAS: the runs then agree exactly."""
 
 
 def run(*args, check=True):
@@ -292,6 +310,20 @@ def study_tables(scheduler: str, out: Path, fmu: Path):
     return raw, runner
 
 
+def split_lapack(result, path=()):
+    """`result` without the LAPACK_FIELDS, and those by their path of keys."""
+    if not isinstance(result, dict):
+        return result, {}
+    kept, taken = {}, {}
+    for key, value in result.items():
+        if key in LAPACK_FIELDS:
+            taken[path + (key,)] = value
+        else:
+            kept[key], inner = split_lapack(value, path + (key,))
+            taken.update(inner)
+    return kept, taken
+
+
 def test_study_on_a_cluster_of_namespaces_equals_a_local_run(cluster, tmp_path, fmu_path, monkeypatch):
     from dask.distributed import Client
 
@@ -362,10 +394,18 @@ def test_study_on_a_cluster_of_namespaces_equals_a_local_run(cluster, tmp_path, 
 
     # The local run: a LocalCluster of 2 workers in this namespace, from nothing (no cache).
     local = tmp_path / "local"
+    monkeypatch.setenv("OPENBLAS_CORETYPE", OTHER_KERNEL)  # the LocalCluster's workers inherit it
     raw_local, runner = study_tables("local", local, fmu)
     assert runner.computed == computed
-    # Every task's whole result (sweeps, time histories, cycles), not only what the tables keep.
-    np.testing.assert_equal(raw_remote, raw_local)
+    # Every task's whole result (sweeps, time histories, cycles), not only what the tables
+    # keep: exactly, but for what went through LAPACK.
+    (exact_remote, lapack_remote), (exact_local, lapack_local) = map(split_lapack, (raw_remote,
+                                                                                    raw_local))
+    np.testing.assert_equal(exact_remote, exact_local)
+    assert sorted(lapack_remote) == sorted(lapack_local) and lapack_remote
+    for path, value in lapack_remote.items():
+        np.testing.assert_allclose(value, lapack_local[path], rtol=LAPACK_RTOL, atol=0,
+                                   err_msg=str(path))
 
     csvs = sorted(p.name for p in local.glob("*.csv"))
     assert {"critical_speed.csv", "bifurcation.csv", "spectra.csv"} <= set(csvs)
@@ -373,6 +413,8 @@ def test_study_on_a_cluster_of_namespaces_equals_a_local_run(cluster, tmp_path, 
         assert (remote / name).read_bytes() == (local / name).read_bytes(), name
     rows = (remote / "critical_speed.csv").read_text().splitlines()
     assert len(rows) == 1 + len(CHI) * 5, rows  # 5 laws
-    pd.testing.assert_frame_equal(pd.read_parquet(remote / "critical_speeds.parquet"),
-                                  pd.read_parquet(local / "critical_speeds.parquet"),
-                                  check_exact=True)
+    tables = [pd.read_parquet(d / "critical_speeds.parquet") for d in (remote, local)]
+    lapack = sorted(LAPACK_FIELDS & set(tables[0].columns))
+    assert lapack == ["v_python"], tables[0].columns
+    pd.testing.assert_frame_equal(*(t.drop(columns=lapack) for t in tables), check_exact=True)
+    np.testing.assert_allclose(*(t[lapack].to_numpy() for t in tables), rtol=LAPACK_RTOL, atol=0)
