@@ -14,3 +14,11 @@ class UsageError(Exception):
 class FmuRefused(Exception):
     """An FMU refused a call: the message is the FMU's own reason (what it logged), with the
     instance and the call, e.g. "wheelset: fmi2SetReal refused: chi must be >= 0 (got -5)"."""
+
+
+def close_names(name: str, known) -> str:
+    """'; close names: a, b' for those of `known` that look like `name` (a typo), else ''."""
+    import difflib
+
+    close = difflib.get_close_matches(name, sorted(known), n=4, cutoff=0.6)
+    return f"; close names: {', '.join(close)}" if close else ""

@@ -8,6 +8,9 @@ spend more time there than integrating. `model_from_bytes` extracts an FMU once 
 bytes) and keeps one instance, which each run only resets. The masters `instantiate` their
 own instances, each in its own extracted folder, removed again by `free`.
 
+Every instance keeps what its FMU logs, so that a refused call raises `FmuRefused` with the
+FMU's own reason ("chi must be >= 0 (got -5)") instead of fmpy's "status 3 (error)".
+
 fmpy is imported where it is first needed, so that importing this module (for `TOLERANCE`,
 `start_values`, ...) stays light, as the command line's help needs.
 """
@@ -15,21 +18,39 @@ fmpy is imported where it is first needed, so that importing this module (for `T
 from __future__ import annotations
 
 import atexit
+import collections
 import ctypes
+import functools
 import hashlib
 import os
 import shutil
 import tempfile
+import zipfile
 from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
 
+from wheelset_hunting.errors import FmuRefused
+
 TOLERANCE = 1e-8
 """Relative tolerance handed to fmi2SetupExperiment (the FMUs' default experiment)."""
 
 _MODELS: dict[str, "Fmu"] = {}
+
+
+def fmu_problem(path) -> str | None:
+    """Why the file at `path` is not an FMU one can open (None if it is)."""
+    path = Path(path)
+    if not path.is_file():
+        return f"{path} does not exist (scripts/build_fmu.sh builds the FMUs)"
+    if not zipfile.is_zipfile(path):
+        return f"{path} is not an FMU: not a zip archive"
+    with zipfile.ZipFile(path) as archive:
+        if "modelDescription.xml" not in archive.namelist():
+            return f"{path} is not an FMU: the archive has no modelDescription.xml"
+    return None
 
 
 @lru_cache(maxsize=None)
@@ -105,6 +126,24 @@ def model_from_path(path) -> "Fmu":
     return model_from_bytes(Path(path).read_bytes())
 
 
+CHECK_STEP = 0.01
+"""The one step [s] that `check_cases` takes: some values pass fmi2SetReal and
+initialisation and are refused by the first step."""
+
+
+def check_cases(fmu_path, cases: dict[str, dict]):
+    """Sets each case's values on one instance of the FMU, initialises it and takes one
+    step, so that the FMU's own ranges decide, once, before a sweep. `cases`: what the user
+    gave ("--chi -5") -> the values it means; a refusal starts with it."""
+    model = model_from_path(fmu_path)
+    for given, values in cases.items():
+        try:
+            model.start(values)
+            model.step(0.0, CHECK_STEP)
+        except FmuRefused as refused:
+            raise FmuRefused(f"{given}: {refused}") from None
+
+
 def instantiate(fmu_path, name: str, values: dict | None = None, tolerance: float = TOLERANCE,
                 quiet: bool = False) -> "Fmu":
     """A new instance of the FMU at `fmu_path`, in its own extracted folder, initialised with
@@ -113,8 +152,33 @@ def instantiate(fmu_path, name: str, values: dict | None = None, tolerance: floa
 
     folder = fmpy.extract(str(fmu_path))
     fmu = Fmu(folder, name, quiet=quiet, owns_folder=True)
-    fmu.start(values or {}, tolerance)
+    try:
+        fmu.start(values or {}, tolerance)
+    except FmuRefused:
+        fmu.free()  # nobody else holds it yet
+        raise
     return fmu
+
+
+def _refusals(method):
+    """Runs an `Fmu` method, turning fmpy's FMICallException (a call that returned a status
+    above fmi2Warning) into FmuRefused with the reason the FMU logged during that call."""
+
+    @functools.wraps(method)
+    def call(self, *args, **kwargs):
+        from fmpy.fmi1 import FMICallException
+
+        since = self.logged
+        try:
+            return method(self, *args, **kwargs)
+        except FMICallException as error:
+            raise self.refusal(error.function, since) from error
+
+    return call
+
+
+STATUS_LABELS = ["OK", "WARNING", "DISCARD", "ERROR", "FATAL", "PENDING"]
+"""fmi2Status by number, as fmpy prints them."""
 
 
 @dataclass
@@ -129,9 +193,9 @@ class Segment:
 class Fmu:
     """One FMU2Slave instance of an extracted FMU.
 
-    `quiet`: keep the FMU's messages in `messages` instead of printing them (a sweep runs
-    into overflow above the critical speed on purpose). `owns_folder`: remove the extracted
-    folder in `free`.
+    The FMU's messages are kept (the last 100 in `log`, as (status, text)) for the reason of
+    a refusal; `quiet`: not printed as well (a sweep runs into overflow above the critical
+    speed on purpose). `owns_folder`: remove the extracted folder in `free`.
     """
 
     def __init__(self, folder, name: str = "fmu", quiet: bool = True, owns_folder: bool = False):
@@ -154,15 +218,39 @@ class Fmu:
         self.has_output_derivatives = (cs.maxOutputDerivativeOrder or 0) >= 1
         self.slave = FMU2Slave(guid=self.description.guid, unzipDirectory=str(self.folder),
                                modelIdentifier=cs.modelIdentifier, instanceName=name)
-        self.messages: list[str] = []
-        self._callbacks = self._quiet_callbacks() if quiet else None
-        self.slave.instantiate(callbacks=self._callbacks, loggingOn=False)
+        self.log = collections.deque(maxlen=100)
+        self.logged = 0
+        """Messages logged since instantiation (the log keeps only the last ones)."""
+        self.quiet = quiet
+        self._callbacks = self._logging_callbacks()
+        try:
+            self.slave.instantiate(callbacks=self._callbacks, loggingOn=False)
+        except Exception:  # fmpy's bare "Failed to instantiate model": say the FMU's reason
+            if self.slave.component:
+                raise
+            self.slave.freeLibrary()
+            if owns_folder:
+                shutil.rmtree(self.folder, ignore_errors=True)
+            raise self.refusal("fmi2Instantiate", 0) from None
         self._fresh = True
         self._initialised = False
         self.time = 0.0
 
-    def _quiet_callbacks(self):
-        """Callbacks that keep the FMU's messages in `messages` instead of printing them.
+    @property
+    def messages(self) -> list[str]:
+        """The texts of the last messages the FMU logged."""
+        return [text for _, text in self.log]
+
+    def refusal(self, call: str, since: int) -> FmuRefused:
+        """FmuRefused for `call`, with the FMU's last error (or, failing that, its last
+        message) of those logged after the first `since`."""
+        new = list(self.log)[-min(self.logged - since, len(self.log)):] if self.logged > since else []
+        errors = [text for status, text in new if status >= 3]
+        reason = (errors or [text for _, text in new] or ["the FMU logged no reason"])[-1]
+        return FmuRefused(f"{self.name}: {call} refused: {reason.removeprefix(call + ': ')}")
+
+    def _logging_callbacks(self):
+        """Callbacks that keep the FMU's messages in `log` (and print them unless quiet).
 
         The FMU calls the (variadic) logger with the format "%s" and the message as its one
         argument, so a logger of six fixed arguments reads it: on x86-64 and 64-bit ARM
@@ -177,9 +265,12 @@ class Fmu:
                                  ctypes.c_char_p, ctypes.c_char_p, ctypes.c_char_p)
 
         def logger(env, instance, status, category, format, text):
-            if len(self.messages) < 100:
-                message = text if format == b"%s" else format
-                self.messages.append((message or b"").decode(errors="replace"))
+            message = ((text if format == b"%s" else format) or b"").decode(errors="replace")
+            self.log.append((status, message))
+            self.logged += 1
+            if not self.quiet:
+                label = STATUS_LABELS[status] if 0 <= status < len(STATUS_LABELS) else status
+                print(f"[{label}] {message}")
 
         self._logger = fixed(logger)  # kept alive as long as the instance
         callbacks = fmi2CallbackFunctions()
@@ -189,6 +280,7 @@ class Fmu:
         return callbacks
 
     # -- set-up ---------------------------------------------------------------------------
+    @_refusals
     def start(self, values: dict[str, float], tolerance: float = TOLERANCE):
         """Resets the instance to the FMU defaults, applies `values` and initialises.
 
@@ -207,12 +299,19 @@ class Fmu:
         self.time = 0.0
 
     def free(self):
-        """Terminates and frees the instance (and its folder if it owns it)."""
-        if self._initialised:
-            self.slave.terminate()
-        self.slave.freeInstance()
-        if self.owns_folder:
-            shutil.rmtree(self.folder, ignore_errors=True)
+        """Terminates and frees the instance (and its folder if it owns it). An instance in
+        the Error state may refuse fmi2Terminate; it is freed all the same."""
+        from fmpy.fmi1 import FMICallException
+
+        try:
+            if self._initialised:
+                self.slave.terminate()
+        except FMICallException:
+            pass
+        finally:
+            self.slave.freeInstance()
+            if self.owns_folder:
+                shutil.rmtree(self.folder, ignore_errors=True)
 
     # -- calls by name, for the masters ---------------------------------------------------
     def _set_values(self, values: dict):
@@ -230,6 +329,7 @@ class Fmu:
                 as_int.append(int(values[n]))
             self.slave.setInteger([self.refs[n] for n in integers], as_int)
 
+    @_refusals
     def get(self, names) -> np.ndarray:
         """The values of `names`, in order: Integer variables through fmi2GetInteger (as
         whole numbers in the array; an array of Integers alone is of integer dtype)."""
@@ -243,6 +343,7 @@ class Fmu:
             got.update(zip(reals, self.slave.getReal([self.refs[n] for n in reals])))
         return np.array([got[n] for n in names])
 
+    @_refusals
     def set(self, names, values, rates=None):
         """Sets inputs (or tunable parameters), and with `rates` the slopes of Real inputs
         over the next step."""
@@ -252,18 +353,20 @@ class Fmu:
             refs = [self.refs[n] for n in names]
             self.slave.setRealInputDerivatives(refs, [1] * len(refs), [float(r) for r in rates])
 
+    @_refusals
     def output_rates(self, names) -> np.ndarray:
         """First time derivatives of outputs (fmi2GetRealOutputDerivatives)."""
         return np.array(self.slave.getRealOutputDerivatives([self.refs[n] for n in names],
                                                             [1] * len(names)))
 
+    @_refusals
     def step(self, t: float, h: float):
-        """One communication step from t; fmpy raises an FMICallException on any status but
-        fmi2OK/fmi2Warning."""
+        """One communication step from t; FmuRefused on any status but fmi2OK/fmi2Warning."""
         self.slave.doStep(currentCommunicationPoint=t, communicationStepSize=h)
         self.time = t + h
 
     # -- runs, for the study --------------------------------------------------------------
+    @_refusals
     def run(self, values: dict[str, float], segments: list[Segment], outputs: list[str],
             abort_above: float | None = None,
             tolerance: float = TOLERANCE) -> dict[str, np.ndarray]:
@@ -305,12 +408,18 @@ class Fmu:
             self._raw = do_step, get_real
         return self._raw
 
+    @_refusals
     def advance(self, t_end: float, step: float, outputs: list[str], record: bool = True,
                 abort_above: float | None = None) -> dict:
         """Steps from the current time to `t_end` with bare ctypes calls (no per-call checks
         of fmpy's wrappers); returns the outputs after each step (or only at `t_end` if not
-        `record`), and `aborted` if |y| passed `abort_above` or the state stopped being
-        finite (the FMU then refuses the step: a status above fmi2Warning).
+        `record`), and `aborted` if |y| passed `abort_above` or the FMU refused a step after
+        the first of the run (the state stopped being finite: a status above fmi2Warning).
+        A refusal of the first step, from the start values the FMU accepted, is about the
+        case (its values, the step), not a motion grown out of bounds: FmuRefused. (It is
+        no overflow: from the study's seeds that takes a growth rate over 350 1/s in its
+        longest first step, 2 s; the hunting modes grow at most ~250 1/s even at chi = 4000
+        and 2000 m/s.)
 
         `outputs` may name any Real variable, also locals such as `der(yd)`. The values go
         straight from fmi2GetReal into the rows of a preallocated array; per step Python only
@@ -326,7 +435,10 @@ class Fmu:
         y_at = outputs.index("y") if abort_above is not None else -1
         t0, t, done, aborted = self.time, self.time, 0, False
         for k in range(n_steps):
+            since = self.logged
             if do_step(component, t, step, 1) > 1:
+                if t == 0.0:
+                    raise self.refusal("fmi2DoStep", since)
                 aborted = True
                 break
             t += step
@@ -351,6 +463,7 @@ class Fmu:
         result["aborted"] = aborted
         return result
 
+    @_refusals
     def calculated(self, values: dict[str, float]) -> dict[str, float]:
         """The calculated parameters (eigenvalue and eq. 8 critical speeds) for `values`."""
         self.start(values)

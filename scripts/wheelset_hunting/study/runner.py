@@ -19,6 +19,7 @@ import time
 import zipfile
 from pathlib import Path
 
+from wheelset_hunting.errors import UsageError
 from wheelset_hunting.fmu import fmu_digest, model_from_bytes
 from wheelset_hunting.study.tasks import TASKS, execute
 
@@ -94,7 +95,10 @@ class Runner:
                                         silence_logs=logging.ERROR)
             self.client = Client(self.cluster)
         else:
-            self.client = Client(self.scheduler)
+            try:
+                self.client = Client(self.scheduler)
+            except (ValueError, OSError) as error:  # a bad address, or nobody answers there
+                raise UsageError(f"--scheduler {self.scheduler}: {error}") from None
             with tempfile.TemporaryDirectory() as folder:  # uploaded at once, then removed
                 self.client.upload_file(str(self._code_zip(Path(folder))))
         self._fmu_future = self.client.scatter(self.fmu, broadcast=True, hash=False)
