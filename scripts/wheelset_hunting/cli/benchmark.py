@@ -18,15 +18,15 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from wheelset_hunting.cli.common import fmu_argument
+from wheelset_hunting.cli.common import count, fmu_argument, number
 from wheelset_hunting.paths import WHEELSET_FMU
 
 
 def add_arguments(parser):
-    parser.add_argument("--repeat", type=int, default=5,
+    parser.add_argument("--repeat", type=count, default=5,
                         help="runs per measurement (default: %(default)s)")
     fmu_argument(parser, WHEELSET_FMU, "the wheelset .fmu")
-    parser.add_argument("--fuzz-calls", type=int, default=1_000_000,
+    parser.add_argument("--fuzz-calls", type=number(int, at_least=0), default=1_000_000,
                         help="random C-ABI calls of the fuzzer, 0 skips it (default: %(default)s)")
 
 
@@ -68,6 +68,12 @@ def run(args):
     from wheelset_hunting.benchmark import fmpy_default_case, scipy_default_case
     from wheelset_hunting.paths import REPO
 
+    import shutil
+
+    from wheelset_hunting.cli.common import UsageError
+
+    if shutil.which("cargo") is None:
+        raise UsageError("cargo is not on PATH: the native figures and the fuzzer are Rust's")
     print("== native (cargo bench --bench native)", flush=True)
     native = subprocess.run(["cargo", "bench", "--quiet", "--bench", "native"], cwd=REPO, check=True,
                             capture_output=True, text=True).stdout

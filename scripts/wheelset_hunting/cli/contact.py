@@ -7,24 +7,25 @@ OUT/report_contact.md. Example: wheelset-hunting contact --out out/contact --chi
 
 from __future__ import annotations
 
-from wheelset_hunting.cli.common import name_list
+from wheelset_hunting.cli.common import finite, name_list
 from wheelset_hunting.cli.study import common_options, default, options
 from wheelset_hunting.study.options import CONTACT, CONTACT_LAWS
 
 
 def add_arguments(parser):
+    # The contact's values are checked by the FMU (their ranges are its own) before any run.
     common_options(parser, limits=False)
     parser.add_argument("--laws", type=name_list, default=default("laws"),
                         help="damper laws, comma-separated (default: " + ",".join(CONTACT_LAWS) + ")")
     parser.add_argument("--creep-law", type=int, choices=[0, 1], default=default("creep_law"),
                         help="0: linear creep (eq. 1), 1: saturated, Johnson-Vermeulen "
                              f"(default: {CONTACT['creep_law']})")
-    parser.add_argument("--mu", type=float, default=default("mu"),
+    parser.add_argument("--mu", type=finite, default=default("mu"),
                         help=f"friction coefficient of the saturated creep (default: {CONTACT['mu']:g})")
-    parser.add_argument("--flange-stiffness", type=float, default=default("flange_stiffness"),
+    parser.add_argument("--flange-stiffness", type=finite, default=default("flange_stiffness"),
                         help="flange stiffness k0 in N/m, 0: no flange "
                              f"(default: {CONTACT['flange_stiffness']:g})")
-    parser.add_argument("--flange-clearance", type=float, default=default("flange_clearance"),
+    parser.add_argument("--flange-clearance", type=finite, default=default("flange_clearance"),
                         help=f"flange clearance delta in m (default: {CONTACT['flange_clearance']:g})")
 
 

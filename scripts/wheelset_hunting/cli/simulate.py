@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from wheelset_hunting.cli.common import alias, fmu_argument
+from wheelset_hunting.cli.common import alias, finite, fmu_argument, positive
 from wheelset_hunting.laws import LAWS
 from wheelset_hunting.paths import WHEELSET_FMU
 
@@ -21,14 +21,14 @@ def add_arguments(parser):
                         help="folder for the plot (default: %(default)s)")
     parser.add_argument("--law", choices=sorted(LAWS), default="displacement",
                         help="damper law of section 3 (default: %(default)s)")
-    parser.add_argument("--v", type=float, default=None,
+    parser.add_argument("--v", type=finite, default=None,
                         help="speed in m/s (default: the FMU's start value of v)")
-    parser.add_argument("--chi", type=float, default=None,
+    parser.add_argument("--chi", type=finite, default=None,
                         help="creep coefficient (default: the FMU's start value of chi)")
-    parser.add_argument("--stop-time", type=float, default=20.0,
+    parser.add_argument("--stop-time", type=positive, default=20.0,
                         help="end of the run in s (default: %(default)s)")
-    alias(parser, "--t-end", dest="stop_time", type=float)
-    parser.add_argument("--step", type=float, default=1e-3,
+    alias(parser, "--t-end", dest="stop_time", type=positive)
+    parser.add_argument("--step", type=positive, default=1e-3,
                         help="communication (output) step in s (default: %(default)s)")
 
 
@@ -39,6 +39,8 @@ def run(args):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
+    from wheelset_hunting.cli.common import UsageError
+    from wheelset_hunting.fmu import check_cases
     from wheelset_hunting.fmu import start_values as fmu_defaults
     from wheelset_hunting.signals import amplitude, frequency, steady_window
 
@@ -46,7 +48,12 @@ def run(args):
     args.v = defaults["v"] if args.v is None else args.v
     args.chi = defaults["chi"] if args.chi is None else args.chi
 
+    if args.step > args.stop_time:
+        raise UsageError(f"--step {args.step:g} is longer than the run, --stop-time {args.stop_time:g}")
     start_values = {"v": args.v, "chi": args.chi, **LAWS[args.law]}
+    # The FMU's own ranges decide; fmpy's simulate_fmu would only say "status 3 (error)".
+    check_cases(args.fmu, {f"--v {args.v:g}": {**LAWS[args.law], "v": args.v},
+                           f"--chi {args.chi:g}": {**LAWS[args.law], "chi": args.chi}})
     result = fmpy.simulate_fmu(
         str(args.fmu),
         start_values=start_values,

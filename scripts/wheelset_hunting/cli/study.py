@@ -14,8 +14,9 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from wheelset_hunting.cli.common import field_default, float_list, fmu_argument, number_argument
-from wheelset_hunting.study.options import DEFAULT_CHI, Options
+from wheelset_hunting.cli.common import (count, field_default, float_list, fmu_argument, number,
+                                         number_argument, positive)
+from wheelset_hunting.study.options import DEFAULT_CHI, TOP_SPEED_MAX, Options
 
 
 def default(name):
@@ -35,16 +36,19 @@ def common_options(parser, limits=True, chi_default=DEFAULT_CHI):
     fmu_argument(parser, default("fmu"), "the wheelset .fmu")
     if limits:
         limit_options(parser)
+    # The FMU decides what a speed may be (v > 0); the study, how high it sweeps.
     number_argument(parser, "--top-speed", default("top_speed"),
                     "top speed of every sweep in m/s; 'inf' in the results means not reached "
-                    "up to it")
+                    f"up to it; at most {TOP_SPEED_MAX:g}",
+                    type=number(at_most=TOP_SPEED_MAX, why="where the FMU stops looking for "
+                                "the critical speed"))
     number_argument(parser, "--sweep-step", default("sweep_step"),
-                    "speed step of the bifurcation sweeps in m/s")
+                    "speed step of the bifurcation sweeps in m/s", type=positive)
     parser.add_argument("--scheduler", default=default("scheduler"),
                         help="'local' (a LocalCluster), 'serial' (no dask), or the address of a "
                              "running dask scheduler, tcp://host:8786 (default: %(default)s)")
     number_argument(parser, "--workers", default("workers"), "LocalCluster worker processes",
-                    type=int)
+                    type=count)
     parser.add_argument("--cache", type=Path, default=default("cache"),
                         help="cache folder (default: OUT/cache)")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
@@ -53,11 +57,12 @@ def common_options(parser, limits=True, chi_default=DEFAULT_CHI):
 def limit_options(parser):
     """The amplitude and force limits of the reproduction and the map."""
     number_argument(parser, "--amplitude-limit", default("amplitude_limit"),
-                    "limit of the steady amplitude of y in mm, the flange clearance")
-    parser.add_argument("--axle-load", type=float, default=default("axle_load"),
+                    "limit of the steady amplitude of y in mm, the flange clearance",
+                    type=positive)
+    parser.add_argument("--axle-load", type=positive, default=default("axle_load"),
                         help="axle load P in N for Prud'homme's limit 10 kN + P/3 (default: "
                              "the FMU's start value of Q)")
-    parser.add_argument("--force-limit", type=float, default=default("force_limit"),
+    parser.add_argument("--force-limit", type=positive, default=default("force_limit"),
                         help="limit of |Y| in N (default: Prud'homme's 10 kN + P/3)")
 
 

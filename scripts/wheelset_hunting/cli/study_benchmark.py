@@ -15,16 +15,16 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from wheelset_hunting.cli.common import alias, field_default, fmu_argument
+from wheelset_hunting.cli.common import alias, count, field_default, fmu_argument
 from wheelset_hunting.study.options import Options
 
 MAP_LAWS = ["linear", "power", "power_alpha0", "displacement"]
 
 
 def add_arguments(parser):
-    parser.add_argument("--workers", type=int, default=field_default(Options, "workers"),
+    parser.add_argument("--workers", type=count, default=field_default(Options, "workers"),
                         help="dask worker processes (default: %(default)s)")
-    parser.add_argument("--repeat", type=int, default=1,
+    parser.add_argument("--repeat", type=count, default=1,
                         help="runs of each, alternating; the median is reported (default: %(default)s)")
     fmu_argument(parser, field_default(Options, "fmu"), "the wheelset .fmu")
     parser.add_argument("--out", type=Path, default=None,
@@ -128,8 +128,16 @@ def run(args):
     import sys
     import tempfile
 
+    from wheelset_hunting.cli.common import UsageError
     from wheelset_hunting.study import compare
 
+    timed = [kind for kind, skip in (("paper", args.skip_paper), ("map", args.skip_map)) if not skip]
+    if not timed:
+        raise UsageError("--skip-paper and --skip-map leave nothing to time")
+    # Checked before the runs, which take minutes: the comparison comes at the end.
+    for kind in timed if args.baseline else []:
+        if not (args.baseline / kind).is_dir():
+            raise UsageError(f"--baseline {args.baseline}: no folder {kind} of an earlier --out there")
     keep = args.out or (Path(tempfile.mkdtemp()) if args.baseline else None)
     papers, maps, tasks_only, memory, cpu_paper, cpu_map = [], [], [], [], [], []
     for _ in range(args.repeat):  # alternating, so that a change of the machine's load hits both
@@ -157,8 +165,8 @@ def run(args):
         print("peak memory (max RSS) of each study worker after the map: "
               + ", ".join(f"{m:.0f} MB" for m in memory))
     if args.baseline:
-        deviations = compare.compare_dirs(keep / "paper", args.baseline / "paper")
-        deviations += compare.compare_dirs(keep / "map", args.baseline / "map")
+        deviations = [d for kind in timed
+                      for d in compare.compare_dirs(keep / kind, args.baseline / kind)]
         for d in deviations:
             print(d)
         for kind in ("speed", "amplitude"):

@@ -10,31 +10,31 @@ from __future__ import annotations
 from pathlib import Path
 
 from wheelset_hunting import track
-from wheelset_hunting.cli.common import UsageError, alias, existing_file, keyword_default
+from wheelset_hunting.cli.common import UsageError, alias, finite, fmu_file, keyword_default, positive
 from wheelset_hunting.paths import WHEELSET_FMU
 
 
 def add_arguments(parser):
     parser.add_argument("--level", choices=sorted(track.LEVELS), default=keyword_default(track.harmonics, "level"),
                         help="the spectrum's level (default: %(default)s)")
-    parser.add_argument("--v", type=float, default=None,
+    parser.add_argument("--v", type=positive, default=None,
                         help="speed in m/s (default: the FMU's start value of v)")
     parser.add_argument("--fmu", type=Path, default=WHEELSET_FMU, metavar="FILE",
                         help="the wheelset .fmu whose start value of v is the default speed, "
                              "read only without --v (default: %(default)s)")
-    parser.add_argument("--stop-time", type=float, default=20.0,
+    parser.add_argument("--stop-time", type=positive, default=20.0,
                         help="end of the signal in s (default: %(default)s)")
-    alias(parser, "--duration", dest="stop_time", type=float)
-    parser.add_argument("--step", type=float, default=1e-3,
+    alias(parser, "--duration", dest="stop_time", type=positive)
+    parser.add_argument("--step", type=positive, default=1e-3,
                         help="sample interval in s (default: %(default)s)")
-    alias(parser, "--dt", dest="step", type=float)
-    parser.add_argument("--delay", type=float, default=keyword_default(track.time_signal, "delay"),
+    alias(parser, "--dt", dest="step", type=positive)
+    parser.add_argument("--delay", type=finite, default=keyword_default(track.time_signal, "delay"),
                         help="time behind the front wheelset in s (the rear one: 2a/v) "
                              "(default: %(default)s)")
-    parser.add_argument("--wavelength-min", type=float,
+    parser.add_argument("--wavelength-min", type=positive,
                         default=keyword_default(track.harmonics, "wavelength_min"),
                         help="shortest wavelength in m (default: %(default)s)")
-    parser.add_argument("--wavelength-max", type=float,
+    parser.add_argument("--wavelength-max", type=positive,
                         default=keyword_default(track.harmonics, "wavelength_max"),
                         help="longest wavelength in m (default: %(default)s)")
     parser.add_argument("--seed", type=int, default=keyword_default(track.harmonics, "seed"),
@@ -44,11 +44,11 @@ def add_arguments(parser):
 
 
 def existing(path):
-    """`path` if it is a file, else a usage error naming it."""
+    """`path` if it is an FMU, else a usage error naming it (checked only when read)."""
     import argparse
 
     try:
-        return existing_file(str(path))
+        return fmu_file(str(path))
     except argparse.ArgumentTypeError as error:
         raise UsageError(f"argument --fmu: {error}") from None
 
@@ -56,6 +56,11 @@ def existing(path):
 def run(args):
     import numpy as np
 
+    if args.wavelength_min >= args.wavelength_max:
+        raise UsageError(f"--wavelength-min {args.wavelength_min:g} must be below "
+                         f"--wavelength-max {args.wavelength_max:g}")
+    if args.step > args.stop_time:
+        raise UsageError(f"--step {args.step:g} is longer than the signal, --stop-time {args.stop_time:g}")
     if args.v is None:
         from wheelset_hunting.fmu import start_values
 

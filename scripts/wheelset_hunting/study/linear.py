@@ -7,6 +7,10 @@ import math
 
 import numpy as np
 
+SCAN_MAX_SPEED = 2000.0
+"""The highest speed at which the critical speed is looked for [m/s], the FMU's own
+(v_crit_linear is inf if none up to it: SCAN_MAX_SPEED in src/model/linear.rs)."""
+
 
 def linear_eigenvalues(params: dict, v: float) -> np.ndarray:
     """Eigenvalues of eq. (3) linearised about the centred position, written here from the
@@ -38,7 +42,7 @@ def hunting_mode(params: dict, v: float):
     return float(lam[k].real), float(abs(lam[k].imag) / (2 * np.pi))
 
 
-def python_critical_speed(params: dict, lo=1.0, hi=2000.0) -> float:
+def python_critical_speed(params: dict, lo=1.0, hi=SCAN_MAX_SPEED) -> float:
     """The linear critical speed from the Python eigenvalues (bisection on the sign of the
     largest real part); inf if stable up to `hi`."""
     if hunting_mode(params, hi)[0] < 0:

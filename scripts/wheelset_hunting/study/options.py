@@ -11,6 +11,7 @@ from pathlib import Path
 import numpy as np
 
 from wheelset_hunting.paths import WHEELSET_FMU
+from wheelset_hunting.study.linear import SCAN_MAX_SPEED
 from wheelset_hunting.study.settings import Settings
 
 DEFAULT_CHI = [float(c) for c in np.linspace(50, 400, 15)]
@@ -25,6 +26,11 @@ k0 = 1.823e7 N/m beyond a clearance delta = 9.1 mm. Settings of this study, not 
 defaults (those are the paper's model: linear creep, no flange)."""
 CONTACT_LAWS = ["none", "linear", "power_alpha0", "displacement"]
 """The damper laws of the contact study unless told otherwise."""
+TOP_SPEED_MAX = SCAN_MAX_SPEED
+"""The highest top speed of the sweeps [m/s]: where the FMU stops looking for the linear
+critical speed, far above any the paper's wheelset has (below 150 m/s). Beyond it a sweep
+measures speeds the model says nothing about, and its cost grows with the number of speeds
+(1e6 m/s ran past 5 minutes for one point)."""
 
 
 @dataclass
@@ -62,16 +68,24 @@ class Options:
 
 
 def parse_param(text):
-    """NAME=LO:HI:N[:log] -> (NAME, values). NAME is any FMU parameter, or damper.K for both
-    damper_x.K and damper_y.K."""
+    """NAME=LO:HI:N[:log] -> (NAME, values): N >= 1 values from LO to HI, evenly or (log)
+    geometrically spaced. NAME is any FMU parameter, or damper.K for both damper_x.K and
+    damper_y.K; which of them a map can vary, the map decides (reproduction.map_grid)."""
     name, _, grid = text.partition("=")
     parts = grid.split(":")
-    if len(parts) not in (3, 4) or not name:
-        raise argparse.ArgumentTypeError(f"expected NAME=LO:HI:N[:log], got {text!r}")
+    usage = f"expected NAME=LO:HI:N[:log], got {text!r}"
+    if len(parts) not in (3, 4) or not name or (len(parts) == 4 and parts[3] != "log"):
+        raise argparse.ArgumentTypeError(usage)
     try:
         lo, hi, n = float(parts[0]), float(parts[1]), int(parts[2])
     except ValueError:
-        raise argparse.ArgumentTypeError(f"expected NAME=LO:HI:N[:log], got {text!r}") from None
-    log = len(parts) == 4 and parts[3] == "log"
+        raise argparse.ArgumentTypeError(usage) from None
+    if not (np.isfinite(lo) and np.isfinite(hi)):
+        raise argparse.ArgumentTypeError(f"LO and HI must be finite numbers, got {text!r}")
+    if n < 1:
+        raise argparse.ArgumentTypeError(f"N must be >= 1 (the number of values), got {text!r}")
+    log = len(parts) == 4
+    if log and not (lo > 0 and hi > 0):
+        raise argparse.ArgumentTypeError(f"a log grid needs LO, HI > 0, got {text!r}")
     values = np.geomspace(lo, hi, n) if log else np.linspace(lo, hi, n)
     return name, [float(v) for v in values]

@@ -8,11 +8,13 @@ import math
 import multiprocessing
 import time
 from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
-from wheelset_hunting.fmu import TOLERANCE, start_values
+from wheelset_hunting.errors import UsageError, close_names
+from wheelset_hunting.fmu import TOLERANCE, check_cases, physical_parameters, start_values
 from wheelset_hunting.laws import LAWS
 from wheelset_hunting.signals import energy_per_cycle, energy_per_cycle_eq7, prudhomme_limit
 from wheelset_hunting.study import analysis as an
@@ -42,6 +44,15 @@ def force_how(args):
             f"taken as the FMU's Q = {load / 1e3:g} kN (the load of the whole axle on the track, the Q of eq. 1)"
             if args.axle_load is None else
             f"Prud'homme's criterion 10 kN + P/3 with P = --axle-load {load / 1e3:g} kN")
+
+
+def given_cases(args, chis, base=None) -> dict:
+    """The creep coefficients and the top speed the user gave, as values for the FMU to
+    check before any sweep (`check_cases`), each on `base`."""
+    base = base or {}
+    cases = {f"--chi {chi:g}": {**base, "chi": chi} for chi in chis}
+    cases[f"--top-speed {args.top_speed:g}"] = {**base, "v": args.top_speed}
+    return cases
 
 
 def make_runner(args):
@@ -167,6 +178,7 @@ def render(calls, processes: int) -> list:
 def reproduce(args):
     """`wheelset-hunting study --out DIR`: the paper, one command."""
     chis = args.chi or DEFAULT_CHI
+    check_cases(args.fmu, given_cases(args, chis))
     settings = settings_from(args)
     args.out.mkdir(parents=True, exist_ok=True)
     runner = make_runner(args)
@@ -220,13 +232,59 @@ def expand(name, value):
     return {name: value}
 
 
+def unmappable(name: str, fmu) -> str | None:
+    """Why a map cannot vary the FMU variable `name` (None if it can): every point is a
+    `critical` task, which sets some variables itself."""
+    inputs = start_values(fmu, ("input",))
+    parameters = start_values(fmu, ("parameter",))
+    physical = physical_parameters(fmu)
+    if name == "chi":
+        return "the creep coefficients are --chi (the map has a row per chi)"
+    if name == "v":
+        return "the map's results are speeds: each point's sweeps and bisections set v themselves"
+    if name in inputs:
+        return ("is an input of the FMU, held at its start value in every run (no frame motion, "
+                "a straight track)")
+    if name in parameters and name not in physical:
+        return ("is an initial state: each run of a point starts from the state its measurement "
+                "needs (a small seed, the paper's 5 mm at 300 km/h, the cycle of the speed before), "
+                "so a grid of it would vary nothing")
+    if not set(expand(name, 0.0)) <= set(physical):
+        dampers = {f"damper.{n.split('.', 1)[1]}" for n in physical if n.startswith("damper_x.")}
+        return (f"is not a parameter of {Path(fmu).name}"
+                + close_names(name, [*physical, *dampers, *inputs]))
+    return None
+
+
+def map_grid(args) -> tuple[list[str], list[list[float]]]:
+    """The names and the values of the map's --param options; a UsageError names one that
+    cannot be mapped, one given twice, or more than the heat map's two axes."""
+    if len(args.param) > 2:
+        raise UsageError(f"--param given {len(args.param)} times: the heat map has two axes, "
+                         "give it once or twice")
+    mapped = {}
+    for name, _ in args.param:
+        why = unmappable(name, args.fmu)
+        if why:
+            raise UsageError(f"--param {name}: {why}")
+        for target in expand(name, 0.0):
+            if target in mapped:
+                raise UsageError(f"--param {name}: {target} is mapped twice "
+                                 f"(also by --param {mapped[target]})")
+            mapped[target] = name
+    return [p[0] for p in args.param], [p[1] for p in args.param]
+
+
 def parameter_map(args):
     """`wheelset-hunting map`: the critical speed over a grid of parameters, and its heat map."""
     chis = args.chi or MAP_CHI
+    names, grids = map_grid(args)
+    cases = given_cases(args, chis, LAWS[args.law])
+    cases.update({f"--param {name}={value:g}": {**LAWS[args.law], **expand(name, value)}
+                  for name, grid in zip(names, grids) for value in grid})
+    check_cases(args.fmu, cases)
     settings = settings_from(args)
     args.out.mkdir(parents=True, exist_ok=True)
-    grids = [p[1] for p in args.param]
-    names = [p[0] for p in args.param]
     points = [dict(zip(names, combo)) for combo in _product(grids)]
     specs, rows = [], []
     for chi in chis:
@@ -251,16 +309,16 @@ def parameter_map(args):
     table.to_csv(args.out / "map.csv", index=False)
     table.to_parquet(args.out / "map.parquet")
     figures = []
-    if len(names) in (1, 2):
-        x = names[0]
-        y = names[1] if len(names) == 2 else "chi"
-        for chi in (chis if len(names) == 2 else [None]):
-            t = table if chi is None else table[table.chi == chi]
-            title = f"{args.criterion}, base law {args.law}" + (f", chi = {chi:g}" if chi is not None else "")
-            name = f"map_{args.criterion}" + (f"_chi{chi:g}" if chi is not None else "") + ".png"
-            figures.append(fg.heat_map(args.out, t, x, y, args.criterion, title, name))
-    print(f"{len(specs)} points in {time.perf_counter() - start:.1f} s; wrote {args.out / 'map.csv'}, "
-          f"map.parquet and {', '.join(figures)}")
+    x = names[0]
+    y = names[1] if len(names) == 2 else "chi"
+    for chi in (chis if len(names) == 2 else [None]):
+        t = table if chi is None else table[table.chi == chi]
+        title = f"{args.criterion}, base law {args.law}" + (f", chi = {chi:g}" if chi is not None else "")
+        name = f"map_{args.criterion}" + (f"_chi{chi:g}" if chi is not None else "") + ".png"
+        figures.append(fg.heat_map(args.out, t, x, y, args.criterion, title, name))
+    written = [str(args.out / "map.csv"), "map.parquet", *figures]
+    print(f"{len(specs)} points in {time.perf_counter() - start:.1f} s; wrote "
+          f"{', '.join(written[:-1])} and {written[-1]}")
     return table
 
 

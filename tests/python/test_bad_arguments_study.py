@@ -1,0 +1,187 @@
+"""Bad arguments of the study's commands (simulate, study, map, contact, track, benchmark,
+study-benchmark, peak-accuracy), issue 26 defects 6 and 7: each gives one line with its
+reason and exit status 2, no traceback, nothing left in the temporary folder, and fails
+fast (the FMU checks the values once, before any sweep). Also the mechanism that carries
+the FMU's reason: `wheelset_hunting.fmu.Fmu` and refusals from dask workers."""
+
+import pickle
+import time
+import zipfile
+
+import pytest
+
+from wheelset_hunting.errors import FmuRefused
+from wheelset_hunting.fmu import Segment, instantiate, model_from_path
+from wheelset_hunting.laws import LAWS
+from wheelset_hunting.paths import WHEELSET_FMU
+
+FAST = 10.0
+"""Seconds a refusal may take: parsing, reading the FMU, setting each value once (about a
+second here), never a sweep."""
+
+STUDY = ["study", "--out", "out", "--scheduler", "serial"]
+MAP = ["map", "--out", "out", "--scheduler", "serial"]
+CONTACT = ["contact", "--out", "out", "--scheduler", "serial"]
+
+# (argv, what the line must contain, words that the FMU's own reason must contain)
+ROWS = [
+    # The FMU's ranges, checked on one instance before the sweep.
+    (STUDY + ["--chi", "-5"], "--chi -5: ", ("chi", "-5")),
+    (STUDY + ["--chi", "50,-5"], "--chi -5: ", ("chi", "-5")),
+    (STUDY + ["--top-speed", "-1"], "--top-speed -1: ", ("v", "-1")),
+    (STUDY + ["--chi", "1e300"], "--chi 1e+300: ", ("finite",)),
+    (CONTACT + ["--mu", "0"], "--mu 0: ", ("mu", "0")),
+    (CONTACT + ["--flange-clearance", "-1"], "--flange-clearance -1: ", ("flange_clearance", "-1")),
+    (CONTACT + ["--flange-stiffness", "-1"], "--flange-stiffness -1: ", ("flange_stiffness", "-1")),
+    (CONTACT + ["--chi", "-5"], "--chi -5: ", ("chi", "-5")),
+    (MAP + ["--param", "damper_y.a=-1:1:2"], "--param damper_y.a=-1: ", ("damper_y.a", "-1")),
+    (MAP + ["--param", "damper.c=-2:1:2"], "--param damper.c=-2: ", ("c", "-2")),
+    (["simulate", "--chi", "-5"], "--chi -5: ", ("chi", "-5")),
+    (["simulate", "--v", "-1"], "--v -1: ", ("v", "-1")),
+    # Numbers the command line checks itself.
+    (STUDY + ["--chi", "nan"], "argument --chi: expected a finite number, got 'nan'", ()),
+    (STUDY + ["--chi", "50,inf"], "argument --chi: expected a finite number, got 'inf'", ()),
+    (STUDY + ["--chi", ",,"], "argument --chi: expected comma-separated numbers, got ',,'", ()),
+    (STUDY + ["--chi", "50,,100"], "argument --chi: expected comma-separated numbers", ()),
+    (STUDY + ["--top-speed", "1e6"], "argument --top-speed: must be <= 2000, got 1e6", ()),
+    (STUDY + ["--top-speed", "nan"], "argument --top-speed: expected a finite number", ()),
+    (STUDY + ["--sweep-step", "0"], "argument --sweep-step: must be > 0, got 0", ()),
+    (STUDY + ["--sweep-step", "-2"], "argument --sweep-step: must be > 0, got -2", ()),
+    (STUDY + ["--amplitude-limit", "-1"], "argument --amplitude-limit: must be > 0, got -1", ()),
+    (STUDY + ["--force-limit", "nan"], "argument --force-limit: expected a finite number", ()),
+    (STUDY + ["--force-limit", "0"], "argument --force-limit: must be > 0, got 0", ()),
+    (STUDY + ["--axle-load", "-75000"], "argument --axle-load: must be > 0", ()),
+    (STUDY + ["--workers", "0"], "argument --workers: must be >= 1, got 0", ()),
+    (STUDY + ["--workers", "1.5"], "argument --workers: expected a whole number, got '1.5'", ()),
+    (["study", "--out", "out", "--scheduler", "bogus://x"],
+     "--scheduler bogus://x: unknown address scheme 'bogus'", ()),
+    # Files that are no FMU.
+    (STUDY + ["--fmu", "missing.fmu"], "argument --fmu: missing.fmu does not exist", ()),
+    (STUDY + ["--fmu", "{not_zip}"], "is not an FMU: not a zip archive", ()),
+    (STUDY + ["--fmu", "{no_description}"], "is not an FMU: the archive has no modelDescription.xml", ()),
+    (MAP + ["--param", "ky=1:2:2", "--fmu", "{not_zip}"], "is not an FMU: not a zip archive", ()),
+    (CONTACT + ["--fmu", "{no_description}"], "the archive has no modelDescription.xml", ()),
+    (["simulate", "--fmu", "{not_zip}"], "is not an FMU: not a zip archive", ()),
+    (["peak-accuracy", "--fmu", "{not_zip}"], "is not an FMU: not a zip archive", ()),
+    (["peak-accuracy", "--fmu", "missing.fmu"], "missing.fmu does not exist", ()),
+    (["benchmark", "--fmu", "{no_description}"], "the archive has no modelDescription.xml", ()),
+    (["study-benchmark", "--fmu", "{not_zip}"], "is not an FMU: not a zip archive", ()),
+    (["track", "--fmu", "{not_zip}"], "argument --fmu: ", ()),
+    # The map: what a grid can vary.
+    (MAP + ["--param", "foo=1:2:3"], "--param foo: is not a parameter of WheelsetHunting.fmu", ()),
+    (MAP + ["--param", "damper_y.alfa=1:2:3"], "close names: damper_y.alpha", ()),
+    (MAP + ["--param", "y0=0.001:0.01:2"], "--param y0: is an initial state", ()),
+    (MAP + ["--param", "psid0=0:1:2"], "--param psid0: is an initial state", ()),
+    (MAP + ["--param", "v=50:100:2"], "--param v: the map's results are speeds", ()),
+    (MAP + ["--param", "track_y=0:1:2"], "--param track_y: is an input of the FMU", ()),
+    (MAP + ["--param", "chi=50:100:2"], "--param chi: the creep coefficients are --chi", ()),
+    (MAP + ["--param", "v_crit_linear=1:2:2"], "is not a parameter of WheelsetHunting.fmu", ()),
+    (MAP + ["--param", "ky=1:2:0"], "argument --param: N must be >= 1", ()),
+    (MAP + ["--param", "ky=1:2:-3"], "argument --param: N must be >= 1", ()),
+    (MAP + ["--param", "ky=nan:2:3"], "argument --param: LO and HI must be finite", ()),
+    (MAP + ["--param", "ky=0:2:3:log"], "argument --param: a log grid needs LO, HI > 0", ()),
+    (MAP + ["--param", "ky=1:2:3:lin"], "argument --param: expected NAME=LO:HI:N[:log]", ()),
+    (MAP + ["--param", "ky=1:2:2", "--param", "kx=1:2:2", "--param", "m0=1:2:2"],
+     "--param given 3 times: the heat map has two axes", ()),
+    (MAP + ["--param", "ky=1:2:2", "--param", "ky=3:4:2"], "--param ky: ky is mapped twice", ()),
+    (MAP + ["--param", "damper.c=1:2:2", "--param", "damper_y.c=1:2:2"],
+     "--param damper_y.c: damper_y.c is mapped twice (also by --param damper.c)", ()),
+    (MAP + ["--param", "ky=1:2:2", "--chi", ",,"], "argument --chi: expected comma-separated", ()),
+    # The contact study's laws.
+    (CONTACT + ["--laws", ","], "argument --laws: expected comma-separated names, got ','", ()),
+    (CONTACT + ["--laws", "linear,"], "argument --laws: expected comma-separated names", ()),
+    (CONTACT + ["--laws", "linaer"], "--laws: unknown law 'linaer'", ()),
+    (CONTACT + ["--laws", "none,none"], "--laws: a law given twice", ()),
+    (CONTACT + ["--mu", "nan"], "argument --mu: expected a finite number", ()),
+    # simulate, track, the benchmarks.
+    (["simulate", "--step", "0"], "argument --step: must be > 0, got 0", ()),
+    (["simulate", "--stop-time", "nan"], "argument --stop-time: expected a finite number", ()),
+    (["simulate", "--stop-time", "0.01", "--step", "1"], "--step 1 is longer than the run", ()),
+    (["track", "--v", "0"], "argument --v: must be > 0, got 0", ()),
+    (["track", "--step", "0"], "argument --step: must be > 0, got 0", ()),
+    (["track", "--stop-time", "-1"], "argument --stop-time: must be > 0, got -1", ()),
+    (["track", "--wavelength-min", "200"], "--wavelength-min 200 must be below --wavelength-max 120", ()),
+    (["track", "--wavelength-max", "0"], "argument --wavelength-max: must be > 0, got 0", ()),
+    (["track", "--delay", "inf"], "argument --delay: expected a finite number", ()),
+    (["benchmark", "--repeat", "0"], "argument --repeat: must be >= 1, got 0", ()),
+    (["benchmark", "--fuzz-calls", "-1"], "argument --fuzz-calls: must be >= 0, got -1", ()),
+    (["study-benchmark", "--workers", "0"], "argument --workers: must be >= 1, got 0", ()),
+    (["study-benchmark", "--repeat", "0"], "argument --repeat: must be >= 1, got 0", ()),
+    (["study-benchmark", "--skip-paper", "--skip-map"], "leave nothing to time", ()),
+    (["study-benchmark", "--baseline", "nowhere"], "--baseline nowhere: no folder paper", ()),
+]
+
+
+@pytest.fixture(scope="module")
+def bad_fmus(tmp_path_factory):
+    """A file that is not a zip, and a zip without modelDescription.xml, both named .fmu."""
+    folder = tmp_path_factory.mktemp("bad_fmus")
+    (folder / "not_zip.fmu").write_text("not an FMU\n")
+    with zipfile.ZipFile(folder / "no_description.fmu", "w") as z:
+        z.writestr("binaries/linux64/readme.txt", "no model description\n")
+    return {"not_zip": folder / "not_zip.fmu", "no_description": folder / "no_description.fmu"}
+
+
+@pytest.mark.parametrize("argv, reason, fmu_words", ROWS, ids=[" ".join(r[0]) for r in ROWS])
+def test_a_bad_argument_is_refused_in_one_line(expect_refusal, bad_fmus, argv, reason, fmu_words):
+    argv = [a.format(**bad_fmus) for a in argv]
+    start = time.perf_counter()
+    line = expect_refusal(argv, reason)
+    assert time.perf_counter() - start < FAST, (argv, "took too long: validate before sweeping")
+    if fmu_words:
+        # The FMU's own reason after what the user gave, not fmpy's "status 3 (error)".
+        said = line.split(" refused: ", 1)
+        assert len(said) == 2 and "status 3" not in line, line
+        assert all(word in said[1] for word in fmu_words), line
+
+
+# --- the mechanism: Fmu turns a refused call into FmuRefused with the FMU's reason ---------
+
+def test_a_refused_set_carries_the_fmus_reason():
+    model = model_from_path(WHEELSET_FMU)
+    with pytest.raises(FmuRefused, match=r"fmi2SetReal refused: .*chi.*-5"):
+        model.start({"chi": -5.0})
+    model.start({})  # the instance is usable again
+
+
+def test_a_loud_instance_prints_and_keeps_the_reason(capfd):
+    with pytest.raises(FmuRefused, match=r"mu.*\b0\b"):
+        instantiate(WHEELSET_FMU, "loud", {"mu": 0.0}, quiet=False)
+    printed = capfd.readouterr().out
+    assert "[ERROR]" in printed and "mu" in printed, printed
+
+
+def test_a_refused_first_step_is_an_error_not_an_abort():
+    """From start values the FMU accepted, a first step it refuses is about the case: the
+    advance loop raised nothing and returned `aborted` before."""
+    model = model_from_path(WHEELSET_FMU)
+    with pytest.raises(FmuRefused, match=r"fmi2\w+ refused: .*finite"):
+        model.run({"chi": 1e300}, [Segment(1.0, 0.01)], ["y"])
+
+
+def test_a_diverging_run_still_aborts():
+    """Above the critical speed the linear laws grow until the FMU refuses a step: the sweeps
+    rely on that ending the run (`aborted`), not raising."""
+    model = model_from_path(WHEELSET_FMU)
+    run = model.run({**LAWS["none"], "chi": 100.0, "v": 140.0}, [Segment(200.0, 0.01)], ["y"])
+    assert run["aborted"] and 1.0 < run["time"][-1] < 200.0, run["time"][-1]
+
+
+def test_a_refusal_survives_pickling():
+    refused = pickle.loads(pickle.dumps(FmuRefused("study: fmi2SetReal refused: chi must be >= 0")))
+    assert isinstance(refused, FmuRefused) and "chi must be >= 0" in str(refused)
+
+
+def test_a_refusal_on_a_dask_worker_reaches_the_client():
+    """A task refused on a worker (past the checks before the sweep) arrives as FmuRefused
+    with the FMU's reason, not as fmpy's exception, which cannot be unpickled."""
+    from wheelset_hunting.study.runner import Runner
+    from wheelset_hunting.study.settings import Settings
+
+    runner = Runner(WHEELSET_FMU, None, "local", workers=1, progress=False)
+    try:
+        with pytest.raises(FmuRefused, match=r"refused: .*chi.*-5"):
+            runner.map("critical", [{"values": {**LAWS["linear"], "chi": -5.0},
+                                     "settings": Settings().as_dict()}])
+    finally:
+        runner.close()
