@@ -6,9 +6,10 @@ Everything else that escapes a command is a defect of this package and keeps its
 from __future__ import annotations
 
 
-class UsageError(Exception):
+class UsageError(ValueError):
     """Bad input found after parsing (a value out of range, a file that is not an FMU, a
-    combination of options that cannot run): the message says which input and why."""
+    combination of options that cannot run): the message says which input and why. A
+    ValueError, as a bad value is to a caller in Python."""
 
 
 class FmuRefused(Exception):

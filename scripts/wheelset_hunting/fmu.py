@@ -32,7 +32,7 @@ from pathlib import Path
 
 import numpy as np
 
-from wheelset_hunting.errors import FmuRefused
+from wheelset_hunting.errors import FmuRefused, UsageError
 
 TOLERANCE = 1e-8
 """Relative tolerance handed to fmi2SetupExperiment (the FMUs' default experiment)."""
@@ -140,8 +140,8 @@ def check_cases(fmu_path, cases: dict[str, dict]):
         try:
             model.start(values)
             model.step(0.0, CHECK_STEP)
-        except FmuRefused as refused:
-            raise FmuRefused(f"{given}: {refused}") from None
+        except (FmuRefused, UsageError) as refused:
+            raise type(refused)(f"{given}: {refused}") from None
 
 
 def instantiate(fmu_path, name: str, values: dict | None = None, tolerance: float = TOLERANCE,
@@ -225,8 +225,8 @@ class Fmu:
         self._callbacks = self._logging_callbacks()
         try:
             self.slave.instantiate(callbacks=self._callbacks, loggingOn=False)
-        except Exception:  # fmpy's bare "Failed to instantiate model": say the FMU's reason
-            if self.slave.component:
+        except Exception as error:  # fmpy's bare words for a NULL instance: say the FMU's
+            if str(error) != "Failed to instantiate model":
                 raise
             self.slave.freeLibrary()
             if owns_folder:
@@ -244,7 +244,8 @@ class Fmu:
     def refusal(self, call: str, since: int) -> FmuRefused:
         """FmuRefused for `call`, with the FMU's last error (or, failing that, its last
         message) of those logged after the first `since`."""
-        new = list(self.log)[-min(self.logged - since, len(self.log)):] if self.logged > since else []
+        kept = list(self.log)
+        new = kept[max(len(kept) - (self.logged - since), 0):]
         errors = [text for status, text in new if status >= 3]
         reason = (errors or [text for _, text in new] or ["the FMU logged no reason"])[-1]
         return FmuRefused(f"{self.name}: {call} refused: {reason.removeprefix(call + ': ')}")
@@ -325,7 +326,7 @@ class Fmu:
             as_int = []
             for n in integers:
                 if float(values[n]) != int(values[n]):
-                    raise ValueError(f"{n} is an Integer variable, got {values[n]!r}")
+                    raise UsageError(f"{n} is an Integer variable, got {values[n]!r}")
                 as_int.append(int(values[n]))
             self.slave.setInteger([self.refs[n] for n in integers], as_int)
 

@@ -23,13 +23,16 @@ STUDY = ["study", "--out", "out", "--scheduler", "serial"]
 MAP = ["map", "--out", "out", "--scheduler", "serial"]
 CONTACT = ["contact", "--out", "out", "--scheduler", "serial"]
 
-# (argv, what the line must contain, words that the FMU's own reason must contain)
+# (argv, what the line must contain, words that the FMU's own reason must contain; None
+# where the command line refuses it before asking the FMU)
 ROWS = [
     # The FMU's ranges, checked on one instance before the sweep.
     (STUDY + ["--chi", "-5"], "--chi -5: ", ("chi", "-5")),
     (STUDY + ["--chi", "50,-5"], "--chi -5: ", ("chi", "-5")),
     (STUDY + ["--top-speed", "-1"], "--top-speed -1: ", ("v", "-1")),
-    (STUDY + ["--chi", "1e300"], "--chi 1e+300: ", ("finite",)),
+    # Accepted by fmi2SetReal today and refused by the first step; an FMU with a range for
+    # chi refuses it sooner, in its own words.
+    (STUDY + ["--chi", "1e300"], "--chi 1e+300: ", ()),
     (CONTACT + ["--mu", "0"], "--mu 0: ", ("mu", "0")),
     (CONTACT + ["--flange-clearance", "-1"], "--flange-clearance -1: ", ("flange_clearance", "-1")),
     (CONTACT + ["--flange-stiffness", "-1"], "--flange-stiffness -1: ", ("flange_stiffness", "-1")),
@@ -39,76 +42,77 @@ ROWS = [
     (["simulate", "--chi", "-5"], "--chi -5: ", ("chi", "-5")),
     (["simulate", "--v", "-1"], "--v -1: ", ("v", "-1")),
     # Numbers the command line checks itself.
-    (STUDY + ["--chi", "nan"], "argument --chi: expected a finite number, got 'nan'", ()),
-    (STUDY + ["--chi", "50,inf"], "argument --chi: expected a finite number, got 'inf'", ()),
-    (STUDY + ["--chi", ",,"], "argument --chi: expected comma-separated numbers, got ',,'", ()),
-    (STUDY + ["--chi", "50,,100"], "argument --chi: expected comma-separated numbers", ()),
-    (STUDY + ["--top-speed", "1e6"], "argument --top-speed: must be <= 2000, got 1e6", ()),
-    (STUDY + ["--top-speed", "nan"], "argument --top-speed: expected a finite number", ()),
-    (STUDY + ["--sweep-step", "0"], "argument --sweep-step: must be > 0, got 0", ()),
-    (STUDY + ["--sweep-step", "-2"], "argument --sweep-step: must be > 0, got -2", ()),
-    (STUDY + ["--amplitude-limit", "-1"], "argument --amplitude-limit: must be > 0, got -1", ()),
-    (STUDY + ["--force-limit", "nan"], "argument --force-limit: expected a finite number", ()),
-    (STUDY + ["--force-limit", "0"], "argument --force-limit: must be > 0, got 0", ()),
-    (STUDY + ["--axle-load", "-75000"], "argument --axle-load: must be > 0", ()),
-    (STUDY + ["--workers", "0"], "argument --workers: must be >= 1, got 0", ()),
-    (STUDY + ["--workers", "1.5"], "argument --workers: expected a whole number, got '1.5'", ()),
+    (STUDY + ["--chi", "nan"], "argument --chi: expected a finite number, got 'nan'", None),
+    (STUDY + ["--chi", "50,inf"], "argument --chi: expected a finite number, got 'inf'", None),
+    (STUDY + ["--chi", ",,"], "argument --chi: expected comma-separated numbers, got ',,'", None),
+    (STUDY + ["--chi", "50,,100"], "argument --chi: expected comma-separated numbers", None),
+    (STUDY + ["--top-speed", "1e6"], "argument --top-speed: must be <= 2000, got 1e6", None),
+    (STUDY + ["--top-speed", "nan"], "argument --top-speed: expected a finite number", None),
+    (STUDY + ["--sweep-step", "0"], "argument --sweep-step: must be > 0, got 0", None),
+    (STUDY + ["--sweep-step", "-2"], "argument --sweep-step: must be > 0, got -2", None),
+    (STUDY + ["--amplitude-limit", "-1"], "argument --amplitude-limit: must be > 0, got -1", None),
+    (STUDY + ["--force-limit", "nan"], "argument --force-limit: expected a finite number", None),
+    (STUDY + ["--force-limit", "0"], "argument --force-limit: must be > 0, got 0", None),
+    (STUDY + ["--axle-load", "-75000"], "argument --axle-load: must be > 0", None),
+    (STUDY + ["--workers", "0"], "argument --workers: must be >= 1, got 0", None),
+    (STUDY + ["--workers", "1.5"], "argument --workers: expected a whole number, got '1.5'", None),
     (["study", "--out", "out", "--scheduler", "bogus://x"],
-     "--scheduler bogus://x: unknown address scheme 'bogus'", ()),
+     "--scheduler bogus://x: unknown address scheme 'bogus'", None),
     # Files that are no FMU.
-    (STUDY + ["--fmu", "missing.fmu"], "argument --fmu: missing.fmu does not exist", ()),
-    (STUDY + ["--fmu", "{not_zip}"], "is not an FMU: not a zip archive", ()),
-    (STUDY + ["--fmu", "{no_description}"], "is not an FMU: the archive has no modelDescription.xml", ()),
-    (MAP + ["--param", "ky=1:2:2", "--fmu", "{not_zip}"], "is not an FMU: not a zip archive", ()),
-    (CONTACT + ["--fmu", "{no_description}"], "the archive has no modelDescription.xml", ()),
-    (["simulate", "--fmu", "{not_zip}"], "is not an FMU: not a zip archive", ()),
-    (["peak-accuracy", "--fmu", "{not_zip}"], "is not an FMU: not a zip archive", ()),
-    (["peak-accuracy", "--fmu", "missing.fmu"], "missing.fmu does not exist", ()),
-    (["benchmark", "--fmu", "{no_description}"], "the archive has no modelDescription.xml", ()),
-    (["study-benchmark", "--fmu", "{not_zip}"], "is not an FMU: not a zip archive", ()),
-    (["track", "--fmu", "{not_zip}"], "argument --fmu: ", ()),
+    (STUDY + ["--fmu", "missing.fmu"], "argument --fmu: missing.fmu does not exist", None),
+    (STUDY + ["--fmu", "{not_zip}"], "is not an FMU: not a zip archive", None),
+    (STUDY + ["--fmu", "{no_description}"], "is not an FMU: the archive has no modelDescription.xml", None),
+    (MAP + ["--param", "ky=1:2:2", "--fmu", "{not_zip}"], "is not an FMU: not a zip archive", None),
+    (CONTACT + ["--fmu", "{no_description}"], "the archive has no modelDescription.xml", None),
+    (["simulate", "--fmu", "{not_zip}"], "is not an FMU: not a zip archive", None),
+    (["peak-accuracy", "--fmu", "{not_zip}"], "is not an FMU: not a zip archive", None),
+    (["peak-accuracy", "--fmu", "missing.fmu"], "missing.fmu does not exist", None),
+    (["benchmark", "--fmu", "{no_description}"], "the archive has no modelDescription.xml", None),
+    (["study-benchmark", "--fmu", "{not_zip}"], "is not an FMU: not a zip archive", None),
+    (["track", "--fmu", "{not_zip}"], "argument --fmu: ", None),
     # The map: what a grid can vary.
-    (MAP + ["--param", "foo=1:2:3"], "--param foo: is not a parameter of WheelsetHunting.fmu", ()),
-    (MAP + ["--param", "damper_y.alfa=1:2:3"], "close names: damper_y.alpha", ()),
-    (MAP + ["--param", "y0=0.001:0.01:2"], "--param y0: is an initial state", ()),
-    (MAP + ["--param", "psid0=0:1:2"], "--param psid0: is an initial state", ()),
-    (MAP + ["--param", "v=50:100:2"], "--param v: the map's results are speeds", ()),
-    (MAP + ["--param", "track_y=0:1:2"], "--param track_y: is an input of the FMU", ()),
-    (MAP + ["--param", "chi=50:100:2"], "--param chi: the creep coefficients are --chi", ()),
-    (MAP + ["--param", "v_crit_linear=1:2:2"], "is not a parameter of WheelsetHunting.fmu", ()),
-    (MAP + ["--param", "ky=1:2:0"], "argument --param: N must be >= 1", ()),
-    (MAP + ["--param", "ky=1:2:-3"], "argument --param: N must be >= 1", ()),
-    (MAP + ["--param", "ky=nan:2:3"], "argument --param: LO and HI must be finite", ()),
-    (MAP + ["--param", "ky=0:2:3:log"], "argument --param: a log grid needs LO, HI > 0", ()),
-    (MAP + ["--param", "ky=1:2:3:lin"], "argument --param: expected NAME=LO:HI:N[:log]", ()),
+    (MAP + ["--param", "foo=1:2:3"], "--param foo: is not a parameter of WheelsetHunting.fmu", None),
+    (MAP + ["--param", "damper_y.alfa=1:2:3"], "close names: damper_y.alpha", None),
+    (MAP + ["--param", "y0=0.001:0.01:2"], "--param y0: is an initial state", None),
+    (MAP + ["--param", "psid0=0:1:2"], "--param psid0: is an initial state", None),
+    (MAP + ["--param", "v=50:100:2"], "--param v: the map's results are speeds", None),
+    (MAP + ["--param", "track_y=0:1:2"], "--param track_y: is an input of the FMU", None),
+    (MAP + ["--param", "chi=50:100:2"], "--param chi: the creep coefficients are --chi", None),
+    (MAP + ["--param", "v_crit_linear=1:2:2"], "is not a parameter of WheelsetHunting.fmu", None),
+    (MAP + ["--param", "creep_law=0:1:3"], "creep_law is an Integer variable, got 0.5", None),
+    (MAP + ["--param", "ky=1:2:0"], "argument --param: N must be >= 1", None),
+    (MAP + ["--param", "ky=1:2:-3"], "argument --param: N must be >= 1", None),
+    (MAP + ["--param", "ky=nan:2:3"], "argument --param: LO and HI must be finite", None),
+    (MAP + ["--param", "ky=0:2:3:log"], "argument --param: a log grid needs LO, HI > 0", None),
+    (MAP + ["--param", "ky=1:2:3:lin"], "argument --param: expected NAME=LO:HI:N[:log]", None),
     (MAP + ["--param", "ky=1:2:2", "--param", "kx=1:2:2", "--param", "m0=1:2:2"],
-     "--param given 3 times: the heat map has two axes", ()),
-    (MAP + ["--param", "ky=1:2:2", "--param", "ky=3:4:2"], "--param ky: ky is mapped twice", ()),
+     "--param given 3 times: the heat map has two axes", None),
+    (MAP + ["--param", "ky=1:2:2", "--param", "ky=3:4:2"], "--param ky: ky is mapped twice", None),
     (MAP + ["--param", "damper.c=1:2:2", "--param", "damper_y.c=1:2:2"],
-     "--param damper_y.c: damper_y.c is mapped twice (also by --param damper.c)", ()),
-    (MAP + ["--param", "ky=1:2:2", "--chi", ",,"], "argument --chi: expected comma-separated", ()),
+     "--param damper_y.c: damper_y.c is mapped twice (also by --param damper.c)", None),
+    (MAP + ["--param", "ky=1:2:2", "--chi", ",,"], "argument --chi: expected comma-separated", None),
     # The contact study's laws.
-    (CONTACT + ["--laws", ","], "argument --laws: expected comma-separated names, got ','", ()),
-    (CONTACT + ["--laws", "linear,"], "argument --laws: expected comma-separated names", ()),
-    (CONTACT + ["--laws", "linaer"], "--laws: unknown law 'linaer'", ()),
-    (CONTACT + ["--laws", "none,none"], "--laws: a law given twice", ()),
-    (CONTACT + ["--mu", "nan"], "argument --mu: expected a finite number", ()),
+    (CONTACT + ["--laws", ","], "argument --laws: expected comma-separated names, got ','", None),
+    (CONTACT + ["--laws", "linear,"], "argument --laws: expected comma-separated names", None),
+    (CONTACT + ["--laws", "linaer"], "--laws: unknown law 'linaer'", None),
+    (CONTACT + ["--laws", "none,none"], "--laws: a law given twice", None),
+    (CONTACT + ["--mu", "nan"], "argument --mu: expected a finite number", None),
     # simulate, track, the benchmarks.
-    (["simulate", "--step", "0"], "argument --step: must be > 0, got 0", ()),
-    (["simulate", "--stop-time", "nan"], "argument --stop-time: expected a finite number", ()),
-    (["simulate", "--stop-time", "0.01", "--step", "1"], "--step 1 is longer than the run", ()),
-    (["track", "--v", "0"], "argument --v: must be > 0, got 0", ()),
-    (["track", "--step", "0"], "argument --step: must be > 0, got 0", ()),
-    (["track", "--stop-time", "-1"], "argument --stop-time: must be > 0, got -1", ()),
-    (["track", "--wavelength-min", "200"], "--wavelength-min 200 must be below --wavelength-max 120", ()),
-    (["track", "--wavelength-max", "0"], "argument --wavelength-max: must be > 0, got 0", ()),
-    (["track", "--delay", "inf"], "argument --delay: expected a finite number", ()),
-    (["benchmark", "--repeat", "0"], "argument --repeat: must be >= 1, got 0", ()),
-    (["benchmark", "--fuzz-calls", "-1"], "argument --fuzz-calls: must be >= 0, got -1", ()),
-    (["study-benchmark", "--workers", "0"], "argument --workers: must be >= 1, got 0", ()),
-    (["study-benchmark", "--repeat", "0"], "argument --repeat: must be >= 1, got 0", ()),
-    (["study-benchmark", "--skip-paper", "--skip-map"], "leave nothing to time", ()),
-    (["study-benchmark", "--baseline", "nowhere"], "--baseline nowhere: no folder paper", ()),
+    (["simulate", "--step", "0"], "argument --step: must be > 0, got 0", None),
+    (["simulate", "--stop-time", "nan"], "argument --stop-time: expected a finite number", None),
+    (["simulate", "--stop-time", "0.01", "--step", "1"], "--step 1 is longer than the run", None),
+    (["track", "--v", "0"], "argument --v: must be > 0, got 0", None),
+    (["track", "--step", "0"], "argument --step: must be > 0, got 0", None),
+    (["track", "--stop-time", "-1"], "argument --stop-time: must be > 0, got -1", None),
+    (["track", "--wavelength-min", "200"], "--wavelength-min 200 must be below --wavelength-max 120", None),
+    (["track", "--wavelength-max", "0"], "argument --wavelength-max: must be > 0, got 0", None),
+    (["track", "--delay", "inf"], "argument --delay: expected a finite number", None),
+    (["benchmark", "--repeat", "0"], "argument --repeat: must be >= 1, got 0", None),
+    (["benchmark", "--fuzz-calls", "-1"], "argument --fuzz-calls: must be >= 0, got -1", None),
+    (["study-benchmark", "--workers", "0"], "argument --workers: must be >= 1, got 0", None),
+    (["study-benchmark", "--repeat", "0"], "argument --repeat: must be >= 1, got 0", None),
+    (["study-benchmark", "--skip-paper", "--skip-map"], "leave nothing to time", None),
+    (["study-benchmark", "--baseline", "nowhere"], "--baseline nowhere: no folder paper", None),
 ]
 
 
@@ -128,7 +132,7 @@ def test_a_bad_argument_is_refused_in_one_line(expect_refusal, bad_fmus, argv, r
     start = time.perf_counter()
     line = expect_refusal(argv, reason)
     assert time.perf_counter() - start < FAST, (argv, "took too long: validate before sweeping")
-    if fmu_words:
+    if fmu_words is not None:
         # The FMU's own reason after what the user gave, not fmpy's "status 3 (error)".
         said = line.split(" refused: ", 1)
         assert len(said) == 2 and "status 3" not in line, line
@@ -185,3 +189,20 @@ def test_a_refusal_on_a_dask_worker_reaches_the_client():
                                      "settings": Settings().as_dict()}])
     finally:
         runner.close()
+
+
+def test_a_mapped_parameter_varies_the_rows_and_the_message_names_the_figure(tmp_path, capsys):
+    """What a map can vary it honours (y0 and v wrote identical rows; now refused above), and
+    the message lists every file written, the heat map last (it ended "map.parquet and ")."""
+    import pandas as pd
+
+    from wheelset_hunting.cli import main
+
+    out = tmp_path / "map"
+    main(["map", "--out", str(out), "--law", "linear", "--param", "ky=5e5:2e6:2", "--chi", "100",
+          "--scheduler", "serial", "--top-speed", "60", "--sweep-step", "10", "--no-progress"])
+    rows = pd.read_csv(out / "map.csv")
+    assert list(rows.ky) == [5e5, 2e6] and rows.v_linear.nunique() == 2, rows
+    message = capsys.readouterr().out.strip().splitlines()[-1]
+    assert message.endswith(f"wrote {out / 'map.csv'}, map.parquet and map_v_limit.png"), message
+    assert (out / "map_v_limit.png").stat().st_size > 0
