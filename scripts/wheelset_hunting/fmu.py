@@ -107,7 +107,7 @@ def model_from_bytes(data: bytes) -> "Fmu":
             archive.unlink()
         if not _MODELS:
             atexit.register(_free_models)
-        _MODELS[key] = Fmu(folder, "study", quiet=True, owns_folder=True)
+        _MODELS[key] = Fmu(folder, None, quiet=True, owns_folder=True)
     return _MODELS[key]
 
 
@@ -198,14 +198,16 @@ class Fmu:
     speed on purpose). `owns_folder`: remove the extracted folder in `free`.
     """
 
-    def __init__(self, folder, name: str = "fmu", quiet: bool = True, owns_folder: bool = False):
+    def __init__(self, folder, name: str | None = "fmu", quiet: bool = True,
+                 owns_folder: bool = False):
         import fmpy
         from fmpy.fmi2 import FMU2Slave
 
         self.folder = Path(folder)
-        self.name = name
         self.owns_folder = owns_folder
         self.description = fmpy.read_model_description(str(self.folder))
+        self.name = name or self.description.modelName
+        """The instance name; None: the model's (refusals start with it)."""
         self.refs = {v.name: v.valueReference for v in self.description.modelVariables}
         self.integers = {v.name for v in self.description.modelVariables
                          if v.type in INTEGER_TYPES}
@@ -217,7 +219,7 @@ class Fmu:
         self.can_interpolate_inputs = bool(cs.canInterpolateInputs)
         self.has_output_derivatives = (cs.maxOutputDerivativeOrder or 0) >= 1
         self.slave = FMU2Slave(guid=self.description.guid, unzipDirectory=str(self.folder),
-                               modelIdentifier=cs.modelIdentifier, instanceName=name)
+                               modelIdentifier=cs.modelIdentifier, instanceName=self.name)
         self.log = collections.deque(maxlen=100)
         self.logged = 0
         """Messages logged since instantiation (the log keeps only the last ones)."""

@@ -15,9 +15,9 @@ from wheelset_hunting.fmu import Segment, instantiate, model_from_path
 from wheelset_hunting.laws import LAWS
 from wheelset_hunting.paths import WHEELSET_FMU
 
-FAST = 10.0
-"""Seconds a refusal may take: parsing, reading the FMU, setting each value once (about a
-second here), never a sweep."""
+FAST = 5.0
+"""Seconds a refusal may take: parsing, reading the FMU, setting each value once (under half
+a second on an idle machine, 2.5 s on a loaded one), never a sweep."""
 
 STUDY = ["study", "--out", "out", "--scheduler", "serial"]
 MAP = ["map", "--out", "out", "--scheduler", "serial"]

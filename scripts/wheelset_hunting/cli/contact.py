@@ -30,6 +30,9 @@ def add_arguments(parser):
 
 
 def run(args):
+    from wheelset_hunting.study.checks import check_contact
+
+    check_contact(args)  # before the heavy imports: a refusal comes at once
     from wheelset_hunting.study.contact import contact_study
 
     return contact_study(options(args))

@@ -76,6 +76,9 @@ def add_arguments(parser):
 
 
 def run(args):
+    from wheelset_hunting.study.checks import check_study
+
+    check_study(args)  # before the heavy imports: a refusal comes at once
     from wheelset_hunting.study import reproduction
 
     return reproduction.reproduce(options(args))

@@ -28,6 +28,9 @@ def add_arguments(parser):
 
 
 def run(args):
+    from wheelset_hunting.study.checks import check_map
+
+    check_map(args)  # before the heavy imports: a refusal comes at once
     from wheelset_hunting.study import reproduction
 
     return reproduction.parameter_map(options(args))

@@ -13,15 +13,14 @@ import time
 
 import pandas as pd
 
-from wheelset_hunting.errors import UsageError, close_names
-from wheelset_hunting.fmu import check_cases, start_values
-from wheelset_hunting.laws import LAWS, law_values
+from wheelset_hunting.laws import law_values
 from wheelset_hunting.study import analysis as an
 from wheelset_hunting.study import figures as fg
 from wheelset_hunting.study import report as rp
-from wheelset_hunting.study.options import CONTACT, CONTACT_LAWS, DEFAULT_CHI
+from wheelset_hunting.study.checks import contact_laws
+from wheelset_hunting.study.options import DEFAULT_CHI, contact_values
 from wheelset_hunting.study.paper import csv_cell
-from wheelset_hunting.study.reproduction import given_cases, make_runner
+from wheelset_hunting.study.reproduction import make_runner
 
 CSV_HEADER = ["law", "chi", "creep_law", "flange", "v_linear", "v_nonlinear",
               "amplitude_at_v_nonlinear_mm"]
@@ -51,19 +50,6 @@ def contact_settings(args) -> an.Settings:
     """
     return an.Settings(sweep_high=args.top_speed, sweep_step=args.sweep_step, sample_step=0.005,
                        chunk=1.0, t_max=40.0, sweep_low=30.0, limit_tol=0.05, transient_chunks=1)
-
-
-def contact_values(args) -> dict:
-    """The contact parameters of the run: the options given, else `CONTACT`; refused if the
-    FMU lacks one of them (an FMU built before the contact options)."""
-    chosen = {name: (default if getattr(args, name, None) is None else getattr(args, name))
-              for name, default in CONTACT.items()}
-    chosen["creep_law"] = int(chosen["creep_law"])
-    missing = sorted(set(chosen) - set(start_values(args.fmu)))
-    if missing:
-        raise UsageError(f"{args.fmu} has no parameter {', '.join(missing)}: rebuild it "
-                         "(scripts/build_fmu.sh)")
-    return chosen
 
 
 def case_values(law: str, chi: float, contact: dict) -> dict:
@@ -178,18 +164,8 @@ def bifurcation_table(branches: dict, unstable: dict, clearance: float) -> pd.Da
 def contact_study(args):
     """`wheelset-hunting contact --out DIR`: the tables, diagrams and report of the contact study."""
     chis = args.chi or DEFAULT_CHI
-    laws = args.laws or CONTACT_LAWS
-    for law in laws:
-        if law not in LAWS:
-            raise UsageError(f"--laws: unknown law {law!r}; the laws are {', '.join(sorted(LAWS))}"
-                             + close_names(law, LAWS))
-    if len(set(laws)) < len(laws):
-        raise UsageError(f"--laws: a law given twice in {','.join(laws)}")
+    laws = contact_laws(args)
     contact = contact_values(args)
-    # Each contact option alone first, so that a refusal names the option at fault.
-    cases = {f"--{name.replace('_', '-')} {value:g}": {name: value}
-             for name, value in contact.items()}
-    check_cases(args.fmu, {**cases, **given_cases(args, chis, contact)})
     creep_law = contact["creep_law"]
     settings = contact_settings(args)
     args.out.mkdir(parents=True, exist_ok=True)

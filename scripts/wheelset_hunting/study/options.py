@@ -10,6 +10,8 @@ from pathlib import Path
 
 import numpy as np
 
+from wheelset_hunting.errors import UsageError
+from wheelset_hunting.fmu import start_values
 from wheelset_hunting.paths import WHEELSET_FMU
 from wheelset_hunting.study.linear import SCAN_MAX_SPEED
 from wheelset_hunting.study.settings import Settings
@@ -70,7 +72,7 @@ class Options:
 def parse_param(text):
     """NAME=LO:HI:N[:log] -> (NAME, values): N >= 1 values from LO to HI, evenly or (log)
     geometrically spaced. NAME is any FMU parameter, or damper.K for both damper_x.K and
-    damper_y.K; which of them a map can vary, the map decides (reproduction.map_grid)."""
+    damper_y.K; which of them a map can vary, the map decides (checks.map_grid)."""
     name, _, grid = text.partition("=")
     parts = grid.split(":")
     usage = f"expected NAME=LO:HI:N[:log], got {text!r}"
@@ -89,3 +91,24 @@ def parse_param(text):
         raise argparse.ArgumentTypeError(f"a log grid needs LO, HI > 0, got {text!r}")
     values = np.geomspace(lo, hi, n) if log else np.linspace(lo, hi, n)
     return name, [float(v) for v in values]
+
+
+def expand(name, value) -> dict:
+    """The FMU parameters a map's NAME sets: damper.K sets damper_x.K and damper_y.K."""
+    if name.startswith("damper."):
+        key = name.split(".", 1)[1]
+        return {f"damper_x.{key}": value, f"damper_y.{key}": value}
+    return {name: value}
+
+
+def contact_values(args) -> dict:
+    """The contact parameters of the run: the options given, else `CONTACT`; refused if the
+    FMU lacks one of them (an FMU built before the contact options)."""
+    chosen = {name: (default if getattr(args, name, None) is None else getattr(args, name))
+              for name, default in CONTACT.items()}
+    chosen["creep_law"] = int(chosen["creep_law"])
+    missing = sorted(set(chosen) - set(start_values(args.fmu)))
+    if missing:
+        raise UsageError(f"{args.fmu} has no parameter {', '.join(missing)}: rebuild it "
+                         "(scripts/build_fmu.sh)")
+    return chosen

@@ -8,20 +8,19 @@ import math
 import multiprocessing
 import time
 from concurrent.futures import ProcessPoolExecutor
-from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
-from wheelset_hunting.errors import UsageError, close_names
-from wheelset_hunting.fmu import TOLERANCE, check_cases, physical_parameters, start_values
+from wheelset_hunting.fmu import TOLERANCE, start_values
 from wheelset_hunting.laws import LAWS
 from wheelset_hunting.signals import energy_per_cycle, energy_per_cycle_eq7, prudhomme_limit
 from wheelset_hunting.study import analysis as an
 from wheelset_hunting.study import figures as fg
 from wheelset_hunting.study import paper
 from wheelset_hunting.study import report as rp
-from wheelset_hunting.study.options import DEFAULT_CHI, MAP_CHI
+from wheelset_hunting.study.checks import map_grid
+from wheelset_hunting.study.options import DEFAULT_CHI, MAP_CHI, expand
 from wheelset_hunting.study.runner import Runner
 
 
@@ -44,15 +43,6 @@ def force_how(args):
             f"taken as the FMU's Q = {load / 1e3:g} kN (the load of the whole axle on the track, the Q of eq. 1)"
             if args.axle_load is None else
             f"Prud'homme's criterion 10 kN + P/3 with P = --axle-load {load / 1e3:g} kN")
-
-
-def given_cases(args, chis, base=None) -> dict:
-    """The creep coefficients and the top speed the user gave, as values for the FMU to
-    check before any sweep (`check_cases`), each on `base`."""
-    base = base or {}
-    cases = {f"--chi {chi:g}": {**base, "chi": chi} for chi in chis}
-    cases[f"--top-speed {args.top_speed:g}"] = {**base, "v": args.top_speed}
-    return cases
 
 
 def make_runner(args):
@@ -178,7 +168,6 @@ def render(calls, processes: int) -> list:
 def reproduce(args):
     """`wheelset-hunting study --out DIR`: the paper, one command."""
     chis = args.chi or DEFAULT_CHI
-    check_cases(args.fmu, given_cases(args, chis))
     settings = settings_from(args)
     args.out.mkdir(parents=True, exist_ok=True)
     runner = make_runner(args)
@@ -225,64 +214,10 @@ def runner_starts(args):
 
 # --- the map ------------------------------------------------------------------------------------
 
-def expand(name, value):
-    if name.startswith("damper."):
-        key = name.split(".", 1)[1]
-        return {f"damper_x.{key}": value, f"damper_y.{key}": value}
-    return {name: value}
-
-
-def unmappable(name: str, fmu) -> str | None:
-    """Why a map cannot vary the FMU variable `name` (None if it can): every point is a
-    `critical` task, which sets some variables itself."""
-    inputs = start_values(fmu, ("input",))
-    parameters = start_values(fmu, ("parameter",))
-    physical = physical_parameters(fmu)
-    if name == "chi":
-        return "the creep coefficients are --chi (the map has a row per chi)"
-    if name == "v":
-        return "the map's results are speeds: each point's sweeps and bisections set v themselves"
-    if name in inputs:
-        return ("is an input of the FMU, held at its start value in every run (no frame motion, "
-                "a straight track)")
-    if name in parameters and name not in physical:
-        return ("is an initial state: each run of a point starts from the state its measurement "
-                "needs (a small seed, the paper's 5 mm at 300 km/h, the cycle of the speed before), "
-                "so a grid of it would vary nothing")
-    if not set(expand(name, 0.0)) <= set(physical):
-        dampers = {f"damper.{n.split('.', 1)[1]}" for n in physical if n.startswith("damper_x.")}
-        return (f"is not a parameter of {Path(fmu).name}"
-                + close_names(name, [*physical, *dampers, *inputs]))
-    return None
-
-
-def map_grid(args) -> tuple[list[str], list[list[float]]]:
-    """The names and the values of the map's --param options; a UsageError names one that
-    cannot be mapped, one given twice, or more than the heat map's two axes."""
-    if len(args.param) > 2:
-        raise UsageError(f"--param given {len(args.param)} times: the heat map has two axes, "
-                         "give it once or twice")
-    mapped = {}
-    for name, _ in args.param:
-        why = unmappable(name, args.fmu)
-        if why:
-            raise UsageError(f"--param {name}: {why}")
-        for target in expand(name, 0.0):
-            if target in mapped:
-                raise UsageError(f"--param {name}: {target} is mapped twice "
-                                 f"(also by --param {mapped[target]})")
-            mapped[target] = name
-    return [p[0] for p in args.param], [p[1] for p in args.param]
-
-
 def parameter_map(args):
     """`wheelset-hunting map`: the critical speed over a grid of parameters, and its heat map."""
     chis = args.chi or MAP_CHI
     names, grids = map_grid(args)
-    cases = given_cases(args, chis, LAWS[args.law])
-    cases.update({f"--param {name}={value:g}": {**LAWS[args.law], **expand(name, value)}
-                  for name, grid in zip(names, grids) for value in grid})
-    check_cases(args.fmu, cases)
     settings = settings_from(args)
     args.out.mkdir(parents=True, exist_ok=True)
     points = [dict(zip(names, combo)) for combo in _product(grids)]
