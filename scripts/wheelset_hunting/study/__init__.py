@@ -9,6 +9,8 @@ Modules (the FMU wrapper is wheelset_hunting.fmu):
   nonlinear critical speed, the unstable cycle), `linear` (the linearised model in Python),
   `spectra` (spectra and loops);
 - `options`: what the study's commands take (`Options`) and the study's case choices;
+  `checks`: what the commands check before any sweep (the user's values on the FMU, what a
+  map can vary);
 - `paper`: the paper's cases, specs and tables; `tasks` (the units of work, pure functions
   of a JSON-able spec), `runner` (serial or dask execution with an on-disk cache);
 - `reproduction`: the reproduction and the map (`wheelset-hunting study`, `map`);
