@@ -14,9 +14,9 @@ import pytest
 
 from wheelset_hunting.fmu import Segment, model_from_path, start_values
 from wheelset_hunting.study import analysis as an
-from wheelset_hunting.study.contact import CONTACT, CSV_HEADER, case_values, contact_study
+from wheelset_hunting.study.contact import CSV_HEADER, case_values, contact_study
+from wheelset_hunting.study.options import CONTACT, Options
 from wheelset_hunting.study.report import contact_answer
-from wheelset_hunting.study.options import Options
 
 CHI = 300.0
 LAWS = ["none", "displacement"]
