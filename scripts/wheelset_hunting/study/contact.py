@@ -13,12 +13,12 @@ import time
 
 import pandas as pd
 
-from wheelset_hunting.fmu import start_values
-from wheelset_hunting.laws import LAWS, law_values
+from wheelset_hunting.laws import law_values
 from wheelset_hunting.study import analysis as an
 from wheelset_hunting.study import figures as fg
 from wheelset_hunting.study import report as rp
-from wheelset_hunting.study.options import CONTACT, CONTACT_LAWS, DEFAULT_CHI
+from wheelset_hunting.study.checks import contact_laws
+from wheelset_hunting.study.options import DEFAULT_CHI, contact_values
 from wheelset_hunting.study.paper import csv_cell
 from wheelset_hunting.study.reproduction import make_runner
 
@@ -50,19 +50,6 @@ def contact_settings(args) -> an.Settings:
     """
     return an.Settings(sweep_high=args.top_speed, sweep_step=args.sweep_step, sample_step=0.005,
                        chunk=1.0, t_max=40.0, sweep_low=30.0, limit_tol=0.05, transient_chunks=1)
-
-
-def contact_values(args) -> dict:
-    """The contact parameters of the run: the options given, else `CONTACT`; refused if the
-    FMU lacks one of them (an FMU built before the contact options)."""
-    chosen = {name: (default if getattr(args, name, None) is None else getattr(args, name))
-              for name, default in CONTACT.items()}
-    chosen["creep_law"] = int(chosen["creep_law"])
-    missing = sorted(set(chosen) - set(start_values(args.fmu)))
-    if missing:
-        raise SystemExit(f"{args.fmu} has no parameter {', '.join(missing)}: rebuild it "
-                         "(scripts/build_fmu.sh)")
-    return chosen
 
 
 def case_values(law: str, chi: float, contact: dict) -> dict:
@@ -177,10 +164,7 @@ def bifurcation_table(branches: dict, unstable: dict, clearance: float) -> pd.Da
 def contact_study(args):
     """`wheelset-hunting contact --out DIR`: the tables, diagrams and report of the contact study."""
     chis = args.chi or DEFAULT_CHI
-    laws = args.laws or CONTACT_LAWS
-    unknown = sorted(set(laws) - set(LAWS))
-    if unknown:
-        raise SystemExit(f"unknown laws {unknown}; known: {sorted(LAWS)}")
+    laws = contact_laws(args)
     contact = contact_values(args)
     creep_law = contact["creep_law"]
     settings = contact_settings(args)

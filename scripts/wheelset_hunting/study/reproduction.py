@@ -19,7 +19,8 @@ from wheelset_hunting.study import analysis as an
 from wheelset_hunting.study import figures as fg
 from wheelset_hunting.study import paper
 from wheelset_hunting.study import report as rp
-from wheelset_hunting.study.options import DEFAULT_CHI, MAP_CHI
+from wheelset_hunting.study.checks import map_grid
+from wheelset_hunting.study.options import DEFAULT_CHI, MAP_CHI, expand
 from wheelset_hunting.study.runner import Runner
 
 
@@ -213,20 +214,12 @@ def runner_starts(args):
 
 # --- the map ------------------------------------------------------------------------------------
 
-def expand(name, value):
-    if name.startswith("damper."):
-        key = name.split(".", 1)[1]
-        return {f"damper_x.{key}": value, f"damper_y.{key}": value}
-    return {name: value}
-
-
 def parameter_map(args):
     """`wheelset-hunting map`: the critical speed over a grid of parameters, and its heat map."""
     chis = args.chi or MAP_CHI
+    names, grids = map_grid(args)
     settings = settings_from(args)
     args.out.mkdir(parents=True, exist_ok=True)
-    grids = [p[1] for p in args.param]
-    names = [p[0] for p in args.param]
     points = [dict(zip(names, combo)) for combo in _product(grids)]
     specs, rows = [], []
     for chi in chis:
@@ -251,16 +244,16 @@ def parameter_map(args):
     table.to_csv(args.out / "map.csv", index=False)
     table.to_parquet(args.out / "map.parquet")
     figures = []
-    if len(names) in (1, 2):
-        x = names[0]
-        y = names[1] if len(names) == 2 else "chi"
-        for chi in (chis if len(names) == 2 else [None]):
-            t = table if chi is None else table[table.chi == chi]
-            title = f"{args.criterion}, base law {args.law}" + (f", chi = {chi:g}" if chi is not None else "")
-            name = f"map_{args.criterion}" + (f"_chi{chi:g}" if chi is not None else "") + ".png"
-            figures.append(fg.heat_map(args.out, t, x, y, args.criterion, title, name))
-    print(f"{len(specs)} points in {time.perf_counter() - start:.1f} s; wrote {args.out / 'map.csv'}, "
-          f"map.parquet and {', '.join(figures)}")
+    x = names[0]
+    y = names[1] if len(names) == 2 else "chi"
+    for chi in (chis if len(names) == 2 else [None]):
+        t = table if chi is None else table[table.chi == chi]
+        title = f"{args.criterion}, base law {args.law}" + (f", chi = {chi:g}" if chi is not None else "")
+        name = f"map_{args.criterion}" + (f"_chi{chi:g}" if chi is not None else "") + ".png"
+        figures.append(fg.heat_map(args.out, t, x, y, args.criterion, title, name))
+    written = [str(args.out / "map.csv"), "map.parquet", *figures]
+    print(f"{len(specs)} points in {time.perf_counter() - start:.1f} s; wrote "
+          f"{', '.join(written[:-1])} and {written[-1]}")
     return table
 
 
