@@ -383,9 +383,10 @@ def check_ssp(ssp_path, t_end=None, step=None):
     for value, what in ((t_end, "the end time"), (step, "the step")):
         if value is not None:
             try:
-                checked_number(value, what, positive=True)
+                value = float(value)
             except ValueError:
                 raise _ssp_error(ssp_path, f"{what} {value!r} is not a number") from None
+            checked_number(value, what, positive=True)
 
 
 def whole_steps(t_end, step, master=MASTERS) -> int:

@@ -50,16 +50,15 @@ def description(fmu, unit: str, editions=(FMI_VERSION,), master: str = "this mas
     machine)."""
     import fmpy
 
+    from wheelset_hunting.fmu import fmu_problem
+
     path = Path(fmu)
     where = f"{unit}: {path}"
-    if not path.is_file():
-        raise UsageError(f"{where} does not exist")
-    if not zipfile.is_zipfile(path):
-        raise UsageError(f"{where} is not an FMU (not a zip archive)")
+    problem = fmu_problem(path)
+    if problem:
+        raise UsageError(f"{unit}: {problem}")
     with zipfile.ZipFile(path) as archive:
         names = set(archive.namelist())
-    if "modelDescription.xml" not in names:
-        raise UsageError(f"{where} is not an FMU (no modelDescription.xml in it)")
     try:
         md = fmpy.read_model_description(str(path), validate=False)
     except (SyntaxError, ValueError, KeyError) as error:  # lxml's XMLSyntaxError is a SyntaxError

@@ -47,37 +47,37 @@ def kept_folder(tmp_path):
 FMI3 = "is an FMI 3.0 FMU"
 ROWS = [
     # couple (the generic masters on the bogie)
-    (["couple", "--h", "0"], "argument --h: expected a number > 0"),
+    (["couple", "--h", "0"], "argument --h: must be > 0"),
     (["couple", "--h", "nan"], "argument --h: expected a finite number"),
     (["couple", "--step", "inf"], "argument --step: expected a finite number"),
-    (["couple", "--t-end", "-1"], "argument --t-end: expected a number > 0"),
-    (["couple", "--stop-time", "0"], "argument --stop-time: expected a number > 0"),
+    (["couple", "--t-end", "-1"], "argument --t-end: must be > 0"),
+    (["couple", "--stop-time", "0"], "argument --stop-time: must be > 0"),
     (["couple", "--h", "1ms"], "argument --h: expected a number, got '1ms'"),
-    (["couple", "--adaptive", "--tolerance", "0"], "argument --tolerance: expected a number > 0"),
+    (["couple", "--adaptive", "--tolerance", "0"], "argument --tolerance: must be > 0"),
     (["couple", "--adaptive", "--tol", "nan"], "argument --tol: expected a finite number"),
     # cosim (bogie_cosim's masters against the reference)
     (["cosim", "--v", "-1"], ("v", "-1")),
     (["cosim", "--v", "0"], ("v", "0")),
     (["cosim", "--v", "nan"], "argument --v: expected a finite number"),
-    (["cosim", "--stop-time", "0"], "argument --stop-time: expected a number > 0"),
+    (["cosim", "--stop-time", "0"], "argument --stop-time: must be > 0"),
     (["cosim", "--t-end", "0.00015"], "not a multiple of the reference's step"),
     (["cosim", "--fmu", FMI3_WHEELSET_FMU], (FMI3, "FMI 2.0")),
     (["cosim", "--frame-fmu", FMI3_FRAME_FMU], (FMI3, "FMI 2.0")),
-    (["cosim", "--fmu", NOT_A_ZIP], "is not an FMU (not a zip archive)"),
-    (["cosim", "--fmu", "{no_description}"], "is not an FMU (no modelDescription.xml in it)"),
+    (["cosim", "--fmu", NOT_A_ZIP], "is not an FMU: not a zip archive"),
+    (["cosim", "--fmu", "{no_description}"], "is not an FMU: the archive has no modelDescription.xml"),
     (["cosim", "--frame-fmu", MISSING], "does not exist"),
     # ssp (the .ssp for libcosim and fmpy's simulate_ssp)
     (["ssp", "--v", "-1"], ("v", "-1")),
     (["ssp", "--v", "0"], ("v", "0")),
     (["ssp", "--v", "0", "--validate"], ("v", "0")),
-    (["ssp", "--step", "0", "--t-end", "-1"], "argument --step: expected a number > 0"),
-    (["ssp", "--t-end", "-1"], "argument --t-end: expected a number > 0"),
+    (["ssp", "--step", "0", "--t-end", "-1"], "argument --step: must be > 0"),
+    (["ssp", "--t-end", "-1"], "argument --t-end: must be > 0"),
     (["ssp", "--step", "nan"], "argument --step: expected a finite number"),
     (["ssp", "--front-y0", "inf"], "argument --front-y0: expected a finite number"),
     (["ssp", "--fmu", FMI3_WHEELSET_FMU], (FMI3, "libcosim")),
     (["ssp", "--frame-fmu", FMI3_FRAME_FMU], (FMI3, "libcosim")),
-    (["ssp", "--wheelset-fmu", NOT_A_ZIP], "is not an FMU (not a zip archive)"),
-    (["ssp", "--fmu", "{no_description}"], "is not an FMU (no modelDescription.xml in it)"),
+    (["ssp", "--wheelset-fmu", NOT_A_ZIP], "is not an FMU: not a zip archive"),
+    (["ssp", "--fmu", "{no_description}"], "is not an FMU: the archive has no modelDescription.xml"),
     # bogie (critical speeds of the Rust reference)
     (["bogie", "--chi", ",,"], "argument --chi: expected comma-separated numbers"),
     (["bogie", "--chi", "100,nan"], "argument --chi: expected a finite number"),
@@ -91,13 +91,13 @@ ROWS = [
     (["compare-masters", "--v", "-1"], ("v", "-1")),
     (["compare-masters", "--v", "0"], ("v", "0")),
     (["compare-masters", "--v", "nan"], "argument --v: expected a finite number"),
-    (["compare-masters", "--stop-time", "0"], "argument --stop-time: expected a number > 0"),
-    (["compare-masters", "--step", "0"], "argument --step: expected a number > 0"),
+    (["compare-masters", "--stop-time", "0"], "argument --stop-time: must be > 0"),
+    (["compare-masters", "--step", "0"], "argument --step: must be > 0"),
     (["compare-masters", "--steps", ","], "argument --steps: expected comma-separated numbers"),
     (["compare-masters", "--step", "0.0013"], "the step 0.0013 s does not divide the end time"),
-    (["compare-masters", "--tolerance", "-1"], "argument --tolerance: expected a number > 0"),
+    (["compare-masters", "--tolerance", "-1"], "argument --tolerance: must be > 0"),
     (["compare-masters", "--tol", "nan"], "argument --tols/--tol: expected a finite number"),
-    (["compare-masters", "--masters", ","], "--masters names none"),
+    (["compare-masters", "--masters", ","], "argument --masters: expected comma-separated names"),
     (["compare-masters", "--masters", "Jacobi,bogus"], "unknown masters ['bogus']"),
     (["compare-masters", "--hunting", "--tolerance", "1e-3,1e-4"], "--hunting takes one"),
     (["compare-masters", "--hunting", "--v", "0"], ("v", "0")),
@@ -375,7 +375,7 @@ def test_a_malformed_ssp_is_refused_with_its_reason(scratch, good_ssp, tmp_path,
 def test_a_default_experiment_that_cannot_run_fails_validation(scratch, good_ssp, tmp_path):
     path = variant(good_ssp["inline"], tmp_path / "case.ssp",
                    ssd=lambda t: t.replace('stopTime="2.0"', 'stopTime="-1.0"'))
-    with pytest.raises(UsageError, match="the end time: expected a number > 0"):
+    with pytest.raises(UsageError, match="the end time: must be > 0"):
         bogie_ssp.validate(path)
     assert scratch() == ([], 0)
 

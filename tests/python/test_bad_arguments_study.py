@@ -29,10 +29,9 @@ ROWS = [
     # The FMU's ranges, checked on one instance before the sweep.
     (STUDY + ["--chi", "-5"], "--chi -5: ", ("chi", "-5")),
     (STUDY + ["--chi", "50,-5"], "--chi -5: ", ("chi", "-5")),
-    (STUDY + ["--top-speed", "-1"], "--top-speed -1: ", ("v", "-1")),
-    # Accepted by fmi2SetReal today and refused by the first step; an FMU with a range for
-    # chi refuses it sooner, in its own words.
-    (STUDY + ["--chi", "1e300"], "--chi 1e+300: ", ()),
+    (STUDY + ["--top-speed", "-1"], "argument --top-speed: must be > 0, got -1", None),
+    # Once accepted by fmi2SetReal and refused by the first step: now outside chi's range.
+    (STUDY + ["--chi", "1e300"], "--chi 1e+300: ", ("chi", "1e300")),
     (CONTACT + ["--mu", "0"], "--mu 0: ", ("mu", "0")),
     (CONTACT + ["--flange-clearance", "-1"], "--flange-clearance -1: ", ("flange_clearance", "-1")),
     (CONTACT + ["--flange-stiffness", "-1"], "--flange-stiffness -1: ", ("flange_stiffness", "-1")),
@@ -46,7 +45,8 @@ ROWS = [
     (STUDY + ["--chi", "50,inf"], "argument --chi: expected a finite number, got 'inf'", None),
     (STUDY + ["--chi", ",,"], "argument --chi: expected comma-separated numbers, got ',,'", None),
     (STUDY + ["--chi", "50,,100"], "argument --chi: expected comma-separated numbers", None),
-    (STUDY + ["--top-speed", "1e6"], "argument --top-speed: must be <= 2000, got 1e6", None),
+    # The FMU's range of v (1e6 m/s once ran past 5 minutes for one point).
+    (STUDY + ["--top-speed", "1e6"], "--top-speed 1e+06: ", ("v", "<= 300")),
     (STUDY + ["--top-speed", "nan"], "argument --top-speed: expected a finite number", None),
     (STUDY + ["--sweep-step", "0"], "argument --sweep-step: must be > 0, got 0", None),
     (STUDY + ["--sweep-step", "-2"], "argument --sweep-step: must be > 0, got -2", None),
@@ -157,10 +157,13 @@ def test_a_loud_instance_prints_and_keeps_the_reason(capfd):
 
 def test_a_refused_first_step_is_an_error_not_an_abort():
     """From start values the FMU accepted, a first step it refuses is about the case: the
-    advance loop raised nothing and returned `aborted` before."""
+    advance loop raised nothing and returned `aborted` before. Each value is inside its
+    range, together they make the creep damping 2*chi*Q/v of the lightest wheelset so stiff
+    (1e11 1/s) that the first step needs more than the FMU's 10^6 integrator steps."""
     model = model_from_path(WHEELSET_FMU)
-    with pytest.raises(FmuRefused, match=r"fmi2\w+ refused: .*finite"):
-        model.run({"chi": 1e300}, [Segment(1.0, 0.01)], ["y"])
+    stiff = {"m0": 1.0, "I0z": 1.0, "chi": 1e4, "Q": 1e7, "v": 1.0}
+    with pytest.raises(FmuRefused, match=r"fmi2DoStep refused: more than 1000000 steps"):
+        model.run(stiff, [Segment(0.01, 0.01)], ["y"])
 
 
 def test_a_diverging_run_still_aborts():

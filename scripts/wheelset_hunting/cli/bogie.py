@@ -12,7 +12,7 @@ import argparse
 from pathlib import Path
 
 from wheelset_hunting import bogie_critical as bc
-from wheelset_hunting.cli.common import Number, UsageError
+from wheelset_hunting.cli.common import UsageError, finite, float_list
 from wheelset_hunting.paths import FRAME_FMU, WHEELSET_FMU
 
 
@@ -21,7 +21,7 @@ def frame_value(text):
     name, equals, value = text.partition("=")
     if not (name and equals):
         raise argparse.ArgumentTypeError(f"expected NAME=VALUE, got {text!r}")
-    return name, Number()(value)
+    return name, finite(value)
 
 
 def check_values(chis, frame):
@@ -47,7 +47,7 @@ def add_arguments(parser):
     parser.add_argument("--quick", action="store_true",
                         help="coarse sweeps (5 m/s, downward only), looser bisections, chi = "
                              + ",".join(f"{c:g}" for c in bc.QUICK_CHIS))
-    parser.add_argument("--chi", type=Number(many=True), default=None,
+    parser.add_argument("--chi", type=float_list, default=None,
                         help="creep coefficients, comma-separated (default: "
                              + ",".join(f"{c:g}" for c in bc.CHIS) + "; with --quick "
                              + ",".join(f"{c:g}" for c in bc.QUICK_CHIS) + ")")

@@ -82,50 +82,14 @@ def number_list(item=finite):
 float_list = number_list()
 
 
-def number_problem(value: float, positive: bool = False) -> str | None:
-    """What is wrong with a number given as input, or None: NaN and infinity never describe a
-    speed, a step or a time, and a step or an end time of 0 or less cannot run."""
-    if not math.isfinite(value):
-        return f"expected a finite number, got {value!r}"
-    if positive and not value > 0:
-        return f"expected a number > 0, got {value!r}"
-    return None
-
-
 def checked_number(value, what: str, positive: bool = False) -> float:
-    """`value` as a float, or a UsageError naming `what` (for callers in Python, the same
-    limits as the command line's `Number`)."""
-    value = float(value)
-    problem = number_problem(value, positive)
-    if problem:
-        raise UsageError(f"{what}: {problem}")
-    return value
-
-
-class Number:
-    """An option type: a finite number (> 0 if `positive`); with `many`, a non-empty
-    comma-separated list of them."""
-
-    def __init__(self, positive: bool = False, many: bool = False):
-        self.positive, self.many = positive, many
-        self.__name__ = "number list" if many else "number"  # argparse names the type by it
-
-    def __call__(self, text: str):
-        parts = text.split(",") if self.many else [text]
-        if self.many and not all(p.strip() for p in parts):
-            raise argparse.ArgumentTypeError(
-                f"expected comma-separated numbers, got {text!r} (an empty item)")
-        numbers = []
-        for part in parts:
-            try:
-                value = float(part)
-            except ValueError:
-                raise argparse.ArgumentTypeError(f"expected a number, got {part!r}") from None
-            problem = number_problem(value, self.positive)
-            if problem:
-                raise argparse.ArgumentTypeError(problem)
-            numbers.append(value)
-        return numbers if self.many else numbers[0]
+    """`value` as a float under the command line's checks of `finite` or `positive`, or a
+    UsageError naming `what`: the same limits for callers in Python."""
+    parse = globals()["positive" if positive else "finite"]
+    try:
+        return parse(repr(float(value)))
+    except argparse.ArgumentTypeError as error:
+        raise UsageError(f"{what}: {error}") from None
 
 
 def name_list(text: str) -> list[str]:

@@ -12,7 +12,8 @@ from __future__ import annotations
 
 from wheelset_hunting import master_table as mt
 from wheelset_hunting.bogie_cosim import STEPS
-from wheelset_hunting.cli.common import Number, UsageError, alias, keyword_default, name_list
+from wheelset_hunting.cli.common import (UsageError, alias, finite, keyword_default, name_list,
+                                         number_list, positive)
 
 HUNTING = {name: keyword_default(mt.hunting_cycle, key)
            for name, key in (("v", "v"), ("stop_time", "t_end"), ("tolerance", "tol"))}
@@ -31,21 +32,21 @@ def add_arguments(parser):
                         help="the monolithic reference: build/BogieHunting.fmu, "
                              "target/release/bogie-reference, or auto: the FMU if it is built "
                              "(default: %(default)s)")
-    parser.add_argument("--stop-time", type=Number(positive=True), default=None,
+    parser.add_argument("--stop-time", type=positive, default=None,
                         help=f"end of every run in s (default: {numbers(TABLE['stop_time'])}; "
                              f"with --hunting {numbers(HUNTING['stop_time'])})")
-    parser.add_argument("--v", type=Number(), default=None,
+    parser.add_argument("--v", type=finite, default=None,
                         help=f"speed in m/s (default: {numbers(TABLE['v'])}; with --hunting "
                              f"{numbers(HUNTING['v'])})")
-    parser.add_argument("--step", type=Number(positive=True, many=True), default=None,
+    parser.add_argument("--step", type=number_list(positive), default=None,
                         help="communication steps of the fixed-step masters in s, "
                              f"comma-separated (default: {numbers(list(STEPS))})")
-    alias(parser, "--steps", dest="step", type=Number(positive=True, many=True))
-    parser.add_argument("--tolerance", type=Number(positive=True, many=True), default=None,
+    alias(parser, "--steps", dest="step", type=number_list(positive))
+    parser.add_argument("--tolerance", type=number_list(positive), default=None,
                         help="tolerances of the adaptive master, comma-separated (default: "
                              f"{numbers(TABLE['tolerance'])}; with --hunting one, "
                              f"{numbers(HUNTING['tolerance'])})")
-    alias(parser, "--tols", "--tol", dest="tolerance", type=Number(positive=True, many=True))
+    alias(parser, "--tols", "--tol", dest="tolerance", type=number_list(positive))
     parser.add_argument("--masters", type=name_list, default=list(mt.FIXED_STEP_MASTERS),
                         help="fixed-step masters, comma-separated (default: all: "
                              + ", ".join(mt.FIXED_STEP_MASTERS) + ")")

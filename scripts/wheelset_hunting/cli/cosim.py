@@ -7,7 +7,8 @@ monolithic Rust reference (run at 1e-4 s) for communication steps h = 1e-4 .. 1e
 
 from __future__ import annotations
 
-from wheelset_hunting.cli.common import FmuRefused, Number, UsageError, alias, fmu_argument
+from wheelset_hunting.cli.common import (FmuRefused, UsageError, alias, finite, fmu_argument,
+                                         positive)
 from wheelset_hunting.coupling import BOGIE_SPEED
 from wheelset_hunting.paths import FRAME_FMU, WHEELSET_FMU
 
@@ -18,13 +19,13 @@ REFERENCE_STEP = 1e-4
 def add_arguments(parser):
     fmu_argument(parser, WHEELSET_FMU, "the wheelset .fmu (front and rear)")
     fmu_argument(parser, FRAME_FMU, "the bogie-frame .fmu", flag="--frame-fmu")
-    parser.add_argument("--v", type=Number(), default=BOGIE_SPEED,
+    parser.add_argument("--v", type=finite, default=BOGIE_SPEED,
                         help="speed in m/s; the default frame has no yaw damper: linear critical "
                              "speed 31.5 m/s (default: %(default)s)")
-    parser.add_argument("--stop-time", type=Number(positive=True), default=2.0,
+    parser.add_argument("--stop-time", type=positive, default=2.0,
                         help="end of each run in s, a multiple of the reference's step "
                              f"{REFERENCE_STEP:g} s (default: %(default)s)")
-    alias(parser, "--t-end", dest="stop_time", type=Number(positive=True))
+    alias(parser, "--t-end", dest="stop_time", type=positive)
 
 
 def run(args):

@@ -14,30 +14,30 @@ from __future__ import annotations
 from pathlib import Path
 
 from wheelset_hunting import adaptive, coupling
-from wheelset_hunting.cli.common import Number, alias, keyword_default
+from wheelset_hunting.cli.common import alias, keyword_default, positive
 
 
 def add_arguments(parser):
-    parser.add_argument("--stop-time", type=Number(positive=True),
+    parser.add_argument("--stop-time", type=positive,
                         default=keyword_default(coupling.cosimulate, "t_end"),
                         help="end of the run in s (default: %(default)s)")
-    alias(parser, "--t-end", dest="stop_time", type=Number(positive=True))
-    parser.add_argument("--step", type=Number(positive=True),
+    alias(parser, "--t-end", dest="stop_time", type=positive)
+    parser.add_argument("--step", type=positive,
                         default=keyword_default(coupling.cosimulate, "h"),
                         help="fixed communication step in s; where it does not divide the end "
                              "time, the last step is shorter (default: %(default)s)")
-    alias(parser, "--h", dest="step", type=Number(positive=True))
+    alias(parser, "--h", dest="step", type=positive)
     parser.add_argument("--no-extrapolate", action="store_true",
                         help="fixed step: hold the inputs over the step instead of ramping them "
                              "with the output derivatives")
     parser.add_argument("--adaptive", action="store_true",
                         help="error-controlled communication step (rollback of every unit) "
                              "instead of the fixed step")
-    parser.add_argument("--tolerance", type=Number(positive=True),
+    parser.add_argument("--tolerance", type=positive,
                         default=keyword_default(adaptive.cosimulate, "tol"),
                         help="with --adaptive: the tolerance of the coupling error estimate "
                              "(default: %(default)s)")
-    alias(parser, "--tol", dest="tolerance", type=Number(positive=True))
+    alias(parser, "--tol", dest="tolerance", type=positive)
     parser.add_argument("--out", type=Path, default=None,
                         help="folder for result.csv and summary.json (default: none written)")
 

@@ -11,7 +11,8 @@ from __future__ import annotations
 from pathlib import Path
 
 from wheelset_hunting import bogie_ssp as bs
-from wheelset_hunting.cli.common import Number, fmu_argument, keyword_default, number_argument
+from wheelset_hunting.cli.common import (finite, fmu_argument, keyword_default, number_argument,
+                                         positive)
 
 
 def default(name):
@@ -26,15 +27,15 @@ def add_arguments(parser):
     fmu_argument(parser, default("frame_fmu"), "the bogie-frame .fmu", flag="--frame-fmu")
     parser.add_argument("--no-frame", action="store_true",
                         help="the two wheelsets alone, unconnected (no frame FMU)")
-    number_argument(parser, "--v", default("v"), "speed in m/s", type=Number())
+    number_argument(parser, "--v", default("v"), "speed in m/s", type=finite)
     number_argument(parser, "--front-y0", default("front_y0"),
-                    "initial lateral displacement of the front wheelset in m", type=Number())
+                    "initial lateral displacement of the front wheelset in m", type=finite)
     number_argument(parser, "--step", default("step"),
                     "communication step of the .ssp's default experiment in s",
-                    type=Number(positive=True))
+                    type=positive)
     number_argument(parser, "--stop-time", default("t_end"),
                     "end of the .ssp's default experiment (and of --compare's runs) in s",
-                    type=Number(positive=True), aliases=("--t-end",))
+                    type=positive, aliases=("--t-end",))
     parser.add_argument("--ssv", choices=("inline", "files"), default=default("ssv"),
                         help="parameter values inside the .ssd or as .ssv files "
                              "(default: %(default)s)")

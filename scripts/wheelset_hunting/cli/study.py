@@ -14,9 +14,9 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from wheelset_hunting.cli.common import (count, field_default, float_list, fmu_argument, number,
+from wheelset_hunting.cli.common import (count, field_default, float_list, fmu_argument,
                                          number_argument, positive)
-from wheelset_hunting.study.options import DEFAULT_CHI, TOP_SPEED_MAX, Options
+from wheelset_hunting.study.options import DEFAULT_CHI, Options
 
 
 def default(name):
@@ -36,12 +36,11 @@ def common_options(parser, limits=True, chi_default=DEFAULT_CHI):
     fmu_argument(parser, default("fmu"), "the wheelset .fmu")
     if limits:
         limit_options(parser)
-    # The FMU decides what a speed may be (v > 0); the study, how high it sweeps.
+    # The FMU decides what a speed may be (its range of v, checked before any sweep); the
+    # study, how high it sweeps.
     number_argument(parser, "--top-speed", default("top_speed"),
-                    "top speed of every sweep in m/s; 'inf' in the results means not reached "
-                    f"up to it; at most {TOP_SPEED_MAX:g}",
-                    type=number(at_most=TOP_SPEED_MAX, why="where the FMU stops looking for "
-                                "the critical speed"))
+                    "top speed of every sweep in m/s, within the FMU's range of v; 'inf' in the "
+                    "results means not reached up to it", type=positive)
     number_argument(parser, "--sweep-step", default("sweep_step"),
                     "speed step of the bifurcation sweeps in m/s", type=positive)
     parser.add_argument("--scheduler", default=default("scheduler"),

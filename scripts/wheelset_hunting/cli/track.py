@@ -10,7 +10,8 @@ from __future__ import annotations
 from pathlib import Path
 
 from wheelset_hunting import track
-from wheelset_hunting.cli.common import UsageError, alias, finite, fmu_file, keyword_default, positive
+from wheelset_hunting.cli.common import (UsageError, alias, finite, fmu_file, keyword_default,
+                                         positive)
 from wheelset_hunting.paths import WHEELSET_FMU
 
 

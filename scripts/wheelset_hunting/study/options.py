@@ -13,7 +13,6 @@ import numpy as np
 from wheelset_hunting.errors import UsageError
 from wheelset_hunting.fmu import start_values
 from wheelset_hunting.paths import WHEELSET_FMU
-from wheelset_hunting.study.linear import SCAN_MAX_SPEED
 from wheelset_hunting.study.settings import Settings
 
 DEFAULT_CHI = [float(c) for c in np.linspace(50, 400, 15)]
@@ -28,11 +27,6 @@ k0 = 1.823e7 N/m beyond a clearance delta = 9.1 mm. Settings of this study, not 
 defaults (those are the paper's model: linear creep, no flange)."""
 CONTACT_LAWS = ["none", "linear", "power_alpha0", "displacement"]
 """The damper laws of the contact study unless told otherwise."""
-TOP_SPEED_MAX = SCAN_MAX_SPEED
-"""The highest top speed of the sweeps [m/s]: where the FMU stops looking for the linear
-critical speed, far above any the paper's wheelset has (below 150 m/s). Beyond it a sweep
-measures speeds the model says nothing about, and its cost grows with the number of speeds
-(1e6 m/s ran past 5 minutes for one point)."""
 
 
 @dataclass
