@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="WheelsetHunting" guid="{09ac3763-14fd-b70e-b16c-8e2629d04bda}" description="Railway wheelset with elastic joints and linear or nonlinear (displacement-dependent) anti-hunting dampers; linear creep forces (the paper), or saturated creep and flange contact as options" version="0.1.0" generationTool="wheelset_hunting 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="6">
+<fmiModelDescription fmiVersion="2.0" modelName="WheelsetHunting" guid="{91275f19-4731-ee3f-0577-6ac3261d39ae}" description="Railway wheelset with elastic joints and linear or nonlinear (displacement-dependent) anti-hunting dampers; linear creep forces (the paper), or saturated creep and flange contact as options" version="0.1.0" generationTool="wheelset_hunting 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="6">
   <ModelExchange modelIdentifier="WheelsetHunting" completedIntegratorStepNotNeeded="true" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="WheelsetHunting" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -75,11 +75,11 @@
   <ModelVariables>
     <!-- index 1 -->
     <ScalarVariable name="m0" valueReference="0" description="Wheelset mass" causality="parameter" variability="fixed">
-      <Real unit="kg" min="1.0" max="1000000000000000.0" start="1500.0"/>
+      <Real unit="kg" min="1.0" max="1e18" start="1500.0"/>
     </ScalarVariable>
     <!-- index 2 -->
     <ScalarVariable name="I0z" valueReference="1" description="Central yaw moment of inertia of the wheelset" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" min="1.0" max="1000000000000000.0" start="874.0"/>
+      <Real unit="kg.m2" min="1.0" max="1e18" start="874.0"/>
     </ScalarVariable>
     <!-- index 3 -->
     <ScalarVariable name="b" valueReference="2" description="Lateral semi-spacing of the longitudinal springs and dampers, their yaw arm" causality="parameter" variability="fixed">
@@ -107,19 +107,19 @@
     </ScalarVariable>
     <!-- index 9 -->
     <ScalarVariable name="kx" valueReference="8" description="Longitudinal stiffness of each elastic joint" causality="parameter" variability="fixed">
-      <Real unit="N/m" displayUnit="kN/mm" min="0.0" max="1000000000000000.0" start="900000.0"/>
+      <Real unit="N/m" displayUnit="kN/mm" min="0.0" max="1e18" start="900000.0"/>
     </ScalarVariable>
     <!-- index 10 -->
     <ScalarVariable name="ky" valueReference="9" description="Lateral stiffness of each elastic joint" causality="parameter" variability="fixed">
-      <Real unit="N/m" displayUnit="kN/mm" min="0.0" max="1000000000000000.0" start="543000.0"/>
+      <Real unit="N/m" displayUnit="kN/mm" min="0.0" max="1e18" start="543000.0"/>
     </ScalarVariable>
     <!-- index 11 -->
     <ScalarVariable name="damper_x.c" valueReference="10" description="Linear viscous coefficient c of each longitudinal damper, eq. (4)" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" min="0.0" max="1000000000000000.0" start="500.0"/>
+      <Real unit="N.s/m" min="0.0" max="1e18" start="500.0"/>
     </ScalarVariable>
     <!-- index 12 -->
     <ScalarVariable name="damper_x.a" valueReference="11" description="Coefficient a of the nonlinear term of each longitudinal damper, eq. (4), in N*(s/m)^beta/m^alpha" causality="parameter" variability="fixed">
-      <Real min="0.0" max="1000000000000000.0" start="600000000.0"/>
+      <Real min="0.0" max="1e18" start="600000000.0"/>
     </ScalarVariable>
     <!-- index 13 -->
     <ScalarVariable name="damper_x.alpha" valueReference="12" description="Stroke exponent alpha of each longitudinal damper, eq. (4)" causality="parameter" variability="fixed">
@@ -135,11 +135,11 @@
     </ScalarVariable>
     <!-- index 16 -->
     <ScalarVariable name="damper_y.c" valueReference="15" description="Linear viscous coefficient c of each lateral damper, eq. (4)" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" min="0.0" max="1000000000000000.0" start="500.0"/>
+      <Real unit="N.s/m" min="0.0" max="1e18" start="500.0"/>
     </ScalarVariable>
     <!-- index 17 -->
     <ScalarVariable name="damper_y.a" valueReference="16" description="Coefficient a of the nonlinear term of each lateral damper, eq. (4), in N*(s/m)^beta/m^alpha" causality="parameter" variability="fixed">
-      <Real min="0.0" max="1000000000000000.0" start="600000000.0"/>
+      <Real min="0.0" max="1e18" start="600000000.0"/>
     </ScalarVariable>
     <!-- index 18 -->
     <ScalarVariable name="damper_y.alpha" valueReference="17" description="Stroke exponent alpha of each lateral damper, eq. (4)" causality="parameter" variability="fixed">
@@ -311,7 +311,7 @@
     </ScalarVariable>
     <!-- index 60 -->
     <ScalarVariable name="flange_stiffness" valueReference="81" description="Lateral stiffness k0 of the flange contact; 0: no flange (the paper); the classic single-wheelset value is 1.823e7 N/m" causality="parameter" variability="fixed">
-      <Real unit="N/m" displayUnit="kN/mm" min="0.0" max="1000000000000000.0" start="0.0"/>
+      <Real unit="N/m" displayUnit="kN/mm" min="0.0" max="1e18" start="0.0"/>
     </ScalarVariable>
     <!-- index 61 -->
     <ScalarVariable name="flange_clearance" valueReference="82" description="Lateral clearance delta before the flange touches" causality="parameter" variability="fixed">

@@ -582,7 +582,7 @@ fn values_outside_their_physical_range_are_refused_where_they_are_set() {
         ("Q", 1e307, "<= 10000000"),
         ("chi", 1e300, "<= 10000"),
         ("m0", 1e-300, ">= 1"),
-        ("flange_stiffness", 1e300, "<= 1e15"),
+        ("flange_stiffness", 1e300, "<= 1e18"),
         ("frame_y", 1e308, "<= 1"),
     ] {
         let fmu = Fmu::instantiate(false);

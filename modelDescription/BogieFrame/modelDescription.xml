@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="BogieFrame" guid="{00b86be2-3fa6-1039-b82d-5740788b3fa6}" description="Bogie frame, lateral and yaw, on a secondary suspension to a fixed carbody, loaded by the suspension reactions of two wheelsets" version="0.1.0" generationTool="wheelset_hunting 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="BogieFrame" guid="{33ff6c1c-e494-4f1c-78c9-04c373fc77d2}" description="Bogie frame, lateral and yaw, on a secondary suspension to a fixed carbody, loaded by the suspension reactions of two wheelsets" version="0.1.0" generationTool="wheelset_hunting 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="BogieFrame" completedIntegratorStepNotNeeded="true" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="BogieFrame" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -75,11 +75,11 @@
   <ModelVariables>
     <!-- index 1 -->
     <ScalarVariable name="mass" valueReference="0" description="Frame mass m_f" causality="parameter" variability="fixed">
-      <Real unit="kg" min="1.0" max="1000000000000000.0" start="2600.0"/>
+      <Real unit="kg" min="1.0" max="1e18" start="2600.0"/>
     </ScalarVariable>
     <!-- index 2 -->
     <ScalarVariable name="yaw_inertia" valueReference="1" description="Yaw moment of inertia I_fz of the frame" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" min="1.0" max="1000000000000000.0" start="1400.0"/>
+      <Real unit="kg.m2" min="1.0" max="1e18" start="1400.0"/>
     </ScalarVariable>
     <!-- index 3 -->
     <ScalarVariable name="a" valueReference="2" description="Semi-wheelbase: the front wheelset sits at +a, the rear one at -a" causality="parameter" variability="fixed">
@@ -87,19 +87,19 @@
     </ScalarVariable>
     <!-- index 4 -->
     <ScalarVariable name="ky2" valueReference="3" description="Lateral stiffness of each of the two secondary springs" causality="parameter" variability="fixed">
-      <Real unit="N/m" displayUnit="kN/mm" min="0.0" max="1000000000000000.0" start="150000.0"/>
+      <Real unit="N/m" displayUnit="kN/mm" min="0.0" max="1e18" start="150000.0"/>
     </ScalarVariable>
     <!-- index 5 -->
     <ScalarVariable name="cy2" valueReference="4" description="Lateral coefficient of each of the two secondary dampers" causality="parameter" variability="tunable">
-      <Real unit="N.s/m" min="0.0" max="1000000000000000.0" start="20000.0"/>
+      <Real unit="N.s/m" min="0.0" max="1e18" start="20000.0"/>
     </ScalarVariable>
     <!-- index 6 -->
     <ScalarVariable name="kx2" valueReference="5" description="Longitudinal stiffness of each of the two secondary springs, at +/-b2: yaw stiffness 2*b2^2*kx2" causality="parameter" variability="fixed">
-      <Real unit="N/m" displayUnit="kN/mm" min="0.0" max="1000000000000000.0" start="150000.0"/>
+      <Real unit="N/m" displayUnit="kN/mm" min="0.0" max="1e18" start="150000.0"/>
     </ScalarVariable>
     <!-- index 7 -->
     <ScalarVariable name="cx2" valueReference="6" description="Longitudinal coefficient of each of the two secondary (yaw) dampers, at +/-b2" causality="parameter" variability="tunable">
-      <Real unit="N.s/m" min="0.0" max="1000000000000000.0" start="0.0"/>
+      <Real unit="N.s/m" min="0.0" max="1e18" start="0.0"/>
     </ScalarVariable>
     <!-- index 8 -->
     <ScalarVariable name="b2" valueReference="7" description="Lateral semi-spacing of the secondary springs and dampers" causality="parameter" variability="fixed">

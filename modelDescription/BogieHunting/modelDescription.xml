@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="BogieHunting" guid="{4a7b61e8-3ffd-c177-4afa-eeda105b5633}" description="Bogie of two wheelsets (the paper&apos;s, with their dampers and contact options) on a frame with secondary suspension, as one unit: the reference for co-simulations of the wheelset and frame FMUs" version="0.1.0" generationTool="wheelset_hunting 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="12">
+<fmiModelDescription fmiVersion="2.0" modelName="BogieHunting" guid="{3202b74f-49c2-f5d0-6ba5-707a3864cbc7}" description="Bogie of two wheelsets (the paper&apos;s, with their dampers and contact options) on a frame with secondary suspension, as one unit: the reference for co-simulations of the wheelset and frame FMUs" version="0.1.0" generationTool="wheelset_hunting 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="12">
   <ModelExchange modelIdentifier="BogieHunting" completedIntegratorStepNotNeeded="true" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="BogieHunting" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -75,11 +75,11 @@
   <ModelVariables>
     <!-- index 1 -->
     <ScalarVariable name="front.m0" valueReference="0" description="Wheelset mass" causality="parameter" variability="fixed">
-      <Real unit="kg" min="1.0" max="1000000000000000.0" start="1500.0"/>
+      <Real unit="kg" min="1.0" max="1e18" start="1500.0"/>
     </ScalarVariable>
     <!-- index 2 -->
     <ScalarVariable name="front.I0z" valueReference="1" description="Central yaw moment of inertia of the wheelset" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" min="1.0" max="1000000000000000.0" start="874.0"/>
+      <Real unit="kg.m2" min="1.0" max="1e18" start="874.0"/>
     </ScalarVariable>
     <!-- index 3 -->
     <ScalarVariable name="front.b" valueReference="2" description="Lateral semi-spacing of the longitudinal springs and dampers, their yaw arm" causality="parameter" variability="fixed">
@@ -107,19 +107,19 @@
     </ScalarVariable>
     <!-- index 9 -->
     <ScalarVariable name="front.kx" valueReference="8" description="Longitudinal stiffness of each elastic joint" causality="parameter" variability="fixed">
-      <Real unit="N/m" displayUnit="kN/mm" min="0.0" max="1000000000000000.0" start="900000.0"/>
+      <Real unit="N/m" displayUnit="kN/mm" min="0.0" max="1e18" start="900000.0"/>
     </ScalarVariable>
     <!-- index 10 -->
     <ScalarVariable name="front.ky" valueReference="9" description="Lateral stiffness of each elastic joint" causality="parameter" variability="fixed">
-      <Real unit="N/m" displayUnit="kN/mm" min="0.0" max="1000000000000000.0" start="543000.0"/>
+      <Real unit="N/m" displayUnit="kN/mm" min="0.0" max="1e18" start="543000.0"/>
     </ScalarVariable>
     <!-- index 11 -->
     <ScalarVariable name="front.damper_x.c" valueReference="10" description="Linear viscous coefficient c of each longitudinal damper, eq. (4)" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" min="0.0" max="1000000000000000.0" start="500.0"/>
+      <Real unit="N.s/m" min="0.0" max="1e18" start="500.0"/>
     </ScalarVariable>
     <!-- index 12 -->
     <ScalarVariable name="front.damper_x.a" valueReference="11" description="Coefficient a of the nonlinear term of each longitudinal damper, eq. (4), in N*(s/m)^beta/m^alpha" causality="parameter" variability="fixed">
-      <Real min="0.0" max="1000000000000000.0" start="600000000.0"/>
+      <Real min="0.0" max="1e18" start="600000000.0"/>
     </ScalarVariable>
     <!-- index 13 -->
     <ScalarVariable name="front.damper_x.alpha" valueReference="12" description="Stroke exponent alpha of each longitudinal damper, eq. (4)" causality="parameter" variability="fixed">
@@ -135,11 +135,11 @@
     </ScalarVariable>
     <!-- index 16 -->
     <ScalarVariable name="front.damper_y.c" valueReference="15" description="Linear viscous coefficient c of each lateral damper, eq. (4)" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" min="0.0" max="1000000000000000.0" start="500.0"/>
+      <Real unit="N.s/m" min="0.0" max="1e18" start="500.0"/>
     </ScalarVariable>
     <!-- index 17 -->
     <ScalarVariable name="front.damper_y.a" valueReference="16" description="Coefficient a of the nonlinear term of each lateral damper, eq. (4), in N*(s/m)^beta/m^alpha" causality="parameter" variability="fixed">
-      <Real min="0.0" max="1000000000000000.0" start="600000000.0"/>
+      <Real min="0.0" max="1e18" start="600000000.0"/>
     </ScalarVariable>
     <!-- index 18 -->
     <ScalarVariable name="front.damper_y.alpha" valueReference="17" description="Stroke exponent alpha of each lateral damper, eq. (4)" causality="parameter" variability="fixed">
@@ -159,7 +159,7 @@
     </ScalarVariable>
     <!-- index 22 -->
     <ScalarVariable name="front.flange_stiffness" valueReference="21" description="Lateral stiffness k0 of the flange contact; 0: no flange (the paper); the classic single-wheelset value is 1.823e7 N/m" causality="parameter" variability="fixed">
-      <Real unit="N/m" displayUnit="kN/mm" min="0.0" max="1000000000000000.0" start="0.0"/>
+      <Real unit="N/m" displayUnit="kN/mm" min="0.0" max="1e18" start="0.0"/>
     </ScalarVariable>
     <!-- index 23 -->
     <ScalarVariable name="front.flange_clearance" valueReference="22" description="Lateral clearance delta before the flange touches" causality="parameter" variability="fixed">
@@ -171,11 +171,11 @@
     </ScalarVariable>
     <!-- index 25 -->
     <ScalarVariable name="rear.m0" valueReference="30" description="Wheelset mass" causality="parameter" variability="fixed">
-      <Real unit="kg" min="1.0" max="1000000000000000.0" start="1500.0"/>
+      <Real unit="kg" min="1.0" max="1e18" start="1500.0"/>
     </ScalarVariable>
     <!-- index 26 -->
     <ScalarVariable name="rear.I0z" valueReference="31" description="Central yaw moment of inertia of the wheelset" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" min="1.0" max="1000000000000000.0" start="874.0"/>
+      <Real unit="kg.m2" min="1.0" max="1e18" start="874.0"/>
     </ScalarVariable>
     <!-- index 27 -->
     <ScalarVariable name="rear.b" valueReference="32" description="Lateral semi-spacing of the longitudinal springs and dampers, their yaw arm" causality="parameter" variability="fixed">
@@ -203,19 +203,19 @@
     </ScalarVariable>
     <!-- index 33 -->
     <ScalarVariable name="rear.kx" valueReference="38" description="Longitudinal stiffness of each elastic joint" causality="parameter" variability="fixed">
-      <Real unit="N/m" displayUnit="kN/mm" min="0.0" max="1000000000000000.0" start="900000.0"/>
+      <Real unit="N/m" displayUnit="kN/mm" min="0.0" max="1e18" start="900000.0"/>
     </ScalarVariable>
     <!-- index 34 -->
     <ScalarVariable name="rear.ky" valueReference="39" description="Lateral stiffness of each elastic joint" causality="parameter" variability="fixed">
-      <Real unit="N/m" displayUnit="kN/mm" min="0.0" max="1000000000000000.0" start="543000.0"/>
+      <Real unit="N/m" displayUnit="kN/mm" min="0.0" max="1e18" start="543000.0"/>
     </ScalarVariable>
     <!-- index 35 -->
     <ScalarVariable name="rear.damper_x.c" valueReference="40" description="Linear viscous coefficient c of each longitudinal damper, eq. (4)" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" min="0.0" max="1000000000000000.0" start="500.0"/>
+      <Real unit="N.s/m" min="0.0" max="1e18" start="500.0"/>
     </ScalarVariable>
     <!-- index 36 -->
     <ScalarVariable name="rear.damper_x.a" valueReference="41" description="Coefficient a of the nonlinear term of each longitudinal damper, eq. (4), in N*(s/m)^beta/m^alpha" causality="parameter" variability="fixed">
-      <Real min="0.0" max="1000000000000000.0" start="600000000.0"/>
+      <Real min="0.0" max="1e18" start="600000000.0"/>
     </ScalarVariable>
     <!-- index 37 -->
     <ScalarVariable name="rear.damper_x.alpha" valueReference="42" description="Stroke exponent alpha of each longitudinal damper, eq. (4)" causality="parameter" variability="fixed">
@@ -231,11 +231,11 @@
     </ScalarVariable>
     <!-- index 40 -->
     <ScalarVariable name="rear.damper_y.c" valueReference="45" description="Linear viscous coefficient c of each lateral damper, eq. (4)" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" min="0.0" max="1000000000000000.0" start="500.0"/>
+      <Real unit="N.s/m" min="0.0" max="1e18" start="500.0"/>
     </ScalarVariable>
     <!-- index 41 -->
     <ScalarVariable name="rear.damper_y.a" valueReference="46" description="Coefficient a of the nonlinear term of each lateral damper, eq. (4), in N*(s/m)^beta/m^alpha" causality="parameter" variability="fixed">
-      <Real min="0.0" max="1000000000000000.0" start="600000000.0"/>
+      <Real min="0.0" max="1e18" start="600000000.0"/>
     </ScalarVariable>
     <!-- index 42 -->
     <ScalarVariable name="rear.damper_y.alpha" valueReference="47" description="Stroke exponent alpha of each lateral damper, eq. (4)" causality="parameter" variability="fixed">
@@ -255,7 +255,7 @@
     </ScalarVariable>
     <!-- index 46 -->
     <ScalarVariable name="rear.flange_stiffness" valueReference="51" description="Lateral stiffness k0 of the flange contact; 0: no flange (the paper); the classic single-wheelset value is 1.823e7 N/m" causality="parameter" variability="fixed">
-      <Real unit="N/m" displayUnit="kN/mm" min="0.0" max="1000000000000000.0" start="0.0"/>
+      <Real unit="N/m" displayUnit="kN/mm" min="0.0" max="1e18" start="0.0"/>
     </ScalarVariable>
     <!-- index 47 -->
     <ScalarVariable name="rear.flange_clearance" valueReference="52" description="Lateral clearance delta before the flange touches" causality="parameter" variability="fixed">
@@ -267,11 +267,11 @@
     </ScalarVariable>
     <!-- index 49 -->
     <ScalarVariable name="frame.mass" valueReference="60" description="Frame mass m_f" causality="parameter" variability="fixed">
-      <Real unit="kg" min="1.0" max="1000000000000000.0" start="2600.0"/>
+      <Real unit="kg" min="1.0" max="1e18" start="2600.0"/>
     </ScalarVariable>
     <!-- index 50 -->
     <ScalarVariable name="frame.yaw_inertia" valueReference="61" description="Yaw moment of inertia I_fz of the frame" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" min="1.0" max="1000000000000000.0" start="1400.0"/>
+      <Real unit="kg.m2" min="1.0" max="1e18" start="1400.0"/>
     </ScalarVariable>
     <!-- index 51 -->
     <ScalarVariable name="frame.a" valueReference="62" description="Semi-wheelbase: the front wheelset sits at +a, the rear one at -a" causality="parameter" variability="fixed">
@@ -279,19 +279,19 @@
     </ScalarVariable>
     <!-- index 52 -->
     <ScalarVariable name="frame.ky2" valueReference="63" description="Lateral stiffness of each of the two secondary springs" causality="parameter" variability="fixed">
-      <Real unit="N/m" displayUnit="kN/mm" min="0.0" max="1000000000000000.0" start="150000.0"/>
+      <Real unit="N/m" displayUnit="kN/mm" min="0.0" max="1e18" start="150000.0"/>
     </ScalarVariable>
     <!-- index 53 -->
     <ScalarVariable name="frame.cy2" valueReference="64" description="Lateral coefficient of each of the two secondary dampers" causality="parameter" variability="tunable">
-      <Real unit="N.s/m" min="0.0" max="1000000000000000.0" start="20000.0"/>
+      <Real unit="N.s/m" min="0.0" max="1e18" start="20000.0"/>
     </ScalarVariable>
     <!-- index 54 -->
     <ScalarVariable name="frame.kx2" valueReference="65" description="Longitudinal stiffness of each of the two secondary springs, at +/-b2: yaw stiffness 2*b2^2*kx2" causality="parameter" variability="fixed">
-      <Real unit="N/m" displayUnit="kN/mm" min="0.0" max="1000000000000000.0" start="150000.0"/>
+      <Real unit="N/m" displayUnit="kN/mm" min="0.0" max="1e18" start="150000.0"/>
     </ScalarVariable>
     <!-- index 55 -->
     <ScalarVariable name="frame.cx2" valueReference="66" description="Longitudinal coefficient of each of the two secondary (yaw) dampers, at +/-b2" causality="parameter" variability="tunable">
-      <Real unit="N.s/m" min="0.0" max="1000000000000000.0" start="0.0"/>
+      <Real unit="N.s/m" min="0.0" max="1e18" start="0.0"/>
     </ScalarVariable>
     <!-- index 56 -->
     <ScalarVariable name="frame.b2" valueReference="67" description="Lateral semi-spacing of the secondary springs and dampers" causality="parameter" variability="fixed">

@@ -33,13 +33,14 @@ pub mod units {
 /// The physical ranges of the settable variables, `(min, max)` in SI units, each row's
 /// `within(...)`: the description's `min` and `max` say them, and every setter, the
 /// initialization and a restored FMU state refuse a value outside. Wide enough for every
-/// railway vehicle and for the "immovable body" of the tests (1e14 kg, N/m, N.s/m); narrow
-/// enough that no product in the equations overflows or underflows to a NaN (a speed of
-/// 1e-300 m/s, a friction coefficient of 1e-320 did).
+/// railway vehicle, for the "immovable body" of the tests (1e14 kg, N/m, N.s/m) and for the
+/// study's harmonic-stroke rig (a 1.5e12 kg wheelset on 1e15 N/m springs); narrow enough that
+/// no product in the equations overflows or underflows to a NaN (a speed of 1e-300 m/s, a
+/// friction coefficient of 1e-320 did).
 pub mod ranges {
     pub type Range = (f64, f64);
-    pub const MASS: Range = (1.0, 1e15);
-    pub const INERTIA: Range = (1.0, 1e15);
+    pub const MASS: Range = (1.0, 1e18);
+    pub const INERTIA: Range = (1.0, 1e18);
     /// Semi-spacings, rolling radius, semi-wheelbase.
     pub const LENGTH: Range = (0.01, 100.0);
     /// Equivalent conicity: real treads are 0.02 to 0.5.
@@ -48,10 +49,10 @@ pub mod ranges {
     pub const AXLE_LOAD: Range = (1e3, 1e7);
     /// Creep coefficient: the paper covers 50 to 400; 0 switches creep off.
     pub const CREEP: Range = (0.0, 1e4);
-    pub const STIFFNESS: Range = (0.0, 1e15);
-    pub const DAMPING: Range = (0.0, 1e15);
+    pub const STIFFNESS: Range = (0.0, 1e18);
+    pub const DAMPING: Range = (0.0, 1e18);
     /// The coefficient `a` of eq. (4), whose unit follows alpha and beta.
-    pub const DAMPER_COEFFICIENT: Range = (0.0, 1e15);
+    pub const DAMPER_COEFFICIENT: Range = (0.0, 1e18);
     /// The exponents of eq. (4): the paper's laws use 0 to 1.
     pub const EXPONENT: Range = (0.0, 4.0);
     /// Wet rail with leaves to sanded dry rail is 0.02 to 0.6.

@@ -84,7 +84,7 @@ fn a_value_out_of_range_is_named_with_its_bound_and_a_zero_gets_a_hint() {
     );
     assert_eq!(
         check("flange_stiffness", 1e300),
-        "flange_stiffness must be <= 1e15 (got 1e300)"
+        "flange_stiffness must be <= 1e18 (got 1e300)"
     );
     assert_eq!(check("frame_y", 1e308), "frame_y must be <= 1 (got 1e308)");
     assert_eq!(check("v", f64::NAN), "v must be finite (got NaN)");

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="BogieFrame" instantiationToken="{00b86be2-3fa6-1039-b82d-5740788b3fa6}" description="Bogie frame, lateral and yaw, on a secondary suspension to a fixed carbody, loaded by the suspension reactions of two wheelsets" version="0.1.0" generationTool="wheelset_hunting 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="BogieFrame" instantiationToken="{33ff6c1c-e494-4f1c-78c9-04c373fc77d2}" description="Bogie frame, lateral and yaw, on a secondary suspension to a fixed carbody, loaded by the suspension reactions of two wheelsets" version="0.1.0" generationTool="wheelset_hunting 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="BogieFrame" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" needsCompletedIntegratorStep="false"/>
   <CoSimulation modelIdentifier="BogieFrame" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" hasEventMode="false"/>
   <UnitDefinitions>
@@ -74,13 +74,13 @@
   <DefaultExperiment startTime="0.0" stopTime="20.0" tolerance="1e-8" stepSize="0.001"/>
   <ModelVariables>
     <Float64 name="time" valueReference="999" causality="independent" variability="continuous" description="Simulation time [s]"/>
-    <Float64 name="mass" valueReference="0" description="Frame mass m_f" causality="parameter" variability="fixed" unit="kg" min="1.0" max="1000000000000000.0" start="2600.0"/>
-    <Float64 name="yaw_inertia" valueReference="1" description="Yaw moment of inertia I_fz of the frame" causality="parameter" variability="fixed" unit="kg.m2" min="1.0" max="1000000000000000.0" start="1400.0"/>
+    <Float64 name="mass" valueReference="0" description="Frame mass m_f" causality="parameter" variability="fixed" unit="kg" min="1.0" max="1e18" start="2600.0"/>
+    <Float64 name="yaw_inertia" valueReference="1" description="Yaw moment of inertia I_fz of the frame" causality="parameter" variability="fixed" unit="kg.m2" min="1.0" max="1e18" start="1400.0"/>
     <Float64 name="a" valueReference="2" description="Semi-wheelbase: the front wheelset sits at +a, the rear one at -a" causality="parameter" variability="fixed" unit="m" displayUnit="mm" min="0.01" max="100.0" start="1.25"/>
-    <Float64 name="ky2" valueReference="3" description="Lateral stiffness of each of the two secondary springs" causality="parameter" variability="fixed" unit="N/m" displayUnit="kN/mm" min="0.0" max="1000000000000000.0" start="150000.0"/>
-    <Float64 name="cy2" valueReference="4" description="Lateral coefficient of each of the two secondary dampers" causality="parameter" variability="tunable" unit="N.s/m" min="0.0" max="1000000000000000.0" start="20000.0"/>
-    <Float64 name="kx2" valueReference="5" description="Longitudinal stiffness of each of the two secondary springs, at +/-b2: yaw stiffness 2*b2^2*kx2" causality="parameter" variability="fixed" unit="N/m" displayUnit="kN/mm" min="0.0" max="1000000000000000.0" start="150000.0"/>
-    <Float64 name="cx2" valueReference="6" description="Longitudinal coefficient of each of the two secondary (yaw) dampers, at +/-b2" causality="parameter" variability="tunable" unit="N.s/m" min="0.0" max="1000000000000000.0" start="0.0"/>
+    <Float64 name="ky2" valueReference="3" description="Lateral stiffness of each of the two secondary springs" causality="parameter" variability="fixed" unit="N/m" displayUnit="kN/mm" min="0.0" max="1e18" start="150000.0"/>
+    <Float64 name="cy2" valueReference="4" description="Lateral coefficient of each of the two secondary dampers" causality="parameter" variability="tunable" unit="N.s/m" min="0.0" max="1e18" start="20000.0"/>
+    <Float64 name="kx2" valueReference="5" description="Longitudinal stiffness of each of the two secondary springs, at +/-b2: yaw stiffness 2*b2^2*kx2" causality="parameter" variability="fixed" unit="N/m" displayUnit="kN/mm" min="0.0" max="1e18" start="150000.0"/>
+    <Float64 name="cx2" valueReference="6" description="Longitudinal coefficient of each of the two secondary (yaw) dampers, at +/-b2" causality="parameter" variability="tunable" unit="N.s/m" min="0.0" max="1e18" start="0.0"/>
     <Float64 name="b2" valueReference="7" description="Lateral semi-spacing of the secondary springs and dampers" causality="parameter" variability="fixed" unit="m" displayUnit="mm" min="0.01" max="100.0" start="1.0"/>
     <Float64 name="y0" valueReference="8" description="Start value of the lateral displacement y" causality="parameter" variability="fixed" unit="m" displayUnit="mm" min="-1.0" max="1.0" start="0.0"/>
     <Float64 name="yd0" valueReference="9" description="Start value of the lateral velocity yd" causality="parameter" variability="fixed" unit="m/s" displayUnit="mm/s" min="-50.0" max="50.0" start="0.0"/>
