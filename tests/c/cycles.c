@@ -76,10 +76,11 @@ int main(int argc, char **argv) {
         fmi2Component c = fmi2Instantiate("w", fmi2CoSimulation, argv[2], NULL, &callbacks,
                                           fmi2False, i % 100 == 0);
         if (!c) { fprintf(stderr, "instantiate failed at cycle %ld\n", i); return 1; }
-        double nan = NAN, zero = 0.0;
+        double nan = NAN, zero = 0.0, huge = 1e300;
         failures += fmi2DoStep(c, 0.0, 1e-3, fmi2True) != fmi2Error;      /* too early */
         failures += fmi2SetReal(c, &input, 1, &nan) != fmi2Error;         /* NaN input */
         failures += fmi2SetReal(c, &positive, 1, &zero) != fmi2Error;     /* zero mass */
+        failures += fmi2SetReal(c, &positive, 1, &huge) != fmi2Error;     /* beyond its range */
         failures += fmi2SetupExperiment(c, fmi2True, 1e-8, 0.0, fmi2False, 0.0) != fmi2OK;
         failures += fmi2EnterInitializationMode(c) != fmi2OK;
         failures += fmi2ExitInitializationMode(c) != fmi2OK;
@@ -124,6 +125,11 @@ int main(int argc, char **argv) {
             failures += fmi2SetContinuousStates(me, x, nx - 1) != fmi2Error;
             failures += fmi2GetDerivatives(me, dx, nx) != fmi2OK;
             failures += fmi2GetEventIndicators(me, z, nz) != fmi2OK;
+            /* States far beyond any motion overflow the forces: never returned with OK. */
+            double far[16];
+            for (int k = 0; k < nx; k++) far[k] = 1e307;
+            failures += fmi2SetContinuousStates(me, far, nx) != fmi2OK;
+            failures += fmi2GetDerivatives(me, dx, nx) != fmi2Discard;
             failures += fmi2Terminate(me) != fmi2OK;
             fmi2FreeInstance(me);
         }
