@@ -38,6 +38,7 @@ COMMANDS = {
     "benchmark": "benchmark",
     "study-benchmark": "study_benchmark",
     "peak-accuracy": "peak_accuracy",
+    "continue": "continuation",
 }
 """Subcommand: its module in wheelset_hunting.cli."""
 

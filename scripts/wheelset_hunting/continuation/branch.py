@@ -137,9 +137,14 @@ class Branch:
     def crossings(self, key: str) -> list[BranchPoint]:
         return [p for p in self.points if p.kind == f"limit {key}"]
 
-    def lowest_stable_crossing(self, key: str) -> float:
+    def lowest_stable_crossing(self, key: str, limit: float) -> float:
         """The lowest parameter where the stable branch crosses the limit of `key`."""
         found = [p.p for p in self.crossings(key) if p.stable]
+        # A stable part that begins at a fold already over the limit.
+        for k, p in enumerate(self.points):
+            near = self.points[max(k - 1, 0):k + 2]
+            if p.kind == "LP" and getattr(p, key) > limit and any(q.stable for q in near):
+                found.append(p.p)
         return min(found) if found else math.inf
 
     def to_rows(self) -> list[dict]:
