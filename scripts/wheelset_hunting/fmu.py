@@ -60,6 +60,11 @@ def _description(path: str):
     return fmpy.read_model_description(path, validate=False)
 
 
+def model_description(path):
+    """The FMU's modelDescription (fmpy's reading, unvalidated), read once per path."""
+    return _description(str(path))
+
+
 INTEGER_TYPES = ("Integer", "Enumeration")
 """modelDescription types read and written through fmi2GetInteger/fmi2SetInteger."""
 

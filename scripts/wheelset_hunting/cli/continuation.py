@@ -79,15 +79,12 @@ def parameter_variables(description, name: str) -> list[str]:
 
 def run(args):
     from wheelset_hunting.continuation import ContinuationSettings, FlowMap, continue_branch
-    from wheelset_hunting.fmu import _description
+    from wheelset_hunting.fmu import model_description
 
     if args.low is not None and args.high is not None and args.low >= args.high:
         raise UsageError(f"--low {args.low:g} must be below --high {args.high:g}")
-    description = _description(str(args.fmu))
+    description = model_description(args.fmu)
     parameter = parameter_variables(description, args.parameter)
-    if args.parameter != "v" and args.speed is None and "v" in {
-            v.name for v in description.modelVariables}:
-        pass  # the FMU's start value of v holds
     flow = FlowMap(args.fmu, case_values(args, description), parameter)
     flow.parameter_name = args.parameter
     settings = ContinuationSettings(p_min=args.low, p_max=args.high)
@@ -98,13 +95,13 @@ def run(args):
     print(summary(branch, args))
     if branch.hopf is not None:
         plot(branch, args, args.out / "branch.png",
-             flange=CONTACT_CLEARANCE() if args.contact else None)
+             flange=contact_clearance() if args.contact else None)
     print(f"wrote {args.out / 'branch.csv'}" + (f" and {args.out / 'branch.png'}"
                                                if branch.hopf is not None else ""))
     return branch
 
 
-def CONTACT_CLEARANCE():
+def contact_clearance():
     from wheelset_hunting.study.options import CONTACT
 
     return CONTACT["flange_clearance"]

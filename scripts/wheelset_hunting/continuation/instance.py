@@ -14,14 +14,14 @@ from pathlib import Path
 import numpy as np
 
 from wheelset_hunting.errors import FmuRefused
-from wheelset_hunting.fmu import _description, model_from_path
+from wheelset_hunting.fmu import model_description, model_from_path
 
 _FMI3: dict[str, "Fmi3Instance"] = {}
 
 
 def open_instance(fmu_path):
     """The instance for the FMU at `fmu_path`: FMI 2.0 or 3.0, by its modelDescription."""
-    version = _description(str(fmu_path)).fmiVersion
+    version = model_description(fmu_path).fmiVersion
     if version.startswith("2."):
         return Fmi2Instance(fmu_path)
     if version.startswith("3."):
