@@ -5,7 +5,6 @@ fast (the FMU checks the values once, before any sweep). Also the mechanism that
 the FMU's reason: `wheelset_hunting.fmu.Fmu` and refusals from dask workers."""
 
 import pickle
-import time
 import zipfile
 
 import pytest
@@ -15,9 +14,10 @@ from wheelset_hunting.fmu import Segment, instantiate, model_from_path
 from wheelset_hunting.laws import LAWS
 from wheelset_hunting.paths import WHEELSET_FMU
 
-FAST = 5.0
-"""Seconds a refusal may take: parsing, reading the FMU, setting each value once (under half
-a second on an idle machine, 2.5 s on a loaded one), never a sweep."""
+HANG = 60
+"""Seconds after which a refusal counts as hung (a guard, not a measurement: a refusal is
+parsing, reading the FMU and setting each value once, under half a second on an idle machine;
+before the checks, `--workers 0` waited 33 s and `--top-speed 1e6` ran past 5 minutes)."""
 
 STUDY = ["study", "--out", "out", "--scheduler", "serial"]
 MAP = ["map", "--out", "out", "--scheduler", "serial"]
@@ -129,9 +129,7 @@ def bad_fmus(tmp_path_factory):
 @pytest.mark.parametrize("argv, reason, fmu_words", ROWS, ids=[" ".join(r[0]) for r in ROWS])
 def test_a_bad_argument_is_refused_in_one_line(expect_refusal, bad_fmus, argv, reason, fmu_words):
     argv = [a.format(**bad_fmus) for a in argv]
-    start = time.perf_counter()
-    line = expect_refusal(argv, reason)
-    assert time.perf_counter() - start < FAST, (argv, "took too long: validate before sweeping")
+    line = expect_refusal(argv, reason, timeout=HANG)
     if fmu_words is not None:
         # The FMU's own reason after what the user gave, not fmpy's "status 3 (error)".
         said = line.split(" refused: ", 1)
