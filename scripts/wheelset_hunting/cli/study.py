@@ -16,7 +16,7 @@ from pathlib import Path
 
 from wheelset_hunting.cli.common import (count, field_default, float_list, fmu_argument,
                                          number_argument, positive)
-from wheelset_hunting.study.options import DEFAULT_CHI, Options
+from wheelset_hunting.study.options import DEFAULT_CHI, METHODS, Options
 
 
 def default(name):
@@ -53,6 +53,13 @@ def common_options(parser, limits=True, chi_default=DEFAULT_CHI):
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
 
 
+def method_option(parser):
+    """--method: how the critical speeds are found (study.options.METHODS)."""
+    parser.add_argument("--method", choices=list(METHODS), default=default("method"),
+                        help="; ".join(f"{k}: {v}" for k, v in METHODS.items())
+                        + " (default: %(default)s)")
+
+
 def limit_options(parser):
     """The amplitude and force limits of the reproduction and the map."""
     number_argument(parser, "--amplitude-limit", default("amplitude_limit"),
@@ -72,6 +79,7 @@ def options(args) -> Options:
 
 def add_arguments(parser):
     common_options(parser)
+    method_option(parser)
 
 
 def run(args):

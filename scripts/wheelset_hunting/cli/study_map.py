@@ -6,7 +6,7 @@ Example: wheelset-hunting map --out out/map --law displacement --chi 100
 
 from __future__ import annotations
 
-from wheelset_hunting.cli.study import common_options, default, options
+from wheelset_hunting.cli.study import common_options, default, method_option, options
 from wheelset_hunting.laws import LAWS
 from wheelset_hunting.study.options import MAP_CHI, parse_param
 
@@ -15,6 +15,7 @@ CRITERIA = ["v_limit", "v_amplitude_limit", "v_force_limit", "v_linear", "v_sim"
 
 def add_arguments(parser):
     common_options(parser, chi_default=MAP_CHI)
+    method_option(parser)
     parser.add_argument("--law", choices=sorted(LAWS), default=default("law"),
                         help="the base law whose parameters --param overrides (default: %(default)s)")
     parser.add_argument("--param", type=parse_param, action="append", required=True,

@@ -147,6 +147,10 @@ class Branch:
                 found.append(p.p)
         return min(found) if found else math.inf
 
+    def at(self, p: float) -> list[BranchPoint]:
+        """The cycles located at parameter value `p` (one of the `marks` of the run)."""
+        return [q for q in self.points if q.kind == f"at {p:.17g}"]
+
     def to_rows(self) -> list[dict]:
         rows = []
         for k, pt in enumerate(self.points):
@@ -185,8 +189,11 @@ class Continuation:
     """The branch of cycles of one FlowMap; `run()` returns the Branch."""
 
     def __init__(self, flow: FlowMap, settings: ContinuationSettings = ContinuationSettings(),
-                 limits: dict[str, float] | None = None, hopf: HopfPoint | None = None):
+                 limits: dict[str, float] | None = None, hopf: HopfPoint | None = None,
+                 marks=()):
         self.flow = flow
+        self.marks = [float(m) for m in marks]
+        """Parameter values at which every crossing cycle is located (kind 'at <p>')."""
         self.s = settings
         self.limits = {k: v for k, v in (limits or {}).items() if k in MEASURES}
         lo, hi = flow.parameter_range
@@ -356,6 +363,10 @@ class Continuation:
                 tests.append((f"limit {key}", lambda sol, tt, key=key, limit=limit:
                               self.measures.measure(self.flow, sol.u[:n], sol.u[n], sol.u[n + 1])[key] - limit,
                               getattr(a, key) - limit, getattr(b, key) - limit))
+        for mark in self.marks:
+            if (a.p - mark) * (b.p - mark) < 0:
+                tests.append((f"at {mark:.17g}", lambda sol, tt, mark=mark: float(sol.u[n + 1]) - mark,
+                              a.p - mark, b.p - mark))
         found = []
         for kind, test, g_a, g_b in tests:
             if not (np.isfinite(g_a) and np.isfinite(g_b)) or g_a * g_b > 0:
@@ -418,6 +429,7 @@ def _unit_circle(mu) -> float:
 
 
 def continue_branch(flow: FlowMap, settings: ContinuationSettings = ContinuationSettings(),
-                    limits: dict[str, float] | None = None) -> Branch:
-    """The branch of cycles of `flow` from its Hopf point (see the module)."""
-    return Continuation(flow, settings, limits).run()
+                    limits: dict[str, float] | None = None, marks=()) -> Branch:
+    """The branch of cycles of `flow` from its Hopf point (see the module); every cycle at a
+    parameter value of `marks` located on it (`Branch.at`)."""
+    return Continuation(flow, settings, limits, marks=marks).run()

@@ -192,13 +192,75 @@ def forces(out, cycles_table, margins):
     return _save(fig, out, "fig15_force.png")
 
 
+def _runs(points):
+    """The branch's cycles cut into runs of one stability, each run joined to the next."""
+    runs, run = [], []
+    for p in points:
+        if run and p["stable"] != run[-1]["stable"]:
+            runs.append(run + [p])
+            run = []
+        run.append(p)
+    if run:
+        runs.append(run)
+    return runs
+
+
+def continued_bifurcation(out, crit, law, settings):
+    """The continued branches of one law, chi = 50, 100, 400: amplitude of y and largest |Y|
+    on log axes from the smallest value shown, stable cycles solid, unstable dashed, folds
+    marked, the centred equilibrium on the speed axis (solid where stable, dashed beyond the
+    Hopf point), the limits drawn."""
+    fig, axes = plt.subplots(1, 2, figsize=(12, 4.8))
+    panels = (("amplitude_y", 1e3, "amplitude of y [mm]", settings.amplitude_limit),
+              ("max_Y", 1e-3, "largest |Y| [kN]", settings.force_limit))
+    for ax, (key, unit, label, limit) in zip(axes, panels):
+        shown = []
+        for chi, colour in zip(FIGURE_CHI, ("tab:blue", "tab:orange", "tab:green")):
+            r = crit[(law, chi)]
+            cycles = [p for p in r["branch"] if p["kind"] != "HB" and p[key] > 0
+                      and math.isfinite(p[key])]
+            for run in _runs(cycles):
+                ax.plot([p["v"] for p in run], [p[key] * unit for p in run], color=colour,
+                        ls="-" if run[0]["stable"] else "--", lw=1.4)
+            shown += [p[key] * unit for p in cycles]
+            ax.plot([], [], color=colour, label=f"chi = {chi:g}, Hopf {r['v_linear']:.2f} m/s")
+            for f in r["folds"]:
+                ax.plot(f["v"], f[key] * unit, "v", color=colour, ms=7)
+        ax.set_yscale("log")
+        bottom = (min(shown) if shown else limit * unit) / 2
+        ax.set_ylim(bottom, max(shown + [limit * unit]) * 2)
+        lo, hi = ax.get_xlim()
+        for chi, colour in zip(FIGURE_CHI, ("tab:blue", "tab:orange", "tab:green")):
+            v_h = crit[(law, chi)]["v_linear"]
+            ax.plot([lo, v_h], [bottom] * 2, color=colour, lw=4, clip_on=False, alpha=0.6)
+            ax.plot([v_h, hi], [bottom] * 2, color=colour, lw=4, ls="--", clip_on=False,
+                    alpha=0.6)
+        ax.set_xlim(lo, hi)
+        ax.axhline(limit * unit, color="k", lw=0.8, label=f"limit {limit * unit:g}")
+        ax.plot([], [], "k-", label="stable cycles")
+        ax.plot([], [], "k--", label="unstable cycles")
+        ax.plot([], [], "kv", label="fold")
+        ax.plot([], [], color="0.5", lw=4, label="equilibrium (dashed: unstable)")
+        ax.set_xlabel("v [m/s]")
+        ax.set_ylabel(label)
+        ax.grid(alpha=0.3, which="both")
+        ax.legend(fontsize=7)
+    fig.suptitle(f"Bifurcation diagram by continuation: {LABELS[law]}")
+    return _save(fig, out, f"bifurcation_{law}.png")
+
+
 def bifurcation(out, crit, law, settings):
-    """Steady amplitude of y and largest |Y| vs speed, swept up and down, chi = 50, 100, 400."""
+    """Steady amplitude of y and largest |Y| vs speed, swept up and down, chi = 50, 100, 400;
+    the continued branches where the study ran by continuation."""
+    if "branch" in crit[(law, FIGURE_CHI[0])]:
+        return continued_bifurcation(out, crit, law, settings)
     fig, (a1, a2) = plt.subplots(1, 2, figsize=(12, 4.5))
     for chi, marker in zip(FIGURE_CHI, "os^"):
         r = crit[(law, chi)]
         for direction, style in (("up", "-"), ("down", "--")):
-            pts = [p for p in r[direction] if math.isfinite(p["amplitude_y"])]
+            # A log axis: the centre (amplitude 0) is the speed axis, not a point.
+            pts = [p for p in r[direction] if math.isfinite(p["amplitude_y"])
+                   and p["amplitude_y"] > 0]
             v = [p["v"] for p in pts]
             a1.plot(v, [p["amplitude_y"] * 1e3 for p in pts], style, marker=marker, ms=3,
                     label=f"chi = {chi:g}, {direction}")
@@ -210,10 +272,10 @@ def bifurcation(out, crit, law, settings):
     a2.set_ylabel("max |Y| [kN]")
     for ax in (a1, a2):
         ax.set_xlabel("v [m/s]")
-        ax.set_yscale("symlog", linthresh=0.1)
-        ax.grid(alpha=0.3)
+        ax.set_yscale("log")
+        ax.grid(alpha=0.3, which="both")
         ax.legend(fontsize=7)
-    fig.suptitle(f"Bifurcation diagram: {LABELS[law]} (black: limits)")
+    fig.suptitle(f"Bifurcation diagram by simulation: {LABELS[law]} (black: limits)")
     return _save(fig, out, f"bifurcation_{law}.png")
 
 

@@ -25,6 +25,9 @@ CONTACT = {"creep_law": 1, "mu": 0.3, "flange_stiffness": 1.823e7, "flange_clear
 creep (creep_law = 1) with friction mu = 0.3, and the classic single-wheelset flange,
 k0 = 1.823e7 N/m beyond a clearance delta = 9.1 mm. Settings of this study, not the FMU's
 defaults (those are the paper's model: linear creep, no flange)."""
+METHODS = {"continuation": "continuation of the hunting branch on the FMU (issue 27)",
+           "simulation": "simulation until the motion settles, and bisection on the speed"}
+"""How a study finds its critical speeds (`--method`); the first is the default."""
 CONTACT_LAWS = ["none", "linear", "power_alpha0", "displacement"]
 """The damper laws of the contact study unless told otherwise."""
 
@@ -47,6 +50,8 @@ class Options:
     """m/s"""
     sweep_step: float = Settings.sweep_step
     """m/s"""
+    method: str = next(iter(METHODS))
+    """One of METHODS."""
     scheduler: str = "local"
     workers: int = 2
     cache: Path | None = None

@@ -24,7 +24,13 @@ LABELS = {
 FIGURE_CHI = [50.0, 100.0, 400.0]
 HISTORY_CHI = 100.0
 CSV_HEADER = ["law", "chi", "v_linear", "v_formula8", "v_formula8_approx", "v_sim",
-              "v_amplitude_limit", "v_force_limit"]
+              "v_amplitude_limit", "v_force_limit", "method", "v_nonlinear", "branch_points",
+              "flow_evaluations", "newton_per_point"]
+"""The issue's header, then how the row was found: the method (study.options.METHODS) and,
+by continuation, the nonlinear critical speed and the branch's cost (points, flow maps, mean
+Newton iterations per point; empty by simulation)."""
+TASK_OF_METHOD = {"continuation": "branch", "simulation": "critical"}
+"""The study task (study.tasks.TASKS) of each method's critical speeds."""
 HARMONIC_CASES = {
     "linear, c = 1e4": dict(c=1e4, a=0.0, alpha=0.0, beta=1.0, eps=0.0),
     "power, alpha = 0, beta = 2": dict(c=0.0, a=1e5, alpha=0.0, beta=2.0, eps=0.0),
@@ -119,6 +125,9 @@ def critical_table(crit: dict, chis) -> pd.DataFrame:
                 "v_formula8_approx": r["v_formula8_approx"] if r["eq8_applies"] else None,
                 "v_sim": r["v_sim"], "v_amplitude_limit": r["v_amplitude_limit"],
                 "v_force_limit": r["v_force_limit"],
+                "method": r.get("method", "simulation"), "v_nonlinear": r.get("v_nonlinear"),
+                "branch_points": r.get("points"), "flow_evaluations": r.get("evaluations"),
+                "newton_per_point": r.get("newton_mean"),
             })
     return pd.DataFrame(rows, columns=CSV_HEADER)
 
@@ -128,7 +137,11 @@ def write_critical_csv(table: pd.DataFrame, path):
     better), '' for 'does not apply', 'inf' for 'not reached up to the top speed'."""
     lines = [",".join(CSV_HEADER)]
     for row in table.itertuples(index=False):
-        cells = [row.law, f"{row.chi:g}"] + [csv_cell(getattr(row, c)) for c in CSV_HEADER[2:]]
+        cells = [row.law, f"{row.chi:g}"] + [
+            str(getattr(row, c)) if c == "method" else
+            (f"{getattr(row, c):.0f}" if c in ("branch_points", "flow_evaluations")
+             and pd.notna(getattr(row, c)) else csv_cell(getattr(row, c)))
+            for c in CSV_HEADER[2:]]
         lines.append(",".join(cells))
     path.write_text("\n".join(lines) + "\n")
 
@@ -136,6 +149,14 @@ def write_critical_csv(table: pd.DataFrame, path):
 def bifurcation_table(crit: dict) -> pd.DataFrame:
     rows = []
     for (law, chi), r in crit.items():
+        for p in r.get("branch") or []:
+            if p["kind"] == "HB":
+                continue
+            rows.append({"law": law, "chi": chi, "direction": "continuation", "v": p["v"],
+                         "amplitude_y": p["amplitude_y"], "amplitude_psi": p["amplitude_psi"],
+                         "max_Y": p["max_Y"], "frequency": p["frequency"],
+                         "status": ("stable" if p["stable"] else "unstable")
+                         + (f" {p['kind']}" if p["kind"] else ""), "t_settle": math.nan})
         for direction in ("up", "down"):
             for p in r.get(direction) or []:
                 rows.append({"law": law, "chi": chi, "direction": direction, "v": p["v"],

@@ -60,21 +60,23 @@ def critical_cost(spec: dict) -> float:
     return 0.0 if an.is_linear_law(values) else float(values["chi"])
 
 
-def map_critical(runner: Runner, specs: list[dict], label: str) -> list:
-    """`runner.map("critical", specs)`, submitted costliest first, so that no worker is left
+def map_critical(runner: Runner, specs: list[dict], label: str, method: str = "simulation") -> list:
+    """`runner.map` of the critical task of `method` (paper.TASK_OF_METHOD) on `specs`, submitted costliest first, so that no worker is left
     with a long task while the other has nothing to do; the results in the order of `specs`."""
     order = sorted(range(len(specs)), key=lambda i: -critical_cost(specs[i]))
     results = [None] * len(specs)
-    for i, result in zip(order, runner.map("critical", [specs[i] for i in order], label)):
+    kind = paper.TASK_OF_METHOD[method]
+    for i, result in zip(order, runner.map(kind, [specs[i] for i in order], label)):
         results[i] = result
     return results
 
 
-def run_all(runner: Runner, chis, settings: an.Settings):
-    """Every task of the reproduction, in two stages; returns the raw results."""
+def run_all(runner: Runner, chis, settings: an.Settings, method: str = "simulation"):
+    """Every task of the reproduction, in two stages; returns the raw results. The critical
+    speeds by `method`; the time histories, cycles and strokes of the figures simulate."""
     fig_chi = sorted(set(chis) | set(paper.FIGURE_CHI) | {200.0})
     keys, specs = paper.critical_specs(fig_chi, settings)
-    crit = dict(zip(keys, map_critical(runner, specs, "critical speeds")))
+    crit = dict(zip(keys, map_critical(runner, specs, f"critical speeds ({method})", method)))
     histories, cycles = paper.stage_two_specs(crit, chis, settings)
     h_keys = list(histories)
     h_res = dict(zip(h_keys, runner.map("history", [histories[k] for k in h_keys], "time histories")))
@@ -173,7 +175,7 @@ def reproduce(args):
     runner = make_runner(args)
     start = time.perf_counter()
     try:
-        raw = run_all(runner, chis, settings)
+        raw = run_all(runner, chis, settings, args.method)
     finally:
         runner.close()
     table, full, margins, cycles, spectra, harmonic = write_tables(args.out, raw, chis,
@@ -232,11 +234,13 @@ def parameter_map(args):
     runner = make_runner(args)
     start = time.perf_counter()
     try:
-        results = map_critical(runner, specs, "map")
+        results = map_critical(runner, specs, f"map ({args.method})", args.method)
     finally:
         runner.close()
     for row, r in zip(rows, results):
         row.update({k: r[k] for k in ("v_linear", "v_sim", "v_amplitude_limit", "v_force_limit")})
+        row["method"] = args.method
+        row["v_nonlinear"] = r.get("v_nonlinear")
         row["v_limit"] = min(r["v_amplitude_limit"], r["v_force_limit"])
         row["amplitude_y_300_mm"] = r["at_300"]["amplitude_y"] * 1e3
         row["max_Y_300_kN"] = r["at_300"]["max_Y"] / 1e3

@@ -31,6 +31,21 @@ def _linearisation_is_undamped(values: dict) -> bool:
     return True
 
 
+def linear_reference(model: Model, values: dict) -> dict:
+    """What every method of `critical` starts from: the eigenvalue critical speeds (the FMU's
+    and Python's), eq. (8) where it applies, and whether the law is linear."""
+    calc = model.calculated(values)
+    return {
+        "v_linear": calc["v_crit_linear"],
+        "v_python": an.python_critical_speed({**model.starts, **values}),
+        "omega_c": calc["omega_c"],
+        "eq8_applies": _linearisation_is_undamped(values),
+        "v_formula8": calc["v_c_formula8"],
+        "v_formula8_approx": calc["v_c_formula8_approx"],
+        "linear_law": an.is_linear_law(values),
+    }
+
+
 def critical(model: Model, spec: dict) -> dict:
     """Every critical speed of one damper law and creep coefficient.
 
@@ -50,17 +65,8 @@ def critical(model: Model, spec: dict) -> dict:
     s = an.Settings.from_dict(spec["settings"])
     values = spec["values"]
     sim = an.WheelsetFmu(model)
-    calc = model.calculated(values)
     params = {**model.starts, **values}
-    out = {
-        "v_linear": calc["v_crit_linear"],
-        "v_python": an.python_critical_speed(params),
-        "omega_c": calc["omega_c"],
-        "eq8_applies": _linearisation_is_undamped(values),
-        "v_formula8": calc["v_c_formula8"],
-        "v_formula8_approx": calc["v_c_formula8_approx"],
-        "linear_law": an.is_linear_law(values),
-    }
+    out = {**linear_reference(model, values), "method": "simulation"}
     if out["linear_law"]:
         bisection = an.critical_speed_bisection(sim, values, s, guess=out["v_linear"])
         v_sim = bisection.v_sim
@@ -209,7 +215,14 @@ def unstable_cycle(model: Model, spec: dict) -> dict | None:
             "lower_amplitude": spec["lower_amplitude"]}
 
 
-TASKS = {"critical": critical, "history": history, "cycle": cycle, "harmonic": harmonic_stroke,
+def critical_by_continuation(model: Model, spec: dict) -> dict:
+    """`critical` by continuation of the hunting branch (`study.branches.critical`)."""
+    from wheelset_hunting.study import branches
+
+    return branches.critical(model, spec)
+
+
+TASKS = {"critical": critical, "branch": critical_by_continuation, "history": history, "cycle": cycle, "harmonic": harmonic_stroke,
          "contact_branches": contact_branches, "unstable_cycle": unstable_cycle}
 
 
