@@ -77,19 +77,20 @@ def long_run(model, values: dict, v: float, s: Settings = Settings(), t_end: flo
     return out
 
 
-def arbitrate(model, row, s: Settings = Settings()) -> str:
-    """Which method a deviating row's long run at that speed bears out, in one line."""
+def arbitrate(model, row, s: Settings = Settings(), t_end: float | None = None) -> str:
+    """Which method a deviating row's long run (`t_end`, default the study's t_max) at that
+    speed bears out, in one line ending in the method's name."""
     values = law_values(row["law"], row["chi"])
     c = row["column"]
     if c in MOTION:
         key, unit = MOTION[c]
-        found = long_run(model, values, V_300, s)
+        found = long_run(model, values, V_300, s, t_end)
         if found["cycle"] is None:
             return "no stable cycle on the branch at 300 km/h"
         last = found["last"][key] * unit
         err_c = abs(row["continuation"] - last) / last
         err_s = abs(row["simulation"] - last) / last
-        return (f"60 s from the continued cycle at 300 km/h: {key} {last:.6g} at the end; "
+        return (f"{found['t_end']:.0f} s from the continued cycle at 300 km/h: {key} {last:.6g} at the end; "
                 f"continuation off by {err_c:.1e}, simulation by {err_s:.1e} -> "
                 + ("continuation" if err_c < err_s else "simulation"))
     if c in LIMIT_OF:
@@ -97,14 +98,14 @@ def arbitrate(model, row, s: Settings = Settings()) -> str:
         limit = s.amplitude_limit if key == "amplitude_y" else s.force_limit
         v_c, v_s = row["continuation"], row["simulation"]
         v = 0.5 * (v_c + v_s)
-        found = long_run(model, values, v, s)
+        found = long_run(model, values, v, s, t_end)
         if found["cycle"] is None:
             return f"no stable cycle on the branch at {v:.4f} m/s"
         last = found["last"][key]
         over = last > limit
         # The continuation puts v over the limit iff v > v_c; the simulation iff v > v_s.
         right = "continuation" if over == (v > v_c) else "simulation"
-        return (f"60 s from the continued cycle at {v:.4f} m/s (between the two): {key} "
+        return (f"{found['t_end']:.0f} s from the continued cycle at {v:.4f} m/s (between the two): {key} "
                 f"{found['first'][key]:.6g} in the first 2 s, {last:.6g} in the last "
                 f"(continued cycle {found['cycle'][key]:.6g}), limit {limit:g}: "
                 f"{'over' if over else 'under'} -> {right}")

@@ -201,6 +201,7 @@ def reproduce(args):
         "alpha_text": rp.alpha_text(full, raw["fig_chi"]),
         "hysteresis_text": rp.hysteresis_text(crit, chis),
         "harmonic_y0": paper.HARMONIC_STROKE["y0"],
+        "method": args.method,
     }
     (args.out / "report.md").write_text(rp.report(ctx))
     print(f"wrote {args.out / 'report.md'}, {args.out / 'critical_speed.csv'} and "
