@@ -70,6 +70,10 @@ ROWS = [
     (["benchmark", "--fmu", "{no_description}"], "the archive has no modelDescription.xml", None),
     (["study-benchmark", "--fmu", "{not_zip}"], "is not an FMU: not a zip archive", None),
     (["track", "--fmu", "{not_zip}"], "argument --fmu: ", None),
+    # How the critical speeds are found.
+    (STUDY + ["--method", "bisection"], "argument --method: invalid choice: 'bisection'", None),
+    (MAP + ["--param", "ky=1:2:2", "--method", "eigenvalues"],
+     "argument --method: invalid choice: 'eigenvalues'", None),
     # The map: what a grid can vary.
     (MAP + ["--param", "foo=1:2:3"], "--param foo: is not a parameter of WheelsetHunting.fmu", None),
     (MAP + ["--param", "damper_y.alfa=1:2:3"], "close names: damper_y.alpha", None),
