@@ -121,6 +121,17 @@ def alias(parser, *flags, dest: str, **kwargs):
                             **kwargs)
 
 
+def method_argument(parser):
+    """`--method continuation|simulation` (`study.options.METHODS`, the default first): the
+    hunting branch continued on the FMU, or today's settling simulations, the cross-check."""
+    from wheelset_hunting.study.options import METHODS
+
+    parser.add_argument("--method", choices=METHODS, default=METHODS[0],
+                        help="continuation: the hunting branch followed on the FMU (folds, "
+                             "unstable cycles, exact to the integration tolerance); simulation: "
+                             "settling runs and bisections, the cross-check (default: %(default)s)")
+
+
 def field_default(cls, name: str):
     """The default of a dataclass field (so that a command states no default twice)."""
     field = next(f for f in dataclasses.fields(cls) if f.name == name)

@@ -2,12 +2,15 @@
 
 Writes OUT/critical_speed_contact.csv (v_linear, and v_nonlinear, the lowest speed of a
 stable hunting cycle), bifurcation diagrams with stable and unstable branches, and
-OUT/report_contact.md. Example: wheelset-hunting contact --out out/contact --chi 100
+OUT/report_contact.md. By default the hunting branch is continued on the FMU (folds and
+unstable cycles exact, `--method continuation`); `--method simulation` finds the same speeds
+by settling runs and bisection, the cross-check.
+Example: wheelset-hunting contact --out out/contact --chi 100
 """
 
 from __future__ import annotations
 
-from wheelset_hunting.cli.common import finite, name_list
+from wheelset_hunting.cli.common import finite, method_argument, name_list
 from wheelset_hunting.cli.study import common_options, default, options
 from wheelset_hunting.study.options import CONTACT, CONTACT_LAWS
 
@@ -15,6 +18,7 @@ from wheelset_hunting.study.options import CONTACT, CONTACT_LAWS
 def add_arguments(parser):
     # The contact's values are checked by the FMU (their ranges are its own) before any run.
     common_options(parser, limits=False)
+    method_argument(parser)
     parser.add_argument("--laws", type=name_list, default=default("laws"),
                         help="damper laws, comma-separated (default: " + ",".join(CONTACT_LAWS) + ")")
     parser.add_argument("--creep-law", type=int, choices=[0, 1], default=default("creep_law"),

@@ -14,13 +14,16 @@ from pathlib import Path
 import numpy as np
 
 from wheelset_hunting.errors import FmuRefused
-from wheelset_hunting.fmu import model_description, model_from_path
+from wheelset_hunting.fmu import Fmu, model_description, model_from_path
 
 _FMI3: dict[str, "Fmi3Instance"] = {}
 
 
 def open_instance(fmu_path):
-    """The instance for the FMU at `fmu_path`: FMI 2.0 or 3.0, by its modelDescription."""
+    """The instance for the FMU at `fmu_path`: FMI 2.0 or 3.0, by its modelDescription; or
+    an FMI 2.0 `fmu.Fmu` already loaded (a study worker has the FMU as bytes, no path)."""
+    if isinstance(fmu_path, Fmu):
+        return Fmi2Instance(fmu_path)
     version = model_description(fmu_path).fmiVersion
     if version.startswith("2."):
         return Fmi2Instance(fmu_path)
@@ -38,7 +41,7 @@ class Fmi2Instance:
     """The package's process-wide FMI 2.0 instance of the FMU (`fmu.model_from_path`)."""
 
     def __init__(self, fmu_path):
-        self.model = model_from_path(fmu_path)
+        self.model = fmu_path if isinstance(fmu_path, Fmu) else model_from_path(fmu_path)
         self.description = self.model.description
         self.refs = self.model.refs
 

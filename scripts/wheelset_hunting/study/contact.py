@@ -166,6 +166,10 @@ def contact_study(args):
     chis = args.chi or DEFAULT_CHI
     laws = contact_laws(args)
     contact = contact_values(args)
+    if args.method == "continuation":
+        from wheelset_hunting.study.contact_continuation import contact_study_continued
+
+        return contact_study_continued(args, laws, chis, contact)
     creep_law = contact["creep_law"]
     settings = contact_settings(args)
     args.out.mkdir(parents=True, exist_ok=True)

@@ -27,6 +27,9 @@ k0 = 1.823e7 N/m beyond a clearance delta = 9.1 mm. Settings of this study, not 
 defaults (those are the paper's model: linear creep, no flange)."""
 CONTACT_LAWS = ["none", "linear", "power_alpha0", "displacement"]
 """The damper laws of the contact study unless told otherwise."""
+METHODS = ("continuation", "simulation")
+"""How a study finds its critical speeds (`--method`), the default first: by continuation of
+the hunting branch on the FMU, or by settling simulations and bisection (the cross-check)."""
 
 
 @dataclass
@@ -61,6 +64,8 @@ class Options:
     mu: float | None = None
     flange_stiffness: float | None = None
     flange_clearance: float | None = None
+    method: str = METHODS[0]
+    """continuation or simulation (METHODS)."""
 
 
 def parse_param(text):

@@ -14,6 +14,7 @@ from wheelset_hunting.fmu import Fmu as Model
 from wheelset_hunting.fmu import Segment, model_from_bytes
 from wheelset_hunting.laws import V_300
 from wheelset_hunting.study import analysis as an
+from wheelset_hunting.study.contact_continuation import contact_continued
 
 CALCULATED = ["v_crit_linear", "omega_c", "v_c_formula8", "v_c_formula8_approx"]
 
@@ -211,6 +212,7 @@ def unstable_cycle(model: Model, spec: dict) -> dict | None:
 
 TASKS = {"critical": critical, "history": history, "cycle": cycle, "harmonic": harmonic_stroke,
          "contact_branches": contact_branches, "unstable_cycle": unstable_cycle}
+TASKS["contact_continued"] = contact_continued  # the contact study by continuation (issue 27)
 
 
 def execute(kind: str, spec: dict, fmu: bytes):

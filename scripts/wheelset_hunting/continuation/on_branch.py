@@ -1,0 +1,116 @@
+"""Cycles read off a continued branch: the cycle at a given parameter (300 km/h, say), where
+the stable branch crosses a level (0.1 mm of hunting, a limit), and the power of
+(p - p_H) that the amplitude follows next to the Hopf point.
+
+Each is solved, not interpolated: Newton at fixed parameter from the interpolation of the
+two branch points around it (natural-parameter shooting, valid between two points with no
+fold between them), with the continuation's own scaling and tolerance."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from wheelset_hunting.continuation.branch import Branch, BranchPoint, Continuation
+from wheelset_hunting.continuation.shooting import NewtonFailed, Phase, newton
+
+
+def cycles(branch: Branch) -> list[BranchPoint]:
+    """The branch's cycles in arclength order (the Hopf point left out)."""
+    return [p for p in branch.points if p.kind != "HB"]
+
+
+def cycle_at(cont: Continuation, a: BranchPoint, b: BranchPoint, p: float,
+             kind: str = "") -> BranchPoint:
+    """The cycle at parameter `p` between the neighbouring cycles `a` and `b` of the branch."""
+    n = cont.flow.n
+    w = (p - a.p) / (b.p - a.p) if b.p != a.p else 0.0
+    x0 = a.x0 + w * (b.x0 - a.x0)
+    guess = np.concatenate([x0, [a.T + w * (b.T - a.T), p]])
+    sx = cont.scale[:n]
+    phase = Phase.at(x0, cont.flow.rate(x0, p), sx)
+    unit = np.zeros(n + 2)
+    unit[n + 1] = 1.0
+    target = p / cont.scale[n + 1]
+    sol = newton(cont.flow, guess, cont.scale, phase,
+                 lambda z: (float(z[n + 1] - target), unit), tol=cont.s.newton_tol, max_iter=12)
+    return cont._point(sol, unit, 0.0, kind)  # no tangent: a point off the continuation's steps
+
+
+def segments(branch: Branch, stable: bool | None = True):
+    """Pairs of neighbouring cycles (a, b) of the given stability (None: any)."""
+    pts = cycles(branch)
+    for a, b in zip(pts, pts[1:]):
+        if stable is None or (a.stable == stable and b.stable == stable):
+            yield a, b
+
+
+def stable_cycles_at(cont: Continuation, branch: Branch, p: float) -> list[BranchPoint]:
+    """Every stable cycle of the branch at parameter `p` (several where stable parts overlap)."""
+    found = []
+    for a, b in segments(branch, True):
+        if (a.p - p) * (b.p - p) <= 0 and a.p != b.p:
+            try:
+                found.append(cycle_at(cont, a, b, p, f"at {p:g}"))
+            except NewtonFailed:
+                continue
+    return found
+
+
+def lowest_stable_level(cont: Continuation, branch: Branch, key: str, level: float,
+                        tol: float = 1e-7) -> BranchPoint | None:
+    """The cycle of lowest parameter where the stable branch crosses `level` of `key`
+    (amplitude_y, max_Y, ...): regula falsi (Illinois) on p over the segment that brackets
+    it; a stable part that begins at a fold already above the level: that fold. None if the
+    stable branch stays below it."""
+    best = None
+    pts = cycles(branch)
+    for k, a in enumerate(pts):
+        # A fold opening a stable part above the level (the branch jumps onto it).
+        near = pts[max(k - 1, 0):k + 2]
+        if a.kind == "LP" and getattr(a, key) > level and any(q.stable for q in near):
+            if best is None or a.p < best.p:
+                best = a
+    for a, b in segments(branch, True):
+        ga, gb = getattr(a, key) - level, getattr(b, key) - level
+        if ga * gb > 0 or ga == gb or (best is not None and min(a.p, b.p) >= best.p):
+            continue
+        lo, hi, g_lo, g_hi, side = a.p, b.p, ga, gb, 0
+        point = None
+        for _ in range(40):
+            p = hi - g_hi * (hi - lo) / (g_hi - g_lo)
+            try:
+                point = cycle_at(cont, a, b, p, f"level {key}")
+            except NewtonFailed:
+                break
+            g = getattr(point, key) - level
+            if g * g_hi > 0:
+                hi, g_hi = p, g
+                if side == -1:
+                    g_lo *= 0.5
+                side = -1
+            else:
+                lo, g_lo = p, g
+                if side == 1:
+                    g_hi *= 0.5
+                side = 1
+            if abs(hi - lo) < tol * max(abs(p), 1.0) or g == 0:
+                break
+        if point is not None and (best is None or point.p < best.p):
+            best = point
+    return best
+
+
+def hopf_exponent(branch: Branch, first: int = 0, second: int = 1) -> float:
+    """beta in amplitude_y ~ |p - p_H|^beta next to the Hopf point, from two cycles of the
+    branch (by default the two starting ones, 0.02 and 0.2 mm of y at the phase point):
+    log(A2/A1) / log(|p2 - p_H| / |p1 - p_H|). nan without a Hopf point or cycles."""
+    pts = cycles(branch)
+    if branch.hopf is None or len(pts) <= max(first, second):
+        return math.nan
+    a, b = pts[first], pts[second]
+    da, db = abs(a.p - branch.hopf.p), abs(b.p - branch.hopf.p)
+    if da == 0 or db == 0 or da == db:
+        return math.nan
+    return math.log(b.amplitude_y / a.amplitude_y) / math.log(db / da)
