@@ -1,7 +1,9 @@
 """The bogie's critical speeds against the single wheelset of the paper.
 
-For the linear viscous and the displacement-dependent primary dampers, computed with the
-Rust reference target/release/bogie-reference (wheelset_hunting.bogie_critical states the
+For the linear viscous and the displacement-dependent primary dampers: by default by
+continuation of the hunting branch of BogieHunting.fmu and WheelsetHunting.fmu
+(wheelset_hunting.bogie_continuation); with --method simulation by sweeps and bisections of
+the Rust reference target/release/bogie-reference (wheelset_hunting.bogie_critical states the
 definitions). Prints the table; writes OUT/bogie_critical.csv and OUT/bogie_critical.png.
 Examples: wheelset-hunting bogie --quick; wheelset-hunting bogie --frame cx2=2e5 --no-wheelset
 """
@@ -12,8 +14,8 @@ import argparse
 from pathlib import Path
 
 from wheelset_hunting import bogie_critical as bc
-from wheelset_hunting.cli.common import UsageError, finite, float_list
-from wheelset_hunting.paths import FRAME_FMU, WHEELSET_FMU
+from wheelset_hunting.cli.common import UsageError, count, finite, float_list, method_argument
+from wheelset_hunting.paths import FRAME_FMU, MONOLITHIC_FMU, WHEELSET_FMU
 
 
 def frame_value(text):
@@ -59,12 +61,18 @@ def add_arguments(parser):
                              "FMU's start values)")
     parser.add_argument("--no-wheelset", action="store_true",
                         help="the bogie only, without the single wheelset beside it")
+    method_argument(parser)
+    parser.add_argument("--workers", type=count, default=2,
+                        help="processes of --method continuation, one row each at a time "
+                             "(default: %(default)s)")
 
 
 def run(args):
     import time
 
-    for needed in (WHEELSET_FMU, FRAME_FMU, bc.BINARY):
+    needed_files = ((WHEELSET_FMU, FRAME_FMU, MONOLITHIC_FMU) if args.method == "continuation"
+                    else (WHEELSET_FMU, FRAME_FMU, bc.BINARY))
+    for needed in needed_files:
         if not needed.is_file():
             raise UsageError(f"{needed} does not exist (scripts/build_fmu.sh and cargo build "
                              "--release --bin bogie-reference build it)")
@@ -74,7 +82,14 @@ def run(args):
     if args.out.exists() and not args.out.is_dir():
         raise UsageError(f"--out {args.out} is a file, not a folder")
     started = time.perf_counter()
-    rows = bc.run(settings, chis, bc.vehicles(dict(args.frame), not args.no_wheelset), args.out)
+    vehicles = bc.vehicles(dict(args.frame), not args.no_wheelset)
+    if args.method == "continuation":
+        from wheelset_hunting import bogie_continuation
+
+        rows = bogie_continuation.run(settings, chis, vehicles, args.out, args.workers)
+    else:
+        rows = bc.run(settings, chis, vehicles, args.out)
     print(bc.markdown_table(rows))
-    print(f"\nbogie / single wheelset, m/s; {time.perf_counter() - started:.0f} s; "
+    print(f"\nbogie / single wheelset, m/s, by {args.method}; {time.perf_counter() - started:.1f} s; "
           f"{args.out / 'bogie_critical.csv'}")
+    return rows

@@ -22,8 +22,10 @@ def cycles(branch: Branch) -> list[BranchPoint]:
 
 
 def cycle_at(cont: Continuation, a: BranchPoint, b: BranchPoint, p: float,
-             kind: str = "") -> BranchPoint:
-    """The cycle at parameter `p` between the neighbouring cycles `a` and `b` of the branch."""
+             kind: str = "", depth: int = 0) -> BranchPoint:
+    """The cycle at parameter `p` between the neighbouring cycles `a` and `b` of the branch.
+    Where Newton fails from the interpolation (a long step of the continuation, many
+    states), the cycle halfway from `a` is solved first and the step taken from there."""
     n = cont.flow.n
     w = (p - a.p) / (b.p - a.p) if b.p != a.p else 0.0
     x0 = a.x0 + w * (b.x0 - a.x0)
@@ -33,8 +35,15 @@ def cycle_at(cont: Continuation, a: BranchPoint, b: BranchPoint, p: float,
     unit = np.zeros(n + 2)
     unit[n + 1] = 1.0
     target = p / cont.scale[n + 1]
-    sol = newton(cont.flow, guess, cont.scale, phase,
-                 lambda z: (float(z[n + 1] - target), unit), tol=cont.s.newton_tol, max_iter=12)
+    try:
+        sol = newton(cont.flow, guess, cont.scale, phase,
+                     lambda z: (float(z[n + 1] - target), unit), tol=cont.s.newton_tol,
+                     max_iter=12)
+    except NewtonFailed:
+        if depth >= 6:
+            raise
+        halfway = cycle_at(cont, a, b, 0.5 * (a.p + p), kind, depth + 1)
+        return cycle_at(cont, halfway, b, p, kind, depth + 1)
     return cont._point(sol, unit, 0.0, kind)  # no tangent: a point off the continuation's steps
 
 
@@ -58,12 +67,37 @@ def stable_cycles_at(cont: Continuation, branch: Branch, p: float) -> list[Branc
     return found
 
 
+def cycle_between(cont: Continuation, a: BranchPoint, b: BranchPoint, w: float,
+                  kind: str = "", depth: int = 0) -> BranchPoint:
+    """The cycle on the hyperplane normal to the chord from `a` to `b` (scaled unknowns)
+    through the point a fraction `w` along it: well posed wherever the branch is, near the
+    Hopf point (where p hardly moves) and at a fold alike. Halved like `cycle_at` where
+    Newton fails from the chord."""
+    n, scale = cont.flow.n, cont.scale
+    za = np.concatenate([a.x0, [a.T, a.p]]) / scale
+    zb = np.concatenate([b.x0, [b.T, b.p]]) / scale
+    zw = za + w * (zb - za)
+    chord = (zb - za) / np.linalg.norm(zb - za)
+    x0 = zw[:n] * scale[:n]
+    phase = Phase.at(x0, cont.flow.rate(x0, zw[n + 1] * scale[n + 1]), scale[:n])
+    try:
+        sol = newton(cont.flow, zw * scale, scale, phase,
+                     lambda z: (float(chord @ (z - zw)), chord), tol=cont.s.newton_tol,
+                     max_iter=12)
+    except NewtonFailed:
+        if depth >= 6 or w <= 0.0:
+            raise
+        halfway = cycle_between(cont, a, b, 0.5 * w, kind, depth + 1)
+        return cycle_between(cont, halfway, b, 0.5 * w / (1 - 0.5 * w), kind, depth + 1)
+    return cont._point(sol, chord, 0.0, kind)
+
+
 def lowest_stable_level(cont: Continuation, branch: Branch, key: str, level: float,
-                        tol: float = 1e-7) -> BranchPoint | None:
+                        tol: float = 1e-5) -> BranchPoint | None:
     """The cycle of lowest parameter where the stable branch crosses `level` of `key`
-    (amplitude_y, max_Y, ...): regula falsi (Illinois) on p over the segment that brackets
-    it; a stable part that begins at a fold already above the level: that fold. None if the
-    stable branch stays below it."""
+    (amplitude_y, max_Y, ...): regula falsi (Illinois) along the chord of the segment that
+    brackets it (`cycle_between`), to steps of p below `tol`; a stable part that begins at
+    a fold already above the level: that fold. None if the stable branch stays below it."""
     best = None
     pts = cycles(branch)
     for k, a in enumerate(pts):
@@ -76,27 +110,28 @@ def lowest_stable_level(cont: Continuation, branch: Branch, key: str, level: flo
         ga, gb = getattr(a, key) - level, getattr(b, key) - level
         if ga * gb > 0 or ga == gb or (best is not None and min(a.p, b.p) >= best.p):
             continue
-        lo, hi, g_lo, g_hi, side = a.p, b.p, ga, gb, 0
-        point = None
+        lo, hi, g_lo, g_hi, side = 0.0, 1.0, ga, gb, 0
+        point, previous = None, math.inf
         for _ in range(40):
-            p = hi - g_hi * (hi - lo) / (g_hi - g_lo)
+            w = hi - g_hi * (hi - lo) / (g_hi - g_lo)
             try:
-                point = cycle_at(cont, a, b, p, f"level {key}")
+                point = cycle_between(cont, a, b, w, f"level {key}")
             except NewtonFailed:
                 break
             g = getattr(point, key) - level
             if g * g_hi > 0:
-                hi, g_hi = p, g
+                hi, g_hi = w, g
                 if side == -1:
                     g_lo *= 0.5
                 side = -1
             else:
-                lo, g_lo = p, g
+                lo, g_lo = w, g
                 if side == 1:
                     g_hi *= 0.5
                 side = 1
-            if abs(hi - lo) < tol * max(abs(p), 1.0) or g == 0:
+            if abs(point.p - previous) < tol or g == 0:
                 break
+            previous = point.p
         if point is not None and (best is None or point.p < best.p):
             best = point
     return best

@@ -1,0 +1,142 @@
+"""The bogie's critical speeds by numerical continuation (`wheelset-hunting bogie`, the default
+`--method continuation`; issue 27): the hunting branch of `BogieHunting.fmu` (12 states) and
+of the single wheelset `WheelsetHunting.fmu`, followed from the Hopf point, with the
+columns of `bogie_critical` (whose docstring defines them for `--method simulation`, the
+Rust `bogie-reference` swept and bisected) read off the branch:
+
+- v_linear: the Hopf point (the FMU's Jacobian, directional derivatives).
+- linear law: the branch is a linear centre (cycles of every amplitude at v_linear, none
+  elsewhere): below v_linear every motion decays, above it grows without bound, so
+  v_cycle = v_amplitude_limit = v_force_limit = v_linear; v_sim is not computed.
+- otherwise: v_cycle, v_amplitude_limit, v_force_limit: the lowest speed where the stable
+  branch crosses 0.1 mm, 5 mm, 35 kN (a fold opening a stable part above the level counts
+  at the fold), each solved on the branch (`continuation.on_branch`); hysteresis: a fold
+  or a subcritical Hopf point (stable cycles coexist with the stable centre).
+- at 300 km/h: the stable cycle on the branch there ("steady"), "equilibrium" below a
+  supercritical Hopf point, "unbounded" above it where no stable cycle under the
+  simulation's cap (0.1 m) exists.
+
+The single wheelset is the wheelset FMU itself (the simulation's is the reference binary
+with an immovable frame, which the Rust tests show to be the same model).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass
+
+from wheelset_hunting import bogie_critical as bc
+from wheelset_hunting.laws import LAWS, V_300
+from wheelset_hunting.paths import MONOLITHIC_FMU, WHEELSET_FMU
+
+SHOOTING_TOLERANCE = 1e-9
+"""The FMU's integrator tolerance here: the bogie's 12 states cost 2 x 12 + 3 flow maps per
+Newton iteration; 1e-9 against the package's 1e-10 moves the limit speeds by < 1e-5 m/s
+(measured at chi = 100) for 30% less time."""
+
+
+def branch_settings(s):
+    """Steps for a smooth branch without contact (the bogie's has no flange and no saturation:
+    no sharp turns): a larger first step, faster growth, longer steps and a wider angle than
+    the package's defaults, Newton to 1e-7 of the scales (1e-10 m of y) above the
+    integration noise of large bogie cycles; the branch ends at the simulation's cap."""
+    from wheelset_hunting.continuation import ContinuationSettings
+
+    return ContinuationSettings(p_max=s.sweep_high, ds=1.0, ds_max=40.0, grow=2.0, fast=4,
+                                max_angle=0.5, newton_tol=1e-7, max_amplitude=s.cap)
+
+
+@dataclass
+class Point:
+    """A cycle of the branch as `bogie_critical.plot` draws it."""
+
+    v: float
+    amplitude_y: float
+
+
+def case(law: str, chi: float, vehicle: str, frame: dict) -> tuple:
+    """(FMU, values by short name) of one row."""
+    values = {"chi": float(chi), **LAWS[law]}
+    if vehicle == "bogie":
+        return MONOLITHIC_FMU, {**values, **frame}
+    return WHEELSET_FMU, values
+
+
+def critical_speeds(law: str, chi: float, vehicle: str, frame: dict, s) -> bc.CriticalSpeeds:
+    from wheelset_hunting.continuation import Continuation, FlowMap
+    from wheelset_hunting.continuation.on_branch import lowest_stable_level, stable_cycles_at
+
+    started = time.perf_counter()
+    fmu, values = case(law, chi, vehicle, frame)
+    flow = FlowMap(fmu, values, tolerance=SHOOTING_TOLERANCE)
+    cont = Continuation(flow, branch_settings(s))
+    branch = cont.run()
+    hopf = branch.hopf.p if branch.hopf else math.inf
+    row = bc.CriticalSpeeds(law, chi, vehicle, hopf, math.nan)
+    row.branch = branch
+    if branch.status == "centre" or branch.hopf is None:
+        row.v_cycle = row.v_amplitude_limit = row.v_force_limit = hopf
+        row.hysteresis = False
+        row.status_300kmh = "unbounded" if V_300 > hopf else "equilibrium"
+        row.amplitude_300kmh_mm = row.max_Y_300kmh_kN = math.inf if V_300 > hopf else 0.0
+    else:
+        for name, key, level in (("v_cycle", "amplitude_y", s.cycle_amplitude),
+                                 ("v_amplitude_limit", "amplitude_y", s.amplitude_limit),
+                                 ("v_force_limit", "max_Y", s.force_limit)):
+            found = lowest_stable_level(cont, branch, key, level)
+            setattr(row, name, found.p if found else math.inf)
+        row.hysteresis = bool(branch.folds) or branch.hopf_type == "subcritical"
+        at = [c for c in stable_cycles_at(cont, branch, V_300) if c.amplitude_y < s.cap]
+        if at:
+            cycle = max(at, key=lambda c: c.amplitude_y)  # the one a large start reaches
+            row.status_300kmh = "steady"
+            row.amplitude_300kmh_mm, row.max_Y_300kmh_kN = cycle.amplitude_y * 1e3, cycle.max_Y / 1e3
+        elif V_300 < hopf and branch.hopf_type == "supercritical":
+            row.status_300kmh, row.amplitude_300kmh_mm, row.max_Y_300kmh_kN = "equilibrium", 0.0, 0.0
+        else:
+            row.status_300kmh = "unbounded"
+            row.amplitude_300kmh_mm = row.max_Y_300kmh_kN = math.inf
+    cycles = [p for p in branch.points if p.kind in ("", "LP")]
+    row.branches = {"down": [Point(p.p, p.amplitude_y) for p in cycles if p.stable],
+                    "unstable": [Point(p.p, p.amplitude_y) for p in cycles if not p.stable]}
+    row.points = len(branch.points)
+    row.evaluations = flow.evaluations
+    row.iterations = [p.iterations for p in branch.points if p.iterations]
+    row.seconds = time.perf_counter() - started
+    row.branch = None  # not sent back from a worker (it holds numpy arrays only, but is big)
+    return row
+
+
+def _row(job):
+    law, chi, vehicle, frame, s = job
+    return critical_speeds(law, chi, vehicle, frame, s)
+
+
+def run(s, chis, vehicles_to_run: dict[str, dict], out, workers: int = 2, log=None):
+    """Every row of the table by continuation; writes `out/bogie_critical.csv` and
+    `bogie_critical.png` as `bogie_critical.run` does; returns the rows. `vehicles_to_run`
+    as `bogie_critical.vehicles` gives it (the bogie's frame values over the FMU's)."""
+    import sys
+
+    log = log or sys.stderr
+    out.mkdir(parents=True, exist_ok=True)
+    jobs = [(law, float(chi), vehicle, vehicles_to_run[vehicle] if vehicle == "bogie" else {}, s)
+            for law in bc.STUDY_LAWS for chi in chis for vehicle in vehicles_to_run]
+    # The heavy rows first (the bogie's nonlinear branches), so that two workers end together.
+    order = sorted(range(len(jobs)), key=lambda k: (jobs[k][0] == "linear", jobs[k][2] != "bogie"))
+    if workers > 1 and len(jobs) > 1:
+        from concurrent.futures import ProcessPoolExecutor
+
+        with ProcessPoolExecutor(workers) as pool:
+            done = dict(zip(order, pool.map(_row, [jobs[k] for k in order])))
+    else:
+        done = {k: _row(jobs[k]) for k in order}
+    rows = [done[k] for k in range(len(jobs))]
+    for row in rows:
+        print(f"{row.law:12s} chi={row.chi:5g} {row.vehicle:8s} v_lin={row.v_linear:.2f} "
+              f"v_nl={bc.speed(row.v_nonlinear)} ({row.points} cycles, {row.evaluations} flow "
+              f"maps, {row.seconds:.1f} s)", file=log)
+    bc.write_csv(rows, out / "bogie_critical.csv")
+    bc.plot(rows, vehicles_to_run, s, out / "bogie_critical.png")
+    return rows
