@@ -44,7 +44,8 @@ def branch_settings(s):
     from wheelset_hunting.continuation import ContinuationSettings
 
     return ContinuationSettings(p_max=s.sweep_high, ds=1.0, ds_max=40.0, grow=2.0, fast=4,
-                                max_angle=0.5, newton_tol=1e-7, max_amplitude=s.cap)
+                                max_angle=0.5, newton_tol=1e-7, centre_tol=1e-5,
+                                max_amplitude=s.cap)
 
 
 @dataclass

@@ -31,10 +31,11 @@ def model(fmu_path):
 
 @pytest.fixture(scope="module")
 def study(fmu_path, tmp_path_factory):
-    """The contact study with its default contact (CONTACT: saturated creep, flange)."""
+    """The contact study by simulation with its default contact (CONTACT: saturated creep,
+    flange); test_contact_continuation.py holds `--method continuation` against it."""
     out = tmp_path_factory.mktemp("contact")
     options = Options(out=out, chi=[CHI], laws=LAWS, fmu=Path(fmu_path), scheduler="serial",
-                      no_progress=True, **GRID)
+                      no_progress=True, method="simulation", **GRID)
     table, branches, unstable = contact_study(options)
     return {"out": out, "table": table, "branches": branches, "unstable": unstable,
             "csv": pd.read_csv(out / "critical_speed_contact.csv"),

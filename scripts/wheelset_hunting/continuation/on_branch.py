@@ -137,9 +137,11 @@ def lowest_stable_level(cont: Continuation, branch: Branch, key: str, level: flo
     return best
 
 
-def hopf_exponent(branch: Branch, first: int = 0, second: int = 1) -> float:
+def hopf_exponent(branch: Branch, first: int = 1, second: int = 2) -> float:
     """beta in amplitude_y ~ |p - p_H|^beta next to the Hopf point, from two cycles of the
-    branch (by default the two starting ones, 0.02 and 0.2 mm of y at the phase point):
+    branch (by default the second starting one, 0.2 mm of y at the phase point, and the
+    first continued one; the 0.02 mm cycle lies so close to p_H for a cubic law, ~1e-6 m/s,
+    that the Hopf point's own error shows in it):
     log(A2/A1) / log(|p2 - p_H| / |p1 - p_H|). nan without a Hopf point or cycles."""
     pts = cycles(branch)
     if branch.hopf is None or len(pts) <= max(first, second):

@@ -329,7 +329,7 @@ beyond the clearance δ = {c['flange_clearance'] * 1e3:g} mm. Laws: {', '.join(f
   amplitude of y of the branch *at* v_nonlinear: the fold's own cycle, or 0 at a
   supercritical Hopf point, where the branch starts from zero.
 * **Exponent**: next to the Hopf point the amplitude follows |v − v_hopf|^β, β measured from
-  the two first cycles (0.02 and 0.2 mm of y at the phase point). A damper force of degree
+  the second and third cycles of the branch (0.2 mm of y at the phase point and the next). A damper force of degree
   k = α + β in the motion gives β = 1/(k − 1) (1/2 only for a cubic); the saturation of the
   creep force is of second order (φ(u) = u − u²/3 + …), which alone gives β = 1.
 
