@@ -29,23 +29,21 @@ from dataclasses import dataclass
 from wheelset_hunting import bogie_critical as bc
 from wheelset_hunting.laws import LAWS, V_300
 from wheelset_hunting.paths import MONOLITHIC_FMU, WHEELSET_FMU
-
-SHOOTING_TOLERANCE = 1e-9
-"""The FMU's integrator tolerance here: the bogie's 12 states cost 2 x 12 + 3 flow maps per
-Newton iteration; 1e-9 against the package's 1e-10 moves the limit speeds by < 1e-5 m/s
-(measured at chi = 100) for 30% less time."""
+from wheelset_hunting.study.contact_continuation import NEWTON, SHOOTING_TOLERANCE
 
 
 def branch_settings(s):
     """Steps for a smooth branch without contact (the bogie's has no flange and no saturation:
     no sharp turns): a larger first step, faster growth, longer steps and a wider angle than
-    the package's defaults, Newton to 1e-7 of the scales (1e-10 m of y) above the
-    integration noise of large bogie cycles; the branch ends at the simulation's cap."""
+    the package's defaults; the studies' Newton (`NEWTON`: 1e-7 of the scales, above the
+    integration noise of large bogie cycles, which 1e-9 does not always reach); the centre
+    test of the linear law loosened to match (both starting cycles within 1e-5 m/s of the
+    Hopf point; the displacement law's lie 1e-3 m/s and more from it); the branch ends at
+    the simulation's cap."""
     from wheelset_hunting.continuation import ContinuationSettings
 
-    return ContinuationSettings(p_max=s.sweep_high, ds=1.0, ds_max=40.0, grow=2.0, fast=4,
-                                max_angle=0.5, newton_tol=1e-7, centre_tol=1e-5,
-                                max_amplitude=s.cap)
+    return ContinuationSettings(p_max=s.sweep_high, ds=1.0, ds_max=40.0, grow=2.0,
+                                max_angle=0.5, centre_tol=1e-5, max_amplitude=s.cap, **NEWTON)
 
 
 @dataclass
@@ -139,5 +137,17 @@ def run(s, chis, vehicles_to_run: dict[str, dict], out, workers: int = 2, log=No
               f"v_nl={bc.speed(row.v_nonlinear)} ({row.points} cycles, {row.evaluations} flow "
               f"maps, {row.seconds:.1f} s)", file=log)
     bc.write_csv(rows, out / "bogie_critical.csv")
+    write_costs(rows, out / "branches_bogie.csv")
     bc.plot(rows, vehicles_to_run, s, out / "bogie_critical.png")
     return rows
+
+
+def write_costs(rows, path):
+    """Where the time of each row went: cycles on the branch, flow maps (DoSteps of a
+    period, with the levels and the 300 km/h cycle solved on the branch), Newton iterations."""
+    lines = ["law,chi,vehicle,points,evaluations,newton_mean,newton_max,seconds"]
+    for r in rows:
+        its = r.iterations or [0]
+        lines.append(f"{r.law},{r.chi:g},{r.vehicle},{r.points},{r.evaluations},"
+                     f"{sum(its) / len(its):.3f},{max(its)},{r.seconds:.3f}")
+    path.write_text("\n".join(lines) + "\n")

@@ -151,3 +151,57 @@ def hopf_exponent(branch: Branch, first: int = 1, second: int = 2) -> float:
     if da == 0 or db == 0 or da == db:
         return math.nan
     return math.log(b.amplitude_y / a.amplitude_y) / math.log(db / da)
+
+
+def fold_between(cont: Continuation, a: BranchPoint, b: BranchPoint, tol: float = 1e-4,
+                 kind: str = "LP") -> BranchPoint:
+    """The turning point of the branch between neighbours `a` and `b` whose tangents point
+    in opposite directions of p: golden-section search along the chord (`cycle_between`)
+    for the extreme of p, to `tol` of the chord. Works at a corner of the branch (a cycle
+    that grazes the flange turns the branch there with a jump of its tangent), where the
+    test function of a smooth fold, the tangent's p-component, has no zero to converge on."""
+    lowest = a.tangent_p < 0  # coming down in p: the turn is a minimum
+    sign = 1.0 if lowest else -1.0
+    golden = (math.sqrt(5) - 1) / 2
+    lo, hi = 0.0, 1.0
+    c, d = hi - golden * (hi - lo), lo + golden * (hi - lo)
+    pc, pd = cycle_between(cont, a, b, c, kind), cycle_between(cont, a, b, d, kind)
+    while hi - lo > tol:
+        if sign * pc.p < sign * pd.p:
+            hi, d, pd = d, c, pc
+            c = hi - golden * (hi - lo)
+            pc = cycle_between(cont, a, b, c, kind)
+        else:
+            lo, c, pc = c, d, pd
+            d = lo + golden * (hi - lo)
+            pd = cycle_between(cont, a, b, d, kind)
+    best = min((a, b, pc, pd), key=lambda q: sign * q.p)
+    return best if best.kind == kind else _as_kind(best, kind)
+
+
+def _as_kind(point: BranchPoint, kind: str) -> BranchPoint:
+    from dataclasses import replace
+
+    return replace(point, kind=kind)
+
+
+def complete_folds(cont: Continuation, branch: Branch) -> list[BranchPoint]:
+    """Folds the continuation passed without locating them (its Newton failed at a kink):
+    between two neighbouring cycles whose tangents' p-components differ in sign with no LP
+    between them, the turning point (`fold_between`) is inserted into the branch as an LP
+    point. Returns those added."""
+    added = []
+    k = 0
+    while k + 1 < len(branch.points):
+        a, b = branch.points[k], branch.points[k + 1]
+        if (a.kind == "" and b.kind == "" and math.isfinite(a.tangent_p)
+                and math.isfinite(b.tangent_p) and a.tangent_p * b.tangent_p < 0):
+            try:
+                fold = fold_between(cont, a, b)
+            except NewtonFailed:
+                fold = _as_kind(min(a, b, key=lambda q: q.p if a.tangent_p < 0 else -q.p), "LP")
+            branch.points.insert(k + 1, fold)
+            added.append(fold)
+            k += 1
+        k += 1
+    return added

@@ -33,27 +33,41 @@ def case_values(law: str, chi: float, contact: dict) -> dict:
     return {**law_values(law, chi), **contact}
 
 
+SHOOTING_TOLERANCE = 1e-9
+"""The FMU's integrator tolerance of the studies' shooting (the package's default is 1e-10).
+With Newton to 1e-7 of the scales (1e-10 m of y) and the step grown after up to 4
+iterations, the four laws at chi = 100 and 300 give the same v_nonlinear to 1e-5 m/s, the
+same amplitudes at v_nonlinear and at 300 km/h to 1e-4 mm, in 45% less time (measured
+against the package's defaults; docs/contact.md)."""
+NEWTON = {"newton_tol": 1e-7, "fast": 4}
+"""Newton's tolerance and the iterations up to which the step grows, of the studies."""
+
+
 def branch_settings(top_speed: float):
-    """The continuation's settings of the study: its defaults, the speed up to the top speed."""
+    """The continuation's settings of the study: the package's, with `NEWTON`, the speed up
+    to the top speed."""
     from wheelset_hunting.continuation import ContinuationSettings
 
-    return ContinuationSettings(p_max=float(top_speed))
+    return ContinuationSettings(p_max=float(top_speed), **NEWTON)
 
 
 def contact_continued(model, spec: dict) -> dict:
     """The task (`tasks.TASKS['contact_continued']`): the branch of one law, chi and contact.
     spec: values, top_speed, amplitude_limit [m], force_limit [N]."""
     from wheelset_hunting.continuation import Continuation, FlowMap
-    from wheelset_hunting.continuation.on_branch import hopf_exponent, stable_cycles_at
+    from wheelset_hunting.continuation.on_branch import (complete_folds, hopf_exponent,
+                                                         stable_cycles_at)
     from wheelset_hunting.study.linear import python_critical_speed
 
     started = time.perf_counter()
     values = spec["values"]
-    flow = FlowMap(model, values)
+    flow = FlowMap(model, values, tolerance=SHOOTING_TOLERANCE)
     cont = Continuation(flow, branch_settings(spec["top_speed"]),
                         {"amplitude_y": spec["amplitude_limit"], "max_Y": spec["force_limit"]})
     branch = cont.run()
-    rows = [{k: v for k, v in row.items()} for row in branch.to_rows()]
+    # A fold at the flange's grazing is a corner of the branch, where locating it can fail.
+    added = complete_folds(cont, branch)
+    rows = branch.to_rows()
     n = flow.n
     friction = float(values["mu"]) * flow.default("Q") / 2
     clearance = float(values["flange_clearance"]) if float(values["flange_stiffness"]) > 0 else math.inf
@@ -62,7 +76,7 @@ def contact_continued(model, spec: dict) -> dict:
         if pt.kind == "HB":
             row["saturated"] = False
             continue
-        forces = flow.sample(pt.x0, pt.T, pt.p, ["Tx", "Ty"], 64)
+        forces = flow.sample(pt.x0, pt.T, pt.p, ["Tx", "Ty"], 32)
         row["saturated"] = bool(values["creep_law"] == 1 and
                                 np.hypot(forces[:, 0], forces[:, 1]).max() >= SATURATED * friction)
     v_nonlinear = branch.nonlinear_critical()
@@ -83,6 +97,7 @@ def contact_continued(model, spec: dict) -> dict:
             "v_nonlinear": v_nonlinear, "amplitude_at_v_nonlinear": amplitude, "how": how,
             "folds": [(p.p, p.amplitude_y) for p in folds],
             "exponent": hopf_exponent(branch), "amplitude_300kmh": at_300,
+            "folds_at_corners": len(added),
             "points": rows, "evaluations": branch.evaluations,
             "field_evaluations": branch.field_evaluations, "branch_seconds": branch.seconds,
             "seconds": time.perf_counter() - started, "states": n}
@@ -108,7 +123,8 @@ def critical_table(results: dict, contact: dict) -> pd.DataFrame:
                      "flange": contact["flange_stiffness"], "v_linear": r["v_linear"],
                      "v_nonlinear": r["v_nonlinear"],
                      "amplitude_at_v_nonlinear_mm": r["amplitude_at_v_nonlinear"] * 1e3,
-                     "how": r["how"], "v_hopf": r["v_hopf"], "hopf_type": r["hopf_type"],
+                     "how": r["how"], "folds_at_corners": r["folds_at_corners"],
+                     "v_hopf": r["v_hopf"], "hopf_type": r["hopf_type"],
                      "exponent": r["exponent"], "v_python": r["v_python"],
                      "points": len(r["points"]), "evaluations": r["evaluations"],
                      "newton_mean": float(np.mean(iterations)) if iterations else math.nan,
@@ -235,7 +251,7 @@ def contact_figure(out, chi, laws, results, contact, amplitude_limit_mm):
         ax.set_title(f"{law}: {r['hopf_type']}, v_nonlinear {r['v_nonlinear']:.3f} m/s", fontsize=9)
         ax.set_xlabel("v [m/s]")
         ax.set_ylabel("amplitude of y [mm]")
-        ax.grid(True, which="both", alpha=0.3)
+        ax.grid(True, alpha=0.3)
         ax.legend(fontsize=6, loc="lower right")
     for ax in list(axes.flat)[len(laws):]:
         ax.set_visible(False)
@@ -243,7 +259,9 @@ def contact_figure(out, chi, laws, results, contact, amplitude_limit_mm):
     fig.suptitle(f"Hunting branches by continuation, chi = {chi:g}: {creep} creep, mu = "
                  f"{contact['mu']:g}, flange k0 = {contact['flange_stiffness']:g} N/m")
     name = f"bifurcation_contact_chi{chi:g}.png"
-    fig.tight_layout()
+    # Fixed margins: tight_layout took half of each figure's time (15 figures a study).
+    fig.subplots_adjust(left=0.07 if cols > 1 else 0.12, right=0.98, bottom=0.08 / rows,
+                        top=1 - 0.09 / rows, hspace=0.32, wspace=0.18)
     fig.savefig(out / name, dpi=110)
     plt.close(fig)
     return name
@@ -273,8 +291,9 @@ def contact_study_continued(args, laws, chis, contact):
     bif.to_csv(args.out / "bifurcation_contact.csv", index=False)
     kinks = kink_table(results)
     kinks.to_csv(args.out / "newton_at_kinks.csv", index=False)
-    figures = [contact_figure(args.out, float(chi), laws, results, contact,
-                              limits["amplitude_limit"] * 1e3) for chi in chis]
+    table.to_csv(args.out / "branches_contact.csv", index=False)  # the costs per branch too
+    figures = draw_figures(args.out, chis, laws, results, contact, limits["amplitude_limit"] * 1e3,
+                           args.workers if args.scheduler == "local" else 1)
     wall = time.perf_counter() - start
     ctx = {"table": table, "bifurcation": bif, "kinks": kinks, "figures": figures,
            "results": results, "contact": contact, "laws": laws, "chis": chis,
@@ -284,9 +303,26 @@ def contact_study_continued(args, laws, chis, contact):
                                                   if args.scheduler == "local" else args.scheduler)}
     (args.out / "report_contact.md").write_text(report(ctx))
     print(f"wrote {args.out / 'report_contact.md'}, {args.out / 'critical_speed_contact.csv'}, "
-          f"bifurcation_contact.csv, newton_at_kinks.csv and {len(figures)} diagrams in "
+          f"bifurcation_contact.csv, branches_contact.csv, newton_at_kinks.csv and {len(figures)} diagrams in "
           f"{wall:.1f} s ({runner.computed} branches continued, {runner.from_cache} from the cache)")
     return table, results
+
+
+def _figure(job):
+    return contact_figure(*job)
+
+
+def draw_figures(out, chis, laws, results, contact, amplitude_limit_mm, workers: int) -> list:
+    """A diagram per chi, drawn by `workers` processes (matplotlib takes ~0.6 s a figure,
+    as long as the continuation of its four branches)."""
+    jobs = [(out, float(chi), laws, {k: r for k, r in results.items() if k[1] == float(chi)},
+             contact, amplitude_limit_mm) for chi in chis]
+    if workers <= 1 or len(jobs) <= 1:
+        return [_figure(job) for job in jobs]
+    from concurrent.futures import ProcessPoolExecutor
+
+    with ProcessPoolExecutor(min(workers, len(jobs))) as pool:
+        return list(pool.map(_figure, jobs))
 
 
 def report(ctx) -> str:
@@ -374,3 +410,17 @@ somewhere on the cycle, u = 3 of the Johnson-Vermeulen law):
                  "as lines. Every cycle is in `bifurcation_contact.csv`.\n\n"
                  + "\n".join(f"![{f}]({f})" for f in ctx["figures"]) + "\n")
     return "".join(parts)
+
+
+def compare_tables(continued, simulated) -> pd.DataFrame:
+    """critical_speed_contact.csv of both methods side by side (paths or frames): v_nonlinear
+    and its amplitude, their differences, and the simulation's amplitude read where it is
+    read (the lowest settled cycle, not necessarily at v_nonlinear)."""
+    a = continued if isinstance(continued, pd.DataFrame) else pd.read_csv(continued)
+    b = simulated if isinstance(simulated, pd.DataFrame) else pd.read_csv(simulated)
+    both = a.merge(b, on=["law", "chi"], suffixes=("_continued", "_simulated"))
+    both["dv_nonlinear"] = both.v_nonlinear_continued - both.v_nonlinear_simulated
+    both["dv_linear"] = both.v_linear_continued - both.v_linear_simulated
+    return both[["law", "chi", "v_linear_continued", "v_nonlinear_continued",
+                 "v_nonlinear_simulated", "dv_nonlinear", "dv_linear",
+                 "amplitude_at_v_nonlinear_mm_continued", "amplitude_at_v_nonlinear_mm_simulated"]]
