@@ -151,3 +151,20 @@ def write_costs(rows, path):
         lines.append(f"{r.law},{r.chi:g},{r.vehicle},{r.points},{r.evaluations},"
                      f"{sum(its) / len(its):.3f},{max(its)},{r.seconds:.3f}")
     path.write_text("\n".join(lines) + "\n")
+
+
+SPEEDS = ("v_linear", "v_cycle", "v_amplitude_limit", "v_force_limit", "v_nonlinear")
+
+
+def compare_tables(continued, simulated):
+    """bogie_critical.csv of both methods side by side (paths or frames): each critical
+    speed and the amplitude at 300 km/h, with the differences d<column> (continued minus
+    simulated; nan where both are inf)."""
+    import pandas as pd
+
+    a = continued if isinstance(continued, pd.DataFrame) else pd.read_csv(continued)
+    b = simulated if isinstance(simulated, pd.DataFrame) else pd.read_csv(simulated)
+    both = a.merge(b, on=["law", "chi", "vehicle"], suffixes=("_continued", "_simulated"))
+    for c in SPEEDS + ("amplitude_300kmh_mm",):
+        both[f"d{c}"] = both[f"{c}_continued"] - both[f"{c}_simulated"]
+    return both

@@ -111,7 +111,9 @@ ROWS = [
     (["benchmark", "--fuzz-calls", "-1"], "argument --fuzz-calls: must be >= 0, got -1", None),
     (["study-benchmark", "--workers", "0"], "argument --workers: must be >= 1, got 0", None),
     (["study-benchmark", "--repeat", "0"], "argument --repeat: must be >= 1, got 0", None),
-    (["study-benchmark", "--skip-paper", "--skip-map"], "leave nothing to time", None),
+    (["study-benchmark", "--skip-paper", "--skip-map", "--skip-contact", "--skip-bogie"],
+     "leave nothing to time", None),
+    (["study-benchmark", "--methods", "continuation,guess"], "--methods: unknown method 'guess'", None),
     (["study-benchmark", "--baseline", "nowhere"], "--baseline nowhere: no folder paper", None),
 ]
 

@@ -1,10 +1,15 @@
-"""Benchmark of the hunting study (issue 13): wall time of the paper and of a damper map.
+"""Benchmark of the hunting study (issues 13 and 27): wall time of the paper, of a damper
+map, of the contact study and of the bogie's table, by each method side by side.
 
 The whole reproduction of the paper (`wheelset-hunting study --out DIR` as a process of its
 own: imports, cluster, tasks, tables, figures, report) and the 60-point damper map (15 chi x
 4 damper laws: linear, power alpha=1, power alpha=0, displacement-dependent; the cluster's
 start-up included and also stated apart), each from an empty cache, the median of --repeat
-runs; and the peak memory (max RSS) of each study worker after the map.
+runs; and the peak memory (max RSS) of each study worker after the map. The contact study
+for 15 chi (`wheelset-hunting contact`) and the bogie's table (`wheelset-hunting bogie`),
+each as a process of its own, by `--method continuation` and `--method simulation`: their
+medians, the ratio simulation / continuation, where the continuation's time goes (branches,
+cycles, flow maps, Newton iterations), and how far the two methods' critical speeds differ.
 
 With --out DIR the CSVs of the last runs stay in DIR/paper and DIR/map; --baseline DIR
 compares them with those of an earlier --out (critical speeds to 0.01 m/s, amplitudes and
@@ -15,10 +20,16 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from wheelset_hunting.cli.common import alias, count, field_default, fmu_argument
-from wheelset_hunting.study.options import Options
+from wheelset_hunting.cli.common import alias, count, field_default, fmu_argument, name_list
+from wheelset_hunting.study.options import METHODS, Options
 
 MAP_LAWS = ["linear", "power", "power_alpha0", "displacement"]
+METHODS_OF = {"paper": ("simulation",), "map": ("simulation",), "contact": METHODS,
+              "bogie": METHODS}
+"""The methods each study has today. The hook for the paper and the map: once
+`wheelset-hunting study --method` and `map --method` exist, put METHODS in their entries;
+`time_paper` then passes `--method` to the study, and `time_map` needs the map's function
+by continuation where it says so."""
 
 
 def add_arguments(parser):
@@ -35,6 +46,12 @@ def add_arguments(parser):
                         help="the --out folder of an earlier run to compare with (default: none)")
     parser.add_argument("--skip-paper", action="store_true", help="do not time the paper")
     parser.add_argument("--skip-map", action="store_true", help="do not time the map")
+    parser.add_argument("--skip-contact", action="store_true",
+                        help="do not time the contact study (15 chi)")
+    parser.add_argument("--skip-bogie", action="store_true", help="do not time the bogie's table")
+    parser.add_argument("--methods", type=name_list, default=list(METHODS),
+                        help="the methods to time side by side, where a study has them "
+                             "(default: " + ",".join(METHODS) + ")")
 
 
 def map_points():
@@ -99,7 +116,7 @@ def time_map(workers, fmu, keep: Path | None):
     return done - start, done - ready, memory, cpu
 
 
-def time_paper(workers, fmu, keep: Path | None):
+def time_paper(workers, fmu, keep: Path | None, method: str = "simulation"):
     """`wheelset-hunting study --out DIR` as a new process, empty cache: its wall time and
     CPU seconds."""
     import shutil
@@ -111,8 +128,10 @@ def time_paper(workers, fmu, keep: Path | None):
     out = Path(tempfile.mkdtemp())
     cpu = cpu_seconds()
     start = time.perf_counter()
+    # The study takes --method once it has more than one (the hook: METHODS_OF).
+    method_args = ["--method", method] if len(METHODS_OF["paper"]) > 1 else []
     subprocess.run([sys.executable, "-m", "wheelset_hunting.cli", "study", "--out", str(out),
-                    "--workers", str(workers), "--fmu", str(fmu), "--no-progress"],
+                    "--workers", str(workers), "--fmu", str(fmu), "--no-progress", *method_args],
                    check=True, stdout=subprocess.DEVNULL)
     wall, cpu = time.perf_counter() - start, cpu_seconds() - cpu
     if keep:
@@ -123,6 +142,86 @@ def time_paper(workers, fmu, keep: Path | None):
     return wall, cpu
 
 
+def time_subcommand(argv: list[str], keep: Path | None, name: str):
+    """`wheelset-hunting ARGV --out DIR` as a new process (imports, cluster or pool, tasks,
+    tables, figures, report), empty cache: (wall, CPU seconds, the output folder's CSVs as
+    {name: DataFrame}); the CSVs also copied to keep/NAME."""
+    import shutil
+    import subprocess
+    import sys
+    import tempfile
+    import time
+
+    import pandas as pd
+
+    out = Path(tempfile.mkdtemp())
+    cpu = cpu_seconds()
+    start = time.perf_counter()
+    subprocess.run([sys.executable, "-m", "wheelset_hunting.cli", *argv, "--out", str(out)],
+                   check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    wall, cpu = time.perf_counter() - start, cpu_seconds() - cpu
+    tables = {csv.name: pd.read_csv(csv) for csv in out.glob("*.csv")}
+    if keep:
+        (keep / name).mkdir(parents=True, exist_ok=True)
+        for csv in out.glob("*.csv"):
+            shutil.copy(csv, keep / name / csv.name)
+    shutil.rmtree(out, ignore_errors=True)
+    return wall, cpu, tables
+
+
+def time_contact(workers, fmu, keep, method):
+    return time_subcommand(["contact", "--workers", str(workers), "--fmu", str(fmu),
+                            "--no-progress", "--method", method], keep, f"contact-{method}")
+
+
+def time_bogie(workers, fmu, keep, method):
+    extra = ["--workers", str(workers)] if method == "continuation" else []  # the reference: serial
+    return time_subcommand(["bogie", "--method", method, *extra], keep, f"bogie-{method}")
+
+
+def where_the_time_goes(costs) -> str:
+    """One line from branches_contact.csv or branches_bogie.csv of a continuation run."""
+    its = (costs.newton_mean * costs.points).sum() / costs.points.sum()
+    return (f"{len(costs)} branches, {costs.points.sum()} cycles ({costs.points.mean():.0f} a "
+            f"branch), {costs.evaluations.sum()} flow maps ({costs.evaluations.sum() / costs.points.sum():.0f} "
+            f"a cycle, with the Jacobian's 2n + 3 a Newton iteration and the points solved on "
+            f"the branch), {its:.2f} Newton iterations a cycle; {costs.seconds.sum():.1f} s in "
+            f"the branches' tasks (CPU, all workers), the slowest {costs.seconds.max():.1f} s")
+
+
+def agreement(kind, tables: dict) -> list[str]:
+    """How far the methods' critical speeds differ (continuation against simulation)."""
+    if not {"continuation", "simulation"} <= set(tables):
+        return []
+    if kind == "contact":
+        from wheelset_hunting.study.contact_continuation import compare_tables
+
+        name = "critical_speed_contact.csv"
+        both = compare_tables(tables["continuation"][name], tables["simulation"][name])
+        columns = {"v_nonlinear": both.dv_nonlinear, "v_linear": both.dv_linear}
+        where = both
+    else:
+        from wheelset_hunting.bogie_continuation import compare_tables
+
+        name = "bogie_critical.csv"
+        both = compare_tables(tables["continuation"][name], tables["simulation"][name])
+        columns = {c: both[f"d{c}"] for c in ("v_linear", "v_cycle", "v_amplitude_limit",
+                                               "v_force_limit", "v_nonlinear")}
+        where = both
+    lines = []
+    for column, diff in columns.items():
+        finite = diff.replace([float("inf"), -float("inf")], float("nan"))
+        both_inf = diff.isna() & where[f"{column}_continued"].eq(where[f"{column}_simulated"])
+        ok = finite.abs().le(0.01) | both_inf
+        near = finite.abs().le(0.05) | both_inf
+        k = finite.abs().idxmax() if finite.notna().any() else None
+        worst = (f"; largest {finite.abs().max():.3f} m/s ({where.law[k]}, chi {where.chi[k]:g}"
+                 + (f", {where.vehicle[k]}" if "vehicle" in where else "") + ")") if k is not None else ""
+        lines.append(f"  {column}: within 0.01 m/s for {int(ok.sum())} of {len(diff)}, within "
+                     f"0.05 for {int(near.sum())}{worst}")
+    return lines
+
+
 def run(args):
     import statistics
     import sys
@@ -131,15 +230,26 @@ def run(args):
     from wheelset_hunting.cli.common import UsageError
     from wheelset_hunting.study import compare
 
-    timed = [kind for kind, skip in (("paper", args.skip_paper), ("map", args.skip_map)) if not skip]
-    if not timed:
-        raise UsageError("--skip-paper and --skip-map leave nothing to time")
+    for method in args.methods:
+        if method not in METHODS:
+            raise UsageError(f"--methods: unknown method {method!r}; the methods are {', '.join(METHODS)}")
+    skips = (("paper", args.skip_paper), ("map", args.skip_map), ("contact", args.skip_contact),
+             ("bogie", args.skip_bogie))
+    studies = [kind for kind, skip in skips if not skip]
+    if not studies:
+        raise UsageError("--skip-paper, --skip-map, --skip-contact and --skip-bogie leave nothing to time")
+    timed = [kind for kind in studies if kind in ("paper", "map")]
     # Checked before the runs, which take minutes: the comparison comes at the end.
     for kind in timed if args.baseline else []:
         if not (args.baseline / kind).is_dir():
             raise UsageError(f"--baseline {args.baseline}: no folder {kind} of an earlier --out there")
     keep = args.out or (Path(tempfile.mkdtemp()) if args.baseline else None)
+    load_at_start = Path("/proc/loadavg").read_text().split()[:3]
     papers, maps, tasks_only, memory, cpu_paper, cpu_map = [], [], [], [], [], []
+    by_method = {kind: {m: [] for m in args.methods if m in METHODS_OF[kind]}
+                 for kind in ("contact", "bogie") if kind in studies}
+    tables = {kind: {} for kind in by_method}
+    timers = {"contact": time_contact, "bogie": time_bogie}
     for _ in range(args.repeat):  # alternating, so that a change of the machine's load hits both
         if not args.skip_paper:
             wall, cpu = time_paper(args.workers, args.fmu, keep)
@@ -151,12 +261,17 @@ def run(args):
             cpu_map.append(cpu)
             tasks_only.append(alone)
             memory = rss
+        for kind, runs in by_method.items():
+            for method in runs:
+                wall, cpu, found = timers[kind](args.workers, args.fmu, keep, method)
+                runs[method].append((wall, cpu))
+                tables[kind][method] = found
 
     def stats(walls):
         return f"median {statistics.median(walls):6.1f} s (runs: {', '.join(f'{w:.1f}' for w in walls)})"
 
-    print(f"{args.workers} dask workers, empty cache, {args.fmu}, load average at the end "
-          f"{Path('/proc/loadavg').read_text().split()[0]}")
+    print(f"{args.workers} dask workers, empty cache, {args.fmu}, load average at the start "
+          f"{' '.join(load_at_start)}")
     if papers:
         print(f"paper (wheelset-hunting study --out DIR, 15 chi): {stats(papers)}; CPU {stats(cpu_paper)}")
     if maps:
@@ -164,6 +279,22 @@ def run(args):
               f"tasks alone (cluster up) {stats(tasks_only)}; CPU {stats(cpu_map)}")
         print("peak memory (max RSS) of each study worker after the map: "
               + ", ".join(f"{m:.0f} MB" for m in memory))
+    for kind, runs in by_method.items():
+        label = ("contact study (wheelset-hunting contact, 15 chi x 4 laws)" if kind == "contact"
+                 else "bogie's table (wheelset-hunting bogie, 5 chi x 2 laws x bogie and wheelset)")
+        print(f"{label}:")
+        for method, walls in runs.items():
+            print(f"  {method:12s}: {stats([w for w, _ in walls])}; CPU {stats([c for _, c in walls])}")
+        if {"continuation", "simulation"} <= set(runs):
+            ratio = (statistics.median(w for w, _ in runs["simulation"])
+                     / statistics.median(w for w, _ in runs["continuation"]))
+            print(f"  simulation / continuation: {ratio:.1f} times the wall time")
+        costs = tables[kind].get("continuation", {}).get(f"branches_{kind}.csv")
+        if costs is not None:
+            print("  where the continuation's time goes: " + where_the_time_goes(costs))
+        for line in agreement(kind, tables[kind]):
+            print(line)
+    print(f"load average at the end: {' '.join(Path('/proc/loadavg').read_text().split()[:3])}")
     if args.baseline:
         deviations = [d for kind in timed
                       for d in compare.compare_dirs(keep / kind, args.baseline / kind)]
