@@ -421,6 +421,6 @@ def compare_tables(continued, simulated) -> pd.DataFrame:
     both = a.merge(b, on=["law", "chi"], suffixes=("_continued", "_simulated"))
     both["dv_nonlinear"] = both.v_nonlinear_continued - both.v_nonlinear_simulated
     both["dv_linear"] = both.v_linear_continued - both.v_linear_simulated
-    return both[["law", "chi", "v_linear_continued", "v_nonlinear_continued",
-                 "v_nonlinear_simulated", "dv_nonlinear", "dv_linear",
+    return both[["law", "chi", "v_linear_continued", "v_linear_simulated",
+                 "v_nonlinear_continued", "v_nonlinear_simulated", "dv_nonlinear", "dv_linear",
                  "amplitude_at_v_nonlinear_mm_continued", "amplitude_at_v_nonlinear_mm_simulated"]]
