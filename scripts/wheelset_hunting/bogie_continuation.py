@@ -35,15 +35,17 @@ from wheelset_hunting.study.contact_continuation import NEWTON, SHOOTING_TOLERAN
 def branch_settings(s):
     """Steps for a smooth branch without contact (the bogie's has no flange and no saturation:
     no sharp turns): a larger first step, faster growth, longer steps and a wider angle than
-    the package's defaults; the studies' Newton (`NEWTON`: 1e-7 of the scales, above the
-    integration noise of large bogie cycles, which 1e-9 does not always reach); the centre
-    test of the linear law loosened to match (both starting cycles within 1e-5 m/s of the
-    Hopf point; the displacement law's lie 1e-3 m/s and more from it); the branch ends at
-    the simulation's cap."""
+    the package's defaults; the studies' Newton (`NEWTON`) but to 1e-6 of the scales (1e-9 m
+    of y), above the integration noise of the large bogie cycles (at 1e-9 Newton stalls
+    there) and, measured at chi = 100 and 200, the same speeds to 2e-4 m/s as 1e-7 for 30%
+    fewer flow maps; the centre test of the linear law loosened to match (both starting
+    cycles within 1e-5 m/s of the Hopf point; the displacement law's lie 1e-3 m/s and more
+    from it); the branch ends at the simulation's cap."""
     from wheelset_hunting.continuation import ContinuationSettings
 
     return ContinuationSettings(p_max=s.sweep_high, ds=1.0, ds_max=40.0, grow=2.0,
-                                max_angle=0.5, centre_tol=1e-5, max_amplitude=s.cap, **NEWTON)
+                                max_angle=0.5, centre_tol=1e-5, max_amplitude=s.cap,
+                                **{**NEWTON, "newton_tol": 1e-6})
 
 
 @dataclass
@@ -122,8 +124,10 @@ def run(s, chis, vehicles_to_run: dict[str, dict], out, workers: int = 2, log=No
     out.mkdir(parents=True, exist_ok=True)
     jobs = [(law, float(chi), vehicle, vehicles_to_run[vehicle] if vehicle == "bogie" else {}, s)
             for law in bc.STUDY_LAWS for chi in chis for vehicle in vehicles_to_run]
-    # The heavy rows first (the bogie's nonlinear branches), so that two workers end together.
-    order = sorted(range(len(jobs)), key=lambda k: (jobs[k][0] == "linear", jobs[k][2] != "bogie"))
+    # The heavy rows first (the bogie's nonlinear branches, the dearest at high chi), so that
+    # the workers end together.
+    order = sorted(range(len(jobs)), key=lambda k: (jobs[k][0] == "linear", jobs[k][2] != "bogie",
+                                                    -jobs[k][1]))
     if workers > 1 and len(jobs) > 1:
         from concurrent.futures import ProcessPoolExecutor
 
