@@ -75,7 +75,6 @@ def critical_speeds(law: str, chi: float, vehicle: str, frame: dict, s) -> bc.Cr
     branch = cont.run()
     hopf = branch.hopf.p if branch.hopf else math.inf
     row = bc.CriticalSpeeds(law, chi, vehicle, hopf, math.nan)
-    row.branch = branch
     if branch.status == "centre" or branch.hopf is None:
         row.v_cycle = row.v_amplitude_limit = row.v_force_limit = hopf
         row.hysteresis = False
@@ -99,13 +98,12 @@ def critical_speeds(law: str, chi: float, vehicle: str, frame: dict, s) -> bc.Cr
             row.status_300kmh = "unbounded"
             row.amplitude_300kmh_mm = row.max_Y_300kmh_kN = math.inf
     cycles = [p for p in branch.points if p.kind in ("", "LP")]
-    row.branches = {"down": [Point(p.p, p.amplitude_y) for p in cycles if p.stable],
+    row.branches = {"stable": [Point(p.p, p.amplitude_y) for p in cycles if p.stable],
                     "unstable": [Point(p.p, p.amplitude_y) for p in cycles if not p.stable]}
     row.points = len(branch.points)
     row.evaluations = flow.evaluations
     row.iterations = [p.iterations for p in branch.points if p.iterations]
     row.seconds = time.perf_counter() - started
-    row.branch = None  # not sent back from a worker (it holds numpy arrays only, but is big)
     return row
 
 

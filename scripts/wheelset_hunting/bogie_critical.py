@@ -255,7 +255,8 @@ class CriticalSpeeds:
     max_Y_300kmh_kN: float = math.nan
     seconds: float = math.nan
     branches: dict = field(default_factory=dict, repr=False)
-    """Displacement law: the swept branches {'down': [Point], 'up': [Point]}."""
+    """Displacement law: the swept branches {'down': [Point], 'up': [Point]} (by continuation:
+    the branch's cycles, {'stable': [...], 'unstable': [...]})."""
 
     @property
     def v_nonlinear(self) -> float:
@@ -394,7 +395,7 @@ def plot(rows, vehicles_to_run, s: an.Settings, path: Path):
         for direction, points in r.branches.items():
             pts = [p for p in points if math.isfinite(p.amplitude_y)]
             bx.plot([p.v for p in pts], [p.amplitude_y * 1e3 for p in pts],
-                    styles[r.vehicle], marker="." if direction == "down" else "x", ms=4,
+                    styles[r.vehicle], marker="." if direction in ("down", "stable") else "x", ms=4,
                     label=f"{r.vehicle}, chi = {r.chi:g}, {direction}")
     bx.axhline(s.amplitude_limit * 1e3, color="grey", lw=0.8, ls=":")
     bx.set_xlabel("v [m/s]")
