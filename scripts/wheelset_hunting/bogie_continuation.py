@@ -15,6 +15,12 @@ Rust `bogie-reference` swept and bisected) read off the branch:
 - at 300 km/h: the stable cycle on the branch there ("steady"), "equilibrium" below a
   supercritical Hopf point, "unbounded" above it where no stable cycle under the
   simulation's cap (0.1 m) exists.
+- where the branch's stable part ends otherwise than at a fold (a torus, NS; a period
+  doubling; a branch point) the attractor beyond is not on this branch: every column the
+  stable part did not reach is left empty (nan, "off the branch" at 300 km/h) and the row
+  says so (`note`), for `--method simulation` to answer. The bogie with secondary yaw
+  dampers (`--frame cx2=2e5`) is such a case: a torus bifurcation at 65.9 m/s (chi = 100),
+  and the large stable cycles the simulation finds below v_linear lie on another branch.
 
 The single wheelset is the wheelset FMU itself (the simulation's is the reference binary
 with an immovable frame, which the Rust tests show to be the same model).
@@ -66,7 +72,8 @@ def case(law: str, chi: float, vehicle: str, frame: dict) -> tuple:
 
 def critical_speeds(law: str, chi: float, vehicle: str, frame: dict, s) -> bc.CriticalSpeeds:
     from wheelset_hunting.continuation import Continuation, FlowMap
-    from wheelset_hunting.continuation.on_branch import lowest_stable_level, stable_cycles_at
+    from wheelset_hunting.continuation.on_branch import (lowest_stable_level,
+                                                         stable_cycles_at, stable_end)
 
     started = time.perf_counter()
     fmu, values = case(law, chi, vehicle, frame)
@@ -81,17 +88,28 @@ def critical_speeds(law: str, chi: float, vehicle: str, frame: dict, s) -> bc.Cr
         row.status_300kmh = "unbounded" if V_300 > hopf else "equilibrium"
         row.amplitude_300kmh_mm = row.max_Y_300kmh_kN = math.inf if V_300 > hopf else 0.0
     else:
+        end = stable_end(branch)
+        # Not reached on the stable part: inf, or unknown where that part ends before the top.
+        missing = math.inf if end is None else math.nan
+        if end is not None:
+            row.note = (f"the branch loses its stability at {end.kind or 'a change of its multipliers'} "
+                        f"at {end.p:.2f} m/s: what it does not reach is left empty, and stable "
+                        "cycles on other branches are not on it: --method simulation answers")
         for name, key, level in (("v_cycle", "amplitude_y", s.cycle_amplitude),
                                  ("v_amplitude_limit", "amplitude_y", s.amplitude_limit),
                                  ("v_force_limit", "max_Y", s.force_limit)):
             found = lowest_stable_level(cont, branch, key, level)
-            setattr(row, name, found.p if found else math.inf)
-        row.hysteresis = bool(branch.folds) or branch.hopf_type == "subcritical"
+            setattr(row, name, found.p if found else missing)
+        row.hysteresis = (bool(branch.folds) or branch.hopf_type == "subcritical"
+                          or (None if end is not None else False))
         at = [c for c in stable_cycles_at(cont, branch, V_300) if c.amplitude_y < s.cap]
         if at:
             cycle = max(at, key=lambda c: c.amplitude_y)  # the one a large start reaches
             row.status_300kmh = "steady"
             row.amplitude_300kmh_mm, row.max_Y_300kmh_kN = cycle.amplitude_y * 1e3, cycle.max_Y / 1e3
+        elif end is not None and V_300 > end.p:
+            row.status_300kmh = "off the branch"
+            row.amplitude_300kmh_mm = row.max_Y_300kmh_kN = math.nan
         elif V_300 < hopf and branch.hopf_type == "supercritical":
             row.status_300kmh, row.amplitude_300kmh_mm, row.max_Y_300kmh_kN = "equilibrium", 0.0, 0.0
         else:
@@ -137,7 +155,8 @@ def run(s, chis, vehicles_to_run: dict[str, dict], out, workers: int = 2, log=No
     for row in rows:
         print(f"{row.law:12s} chi={row.chi:5g} {row.vehicle:8s} v_lin={row.v_linear:.2f} "
               f"v_nl={bc.speed(row.v_nonlinear)} ({row.points} cycles, {row.evaluations} flow "
-              f"maps, {row.seconds:.1f} s)", file=log)
+              f"maps, {row.seconds:.1f} s)" + (f"; {row.note}" if getattr(row, "note", "") else ""),
+              file=log)
     bc.write_csv(rows, out / "bogie_critical.csv")
     write_costs(rows, out / "branches_bogie.csv")
     bc.plot(rows, vehicles_to_run, s, out / "bogie_critical.png")

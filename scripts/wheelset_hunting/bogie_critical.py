@@ -357,7 +357,8 @@ def markdown_table(rows) -> str:
                     "v_nonlinear"):
             cells.append(" / ".join(speed(getattr(p, key)) if p else "-" for p in pair))
         cells.append(" / ".join(
-            ("unbounded" if p.status_300kmh == "unbounded" else f"{p.amplitude_300kmh_mm:.2f}")
+            (p.status_300kmh if p.status_300kmh in ("unbounded", "off the branch")
+             else f"{p.amplitude_300kmh_mm:.2f}")
             if p else "-" for p in pair))
         lines.append("| " + " | ".join(cells) + " |")
     return "\n".join(lines)

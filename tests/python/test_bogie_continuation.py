@@ -63,3 +63,22 @@ def test_force_limit_speed_splits_plain_runs_of_the_reference(rows):
 
 def test_bogie_method_is_a_choice(expect_refusal):
     expect_refusal(["bogie", "--method", "bisection"], "invalid choice")
+
+
+def test_a_torus_on_the_branch_leaves_the_speeds_it_cannot_decide_empty():
+    """Secondary yaw dampers (frame.cx2 = 2e5), chi = 100: the branch from the Hopf point
+    loses its stability at a torus bifurcation, and the reference, from the paper's 5 mm
+    start, hunts over 5 mm at 55 m/s, below v_linear, on a cycle of another branch. So an
+    amplitude-limit speed of inf (never over 5 mm) would be wrong: the row leaves it empty
+    and says why."""
+    s = bc.SETTINGS
+    row = bk.critical_speeds("displacement", 100.0, "bogie", {"frame.cx2": 2e5}, s)
+    assert "NS" in row.note
+    assert math.isnan(row.v_amplitude_limit) and math.isnan(row.v_nonlinear)
+    assert row.status_300kmh == "off the branch"
+    values = bc.law_values("displacement", 100.0)
+    # The start's keywords come last in plain_run: they set the yaw dampers over its frame.
+    t, y, _, _ = plain_run(values, 55.0, 30.0, front_y0=0.005, **{"frame.cx2": 2e5})
+    assert 55.0 < row.v_linear
+    assert 0.005 < window_max(t, y, 25.0, 30.0) < 0.05  # a bounded cycle, not a divergence
+    assert window_max(t, y, 20.0, 25.0) == pytest.approx(window_max(t, y, 25.0, 30.0), rel=0.02)

@@ -55,6 +55,18 @@ def segments(branch: Branch, stable: bool | None = True):
             yield a, b
 
 
+def stable_end(branch: Branch) -> BranchPoint | None:
+    """The cycle where the branch's first stable part loses its stability otherwise than at
+    a fold: a torus (NS), period doubling (PD) or branch point (BP), located or not. Beyond
+    it the branch no longer carries the attractor (a torus, another branch of cycles) and
+    says nothing of it; None if the stable part never ends so."""
+    pts = cycles(branch)
+    for a, b in zip(pts, pts[1:]):
+        if a.stable and not b.stable and "LP" not in (a.kind, b.kind):
+            return b
+    return None
+
+
 def stable_cycles_at(cont: Continuation, branch: Branch, p: float) -> list[BranchPoint]:
     """Every stable cycle of the branch at parameter `p` (several where stable parts overlap)."""
     found = []
