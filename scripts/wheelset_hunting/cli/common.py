@@ -121,6 +121,16 @@ def alias(parser, *flags, dest: str, **kwargs):
                             **kwargs)
 
 
+def method_argument(parser):
+    """`--method` of the studies (`study.options.METHODS`, the default first): the hunting
+    branch continued on the FMU, or settling simulations and bisection, the cross-check."""
+    from wheelset_hunting.study.options import METHODS
+
+    parser.add_argument("--method", choices=list(METHODS), default=next(iter(METHODS)),
+                        help="; ".join(f"{k}: {v}" for k, v in METHODS.items())
+                        + " (default: %(default)s)")
+
+
 def field_default(cls, name: str):
     """The default of a dataclass field (so that a command states no default twice)."""
     field = next(f for f in dataclasses.fields(cls) if f.name == name)
