@@ -24,12 +24,10 @@ from wheelset_hunting.cli.common import alias, count, field_default, fmu_argumen
 from wheelset_hunting.study.options import METHODS, Options
 
 MAP_LAWS = ["linear", "power", "power_alpha0", "displacement"]
-METHODS_OF = {"paper": ("simulation",), "map": ("simulation",), "contact": METHODS,
-              "bogie": METHODS}
-"""The methods each study has today. The hook for the paper and the map: once
-`wheelset-hunting study --method` and `map --method` exist, put METHODS in their entries;
-`time_paper` then passes `--method` to the study, and `time_map` needs the map's function
-by continuation where it says so."""
+METHODS_OF = {"paper": METHODS, "map": ("simulation",), "contact": METHODS, "bogie": METHODS}
+"""The methods each study is timed by. The map's timing calls its tasks in this process
+(`time_map`), by simulation only; `wheelset-hunting map --method continuation` is not
+timed here yet."""
 
 
 def add_arguments(parser):
@@ -128,16 +126,16 @@ def time_paper(workers, fmu, keep: Path | None, method: str = "simulation"):
     out = Path(tempfile.mkdtemp())
     cpu = cpu_seconds()
     start = time.perf_counter()
-    # The study takes --method once it has more than one (the hook: METHODS_OF).
-    method_args = ["--method", method] if len(METHODS_OF["paper"]) > 1 else []
     subprocess.run([sys.executable, "-m", "wheelset_hunting.cli", "study", "--out", str(out),
-                    "--workers", str(workers), "--fmu", str(fmu), "--no-progress", *method_args],
-                   check=True, stdout=subprocess.DEVNULL)
+                    "--workers", str(workers), "--fmu", str(fmu), "--no-progress",
+                    "--method", method], check=True, stdout=subprocess.DEVNULL)
     wall, cpu = time.perf_counter() - start, cpu_seconds() - cpu
     if keep:
-        (keep / "paper").mkdir(parents=True, exist_ok=True)
+        # The baseline comparison (--baseline) reads the simulation's tables, as before.
+        folder = keep / "paper" if method == "simulation" else keep / f"paper_{method}"
+        folder.mkdir(parents=True, exist_ok=True)
         for csv in out.glob("*.csv"):
-            shutil.copy(csv, keep / "paper" / csv.name)
+            shutil.copy(csv, folder / csv.name)
     shutil.rmtree(out, ignore_errors=True)
     return wall, cpu
 
@@ -245,16 +243,15 @@ def run(args):
             raise UsageError(f"--baseline {args.baseline}: no folder {kind} of an earlier --out there")
     keep = args.out or (Path(tempfile.mkdtemp()) if args.baseline else None)
     load_at_start = Path("/proc/loadavg").read_text().split()[:3]
-    papers, maps, tasks_only, memory, cpu_paper, cpu_map = [], [], [], [], [], []
+    maps, tasks_only, memory, cpu_map = [], [], [], []
+    papers = {m: [] for m in args.methods if m in METHODS_OF["paper"]}
     by_method = {kind: {m: [] for m in args.methods if m in METHODS_OF[kind]}
                  for kind in ("contact", "bogie") if kind in studies}
     tables = {kind: {} for kind in by_method}
     timers = {"contact": time_contact, "bogie": time_bogie}
     for _ in range(args.repeat):  # alternating, so that a change of the machine's load hits both
-        if not args.skip_paper:
-            wall, cpu = time_paper(args.workers, args.fmu, keep)
-            papers.append(wall)
-            cpu_paper.append(cpu)
+        for method in papers if not args.skip_paper else ():
+            papers[method].append(time_paper(args.workers, args.fmu, keep, method))
         if not args.skip_map:
             wall, alone, rss, cpu = time_map(args.workers, args.fmu, keep)
             maps.append(wall)
@@ -272,8 +269,14 @@ def run(args):
 
     print(f"{args.workers} dask workers, empty cache, {args.fmu}, load average at the start "
           f"{' '.join(load_at_start)}")
-    if papers:
-        print(f"paper (wheelset-hunting study --out DIR, 15 chi): {stats(papers)}; CPU {stats(cpu_paper)}")
+    if not args.skip_paper and papers:
+        print("paper (wheelset-hunting study --out DIR, 15 chi, with its figures):")
+        for method, runs in papers.items():
+            print(f"  {method:12s}: {stats([w for w, _ in runs])}; CPU {stats([c for _, c in runs])}")
+        if {"continuation", "simulation"} <= set(papers):
+            ratio = (statistics.median(w for w, _ in papers["simulation"])
+                     / statistics.median(w for w, _ in papers["continuation"]))
+            print(f"  simulation / continuation: {ratio:.1f} times the wall time")
     if maps:
         print(f"map ({len(map_specs())} points: 15 chi x {', '.join(MAP_LAWS)}): {stats(maps)}; "
               f"tasks alone (cluster up) {stats(tasks_only)}; CPU {stats(cpu_map)}")
