@@ -269,14 +269,18 @@ def run(args):
 
     print(f"{args.workers} dask workers, empty cache, {args.fmu}, load average at the start "
           f"{' '.join(load_at_start)}")
-    if not args.skip_paper and papers:
-        print("paper (wheelset-hunting study --out DIR, 15 chi, with its figures):")
-        for method, runs in papers.items():
-            print(f"  {method:12s}: {stats([w for w, _ in runs])}; CPU {stats([c for _, c in runs])}")
-        if {"continuation", "simulation"} <= set(papers):
-            ratio = (statistics.median(w for w, _ in papers["simulation"])
-                     / statistics.median(w for w, _ in papers["continuation"]))
+    def side_by_side(label, runs):
+        """Each method's medians of (wall, CPU) runs, and their ratio where both ran."""
+        print(f"{label}:")
+        for method, walls in runs.items():
+            print(f"  {method:12s}: {stats([w for w, _ in walls])}; CPU {stats([c for _, c in walls])}")
+        if {"continuation", "simulation"} <= set(runs):
+            ratio = (statistics.median(w for w, _ in runs["simulation"])
+                     / statistics.median(w for w, _ in runs["continuation"]))
             print(f"  simulation / continuation: {ratio:.1f} times the wall time")
+
+    if not args.skip_paper and papers:
+        side_by_side("paper (wheelset-hunting study --out DIR, 15 chi, with its figures)", papers)
     if maps:
         print(f"map ({len(map_specs())} points: 15 chi x {', '.join(MAP_LAWS)}): {stats(maps)}; "
               f"tasks alone (cluster up) {stats(tasks_only)}; CPU {stats(cpu_map)}")
@@ -285,13 +289,7 @@ def run(args):
     for kind, runs in by_method.items():
         label = ("contact study (wheelset-hunting contact, 15 chi x 4 laws)" if kind == "contact"
                  else "bogie's table (wheelset-hunting bogie, 5 chi x 2 laws x bogie and wheelset)")
-        print(f"{label}:")
-        for method, walls in runs.items():
-            print(f"  {method:12s}: {stats([w for w, _ in walls])}; CPU {stats([c for _, c in walls])}")
-        if {"continuation", "simulation"} <= set(runs):
-            ratio = (statistics.median(w for w, _ in runs["simulation"])
-                     / statistics.median(w for w, _ in runs["continuation"]))
-            print(f"  simulation / continuation: {ratio:.1f} times the wall time")
+        side_by_side(label, runs)
         costs = tables[kind].get("continuation", {}).get(f"branches_{kind}.csv")
         if costs is not None:
             print("  where the continuation's time goes: " + where_the_time_goes(costs))
