@@ -378,33 +378,49 @@ class Continuation:
 
     def _locate(self, z, t, phase, ds, test, g_lo, g_hi, kind):
         """Regula falsi (Illinois) on test(solution at arclength sigma) over (0, ds)."""
-        lo, hi = 0.0, ds
-        best = None
-        side = 0
-        for _ in range(30):
-            sigma = hi - g_hi * (hi - lo) / (g_hi - g_lo) if g_hi != g_lo else 0.5 * (lo + hi)
-            if not lo < sigma < hi:
-                sigma = 0.5 * (lo + hi)
-            try:
-                sol, t_new = self._solve_arclength(z, t, sigma, phase)
-            except NewtonFailed:
-                return None
-            g = test(sol, t_new)
-            best = (sol, t_new, sigma)
-            if g * g_hi > 0:
-                hi, g_hi = sigma, g
-                if side == -1:
-                    g_lo *= 0.5
-                side = -1
-            else:
-                lo, g_lo = sigma, g
-                if side == 1:
-                    g_hi *= 0.5
-                side = 1
-            if hi - lo < self.s.locate_tol or g == 0:
-                break
-        sol, t_new, sigma = best
+
+        def test_at(sigma):
+            sol, t_new = self._solve_arclength(z, t, sigma, phase)
+            return test(sol, t_new), (sol, t_new, sigma)
+
+        try:
+            sol, t_new, sigma = illinois(
+                test_at, (0.0, ds), (g_lo, g_hi), steps=30,
+                done=lambda lo, hi, g, _: hi - lo < self.s.locate_tol or g == 0)
+        except NewtonFailed:
+            return None
         return self._point(sol, t_new, sigma, kind)
+
+
+def illinois(g_at, bracket, g_ends, steps, done):
+    """Regula falsi with the Illinois modification on `bracket` = (lo, hi), where the values
+    `g_ends` of g differ in sign: `g_at(w)` gives (g(w), what it solved at w), or None where it
+    cannot solve (the search ends there); `done(lo, hi, g, solved)` ends it sooner. Returns
+    the last solved (None if none); an exception of `g_at` propagates. Halving the value of
+    the end that stays put twice keeps the bracket shrinking from both sides."""
+    (lo, hi), (g_lo, g_hi) = bracket, g_ends
+    side, solved = 0, None
+    for _ in range(steps):
+        w = hi - g_hi * (hi - lo) / (g_hi - g_lo) if g_hi != g_lo else 0.5 * (lo + hi)
+        if not lo < w < hi:
+            w = 0.5 * (lo + hi)
+        step = g_at(w)
+        if step is None:
+            break
+        g, solved = step
+        if g * g_hi > 0:
+            hi, g_hi = w, g
+            if side == -1:
+                g_lo *= 0.5
+            side = -1
+        else:
+            lo, g_lo = w, g
+            if side == 1:
+                g_hi *= 0.5
+            side = 1
+        if done(lo, hi, g, solved):
+            break
+    return solved
 
 
 def _copy(point: BranchPoint, kind: str) -> BranchPoint:

@@ -12,7 +12,7 @@ import math
 
 import numpy as np
 
-from wheelset_hunting.continuation.branch import Branch, BranchPoint, Continuation
+from wheelset_hunting.continuation.branch import Branch, BranchPoint, Continuation, illinois
 from wheelset_hunting.continuation.shooting import NewtonFailed, Phase, newton
 
 
@@ -122,31 +122,33 @@ def lowest_stable_level(cont: Continuation, branch: Branch, key: str, level: flo
         ga, gb = getattr(a, key) - level, getattr(b, key) - level
         if ga * gb > 0 or ga == gb or (best is not None and min(a.p, b.p) >= best.p):
             continue
-        lo, hi, g_lo, g_hi, side = 0.0, 1.0, ga, gb, 0
-        point, previous = None, math.inf
-        for _ in range(40):
-            w = hi - g_hi * (hi - lo) / (g_hi - g_lo)
-            try:
-                point = cycle_between(cont, a, b, w, f"level {key}")
-            except NewtonFailed:
-                break
-            g = getattr(point, key) - level
-            if g * g_hi > 0:
-                hi, g_hi = w, g
-                if side == -1:
-                    g_lo *= 0.5
-                side = -1
-            else:
-                lo, g_lo = w, g
-                if side == 1:
-                    g_hi *= 0.5
-                side = 1
-            if abs(point.p - previous) < tol or g == 0:
-                break
-            previous = point.p
+        point = _level_crossing(cont, a, b, key, level, (ga, gb), tol)
         if point is not None and (best is None or point.p < best.p):
             best = point
     return best
+
+
+def _level_crossing(cont, a, b, key, level, g_ends, tol) -> BranchPoint | None:
+    """The cycle between `a` and `b` where `key` is `level` (`lowest_stable_level`), to steps
+    of p below `tol`; where Newton fails on the way, the last cycle solved."""
+
+    def level_at(w):
+        try:
+            point = cycle_between(cont, a, b, w, f"level {key}")
+        except NewtonFailed:
+            return None
+        return getattr(point, key) - level, point
+
+    previous = math.inf
+
+    def settled(lo, hi, g, point):
+        nonlocal previous
+        if abs(point.p - previous) < tol or g == 0:
+            return True
+        previous = point.p
+        return False
+
+    return illinois(level_at, (0.0, 1.0), g_ends, steps=40, done=settled)
 
 
 def hopf_exponent(branch: Branch, first: int = 1, second: int = 2) -> float:
