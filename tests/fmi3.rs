@@ -219,19 +219,14 @@ fn adjoint_derivatives_are_the_transposed_directional_ones() {
 /// the value references of its `dependencies`), read from the XML text.
 fn model_structure(xml: &str) -> Vec<(String, u32, Vec<u32>)> {
     let structure = &xml[xml.find("<ModelStructure>").unwrap()..];
-    let attribute = |element: &str, name: &str| {
-        let from = element
-            .find(&format!(" {name}=\""))
-            .map(|i| i + name.len() + 3)?;
-        let to = element[from..].find('"')? + from;
-        Some(element[from..to].to_string())
-    };
     structure
         .split('<')
         .filter_map(|element| {
             let name = element.split_whitespace().next()?;
-            let vr = attribute(element, "valueReference")?.parse().ok()?;
-            let deps = attribute(element, "dependencies")
+            let vr = common::xml_attribute(element, "valueReference")?
+                .parse()
+                .ok()?;
+            let deps = common::xml_attribute(element, "dependencies")
                 .unwrap_or_else(|| panic!("{name} {vr} declares no dependencies"));
             let deps = deps
                 .split_whitespace()

@@ -604,12 +604,7 @@ fn values_outside_their_physical_range_are_refused_where_they_are_set() {
             .find(|l| l.contains(&format!("name=\"{name}\"")))
             .unwrap();
         let next = xml.lines().skip_while(|l| *l != row).nth(1).unwrap();
-        let attribute = |key: &str| -> f64 {
-            let from = next.find(&format!(" {key}=\"")).unwrap() + key.len() + 3;
-            next[from..from + next[from..].find('"').unwrap()]
-                .parse()
-                .unwrap()
-        };
+        let attribute = |key| -> f64 { common::xml_attribute(next, key).unwrap().parse().unwrap() };
         assert_eq!(
             (attribute("min"), attribute("max")),
             (var.min.unwrap(), var.max.unwrap())

@@ -22,6 +22,14 @@ use crate::Model;
 wheelset_hunting::export_fmi2!(crate::Model);
 use fmi2::*;
 
+/// The value of attribute `name` in the text of one XML element (`name="value"`), as the
+/// tests read the generated descriptions.
+pub fn xml_attribute<'a>(element: &'a str, name: &str) -> Option<&'a str> {
+    let from = element.find(&format!(" {name}=\""))? + name.len() + 3;
+    let to = element[from..].find('"')? + from;
+    Some(&element[from..to])
+}
+
 /// The model's GUID.
 pub fn guid() -> &'static str {
     Model::guid()
