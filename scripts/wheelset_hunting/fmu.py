@@ -79,14 +79,14 @@ def start_values(fmu_path, causalities=("parameter", "input")) -> dict[str, floa
     """The start values the FMU's modelDescription declares, by name, for the variables of
     these causalities: the FMU's own defaults, never restated in Python (Integer variables
     as ints)."""
-    return {v.name: typed_start(v) for v in _description(str(fmu_path)).modelVariables
+    return {v.name: typed_start(v) for v in model_description(fmu_path).modelVariables
             if v.start is not None and v.causality in causalities}
 
 
 def physical_parameters(fmu_path) -> dict[str, float]:
     """The FMU's parameters with their start values, less the initial states (`y0` for the
     state output `y`, ...), which a run sets as its case."""
-    md = _description(str(fmu_path))
+    md = model_description(fmu_path)
     states = {v.name for v in md.modelVariables if v.causality == "output"}
     return {name: value for name, value in start_values(fmu_path, ("parameter",)).items()
             if not (name.endswith("0") and name[:-1] in states)}
