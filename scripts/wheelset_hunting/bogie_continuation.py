@@ -35,7 +35,7 @@ from dataclasses import dataclass
 from wheelset_hunting import bogie_critical as bc
 from wheelset_hunting.laws import LAWS, V_300
 from wheelset_hunting.paths import MONOLITHIC_FMU, WHEELSET_FMU
-from wheelset_hunting.study.contact_continuation import NEWTON, SHOOTING_TOLERANCE
+from wheelset_hunting.study.branches import NEWTON, SHOOTING_TOLERANCE
 
 
 def branch_settings(s):

@@ -1,19 +1,24 @@
-"""Benchmark of the hunting study (issues 13 and 27): wall time of the paper, of a damper
-map, of the contact study and of the bogie's table, by each method side by side.
+"""Benchmark of the hunting study (issues 13 and 27): wall time of the paper, of its
+critical-speed table, of a damper map, of the contact study and of the bogie's table, by each
+method (`--method continuation` and `--method simulation`) side by side in one run.
 
-The whole reproduction of the paper (`wheelset-hunting study --out DIR` as a process of its
-own: imports, cluster, tasks, tables, figures, report) and the 60-point damper map (15 chi x
-4 damper laws: linear, power alpha=1, power alpha=0, displacement-dependent; the cluster's
-start-up included and also stated apart), each from an empty cache, the median of --repeat
-runs; and the peak memory (max RSS) of each study worker after the map. The contact study
-for 15 chi (`wheelset-hunting contact`) and the bogie's table (`wheelset-hunting bogie`),
-each as a process of its own, by `--method continuation` and `--method simulation`: their
-medians, the ratio simulation / continuation, where the continuation's time goes (branches,
-cycles, flow maps, Newton iterations), and how far the two methods' critical speeds differ.
+- the whole reproduction of the paper (`wheelset-hunting study --out DIR` as a process of its
+  own: imports, cluster, tasks, tables, figures, report);
+- the paper's critical-speed table (critical_speed.csv: 15 chi x the study's five laws) and
+  the 60-point damper map (15 chi x 4 damper laws: linear, power alpha=1, power alpha=0,
+  displacement-dependent): their tasks on a cluster already up, and with its start-up; the
+  peak memory (max RSS) of each worker after them;
+- the contact study for 15 chi (`wheelset-hunting contact`) and the bogie's table
+  (`wheelset-hunting bogie`), each as a process of its own, with where the continuation's
+  time goes (branches, cycles, flow maps, Newton iterations) and how far the two methods'
+  critical speeds differ.
 
-With --out DIR the CSVs of the last runs stay in DIR/paper and DIR/map; --baseline DIR
-compares them with those of an earlier --out (critical speeds to 0.01 m/s, amplitudes and
-forces to 1e-4 relative: wheelset_hunting.study.compare) and fails if any is over.
+Each from an empty cache, the median of --repeat runs, alternating; the ratio simulation /
+continuation of the medians. With --out DIR the CSVs of the last runs stay in DIR (paper,
+map and the simulation's; `*_continuation` for the continuation's); --baseline DIR compares
+the simulation's paper and map with those of an earlier --out (critical speeds to 0.01 m/s,
+amplitudes and forces to 1e-4 relative: wheelset_hunting.study.compare) and fails if any is
+over.
 """
 
 from __future__ import annotations
@@ -24,10 +29,9 @@ from wheelset_hunting.cli.common import alias, count, field_default, fmu_argumen
 from wheelset_hunting.study.options import METHODS, Options
 
 MAP_LAWS = ["linear", "power", "power_alpha0", "displacement"]
-METHODS_OF = {"paper": METHODS, "map": ("simulation",), "contact": METHODS, "bogie": METHODS}
-"""The methods each study is timed by. The map's timing calls its tasks in this process
-(`time_map`), by simulation only; `wheelset-hunting map --method continuation` is not
-timed here yet."""
+METHODS_OF = {"paper": METHODS, "table": METHODS, "map": METHODS, "contact": METHODS,
+              "bogie": METHODS}
+"""The methods each study is timed by."""
 
 
 def add_arguments(parser):
@@ -43,6 +47,8 @@ def add_arguments(parser):
     parser.add_argument("--baseline", type=Path, default=None,
                         help="the --out folder of an earlier run to compare with (default: none)")
     parser.add_argument("--skip-paper", action="store_true", help="do not time the paper")
+    parser.add_argument("--skip-table", action="store_true",
+                        help="do not time the paper's critical-speed table alone")
     parser.add_argument("--skip-map", action="store_true", help="do not time the map")
     parser.add_argument("--skip-contact", action="store_true",
                         help="do not time the contact study (15 chi)")
@@ -58,12 +64,21 @@ def map_points():
     return [(law, float(chi)) for law in MAP_LAWS for chi in np.linspace(50, 400, 15)]
 
 
-def map_specs():
+def table_points():
+    """The paper's critical-speed table (critical_speed.csv): its 15 chi x the five laws of
+    the study (the paper's four and the power law with alpha = 0 of eq. 6)."""
+    from wheelset_hunting.study import paper
+    from wheelset_hunting.study.reproduction import DEFAULT_CHI
+
+    return [(law, float(chi)) for law in paper.LAW_ORDER for chi in DEFAULT_CHI]
+
+
+def specs_of(points):
     from wheelset_hunting.study import paper
     from wheelset_hunting.study.settings import Settings
 
     s = Settings().as_dict()
-    return [{"values": paper.law_values(law, chi), "settings": s} for law, chi in map_points()]
+    return [{"values": paper.law_values(law, chi), "settings": s} for law, chi in points]
 
 
 def cpu_seconds() -> float:
@@ -83,9 +98,10 @@ def peak_rss_mb() -> float:
     return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
 
 
-def time_map(workers, fmu, keep: Path | None):
-    """(wall with the cluster's start-up, wall of the tasks alone, peak RSS of each worker,
-    CPU seconds)."""
+def time_tasks(workers, fmu, keep: Path | None, method: str, kind: str):
+    """The critical speeds of the points of `kind` ('map': `map_points`, 'table':
+    `table_points`) by `method` on a new cluster, empty cache: (wall with the cluster's
+    start-up, wall of the tasks alone, peak RSS of each worker, CPU seconds)."""
     import shutil
     import tempfile
     import time
@@ -94,6 +110,7 @@ def time_map(workers, fmu, keep: Path | None):
     from wheelset_hunting.study.reproduction import map_critical
     from wheelset_hunting.study.runner import Runner
 
+    points = map_points() if kind == "map" else table_points()
     cache = Path(tempfile.mkdtemp())
     cpu = cpu_seconds()
     start = time.perf_counter()
@@ -101,7 +118,7 @@ def time_map(workers, fmu, keep: Path | None):
     try:
         runner._connect()
         ready = time.perf_counter()
-        results = map_critical(runner, map_specs(), "map")
+        results = map_critical(runner, specs_of(points), kind, method)
         done = time.perf_counter()
         memory = sorted(runner.client.run(peak_rss_mb).values())
     finally:
@@ -109,8 +126,10 @@ def time_map(workers, fmu, keep: Path | None):
         shutil.rmtree(cache, ignore_errors=True)
     cpu = cpu_seconds() - cpu
     if keep:
-        (keep / "map").mkdir(parents=True, exist_ok=True)
-        compare.map_table(map_points(), results).to_csv(keep / "map" / "map.csv", index=False)
+        # The baseline comparison (--baseline) reads the simulation's map, as before.
+        folder = keep / kind if method == "simulation" else keep / f"{kind}_{method}"
+        folder.mkdir(parents=True, exist_ok=True)
+        compare.map_table(points, results).to_csv(folder / f"{kind}.csv", index=False)
     return done - start, done - ready, memory, cpu
 
 
@@ -231,20 +250,24 @@ def run(args):
     for method in args.methods:
         if method not in METHODS:
             raise UsageError(f"--methods: unknown method {method!r}; the methods are {', '.join(METHODS)}")
-    skips = (("paper", args.skip_paper), ("map", args.skip_map), ("contact", args.skip_contact),
-             ("bogie", args.skip_bogie))
+    skips = (("paper", args.skip_paper), ("table", args.skip_table), ("map", args.skip_map),
+             ("contact", args.skip_contact), ("bogie", args.skip_bogie))
     studies = [kind for kind, skip in skips if not skip]
     if not studies:
-        raise UsageError("--skip-paper, --skip-map, --skip-contact and --skip-bogie leave nothing to time")
-    timed = [kind for kind in studies if kind in ("paper", "map")]
+        raise UsageError("--skip-paper, --skip-table, --skip-map, --skip-contact and --skip-bogie "
+                         "leave nothing to time")
+    # The baseline's folders: the simulation's paper and map.
+    timed = [kind for kind in studies if kind in ("paper", "map") and "simulation" in args.methods]
     # Checked before the runs, which take minutes: the comparison comes at the end.
     for kind in timed if args.baseline else []:
         if not (args.baseline / kind).is_dir():
             raise UsageError(f"--baseline {args.baseline}: no folder {kind} of an earlier --out there")
     keep = args.out or (Path(tempfile.mkdtemp()) if args.baseline else None)
     load_at_start = Path("/proc/loadavg").read_text().split()[:3]
-    maps, tasks_only, memory, cpu_map = [], [], [], []
     papers = {m: [] for m in args.methods if m in METHODS_OF["paper"]}
+    grids = {kind: {m: [] for m in args.methods if m in METHODS_OF[kind]}
+             for kind in ("table", "map") if kind in studies}
+    memory = {}
     by_method = {kind: {m: [] for m in args.methods if m in METHODS_OF[kind]}
                  for kind in ("contact", "bogie") if kind in studies}
     tables = {kind: {} for kind in by_method}
@@ -252,12 +275,11 @@ def run(args):
     for _ in range(args.repeat):  # alternating, so that a change of the machine's load hits both
         for method in papers if not args.skip_paper else ():
             papers[method].append(time_paper(args.workers, args.fmu, keep, method))
-        if not args.skip_map:
-            wall, alone, rss, cpu = time_map(args.workers, args.fmu, keep)
-            maps.append(wall)
-            cpu_map.append(cpu)
-            tasks_only.append(alone)
-            memory = rss
+        for kind, runs in grids.items():
+            for method in runs:
+                wall, alone, rss, cpu = time_tasks(args.workers, args.fmu, keep, method, kind)
+                runs[method].append((wall, alone, cpu))
+                memory[(kind, method)] = rss
         for kind, runs in by_method.items():
             for method in runs:
                 wall, cpu, found = timers[kind](args.workers, args.fmu, keep, method)
@@ -281,11 +303,21 @@ def run(args):
 
     if not args.skip_paper and papers:
         side_by_side("paper (wheelset-hunting study --out DIR, 15 chi, with its figures)", papers)
-    if maps:
-        print(f"map ({len(map_specs())} points: 15 chi x {', '.join(MAP_LAWS)}): {stats(maps)}; "
-              f"tasks alone (cluster up) {stats(tasks_only)}; CPU {stats(cpu_map)}")
-        print("peak memory (max RSS) of each study worker after the map: "
-              + ", ".join(f"{m:.0f} MB" for m in memory))
+    for kind, runs in grids.items():
+        points = map_points() if kind == "map" else table_points()
+        laws = MAP_LAWS if kind == "map" else sorted({law for law, _ in points}, key=[p[0] for p in points].index)
+        print(f"{kind} ({len(points)} points: 15 chi x {', '.join(laws)}), the tasks alone on the "
+              "cluster up (its start-up apart):")
+        for method, walls in runs.items():
+            print(f"  {method:12s}: tasks {stats([a for _, a, _ in walls])}; with the start-up "
+                  f"{stats([w for w, _, _ in walls])}; CPU {stats([c for _, _, c in walls])}")
+        if {"continuation", "simulation"} <= set(runs):
+            ratio = (statistics.median(a for _, a, _ in runs["simulation"])
+                     / statistics.median(a for _, a, _ in runs["continuation"]))
+            print(f"  simulation / continuation: {ratio:.1f} times the tasks' wall time")
+        for method in runs:
+            print(f"  peak memory (max RSS) of each worker after the {method}: "
+                  + ", ".join(f"{m:.0f} MB" for m in memory[(kind, method)]))
     for kind, runs in by_method.items():
         label = ("contact study (wheelset-hunting contact, 15 chi x 4 laws)" if kind == "contact"
                  else "bogie's table (wheelset-hunting bogie, 5 chi x 2 laws x bogie and wheelset)")

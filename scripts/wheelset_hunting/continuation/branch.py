@@ -27,8 +27,8 @@ import numpy as np
 from wheelset_hunting.continuation.flow import FlowMap
 from wheelset_hunting.continuation.hopf import HopfPoint, hopf_point
 from wheelset_hunting.continuation.measures import MEASURES, CycleMeasures
-from wheelset_hunting.continuation.shooting import (NewtonFailed, Phase, floquet, newton,
-                                                    tangent)
+from wheelset_hunting.continuation.shooting import (NewtonFailed, Phase, floquet,
+                                                    linearise, newton, tangent)
 
 
 @dataclass(frozen=True)
@@ -43,15 +43,22 @@ class ContinuationSettings:
     """The two starting cycles' reference amplitude at the phase point [amplitude units]."""
     centre_tol: float = 1e-6
     """Both starting cycles within this (parameter units) of the Hopf point: a centre."""
+    start_tolerance: float = 1e-10
+    start_newton_tol: float = 1e-9
+    """The FMU's integrator tolerance and Newton's for the two starting cycles, whatever the
+    branch's: their distance from the Hopf point tells a centre from a weak nonlinearity
+    (the power law at chi = 400 moves 6e-6 m/s at 0.2 mm, where a looser integration of
+    the 0.02 mm cycle alone errs by 4e-6), for ~20 flow maps each."""
     ds: float = 0.5
     ds_min: float = 1e-3
-    ds_max: float = 20.0
+    ds_max: float = 60.0
     grow: float = 1.6
     shrink: float = 0.5
-    fast: int = 3
-    """Newton iterations at or below which the step grows."""
-    slow: int = 6
-    """Newton iterations at or above which it shrinks."""
+    fast: int = 6
+    """Corrector iterations (one flow map each, `shooting.newton` with a chord) at or below
+    which the step grows, if the Jacobian was not taken afresh on the way."""
+    slow: int = 10
+    """Corrector iterations at or above which it shrinks."""
     max_angle: float = 0.25
     """Largest angle between successive tangents [rad]."""
     max_points: int = 300
@@ -190,8 +197,11 @@ class Continuation:
 
     def __init__(self, flow: FlowMap, settings: ContinuationSettings = ContinuationSettings(),
                  limits: dict[str, float] | None = None, hopf: HopfPoint | None = None,
-                 marks=()):
+                 marks=(), enough=None):
         self.flow = flow
+        self.enough = enough
+        """None, or enough(branch) -> a reason to end the branch after an accepted point
+        (the answers wanted are known), else ''."""
         self.marks = [float(m) for m in marks]
         """Parameter values at which every crossing cycle is located (kind 'at <p>')."""
         self.s = settings
@@ -203,11 +213,16 @@ class Continuation:
         self.measures = CycleMeasures(flow.instance.description, flow.orbit.states,
                                       settings.samples)
         self.ref = reference_index(flow.orbit.states)
+        self.chord = None
+        """The residual's Jacobian at the last point of the branch: the next corrector's
+        starting matrix (`shooting.newton`)."""
 
     # -- one point ------------------------------------------------------------------------
     def _point(self, sol, t, ds, kind="") -> BranchPoint:
         n = self.flow.n
         u = sol.u
+        if sol.lin is None:
+            sol.lin = linearise(self.flow, u, self.scale)
         mu, trivial = floquet(sol.lin, self.scale[:n])
         m = self.measures.measure(self.flow, u[:n], u[n], u[n + 1])
         return BranchPoint(float(u[n + 1]), float(u[n]), u[:n].copy(), mu, trivial,
@@ -215,11 +230,14 @@ class Continuation:
                            m["amplitude_psi"], m["max_Y"], sol.iterations, sol.evaluations,
                            ds, float(t[n + 1]), kind)
 
-    def _solve_arclength(self, z, t, sigma, phase):
+    def _solve_arclength(self, z, t, sigma, phase, exact=True):
+        """The cycle at arclength `sigma` from `z` along `t`; with `exact` its tangent too
+        (else None: a search that needs only the cycle)."""
         z_pred = z + sigma * t
         sol = newton(self.flow, z_pred * self.scale, self.scale, phase,
-                     lambda zz: (float(t @ (zz - z_pred)), t), tol=self.s.newton_tol)
-        t_new, ratio = tangent(sol.lin, phase, t)
+                     lambda zz: (float(t @ (zz - z_pred)), t), tol=self.s.newton_tol,
+                     chord=self.chord, exact=exact)
+        t_new = tangent(sol.lin, phase, t)[0] if exact else None
         return sol, t_new
 
     # -- the branch -----------------------------------------------------------------------
@@ -256,28 +274,14 @@ class Continuation:
             np.exp(np.sort_complex(hopf.equilibrium.eigenvalues) * hopf.period), 0.0,
             False, 0.0, 0.0, 0.0, 0, 0, 0.0, math.nan, "HB"))
 
-        # Two small cycles at fixed amplitude of the reference state.
-        sols = []
-        guess = np.concatenate([x_eq + s.first_amplitude * s.amplitude_unit
-                                * hopf.eigenvector.real, [hopf.period, hopf.p]])
-        for eps in (s.first_amplitude, s.second_amplitude):
-            if sols:
-                prev = sols[-1].u
-                guess = prev.copy()
-                guess[:n] = x_eq + (prev[:n] - x_eq) * (eps / s.first_amplitude)
-            target = (x_eq[self.ref] + eps * s.amplitude_unit) / sx[self.ref]
-            e_ref = np.zeros(n + 2)
-            e_ref[self.ref] = 1.0
-            phase = Phase.at(guess[:n], flow.rate(guess[:n], guess[n + 1]), sx)
-            try:
-                sol = newton(flow, guess, self.scale, phase,
-                             lambda zz, target=target, e_ref=e_ref: (float(zz[self.ref] - target), e_ref),
-                             tol=s.newton_tol, max_iter=12)
-            except NewtonFailed as failed:
-                branch.status, branch.reason = "stopped", f"no small cycle near the Hopf point: {failed}"
-                return
-            sols.append(sol)
-            last_phase = phase
+        branch_tolerance = flow.tolerance
+        flow.tolerance = min(flow.tolerance, s.start_tolerance)
+        try:
+            sols, last_phase = self._starting_cycles(branch, hopf, x_eq)
+        finally:
+            flow.tolerance = branch_tolerance
+        if not sols:
+            return
         p1, p2 = sols[0].u[n + 1], sols[1].u[n + 1]
         if abs(p1 - hopf.p) < s.centre_tol and abs(p2 - hopf.p) < s.centre_tol:
             for sol in sols:
@@ -294,6 +298,7 @@ class Continuation:
         first = self._point(sols[0], t, 0.0)
         branch.points.append(first)
         z = sols[1].u / self.scale
+        self.chord = sols[1].lin.jacobian
         current = self._point(sols[1], t, 0.0)
         branch.points.append(current)
         rate = sols[1].lin.rate_end
@@ -326,14 +331,45 @@ class Continuation:
             self._events(branch, current, point, z, t, phase, ds)
             branch.points.append(point)
             z, t, rate, current = sol.u / self.scale, t_new, sol.lin.rate_end, point
+            self.chord = sol.lin.jacobian
             if at_end is not None:
                 branch.status, branch.reason = "done", f"{branch.parameter} = {at_end:g}, the end of its range"
                 return
-            if sol.iterations <= s.fast:
+            reason = self.enough(branch) if self.enough else ""
+            if reason:
+                branch.status, branch.reason = "done", reason
+                return
+            if sol.iterations <= s.fast and not sol.refreshes:
                 ds = min(ds * s.grow, s.ds_max)
             elif sol.iterations >= s.slow:
                 ds = max(ds * s.shrink, s.ds_min)
         branch.status, branch.reason = "stopped", f"{s.max_points} points"
+
+    def _starting_cycles(self, branch: Branch, hopf: HopfPoint, x_eq):
+        """Two small cycles at fixed amplitude of the reference state, from the critical
+        eigenvector; ([], None) with the branch stopped if Newton fails."""
+        flow, s, n = self.flow, self.s, self.flow.n
+        sx = self.scale[:n]
+        sols, phase = [], None
+        guess = np.concatenate([x_eq + s.first_amplitude * s.amplitude_unit
+                                * hopf.eigenvector.real, [hopf.period, hopf.p]])
+        e_ref = np.zeros(n + 2)
+        e_ref[self.ref] = 1.0
+        for eps in (s.first_amplitude, s.second_amplitude):
+            if sols:
+                prev = sols[-1].u
+                guess = prev.copy()
+                guess[:n] = x_eq + (prev[:n] - x_eq) * (eps / s.first_amplitude)
+            target = (x_eq[self.ref] + eps * s.amplitude_unit) / sx[self.ref]
+            phase = Phase.at(guess[:n], flow.rate(guess[:n], guess[n + 1]), sx)
+            try:
+                sols.append(newton(flow, guess, self.scale, phase,
+                                   lambda zz, target=target: (float(zz[self.ref] - target), e_ref),
+                                   tol=s.start_newton_tol, max_iter=12))
+            except NewtonFailed as failed:
+                branch.status, branch.reason = "stopped", f"no small cycle near the Hopf point: {failed}"
+                return [], None
+        return sols, phase
 
     # -- special points -------------------------------------------------------------------
     @staticmethod
@@ -379,8 +415,10 @@ class Continuation:
     def _locate(self, z, t, phase, ds, test, g_lo, g_hi, kind):
         """Regula falsi (Illinois) on test(solution at arclength sigma) over (0, ds)."""
 
+        exact = kind in ("LP", "PD", "NS")  # their tests read the tangent or multipliers
+
         def test_at(sigma):
-            sol, t_new = self._solve_arclength(z, t, sigma, phase)
+            sol, t_new = self._solve_arclength(z, t, sigma, phase, exact)
             return test(sol, t_new), (sol, t_new, sigma)
 
         try:
@@ -389,6 +427,9 @@ class Continuation:
                 done=lambda lo, hi, g, _: hi - lo < self.s.locate_tol or g == 0)
         except NewtonFailed:
             return None
+        if t_new is None:
+            sol.lin = linearise(self.flow, sol.u, self.scale)
+            t_new = tangent(sol.lin, phase, t)[0]
         return self._point(sol, t_new, sigma, kind)
 
 
@@ -445,7 +486,8 @@ def _unit_circle(mu) -> float:
 
 
 def continue_branch(flow: FlowMap, settings: ContinuationSettings = ContinuationSettings(),
-                    limits: dict[str, float] | None = None, marks=()) -> Branch:
+                    limits: dict[str, float] | None = None, marks=(), enough=None) -> Branch:
     """The branch of cycles of `flow` from its Hopf point (see the module); every cycle at a
-    parameter value of `marks` located on it (`Branch.at`)."""
-    return Continuation(flow, settings, limits, marks=marks).run()
+    parameter value of `marks` located on it (`Branch.at`); ended early where
+    `enough(branch)` gives a reason."""
+    return Continuation(flow, settings, limits, marks=marks, enough=enough).run()

@@ -164,10 +164,5 @@ class FlowMap:
     def sample(self, x0, T: float, p: float, names: list[str], n: int = 64) -> np.ndarray:
         """`names` at n + 1 times over one period (n DoSteps of T/n), rows by time."""
         self._start(x0, p)
-        rows = [self.instance.get(names)]
-        h = T / n
-        for k in range(n):
-            self.instance.step(k * h, h)
-            rows.append(self.instance.get(names))
         self.evaluations += 1
-        return np.array(rows)
+        return self.instance.trajectory(float(T), n, names)

@@ -55,6 +55,16 @@ class Fmi2Instance:
     def get(self, names) -> np.ndarray:
         return self.model.get(names)
 
+    def trajectory(self, T: float, n: int, names) -> np.ndarray:
+        """`names` at n + 1 times over [0, T] from the start, rows by time: n steps of T / n
+        in bare calls (`fmu.Fmu.advance`; fmpy's wrappers cost more than such a step)."""
+        first = self.model.get(names)
+        run = self.model.advance(T, T / n, list(names))
+        if run["aborted"] or len(run["time"]) != n:
+            raise FmuRefused(f"{self.model.name}: fmi2DoStep refused a step of the period "
+                             f"at t = {self.model.time:g} s")
+        return np.vstack([first, np.column_stack([run[k] for k in names])])
+
     def jacobian(self, unknowns, knowns) -> np.ndarray:
         """d unknowns / d knowns, one fmi2GetDirectionalDerivative per column."""
         from fmpy.fmi1 import FMICallException
@@ -130,6 +140,13 @@ class Fmi3Instance:
     def get(self, names) -> np.ndarray:
         return np.array(self._call("fmi3GetFloat64", self.slave.getFloat64,
                                    [self.refs[n] for n in names]))
+
+    def trajectory(self, T: float, n: int, names) -> np.ndarray:
+        rows, h = [self.get(names)], T / n
+        for k in range(n):
+            self.step(k * h, h)
+            rows.append(self.get(names))
+        return np.array(rows)
 
     def jacobian(self, unknowns, knowns) -> np.ndarray:
         u = [self.refs[n] for n in unknowns]

@@ -63,7 +63,9 @@ def stable_end(branch: Branch) -> BranchPoint | None:
     pts = cycles(branch)
     for a, b in zip(pts, pts[1:]):
         if a.stable and not b.stable and "LP" not in (a.kind, b.kind):
-            return b
+            # A located torus, doubling or branch point sits on |mu| = 1 itself, where the
+            # stable flag is either: the end is that point.
+            return a if a.kind in ("NS", "PD", "BP") else b
     return None
 
 

@@ -80,49 +80,96 @@ class Phase:
 @dataclass
 class Solution:
     u: np.ndarray
-    lin: Linearisation
-    """At the last iterate before the final (small) update."""
+    lin: Linearisation | None
+    """At the solution (None if not asked for: `newton(..., exact=False)`)."""
     iterations: int
     evaluations: int
+    refreshes: int = 0
+    """Jacobians by finite differences taken during the iterations."""
 
 
 class NewtonFailed(Exception):
     pass
 
 
+def residual_at(flow: FlowMap, u: np.ndarray, scale: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(phi_T(x0) - x0) / scale_x and the column d residual / dT (f at the end), one flow."""
+    n = flow.n
+    end, rate_end = flow.end_and_rate(u[:n], u[n], u[n + 1])
+    return (end - u[:n]) / scale[:n], rate_end * scale[n] / scale[:n]
+
+
 def newton(flow: FlowMap, u: np.ndarray, scale: np.ndarray, phase: Phase, extra,
-           tol: float = 1e-9, max_iter: int = 8, max_step: float = 5.0) -> Solution:
+           tol: float = 1e-9, max_iter: int = 8, max_step: float = 5.0,
+           chord: np.ndarray | None = None, exact: bool = True) -> Solution:
     """Newton's method on (residual, phase, extra(z) -> (value, gradient in z)). Converged
     once the scaled update is below `tol`; fails (NewtonFailed) after `max_iter`, on an
     update over `max_step` (scaled), on growing updates, or if the FMU refuses a step (an
-    orbit that ran away)."""
+    orbit that ran away).
+
+    `chord`: the residual's Jacobian (n x (n + 2), scaled) at a nearby solution, the
+    previous point of a branch. The iterations then cost one flow map each instead of the
+    2n + 3 of a Jacobian by differences: the matrix is corrected after each step by
+    Broyden's rank-one update (superlinear convergence), its period column is the exact
+    f(phi_T) of each flow; should an update not shrink the error (a kink passed between
+    the two points, a sharp turn), the Jacobian is taken afresh by differences there and
+    Newton goes on as without `chord`. With `exact` the solution is linearised once more
+    (tangent and multipliers at the solution itself, and the next point's chord)."""
     n = flow.n
     z = u / scale
     start = flow.evaluations
-    last = np.inf
-    for it in range(1, max_iter + 1):
+    jac_flow = None if chord is None else np.array(chord, dtype=float)
+    fresh = chord is None
+    refreshes = 0
+    limit = max_iter if chord is None else max_iter + 6
+    last, previous = np.inf, None  # (residual, step) of the previous iteration
+    row_phase = np.concatenate([phase.normal, [0.0, 0.0]])
+    it = 0
+    while it < limit:
+        it += 1
         try:
-            lin = linearise(flow, z * scale, scale)
+            if jac_flow is None:
+                lin = linearise(flow, z * scale, scale)
+                res, jac_flow, fresh = lin.residual, lin.jacobian.copy(), True
+                refreshes += 1
+            else:
+                res, column_T = residual_at(flow, z * scale, scale)
+                if previous is not None:
+                    r_old, dz_old = previous
+                    jac_flow += np.outer(res - r_old - jac_flow @ dz_old, dz_old) / (dz_old @ dz_old)
+                jac_flow[:, n] = column_T
         except FmuRefused as refused:
             raise NewtonFailed(str(refused)) from None
         value, gradient = extra(z)
-        row_phase = np.concatenate([phase.normal, [0.0, 0.0]])
-        r = np.concatenate([lin.residual, [phase.value(z[:n] * scale[:n], scale[:n]), value]])
-        jac = np.vstack([lin.jacobian, row_phase, gradient])
+        r = np.concatenate([res, [phase.value(z[:n] * scale[:n], scale[:n]), value]])
+        jac = np.vstack([jac_flow, row_phase, gradient])
         try:
             dz = np.linalg.solve(jac, -r)
         except np.linalg.LinAlgError:
-            raise NewtonFailed("singular Jacobian") from None
+            dz = np.full(n + 2, np.nan)
         size = float(np.max(np.abs(dz)))
-        if not np.isfinite(size) or size > max_step:
+        bad = not np.isfinite(size) or size > max_step or (it > 2 and size > 0.5 * last)
+        if bad and not fresh:
+            jac_flow, previous = None, None  # the chord misleads: differences here
+            continue
+        if not np.isfinite(size):
+            raise NewtonFailed("singular Jacobian")
+        if size > max_step:
             raise NewtonFailed(f"update {size:.3g} too large")
         if it > 2 and size > 0.5 * last:
             raise NewtonFailed(f"slow convergence ({size:.3g} after {last:.3g})")
         z = z + dz
-        last = size
+        last, previous = size, (res, dz)
+        fresh = False
         if size < tol:
-            return Solution(z * scale, lin, it, flow.evaluations - start)
-    raise NewtonFailed(f"no convergence in {max_iter} iterations (last update {last:.3g})")
+            lin = None
+            if exact:
+                try:
+                    lin = linearise(flow, z * scale, scale)
+                except FmuRefused as refused:
+                    raise NewtonFailed(str(refused)) from None
+            return Solution(z * scale, lin, it, flow.evaluations - start, refreshes)
+    raise NewtonFailed(f"no convergence in {limit} iterations (last update {last:.3g})")
 
 
 def tangent(lin: Linearisation, phase: Phase, previous=None) -> tuple[np.ndarray, float]:

@@ -24,23 +24,53 @@ from wheelset_hunting.laws import PAPER_Y0, V_300
 from wheelset_hunting.study.settings import Settings
 
 
+SHOOTING_TOLERANCE = 1e-9
+"""The FMU's integrator tolerance of the studies' shooting (the package's default is 1e-10),
+with Newton to 1e-7 of the scales (`NEWTON`: 1e-10 m of y): 1.8 times faster flow maps.
+Against the package's defaults, the paper's 45 branches of the nonlinear laws give the same
+critical speeds to 4e-4 m/s and amplitudes at 300 km/h to 1.4e-5 relative, the contact
+study's four laws at chi = 100 and 300 the same v_nonlinear to 1e-5 m/s (docs/contact.md)."""
+NEWTON = {"newton_tol": 1e-7}
+"""Newton's tolerance of the studies."""
+
+
 def branch_settings(s: Settings):
     """The continuation's settings from the study's: up to the top speed, amplitudes up to
     the cap that the simulation calls unbounded."""
     from wheelset_hunting.continuation import ContinuationSettings
 
-    return ContinuationSettings(p_max=s.sweep_high, max_amplitude=s.cap)
+    return ContinuationSettings(p_max=s.sweep_high, max_amplitude=s.cap, **NEWTON)
 
 
 def limits_of(s: Settings) -> dict:
     return {"amplitude_y": s.amplitude_limit, "max_Y": s.force_limit}
 
 
-def continued(model, values: dict, s: Settings, marks=(V_300,)):
-    """The branch of cycles in v of the loaded FMU `model` at `values`."""
+def answers_known(s: Settings, marks):
+    """For `continue_branch(enough=...)`: the branch is past every mark (300 km/h) on its way
+    up, and the stable branch has crossed both limits, so the table's speeds need no higher
+    speed; as the simulation's sweep stops past both limits (`limits.crossed_limits`) unless
+    the whole diagram is asked for."""
+    def enough(branch) -> str:
+        last = branch.points[-1]
+        if last.p <= max(marks, default=-math.inf) or last.tangent_p <= 0:
+            return ""
+        if all(math.isfinite(branch.lowest_stable_crossing(key, limit))
+               for key, limit in limits_of(s).items()):
+            return (f"the table's answers are known: past {max(marks):g} m/s, the stable "
+                    "branch over both limits")
+        return ""
+    return enough
+
+
+def continued(model, values: dict, s: Settings, marks=(V_300,), whole: bool = True):
+    """The branch of cycles in v of the loaded FMU `model` at `values`: to the top speed if
+    `whole` (the bifurcation diagram), else until the table's answers are known."""
     from wheelset_hunting.continuation import FlowMap, continue_branch
 
-    return continue_branch(FlowMap(model, values), branch_settings(s), limits_of(s), marks)
+    return continue_branch(FlowMap(model, values, tolerance=SHOOTING_TOLERANCE),
+                           branch_settings(s), limits_of(s), marks,
+                           None if whole else answers_known(s, marks))
 
 
 def motion_at(branch, v: float, start: float = PAPER_Y0) -> dict:
@@ -83,7 +113,7 @@ def critical(model, spec: dict) -> dict:
     s = Settings.from_dict(spec["settings"])
     values = spec["values"]
     out = linear_reference(model, values)
-    branch = continued(model, values, s)
+    branch = continued(model, values, s, whole=bool(spec.get("bifurcation")))
     hopf = branch.hopf
     out["method"] = "continuation"
     out["hopf_type"] = branch.hopf_type

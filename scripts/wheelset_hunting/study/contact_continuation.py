@@ -23,6 +23,7 @@ import numpy as np
 import pandas as pd
 
 from wheelset_hunting.laws import V_300, law_values
+from wheelset_hunting.study.branches import NEWTON, SHOOTING_TOLERANCE
 
 STATES = ("y", "yd", "psi", "psid")
 SATURATED = 1 - 1e-9
@@ -31,16 +32,6 @@ SATURATED = 1 - 1e-9
 
 def case_values(law: str, chi: float, contact: dict) -> dict:
     return {**law_values(law, chi), **contact}
-
-
-SHOOTING_TOLERANCE = 1e-9
-"""The FMU's integrator tolerance of the studies' shooting (the package's default is 1e-10).
-With Newton to 1e-7 of the scales (1e-10 m of y) and the step grown after up to 4
-iterations, the four laws at chi = 100 and 300 give the same v_nonlinear to 1e-5 m/s, the
-same amplitudes at v_nonlinear and at 300 km/h to 1e-4 mm, in 45% less time (measured
-against the package's defaults; docs/contact.md)."""
-NEWTON = {"newton_tol": 1e-7, "fast": 4}
-"""Newton's tolerance and the iterations up to which the step grows, of the studies."""
 
 
 def branch_settings(top_speed: float):
