@@ -176,3 +176,26 @@ def test_continue_command_writes_the_branch(tmp_path):
 ])
 def test_continue_bad_arguments(expect_refusal, argv, reason):
     expect_refusal(argv, reason)
+
+
+def test_a_branch_in_chi_meets_the_branch_in_v_at_the_same_cycle():
+    """Continuation in another parameter than v. At v = 62 m/s the power law's branch in chi
+    starts where the FMU's eigenvalue critical speed is 62 m/s (a Hopf point in chi), and at
+    chi = 100 it holds the cycle that the branch in v holds at 62 m/s: one cycle reached
+    along two different paths, the same period, amplitude and stability."""
+    v, chi = 62.0, 100.0
+    along_v = continue_branch(FlowMap(WHEELSET_FMU, law_values("power", chi)),
+                              ContinuationSettings(p_max=70.0), marks=(v,))
+    values = {**law_values("power", chi), "v": v}
+    del values["chi"]
+    along_chi = continue_branch(FlowMap(WHEELSET_FMU, values, parameter="chi"),
+                                ContinuationSettings(p_min=20.0, p_max=400.0), marks=(chi,))
+    assert along_chi.hopf is not None and along_chi.status == "done", along_chi.reason
+    v_crit = model_from_path(WHEELSET_FMU).calculated(
+        {**law_values("power", along_chi.hopf.p)})["v_crit_linear"]
+    assert abs(v_crit - v) < 1e-6, (along_chi.hopf.p, v_crit)
+    (a,), (b,) = along_v.at(v), along_chi.at(chi)
+    assert abs(a.T - b.T) < 1e-8 * a.T, (a.T, b.T)
+    assert abs(a.amplitude_y - b.amplitude_y) < 1e-5 * a.amplitude_y, (a.amplitude_y, b.amplitude_y)
+    assert a.stable and b.stable
+    assert abs(a.multipliers[0] - b.multipliers[0]) < 1e-6, (a.multipliers, b.multipliers)

@@ -230,13 +230,24 @@ class Continuation:
                            m["amplitude_psi"], m["max_Y"], sol.iterations, sol.evaluations,
                            ds, float(t[n + 1]), kind)
 
-    def _solve_arclength(self, z, t, sigma, phase, exact=True):
+    def _solve_arclength(self, z, t, sigma, phase, exact=True, at=None):
         """The cycle at arclength `sigma` from `z` along `t`; with `exact` its tangent too
-        (else None: a search that needs only the cycle)."""
+        (else None: a search that needs only the cycle). With `at`, the cycle at that value
+        of the parameter instead, from the same predictor (the end of its range, which the
+        arclength's corrector would miss by its own small move)."""
         z_pred = z + sigma * t
-        sol = newton(self.flow, z_pred * self.scale, self.scale, phase,
-                     lambda zz: (float(t @ (zz - z_pred)), t), tol=self.s.newton_tol,
-                     chord=self.chord, exact=exact)
+        if at is None:
+            def extra(zz):
+                return float(t @ (zz - z_pred)), t
+        else:
+            n = self.flow.n
+            unit = np.zeros(n + 2)
+            unit[n + 1] = 1.0
+
+            def extra(zz):
+                return float(zz[n + 1] - at / self.scale[n + 1]), unit
+        sol = newton(self.flow, z_pred * self.scale, self.scale, phase, extra,
+                     tol=self.s.newton_tol, chord=self.chord, exact=exact)
         t_new = tangent(sol.lin, phase, t)[0] if exact else None
         return sol, t_new
 
@@ -316,7 +327,7 @@ class Continuation:
                     ds = (bound / p_unit - z[n + 1]) / t[n + 1]
                     at_end = bound
             try:
-                sol, t_new = self._solve_arclength(z, t, ds, phase)
+                sol, t_new = self._solve_arclength(z, t, ds, phase, at=at_end)
             except NewtonFailed as failed:
                 ds *= s.shrink
                 if ds < s.ds_min:
