@@ -45,12 +45,13 @@ def branch_settings(s):
     of y), above the integration noise of the large bogie cycles (at 1e-9 Newton stalls
     there) and, measured at chi = 100 and 200, the same speeds to 2e-4 m/s as 1e-7 for 30%
     fewer flow maps; the centre test of the linear law loosened to match (both starting
-    cycles within 1e-5 m/s of the Hopf point; the displacement law's lie 1e-3 m/s and more
-    from it); the branch ends at the simulation's cap."""
+    cycles within 1e-5 m/s of the Hopf point, at the branch's tolerances; the displacement
+    law's lie 1e-3 m/s and more from it); the branch ends at the simulation's cap."""
     from wheelset_hunting.continuation import ContinuationSettings
 
     return ContinuationSettings(p_max=s.sweep_high, ds=1.0, ds_max=40.0, grow=2.0,
                                 max_angle=0.5, centre_tol=1e-5, max_amplitude=s.cap,
+                                start_tolerance=None, start_newton_tol=None,
                                 **{**NEWTON, "newton_tol": 1e-6})
 
 

@@ -43,12 +43,13 @@ class ContinuationSettings:
     """The two starting cycles' reference amplitude at the phase point [amplitude units]."""
     centre_tol: float = 1e-6
     """Both starting cycles within this (parameter units) of the Hopf point: a centre."""
-    start_tolerance: float = 1e-10
-    start_newton_tol: float = 1e-9
+    start_tolerance: float | None = 1e-10
+    start_newton_tol: float | None = 1e-9
     """The FMU's integrator tolerance and Newton's for the two starting cycles, whatever the
-    branch's: their distance from the Hopf point tells a centre from a weak nonlinearity
-    (the power law at chi = 400 moves 6e-6 m/s at 0.2 mm, where a looser integration of
-    the 0.02 mm cycle alone errs by 4e-6), for ~20 flow maps each."""
+    branch's (None: the branch's): their distance from the Hopf point tells a centre from a
+    weak nonlinearity (the wheelset's power law at chi = 400 moves 6e-6 m/s at 0.2 mm,
+    where a looser integration of the 0.02 mm cycle alone errs by 4e-6), for ~20 flow maps
+    each."""
     ds: float = 0.5
     ds_min: float = 1e-3
     ds_max: float = 60.0
@@ -286,7 +287,7 @@ class Continuation:
             False, 0.0, 0.0, 0.0, 0, 0, 0.0, math.nan, "HB"))
 
         branch_tolerance = flow.tolerance
-        flow.tolerance = min(flow.tolerance, s.start_tolerance)
+        flow.tolerance = min(flow.tolerance, s.start_tolerance or flow.tolerance)
         try:
             sols, last_phase = self._starting_cycles(branch, hopf, x_eq)
         finally:
@@ -376,7 +377,7 @@ class Continuation:
             try:
                 sols.append(newton(flow, guess, self.scale, phase,
                                    lambda zz, target=target: (float(zz[self.ref] - target), e_ref),
-                                   tol=s.start_newton_tol, max_iter=12))
+                                   tol=s.start_newton_tol or s.newton_tol, max_iter=12))
             except NewtonFailed as failed:
                 branch.status, branch.reason = "stopped", f"no small cycle near the Hopf point: {failed}"
                 return [], None
