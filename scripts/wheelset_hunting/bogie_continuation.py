@@ -71,6 +71,48 @@ def case(law: str, chi: float, vehicle: str, frame: dict) -> tuple:
     return WHEELSET_FMU, values
 
 
+RESTART_OFFSETS = (0.0, 2.0, 5.0)
+"""Speeds above the end of the stable part [m/s] at which a start from the paper's 5 mm is
+simulated to find the cycle of another branch (`branch_from_run`), in turn."""
+
+
+def branch_from_run(flow, s, v_end: float):
+    """(Continuation, Branch) through the cycle that a run from the paper's start (front
+    wheelset at 5 mm) settles on just above `v_end`, where the branch from the Hopf point
+    stopped carrying the attractor; None if no such run settles on one cycle."""
+    import numpy as np
+
+    from wheelset_hunting.continuation import Continuation
+    from wheelset_hunting.continuation.branch import reference_index
+    from wheelset_hunting.continuation.from_run import NotPeriodic, settled_cycle
+    from wheelset_hunting.errors import FmuRefused
+    from wheelset_hunting.laws import PAPER_Y0
+
+    ref = reference_index(flow.orbit.states)
+    start = np.zeros(flow.n)
+    start[ref] = PAPER_Y0
+    for offset in RESTART_OFFSETS:
+        v = v_end + offset
+        try:
+            found = settled_cycle(flow, start, v, ref)
+        except (NotPeriodic, FmuRefused):
+            continue
+        if not abs(found.x0[ref]) < s.cap:
+            continue
+        cont = Continuation(flow, branch_settings(s))
+        branch = cont.run_from_cycle(found.x0, found.T, v, found.shape)
+        if branch.points:
+            return cont, branch
+    return None
+
+
+def _stable_folds(branch) -> list:
+    """The folds of the branch next to a stable cycle (where stable cycles begin or end)."""
+    pts = branch.points
+    return [p for k, p in enumerate(pts) if p.kind == "LP"
+            and any(q.stable for q in pts[max(k - 1, 0):k + 2] if q is not p)]
+
+
 def critical_speeds(law: str, chi: float, vehicle: str, frame: dict, s) -> bc.CriticalSpeeds:
     from wheelset_hunting.continuation import Continuation, FlowMap
     from wheelset_hunting.continuation.on_branch import (lowest_stable_level,
@@ -83,6 +125,7 @@ def critical_speeds(law: str, chi: float, vehicle: str, frame: dict, s) -> bc.Cr
     branch = cont.run()
     hopf = branch.hopf.p if branch.hopf else math.inf
     row = bc.CriticalSpeeds(law, chi, vehicle, hopf, math.nan)
+    pairs = [(cont, branch)]
     if branch.status == "centre" or branch.hopf is None:
         row.v_cycle = row.v_amplitude_limit = row.v_force_limit = hopf
         row.hysteresis = False
@@ -90,20 +133,28 @@ def critical_speeds(law: str, chi: float, vehicle: str, frame: dict, s) -> bc.Cr
         row.amplitude_300kmh_mm = row.max_Y_300kmh_kN = math.inf if V_300 > hopf else 0.0
     else:
         end = stable_end(branch)
-        # Not reached on the stable part: inf, or unknown where that part ends before the top.
-        missing = math.inf if end is None else math.nan
-        if end is not None:
+        other = branch_from_run(flow, s, end.p) if end is not None else None
+        if other is not None:
+            pairs.append(other)
+            row.note = (f"the branch from the Hopf point loses its stability at "
+                        f"{end.kind or 'a change of its multipliers'} at {end.p:.2f} m/s; the "
+                        f"columns are read on it and on the branch through the cycle a run "
+                        f"from 5 mm settles on above it ({len(other[1].points)} cycles)")
+            end = stable_end(other[1])
+        elif end is not None:
             row.note = (f"the branch loses its stability at {end.kind or 'a change of its multipliers'} "
                         f"at {end.p:.2f} m/s: what it does not reach is left empty, and stable "
                         "cycles on other branches are not on it: --method simulation answers")
+        # Not reached on the stable parts: inf, or unknown where the last part ends before the top.
+        missing = math.inf if end is None else math.nan
         for name, key, level in (("v_cycle", "amplitude_y", s.cycle_amplitude),
                                  ("v_amplitude_limit", "amplitude_y", s.amplitude_limit),
                                  ("v_force_limit", "max_Y", s.force_limit)):
-            found = lowest_stable_level(cont, branch, key, level)
-            setattr(row, name, found.p if found else missing)
-        row.hysteresis = (bool(branch.folds) or branch.hopf_type == "subcritical"
+            found = [f.p for c, b in pairs if (f := lowest_stable_level(c, b, key, level))]
+            setattr(row, name, min(found) if found else missing)
+        row.hysteresis = (any(_stable_folds(b) for _, b in pairs) or branch.hopf_type == "subcritical"
                           or (None if end is not None else False))
-        at = [c for c in stable_cycles_at(cont, branch, V_300) if c.amplitude_y < s.cap]
+        at = [c for cc, b in pairs for c in stable_cycles_at(cc, b, V_300) if c.amplitude_y < s.cap]
         if at:
             cycle = max(at, key=lambda c: c.amplitude_y)  # the one a large start reaches
             row.status_300kmh = "steady"
@@ -116,12 +167,12 @@ def critical_speeds(law: str, chi: float, vehicle: str, frame: dict, s) -> bc.Cr
         else:
             row.status_300kmh = "unbounded"
             row.amplitude_300kmh_mm = row.max_Y_300kmh_kN = math.inf
-    cycles = [p for p in branch.points if p.kind in ("", "LP")]
+    cycles = [p for _, b in pairs for p in b.points if p.kind in ("", "LP")]
     row.branches = {"stable": [Point(p.p, p.amplitude_y) for p in cycles if p.stable],
                     "unstable": [Point(p.p, p.amplitude_y) for p in cycles if not p.stable]}
-    row.points = len(branch.points)
+    row.points = sum(len(b.points) for _, b in pairs)
     row.evaluations = flow.evaluations
-    row.iterations = [p.iterations for p in branch.points if p.iterations]
+    row.iterations = [p.iterations for _, b in pairs for p in b.points if p.iterations]
     row.seconds = time.perf_counter() - started
     return row
 

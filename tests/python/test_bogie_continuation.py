@@ -5,6 +5,8 @@ without any measurement machinery on either side of the limit speed found."""
 
 import math
 
+import numpy as np
+
 import pytest
 
 from test_bogie_critical import plain_run, window_max
@@ -65,20 +67,70 @@ def test_bogie_method_is_a_choice(expect_refusal):
     expect_refusal(["bogie", "--method", "bisection"], "invalid choice")
 
 
+YAW_DAMPERS = {"frame.cx2": 2e5}
+
+
+def hopf_branch(chi):
+    from wheelset_hunting.continuation import Continuation, FlowMap
+
+    fmu, values = bk.case("displacement", chi, "bogie", YAW_DAMPERS)
+    flow = FlowMap(fmu, values, tolerance=bk.SHOOTING_TOLERANCE)
+    return flow, Continuation(flow, bk.branch_settings(bc.SETTINGS)).run()
+
+
+def fmu_run(flow, cycle, v, t_end=60.0):
+    """The bogie FMU from the continued cycle's state at speed v: time, max |y| of the two
+    wheelsets (a plain run, no measurement machinery)."""
+    from wheelset_hunting.fmu import Segment, model_from_path
+
+    starts = dict(zip([s + "0" for s in flow.orbit.states], map(float, cycle.x0)))
+    run = model_from_path(bk.MONOLITHIC_FMU).run({**flow.values, **starts, "v": v},
+                                                 [Segment(t_end, 0.005)], ["front.y", "rear.y"])
+    return run["time"], np.maximum(np.abs(run["front.y"]), np.abs(run["rear.y"]))
+
+
 def test_a_torus_on_the_branch_leaves_the_speeds_it_cannot_decide_empty():
-    """Secondary yaw dampers (frame.cx2 = 2e5), chi = 100: the branch from the Hopf point
-    loses its stability at a torus bifurcation, and the reference, from the paper's 5 mm
-    start, hunts over 5 mm at 55 m/s, below v_linear, on a cycle of another branch. So an
-    amplitude-limit speed of inf (never over 5 mm) would be wrong: the row leaves it empty
-    and says why."""
-    s = bc.SETTINGS
-    row = bk.critical_speeds("displacement", 100.0, "bogie", {"frame.cx2": 2e5}, s)
-    assert "NS" in row.note
-    assert math.isnan(row.v_amplitude_limit) and math.isnan(row.v_nonlinear)
-    assert row.status_300kmh == "off the branch"
-    values = bc.law_values("displacement", 100.0)
+    """Secondary yaw dampers (frame.cx2 = 2e5), chi = 50: the branch from the Hopf point
+    loses its stability at a torus bifurcation with its cycles under 5 mm, and above it the
+    reference diverges from the paper's 5 mm start, so no cycle of another branch is there
+    to start from. An amplitude-limit speed of inf (never over 5 mm) would be wrong: the row
+    leaves it empty and says why."""
+    from wheelset_hunting.continuation.on_branch import stable_end
+
+    row = bk.critical_speeds("displacement", 50.0, "bogie", YAW_DAMPERS, bc.SETTINGS)
+    assert "NS" in row.note and "left empty" in row.note
+    assert math.isnan(row.v_amplitude_limit) and math.isnan(row.v_force_limit)
+    assert row.v_linear < row.v_cycle < row.v_linear + 1.0  # supercritical, small cycles
+    _, branch = hopf_branch(50.0)
+    end = stable_end(branch)
+    assert end.kind == "NS" and end.amplitude_y < 0.005
+    values = bc.law_values("displacement", 50.0)
     # The start's keywords come last in plain_run: they set the yaw dampers over its frame.
-    t, y, _, _ = plain_run(values, 55.0, 30.0, front_y0=0.005, **{"frame.cx2": 2e5})
-    assert 55.0 < row.v_linear
-    assert 0.005 < window_max(t, y, 25.0, 30.0) < 0.05  # a bounded cycle, not a divergence
-    assert window_max(t, y, 20.0, 25.0) == pytest.approx(window_max(t, y, 25.0, 30.0), rel=0.02)
+    t, y, _, _ = plain_run(values, end.p + 2.0, 5.0, front_y0=0.005, **YAW_DAMPERS)
+    assert window_max(t, y, 4.0, 5.0) > 0.02  # growing past 5 mm, not settling
+
+
+def test_the_branch_through_a_simulated_cycle_answers_the_yaw_damper_bogie():
+    """chi = 100: the branch from the Hopf point ends at a torus at 65.9 m/s, where the
+    paper's 5 mm start settles on a large cycle. The branch through that cycle folds far
+    below v_linear (a subcritical bogie: hysteresis) and its stable part crosses 5 mm just
+    above the fold. Plain runs of the FMU from the continued cycles: from the fold's cycle
+    the hunting persists 0.05 m/s above the fold and dies out 0.05 m/s below it; from the
+    5 mm cycle it settles under 5 mm 0.03 m/s below the crossing and over it 0.03 m/s above."""
+    from wheelset_hunting.continuation.on_branch import lowest_stable_level, stable_end
+
+    row = bk.critical_speeds("displacement", 100.0, "bogie", YAW_DAMPERS, bc.SETTINGS)
+    assert "a run from 5 mm settles on" in row.note
+    assert row.hysteresis and row.v_cycle < row.v_linear - 5.0
+    flow, branch = hopf_branch(100.0)
+    cont, other = bk.branch_from_run(flow, bc.SETTINGS, stable_end(branch).p)
+    fold = min(bk._stable_folds(other), key=lambda f: f.p)
+    assert row.v_cycle == pytest.approx(fold.p, abs=1e-6)
+    for dv, persists in ((0.05, True), (-0.05, False)):
+        t, y = fmu_run(flow, fold, fold.p + dv)
+        assert (window_max(t, y, 55.0, 60.0) > 0.003) == persists, dv
+    crossing = lowest_stable_level(cont, other, "amplitude_y", bc.SETTINGS.amplitude_limit)
+    assert row.v_amplitude_limit == pytest.approx(crossing.p, abs=1e-6)
+    for dv, above in ((0.03, True), (-0.03, False)):
+        t, y = fmu_run(flow, crossing, crossing.p + dv)
+        assert (window_max(t, y, 55.0, 60.0) > 0.005) == above, dv

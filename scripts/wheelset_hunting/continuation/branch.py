@@ -105,7 +105,8 @@ class Branch:
     hopf: HopfPoint | None
     points: list[BranchPoint] = field(default_factory=list)
     status: str = "running"
-    """'done', 'centre' (no isolated cycles), 'no Hopf point', 'stopped'."""
+    """'done', 'centre' (no isolated cycles), 'no Hopf point', 'stopped', 'closed' (an
+    isola, from `Continuation.run_from_cycle`)."""
     reason: str = ""
     evaluations: int = 0
     field_evaluations: int = 0
@@ -249,7 +250,11 @@ class Continuation:
                 return float(zz[n + 1] - at / self.scale[n + 1]), unit
         sol = newton(self.flow, z_pred * self.scale, self.scale, phase, extra,
                      tol=self.s.newton_tol, chord=self.chord, exact=exact)
-        t_new = tangent(sol.lin, phase, t)[0] if exact else None
+        # The new tangent points on from the step just taken (the secant), which a sharp
+        # fold turns by less than it turns the tangent: oriented like the old tangent, the
+        # new one would point back along the branch past such a fold.
+        secant = sol.u / self.scale - z
+        t_new = tangent(sol.lin, phase, secant if np.any(secant) else t)[0] if exact else None
         return sol, t_new
 
     # -- the branch -----------------------------------------------------------------------
@@ -313,7 +318,16 @@ class Continuation:
         self.chord = sols[1].lin.jacobian
         current = self._point(sols[1], t, 0.0)
         branch.points.append(current)
-        rate = sols[1].lin.rate_end
+        self._follow(branch, z, t, sols[1].lin.rate_end, current)
+
+    def _follow(self, branch: Branch, z, t, rate, current: BranchPoint, origin=None):
+        """Predictor and corrector from the cycle `z` (scaled) along the tangent `t`, each
+        accepted point appended to the branch, until an end (status and reason set). With
+        `origin` (scaled), the branch also ends where it comes back to within a step of
+        it: a closed branch (an isola)."""
+        s, n = self.s, self.flow.n
+        start_points = len(branch.points)
+        sx, p_unit = self.scale[:n], self.scale[n + 1]
         ds = s.ds
         while len(branch.points) < s.max_points:
             if current.amplitude_y > s.max_amplitude:
@@ -351,11 +365,81 @@ class Continuation:
             if reason:
                 branch.status, branch.reason = "done", reason
                 return
+            if (origin is not None and len(branch.points) - start_points > 4
+                    and np.linalg.norm(z - origin) < max(ds, s.ds_min)):
+                branch.status, branch.reason = "closed", "the branch closes on itself (an isola)"
+                return
+            if (len(branch.points) - start_points > 4
+                    and point.amplitude_y < s.first_amplitude * s.amplitude_unit):
+                # Through zero amplitude the same cycles come back half a period on.
+                branch.status, branch.reason = "done", (
+                    f"back at the equilibrium at {branch.parameter} = {point.p:.6g}: the branch "
+                    "ends at a Hopf point")
+                return
             if sol.iterations <= s.fast and not sol.refreshes:
                 ds = min(ds * s.grow, s.ds_max)
             elif sol.iterations >= s.slow:
                 ds = max(ds * s.shrink, s.ds_min)
         branch.status, branch.reason = "stopped", f"{s.max_points} points"
+
+    # -- a branch through a given cycle ---------------------------------------------------
+    def run_from_cycle(self, x0, T: float, p: float, shape=None) -> Branch:
+        """The branch through the cycle near (x0, T) at parameter p (one a simulation
+        settled on: `from_run.settled_cycle`), followed from it both ways: the part that
+        sets out towards lower p, reversed, then the part towards higher p, as one branch
+        in arclength order. `shape`: each state's scale relative to the reference state's
+        (default: |x0| relative to the reference's, floored at 1e-3). No Hopf point
+        (`hopf` is None); the reason names both parts' ends."""
+        start_time = time.perf_counter()
+        flow, s, n = self.flow, self.s, self.flow.n
+        e0, f0 = flow.evaluations, flow.field_evaluations
+        branch = Branch(flow.parameter_name, list(flow.orbit.states), None)
+        try:
+            self._run_from_cycle(branch, np.asarray(x0, dtype=float), float(T), float(p), shape)
+        finally:
+            branch.evaluations = flow.evaluations - e0
+            branch.field_evaluations = flow.field_evaluations - f0
+            branch.seconds = time.perf_counter() - start_time
+        return branch
+
+    def _run_from_cycle(self, branch, x0, T, p, shape):
+        flow, s, n = self.flow, self.s, self.flow.n
+        if shape is None:
+            shape = np.abs(x0) / max(abs(x0[self.ref]), 1e-300)
+        shape = np.maximum(np.asarray(shape, dtype=float), 1e-3)
+        p_unit = s.parameter_unit or 0.01 * max(abs(p), 1e-12)
+        self.scale = np.concatenate([shape * s.amplitude_unit, [T, p_unit]])
+        sx = self.scale[:n]
+        unit = np.zeros(n + 2)
+        unit[n + 1] = 1.0
+        phase = Phase.at(x0, flow.rate(x0, p), sx)
+        try:
+            sol = newton(flow, np.concatenate([x0, [T, p]]), self.scale, phase,
+                         lambda zz: (float(zz[n + 1] - p / p_unit), unit),
+                         tol=s.newton_tol, max_iter=20)
+        except NewtonFailed as failed:
+            branch.status, branch.reason = "stopped", f"no cycle near the one given: {failed}"
+            return
+        t, _ = tangent(sol.lin, phase)
+        origin = sol.u / self.scale
+        parts = []
+        for direction in (-1.0, 1.0):
+            part = Branch(branch.parameter, branch.states, None)
+            tt = t * direction * (1.0 if t[n + 1] >= 0 else -1.0)
+            self.chord = sol.lin.jacobian
+            here = self._point(sol, tt, 0.0)
+            part.points.append(here)
+            self._follow(part, origin, tt, sol.lin.rate_end, here, origin)
+            parts.append(part)
+            if part.status == "closed":  # all of it, one way round
+                branch.points, branch.status, branch.reason = part.points, "closed", part.reason
+                return
+        down, up = parts
+        for q in down.points:  # in the branch's order, the arclength runs the other way
+            q.tangent_p = -q.tangent_p
+        branch.points = down.points[::-1] + up.points[1:]
+        branch.status = "done" if "done" == down.status == up.status else "stopped"
+        branch.reason = f"down: {down.reason}; up: {up.reason}"
 
     def _starting_cycles(self, branch: Branch, hopf: HopfPoint, x_eq):
         """Two small cycles at fixed amplitude of the reference state, from the critical

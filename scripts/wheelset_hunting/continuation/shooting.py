@@ -149,8 +149,11 @@ def newton(flow: FlowMap, u: np.ndarray, scale: np.ndarray, phase: Phase, extra,
             dz = np.full(n + 2, np.nan)
         size = float(np.max(np.abs(dz)))
         bad = not np.isfinite(size) or size > max_step or (it > 2 and size > 0.5 * last)
+        fresh = fresh or refreshes >= 3  # no more refreshes: judged as Newton's own
         if bad and not fresh:
-            jac_flow, previous = None, None  # the chord misleads: differences here
+            # The chord misleads: differences here, and Newton's own rate from there on.
+            jac_flow, previous, last = None, None, np.inf
+            limit = max(limit, it + max_iter)
             continue
         if not np.isfinite(size):
             raise NewtonFailed("singular Jacobian")
