@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <fmiModelDescription fmiVersion="2.0" modelName="NormalForm" guid="{normal-form-hopf-quintic}"
-  description="Test FMU: the Hopf normal form with a quintic term (tests/python/normal_form/normal_form.c)"
+  description="Test FMU: the Hopf normal form with a quintic term (tests/python/test_systems/test_systems.c, -DNORMAL_FORM)"
   variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="normal_form" canHandleVariableCommunicationStepSize="true"
     providesDirectionalDerivative="true"/>
