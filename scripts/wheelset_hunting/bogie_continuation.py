@@ -16,11 +16,14 @@ Rust `bogie-reference` swept and bisected) read off the branch:
   supercritical Hopf point, "unbounded" above it where no stable cycle under the
   simulation's cap (0.1 m) exists.
 - where the branch's stable part ends otherwise than at a fold (a torus, NS; a period
-  doubling; a branch point) the attractor beyond is not on this branch: every column the
-  stable part did not reach is left empty (nan, "off the branch" at 300 km/h) and the row
-  says so (`note`), for `--method simulation` to answer. The bogie with secondary yaw
-  dampers (`--frame cx2=2e5`) is such a case: a torus bifurcation at 65.9 m/s (chi = 100),
-  and the large stable cycles the simulation finds below v_linear lie on another branch.
+  doubling; a branch point) the attractor beyond is not on this branch: a run from the
+  paper's 5 mm start just above that end (`branch_from_run`) gives the cycle of another
+  branch, which is followed both ways, and the columns are read on both branches. The bogie
+  with secondary yaw dampers (`--frame cx2=2e5`) is such a case: a torus at 65.9 m/s (chi =
+  100), and the large stable cycles below v_linear on a branch that folds at 53.27 m/s.
+  Where no such run settles on one cycle, every column the stable part did not reach is
+  left empty (nan, "off the branch" at 300 km/h) and the row says so (`note`), for
+  `--method simulation` to answer (chi = 50 with the yaw dampers).
 
 The single wheelset is the wheelset FMU itself (the simulation's is the reference binary
 with an immovable frame, which the Rust tests show to be the same model).
