@@ -68,6 +68,11 @@ pub mod ranges {
     pub const ANGULAR_RATE: Range = (-50.0, 50.0);
     /// Suspension forces and moments between bodies.
     pub const FORCE: Range = (-1e12, 1e12);
+    /// Signed heights between levels of a body (the carbody's centre of gravity above its
+    /// secondary springs): a coach's are within a few metres either way.
+    pub const HEIGHT: Range = (-10.0, 10.0);
+    /// Gravitational acceleration: 0 (the term left out) to well beyond the Earth's 9.81.
+    pub const GRAVITY: Range = (0.0, 100.0);
 }
 
 /// Declares a model's variable table: one row per variable, in sections that each start at a

@@ -1,4 +1,4 @@
-//! The three models as FMUs: each model's FMI side in one folder (its values, its one
+//! The four models as FMUs: each model's FMI side in one folder (its values, its one
 //! variable table, its documentation page and its icon), and what binds a model to both
 //! editions: its GUID, and [`export_fmu!`](crate::export_fmu), which gives a cdylib the
 //! entry points of FMI 2.0 and FMI 3.0 for it.
@@ -13,6 +13,7 @@ use crate::fmi::model::FmuModel;
 use crate::model::InitialState;
 
 pub mod bogie;
+pub mod carbody;
 pub mod frame;
 pub mod wheelset;
 
@@ -21,6 +22,9 @@ mod tests;
 
 /// The `terminalKind` of the connection of a wheelset to the bogie frame.
 pub const FRAME_CONNECTION: &str = "wheelset_hunting.FrameConnection";
+/// The `terminalKind` of the connection of a bogie frame to the carbody (the secondary
+/// suspension between them).
+pub const SECONDARY_CONNECTION: &str = "wheelset_hunting.SecondaryConnection";
 
 /// The GUID of model `M`, kept in `cell`: the digest of its FMI 2.0 description written
 /// with an empty `guid`, so that any change of the interface gives a new GUID and a master

@@ -1,6 +1,7 @@
 //! A bogie: two wheelsets of the paper (eq. 1-4) on a frame with lateral and yaw freedom,
-//! joined to a carbody taken as fixed by the secondary suspension. One ODE, the monolithic
-//! reference against which co-simulations of two wheelset units and a frame are measured.
+//! joined to a carbody taken as fixed by the secondary suspension (the frame model's carbody
+//! inputs held at zero). One ODE, the monolithic reference against which co-simulations of
+//! two wheelset units and a frame are measured.
 //!
 //! The frame, its geometry and its equations are those of [`super::frame`] (the model of the
 //! `BogieFrame` FMU): each wheelset sees the frame motion `y_f +/- a*psi_f`, `psi_f` (and
@@ -17,6 +18,15 @@ pub use super::frame::{
 use super::wheelset::{self, Gradient, FRAME_PSI, FRAME_PSID, FRAME_Y, FRAME_YD, NOMINALS};
 use super::{FrameMotion, InitialState, TrackInput, Wheelset, WheelsetParams};
 use crate::integrator::{IntegrationError, Integrator, OdeSystem};
+
+/// The bogie's carbody does not move (the `BogieFrame` FMU takes its motion as inputs; here
+/// they stay zero, which is the frame's fixed-carbody model to the bit).
+const FIXED_CARBODY: FrameMotion = FrameMotion {
+    y: 0.0,
+    yd: 0.0,
+    psi: 0.0,
+    psid: 0.0,
+};
 
 /// Bogie states: front wheelset (5), rear wheelset (5), frame (5).
 pub const BOGIE_LEN: usize = 2 * wheelset::STATE_LEN + FRAME_LEN;
@@ -160,6 +170,7 @@ impl Bogie {
             params: self.frame,
             front: Reaction::default(),
             rear: Reaction::default(),
+            carbody: FIXED_CARBODY,
         }
     }
 
@@ -212,6 +223,7 @@ impl Bogie {
             params: self.frame,
             front: self.reaction(x, Position::Front, track_front),
             rear: self.reaction(x, Position::Rear, track_rear),
+            carbody: FIXED_CARBODY,
         }
         .derivatives(&f);
         dx[FRAME..].copy_from_slice(&df);

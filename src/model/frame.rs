@@ -1,20 +1,30 @@
-//! The bogie frame on its own: lateral displacement `y_f` and yaw `psi_f`, joined to a
-//! carbody taken as fixed by the secondary suspension (one spring and one damper per side in
-//! each direction), and loaded by the suspension reactions of its two wheelsets. It is the
-//! model of the `BogieFrame` FMU and the frame part of the monolithic [`super::bogie`].
+//! The bogie frame on its own: lateral displacement `y_f` and yaw `psi_f`, joined to the
+//! carbody by the secondary suspension (one spring and one damper per side in each
+//! direction), and loaded by the suspension reactions of its two wheelsets. It is the model of
+//! the `BogieFrame` FMU and the frame part of the monolithic [`super::bogie`], whose carbody
+//! is fixed.
 //!
 //! Geometry (x forward, y lateral, z up): the front wheelset sits at `x = +a`, the rear one at
 //! `x = -a`. A small yaw `psi_f` moves the frame at `x` by `x*psi_f`, so the frame motion at a
 //! wheelset is `y_f +/- a*psi_f`, `psi_f` and their rates: the `frame_*` inputs of that
 //! wheelset's eq. (3). The reaction `F`, `M` of a wheelset's primary suspension on the frame
 //! (the wheelset FMU's outputs `frame_force_y`, `frame_moment_z`) acts at `x = +/-a`, so it
-//! yaws the frame by `M +/- a*F` (virtual work of `F` on `y_f +/- a*psi_f`):
+//! yaws the frame by `M +/- a*F` (virtual work of `F` on `y_f +/- a*psi_f`).
+//!
+//! The carbody's motion at the pivot above the frame centre (`y_c, yd_c, psi_c, psid_c`, the
+//! inputs `carbody_*`, all zero for a fixed carbody) is the other end of the secondary
+//! springs and dampers, which act on the relative motion. Their force on the carbody at the
+//! pivot is `F_c = 2*ky2*(y_f - y_c) + 2*cy2*(yd_f - yd_c)`, their yaw moment
+//! `M_c = 2*b2^2*(kx2*(psi_f - psi_c) + cx2*(psid_f - psid_c))`, and the frame feels the
+//! opposite:
 //! ```text
-//! m_f  * ydd_f   = F_front + F_rear - 2*ky2*y_f - 2*cy2*yd_f
-//! I_fz * psidd_f = M_front + M_rear + a*(F_front - F_rear) - 2*b2^2*(kx2*psi_f + cx2*psid_f)
+//! m_f  * ydd_f   = F_front + F_rear - F_c
+//! I_fz * psidd_f = M_front + M_rear + a*(F_front - F_rear) - M_c
 //! ```
 //! `b2` is the lateral semi-spacing of the secondary springs and dampers. The secondary
-//! dampers are linear, so the frame is a linear system and has no switching points.
+//! dampers are linear, so the frame is a linear system and has no switching points. With
+//! the carbody inputs zero every relative motion is the frame's own to the bit (`x - 0.0`
+//! is `x`), so the fixed carbody is the special case, not a separate model.
 
 use serde::{Deserialize, Serialize};
 
@@ -73,12 +83,16 @@ pub use super::wheelset::{
 };
 
 /// Inputs, in the order of the frame FMU's table: the reactions of the front and the rear
-/// wheelset.
-pub const FRAME_INPUT_LEN: usize = 4;
+/// wheelset, then the carbody's motion at the pivot.
+pub const FRAME_INPUT_LEN: usize = 8;
 pub const FRONT_FORCE_Y: usize = FRAME_LEN;
 pub const FRONT_MOMENT_Z: usize = FRAME_LEN + 1;
 pub const REAR_FORCE_Y: usize = FRAME_LEN + 2;
 pub const REAR_MOMENT_Z: usize = FRAME_LEN + 3;
+pub const CARBODY_Y: usize = FRAME_LEN + 4;
+pub const CARBODY_YD: usize = FRAME_LEN + 5;
+pub const CARBODY_PSI: usize = FRAME_LEN + 6;
+pub const CARBODY_PSID: usize = FRAME_LEN + 7;
 /// Partial derivatives by `[states, inputs]`.
 pub type FrameGradient = [f64; FRAME_LEN + FRAME_INPUT_LEN];
 
@@ -107,21 +121,27 @@ pub struct Reaction {
     pub moment_z: f64,
 }
 
-/// The frame under given wheelset reactions.
+/// The frame under given wheelset reactions, below a carbody in given motion.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Frame {
     pub params: FrameParams,
     pub front: Reaction,
     pub rear: Reaction,
+    /// The carbody's lateral displacement, velocity, yaw and yaw rate at the pivot above the
+    /// frame centre (all zero: the fixed carbody).
+    pub carbody: FrameMotion,
 }
 
-/// Analytical Jacobian of the frame: rows of the state derivatives and of the motion at each
-/// wheelset (`y, yd, psi, psid` there), over `[states, inputs]`.
+/// Analytical Jacobian of the frame: rows of the state derivatives, of the motion at each
+/// wheelset (`y, yd, psi, psid` there) and of the secondary force and moment on the carbody,
+/// over `[states, inputs]`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct FrameJacobian {
     pub derivatives: [FrameGradient; FRAME_LEN],
     pub front: [FrameGradient; 4],
     pub rear: [FrameGradient; 4],
+    /// `[F_c, M_c]`.
+    pub carbody: [FrameGradient; 2],
 }
 
 impl Frame {
@@ -132,10 +152,14 @@ impl Frame {
         let (front, rear) = (self.front, self.rear);
         let a = p.semi_wheelbase;
         let b2sq = p.b2 * p.b2;
-        let lateral = front.force_y + rear.force_y - 2.0 * p.ky2 * f[YF] - 2.0 * p.cy2 * f[YDF];
+        let r = self.relative(f);
+        // Written as the fixed carbody's equations with the relative motion in place of the
+        // frame's: the same operations in the same order, so zero carbody inputs give the
+        // same bits.
+        let lateral = front.force_y + rear.force_y - 2.0 * p.ky2 * r.y - 2.0 * p.cy2 * r.yd;
         let yaw = front.moment_z + rear.moment_z + a * (front.force_y - rear.force_y)
-            - 2.0 * b2sq * (p.kx2 * f[PSIF] + p.cx2 * f[PSIDF]);
-        let power = 2.0 * p.cy2 * f[YDF] * f[YDF] + 2.0 * b2sq * p.cx2 * f[PSIDF] * f[PSIDF];
+            - 2.0 * b2sq * (p.kx2 * r.psi + p.cx2 * r.psid);
+        let power = 2.0 * p.cy2 * r.yd * r.yd + 2.0 * b2sq * p.cx2 * r.psid * r.psid;
         [
             f[YDF],
             lateral / p.mass,
@@ -143,6 +167,32 @@ impl Frame {
             yaw / p.yaw_inertia,
             power,
         ]
+    }
+
+    /// The frame's motion relative to the carbody at the pivot: the strokes of the secondary
+    /// springs (and their rates).
+    pub fn relative(&self, f: &[f64; FRAME_LEN]) -> FrameMotion {
+        let c = &self.carbody;
+        FrameMotion {
+            y: f[YF] - c.y,
+            yd: f[YDF] - c.yd,
+            psi: f[PSIF] - c.psi,
+            psid: f[PSIDF] - c.psid,
+        }
+    }
+
+    /// The secondary suspension's lateral force on the carbody [N], at the pivot, positive
+    /// along +y: `2*ky2*(y_f - y_c) + 2*cy2*(yd_f - yd_c)`.
+    pub fn carbody_force_y(&self, f: &[f64; FRAME_LEN]) -> f64 {
+        let (p, r) = (&self.params, self.relative(f));
+        2.0 * p.ky2 * r.y + 2.0 * p.cy2 * r.yd
+    }
+
+    /// The secondary suspension's yaw moment on the carbody [N m], about the pivot, positive
+    /// about +z: `2*b2^2*(kx2*(psi_f - psi_c) + cx2*(psid_f - psid_c))`.
+    pub fn carbody_moment_z(&self, f: &[f64; FRAME_LEN]) -> f64 {
+        let (p, r) = (&self.params, self.relative(f));
+        2.0 * p.b2 * p.b2 * (p.kx2 * r.psi + p.cx2 * r.psid)
     }
 
     /// The frame motion at a wheelset: what that wheelset's `frame_*` inputs receive.
@@ -156,14 +206,16 @@ impl Frame {
         }
     }
 
-    /// Kinetic energy of the frame plus the potential energy of the secondary springs [J].
-    /// Its rate is the power of the reactions minus the secondary dissipation.
+    /// Kinetic energy of the frame plus the potential energy of the secondary springs [J],
+    /// stretched by the relative motion. Its rate is the power of the reactions minus the
+    /// secondary dissipation minus the power `F_c*yd_c + M_c*psid_c` given to the moving
+    /// carbody.
     pub fn mechanical_energy(&self, f: &[f64; FRAME_LEN]) -> f64 {
-        let p = &self.params;
+        let (p, r) = (&self.params, self.relative(f));
         0.5 * p.mass * f[YDF].powi(2)
             + 0.5 * p.yaw_inertia * f[PSIDF].powi(2)
-            + p.ky2 * f[YF].powi(2)
-            + p.kx2 * (p.b2 * f[PSIF]).powi(2)
+            + p.ky2 * r.y.powi(2)
+            + p.kx2 * (p.b2 * r.psi).powi(2)
     }
 
     pub fn jacobian(&self, f: &[f64; FRAME_LEN]) -> FrameJacobian {
@@ -171,6 +223,7 @@ impl Frame {
         let a = p.semi_wheelbase;
         let b2sq = p.b2 * p.b2;
         let (m, i) = (p.mass, p.yaw_inertia);
+        let r = self.relative(f);
         let mut d = [[0.0; FRAME_LEN + FRAME_INPUT_LEN]; FRAME_LEN];
         d[YF][YDF] = 1.0;
         d[YDF][YF] = -2.0 * p.ky2 / m;
@@ -184,8 +237,30 @@ impl Frame {
         d[PSIDF][FRONT_MOMENT_Z] = 1.0 / i;
         d[PSIDF][REAR_FORCE_Y] = -a / i;
         d[PSIDF][REAR_MOMENT_Z] = 1.0 / i;
-        d[E_SECONDARY][YDF] = 4.0 * p.cy2 * f[YDF];
-        d[E_SECONDARY][PSIDF] = 4.0 * b2sq * p.cx2 * f[PSIDF];
+        d[E_SECONDARY][YDF] = 4.0 * p.cy2 * r.yd;
+        d[E_SECONDARY][PSIDF] = 4.0 * b2sq * p.cx2 * r.psid;
+        // The carbody's motion enters the forces (not the kinematic rows) with the opposite
+        // sign of the frame's.
+        for (state, input) in [
+            (YF, CARBODY_Y),
+            (YDF, CARBODY_YD),
+            (PSIF, CARBODY_PSI),
+            (PSIDF, CARBODY_PSID),
+        ] {
+            for row in [YDF, PSIDF, E_SECONDARY] {
+                d[row][input] = -d[row][state];
+            }
+        }
+        let mut carbody = [[0.0; FRAME_LEN + FRAME_INPUT_LEN]; 2];
+        for (row, (state, input, value)) in [
+            (0, (YF, CARBODY_Y, 2.0 * p.ky2)),
+            (0, (YDF, CARBODY_YD, 2.0 * p.cy2)),
+            (1, (PSIF, CARBODY_PSI, 2.0 * b2sq * p.kx2)),
+            (1, (PSIDF, CARBODY_PSID, 2.0 * b2sq * p.cx2)),
+        ] {
+            carbody[row][state] = value;
+            carbody[row][input] = -value;
+        }
         let motion = |sign: f64| {
             let mut rows = [[0.0; FRAME_LEN + FRAME_INPUT_LEN]; 4];
             rows[0][YF] = 1.0;
@@ -200,6 +275,7 @@ impl Frame {
             derivatives: d,
             front: motion(1.0),
             rear: motion(-1.0),
+            carbody,
         }
     }
 }

@@ -3,6 +3,7 @@
 //! Equation numbers refer to `hunting-damping-paper.txt` (the shared copy of the paper).
 
 pub mod bogie;
+pub mod carbody;
 pub mod contact;
 pub mod creep;
 pub mod damper;

@@ -22,6 +22,8 @@ pub struct Values {
     pub init: InitialState,
     pub front: Reaction,
     pub rear: Reaction,
+    /// The carbody's motion at the pivot (the inputs `carbody_*`).
+    pub carbody: FrameMotion,
     /// `[y, yd, psi, psid, E_diss]`.
     pub x: [f64; FRAME_LEN],
 }
@@ -41,6 +43,7 @@ impl Default for Values {
             init: CENTRED,
             front: Reaction::default(),
             rear: Reaction::default(),
+            carbody: FrameMotion::default(),
             x: start_state(&CENTRED),
         }
     }
@@ -57,6 +60,7 @@ impl Values {
             params: self.params,
             front: self.front,
             rear: self.rear,
+            carbody: self.carbody,
         }
     }
 
@@ -94,13 +98,33 @@ macro_rules! side_terminal {
 impl FmuModel for Values {
     const INFO: ModelInfo = ModelInfo {
         identifier: "BogieFrame",
-        description: "Bogie frame, lateral and yaw, on a secondary suspension to a fixed \
-                      carbody, loaded by the suspension reactions of two wheelsets",
+        description: "Bogie frame, lateral and yaw, on a secondary suspension to a carbody \
+                      (fixed, or moving by its inputs), loaded by the suspension reactions of \
+                      two wheelsets",
         default_stop_time: 20.0,
         default_step_size: 1e-3,
         documentation: documentation::PAGE,
         icon: icon::SHAPES,
-        terminals: &[side_terminal!("front"), side_terminal!("rear")],
+        terminals: &[
+            side_terminal!("front"),
+            side_terminal!("rear"),
+            Terminal {
+                name: "carbody",
+                kind: super::SECONDARY_CONNECTION,
+                description: "To the carbody (a CarBody FMU's front or rear terminal): the \
+                              frame's motion at the pivot out, the carbody's there in",
+                members: &[
+                    ("y", "frame_y"),
+                    ("yd", "frame_yd"),
+                    ("psi", "frame_psi"),
+                    ("psid", "frame_psid"),
+                    ("carbody_y", "carbody_y"),
+                    ("carbody_yd", "carbody_yd"),
+                    ("carbody_psi", "carbody_psi"),
+                    ("carbody_psid", "carbody_psid"),
+                ],
+            },
+        ],
     };
     // The secondary dampers are linear: nothing to switch.
     super::model_items! {
@@ -108,8 +132,8 @@ impl FmuModel for Values {
         system: Frame, jacobian: FrameJacobian, gradient: FrameGradient,
     }
 
-    /// Moving, loaded by both wheelsets, with yaw dampers (none by default), so that every
-    /// term acts.
+    /// Moving, loaded by both wheelsets, below a moving carbody, with yaw dampers (none by
+    /// default), so that every term acts.
     fn generic_point() -> Values {
         let init = super::GENERIC_START;
         let mut point = Values {
@@ -122,6 +146,12 @@ impl FmuModel for Values {
             rear: Reaction {
                 force_y: -800.0,
                 moment_z: 150.0,
+            },
+            carbody: FrameMotion {
+                y: -0.0004,
+                yd: 0.006,
+                psi: 0.0003,
+                psid: -0.002,
             },
             ..Values::default()
         };
@@ -264,5 +294,28 @@ table::table! {
             unit(FREQUENCY) uses("yaw_inertia kx2 b2"),
             "Natural frequency of the frame's yaw mode on the secondary springs alone, \
              sqrt(2*b2^2*kx2/yaw_inertia)/(2*pi)";
+    }
+    from 40 {
+        input "carbody_y" [carbody.y] unit(M) within(ranges::LATERAL),
+            "Lateral displacement of the carbody at the pivot above the frame centre, the \
+             other end of the secondary springs (0: fixed carbody; a CarBody FMU's \
+             front_pivot_y or rear_pivot_y)";
+        input "carbody_yd" [carbody.yd] unit(M_S) within(ranges::LATERAL_RATE),
+            "Lateral velocity of the carbody at the pivot (the other end of the secondary \
+             lateral dampers)";
+        input "carbody_psi" [carbody.psi] unit(RAD) within(ranges::ANGLE),
+            "Yaw angle of the carbody (the other end of the secondary longitudinal springs)";
+        input "carbody_psid" [carbody.psid] unit(RAD_S) within(ranges::ANGULAR_RATE),
+            "Yaw rate of the carbody (the other end of the secondary yaw dampers)";
+        output "carbody_force_y" get(|v| v.frame().carbody_force_y(&v.x)) unit(FORCE)
+            jacobian(|j| j.carbody[0]) uses("ky2 cy2"),
+            "Lateral force of the secondary suspension on the carbody, at the pivot, positive \
+             along +y: 2*ky2*(y - carbody_y) + 2*cy2*(yd - carbody_yd); the frame feels its \
+             opposite";
+        output "carbody_moment_z" get(|v| v.frame().carbody_moment_z(&v.x)) unit(NM)
+            jacobian(|j| j.carbody[1]) uses("kx2 cx2 b2"),
+            "Yaw moment of the secondary suspension on the carbody, about the pivot, positive \
+             about +z: 2*b2^2*(kx2*(psi - carbody_psi) + cx2*(psid - carbody_psid)); the frame \
+             feels its opposite";
     }
 }
