@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="BogieFrame" guid="{33ff6c1c-e494-4f1c-78c9-04c373fc77d2}" description="Bogie frame, lateral and yaw, on a secondary suspension to a fixed carbody, loaded by the suspension reactions of two wheelsets" version="0.1.0" generationTool="wheelset_hunting 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="BogieFrame" guid="{8858971e-309c-8ba5-dd18-672ab5bbe79f}" description="Bogie frame, lateral and yaw, on a secondary suspension to a carbody (fixed, or moving by its inputs), loaded by the suspension reactions of two wheelsets" version="0.1.0" generationTool="wheelset_hunting 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="BogieFrame" completedIntegratorStepNotNeeded="true" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="BogieFrame" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -217,6 +217,30 @@
     <ScalarVariable name="yaw_frequency" valueReference="35" description="Natural frequency of the frame&apos;s yaw mode on the secondary springs alone, sqrt(2*b2^2*kx2/yaw_inertia)/(2*pi)" causality="calculatedParameter" variability="fixed">
       <Real unit="Hz"/>
     </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable name="carbody_y" valueReference="40" description="Lateral displacement of the carbody at the pivot above the frame centre, the other end of the secondary springs (0: fixed carbody; a CarBody FMU&apos;s front_pivot_y or rear_pivot_y)" causality="input" variability="continuous">
+      <Real unit="m" displayUnit="mm" min="-1.0" max="1.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 38 -->
+    <ScalarVariable name="carbody_yd" valueReference="41" description="Lateral velocity of the carbody at the pivot (the other end of the secondary lateral dampers)" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="mm/s" min="-50.0" max="50.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 39 -->
+    <ScalarVariable name="carbody_psi" valueReference="42" description="Yaw angle of the carbody (the other end of the secondary longitudinal springs)" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="mrad" min="-1.0" max="1.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 40 -->
+    <ScalarVariable name="carbody_psid" valueReference="43" description="Yaw rate of the carbody (the other end of the secondary yaw dampers)" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="mrad/s" min="-50.0" max="50.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 41 -->
+    <ScalarVariable name="carbody_force_y" valueReference="44" description="Lateral force of the secondary suspension on the carbody, at the pivot, positive along +y: 2*ky2*(y - carbody_y) + 2*cy2*(yd - carbody_yd); the frame feels its opposite" causality="output" variability="continuous">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 42 -->
+    <ScalarVariable name="carbody_moment_z" valueReference="45" description="Yaw moment of the secondary suspension on the carbody, about the pivot, positive about +z: 2*b2^2*(kx2*(psi - carbody_psi) + cx2*(psid - carbody_psid)); the frame feels its opposite" causality="output" variability="continuous">
+      <Real unit="N.m" displayUnit="kN.m"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -233,13 +257,15 @@
       <Unknown index="27" dependencies="18 20" dependenciesKind="dependent dependent"/>
       <Unknown index="28" dependencies="19" dependenciesKind="dependent"/>
       <Unknown index="29" dependencies="20" dependenciesKind="dependent"/>
+      <Unknown index="41" dependencies="17 18 37 38" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="42" dependencies="19 20 39 40" dependenciesKind="dependent dependent dependent dependent"/>
     </Outputs>
     <Derivatives>
       <Unknown index="30" dependencies="18" dependenciesKind="dependent"/>
-      <Unknown index="31" dependencies="13 15 17 18" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="31" dependencies="13 15 17 18 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="32" dependencies="20" dependenciesKind="dependent"/>
-      <Unknown index="33" dependencies="13 14 15 16 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="34" dependencies="18 20" dependenciesKind="dependent dependent"/>
+      <Unknown index="33" dependencies="13 14 15 16 19 20 39 40" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="34" dependencies="18 20 38 40" dependenciesKind="dependent dependent dependent dependent"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="17" dependencies="9" dependenciesKind="dependent"/>
@@ -256,12 +282,14 @@
       <Unknown index="28" dependencies="11" dependenciesKind="dependent"/>
       <Unknown index="29" dependencies="12" dependenciesKind="dependent"/>
       <Unknown index="30" dependencies="10" dependenciesKind="dependent"/>
-      <Unknown index="31" dependencies="1 4 5 9 10 13 15" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="31" dependencies="1 4 5 9 10 13 15 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="32" dependencies="12" dependenciesKind="dependent"/>
-      <Unknown index="33" dependencies="2 3 6 7 8 11 12 13 14 15 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="34" dependencies="5 7 8 10 12" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="33" dependencies="2 3 6 7 8 11 12 13 14 15 16 39 40" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="34" dependencies="5 7 8 10 12 38 40" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="35" dependencies="1 4" dependenciesKind="dependent dependent"/>
       <Unknown index="36" dependencies="2 6 8" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="41" dependencies="4 5 9 10 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="42" dependencies="6 7 8 11 12 39 40" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,9 +1,9 @@
-//! Tests of the shared layer on the three real models: their tables, the input ramp, the
+//! Tests of the shared layer on the four real models: their tables, the input ramp, the
 //! descriptions' date, the icons.
 
 use crate::fmi::model::{inputs, FmuModel, Ramp};
 use crate::fmi::table::checks::*;
-use crate::fmus::{bogie, frame, wheelset};
+use crate::fmus::{bogie, carbody, frame, wheelset};
 use crate::integrator;
 use crate::model::DamperLaw;
 
@@ -32,9 +32,10 @@ fn one_input_ramps_alone<M: FmuModel>() {
 }
 
 #[test]
-fn the_input_ramp_moves_each_input_alone_in_both_models() {
+fn the_input_ramp_moves_each_input_alone_in_every_model() {
     one_input_ramps_alone::<wheelset::Values>();
     one_input_ramps_alone::<frame::Values>();
+    one_input_ramps_alone::<carbody::Values>();
 }
 
 /// The ramp with zero slopes is the system with its inputs held, to the bit.
@@ -104,6 +105,17 @@ fn every_table_is_consistent() {
     table_is_consistent::<wheelset::Values>();
     table_is_consistent::<frame::Values>();
     table_is_consistent::<bogie::Values>();
+    table_is_consistent::<carbody::Values>();
+}
+
+#[test]
+fn initial_dependencies_of_the_carbody_hold_by_perturbation() {
+    // Also without gravity and with the springs above the centre of gravity, so that g and
+    // the sign of h2 are seen either way.
+    let mut other = carbody::Values::generic_point();
+    other.params.g = 0.0;
+    other.params.h2 = -0.4;
+    initial_dependencies_hold(&[carbody::Values::generic_point(), other]);
 }
 
 #[test]
@@ -135,9 +147,13 @@ fn initial_dependencies_of_the_frame_hold_by_perturbation() {
 }
 
 #[test]
-fn both_icons_draw_something_and_leave_a_transparent_ground() {
+fn every_icon_draws_something_and_leaves_a_transparent_ground() {
     use crate::fmi::icon::{pixels, SIZE};
-    for shapes in [wheelset::icon::SHAPES, frame::icon::SHAPES] {
+    for shapes in [
+        wheelset::icon::SHAPES,
+        frame::icon::SHAPES,
+        carbody::icon::SHAPES,
+    ] {
         let image = pixels(shapes);
         let opaque = image.iter().filter(|p| p[3] == 255).count();
         assert!(
@@ -175,6 +191,7 @@ fn no_table_takes_the_reference_of_time() {
     assert!(by_reference::<wheelset::Values>(TIME_REFERENCE).is_none());
     assert!(by_reference::<frame::Values>(TIME_REFERENCE).is_none());
     assert!(by_reference::<bogie::Values>(TIME_REFERENCE).is_none());
+    assert!(by_reference::<carbody::Values>(TIME_REFERENCE).is_none());
 }
 
 /// On an immovable frame, the bogie on a sampled track against the wheelset FMU's own input

@@ -289,3 +289,218 @@ impl OdeSystem<FRAME_LEN, 0> for Frame {
         []
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::integrator::Dopri5;
+
+    /// The frame below a fixed carbody as it was written before the carbody inputs existed,
+    /// restated here: the reference of the bit-for-bit tests.
+    struct FixedCarbody {
+        params: FrameParams,
+        front: Reaction,
+        rear: Reaction,
+    }
+
+    impl OdeSystem<FRAME_LEN, 0> for FixedCarbody {
+        fn derivatives(&self, _t: f64, f: &[f64; FRAME_LEN]) -> [f64; FRAME_LEN] {
+            let p = &self.params;
+            let (front, rear) = (self.front, self.rear);
+            let a = p.semi_wheelbase;
+            let b2sq = p.b2 * p.b2;
+            let lateral =
+                front.force_y + rear.force_y - 2.0 * p.ky2 * f[YF] - 2.0 * p.cy2 * f[YDF];
+            let yaw = front.moment_z + rear.moment_z + a * (front.force_y - rear.force_y)
+                - 2.0 * b2sq * (p.kx2 * f[PSIF] + p.cx2 * f[PSIDF]);
+            let power = 2.0 * p.cy2 * f[YDF] * f[YDF] + 2.0 * b2sq * p.cx2 * f[PSIDF] * f[PSIDF];
+            [
+                f[YDF],
+                lateral / p.mass,
+                f[PSIDF],
+                yaw / p.yaw_inertia,
+                power,
+            ]
+        }
+
+        fn switching(&self, _t: f64, _x: &[f64; FRAME_LEN]) -> [f64; 0] {
+            []
+        }
+    }
+
+    /// A small deterministic generator of test points (xorshift), spread over several
+    /// decades and both signs.
+    fn points(n: usize) -> impl Iterator<Item = [f64; 9]> {
+        let mut seed: u64 = 0x9e37_79b9_7f4a_7c15;
+        (0..n).map(move |_| {
+            std::array::from_fn(|_| {
+                seed ^= seed << 13;
+                seed ^= seed >> 7;
+                seed ^= seed << 17;
+                let unit = (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5;
+                unit * 10f64.powi((seed % 7) as i32 - 3)
+            })
+        })
+    }
+
+    fn params_with_yaw_damper() -> FrameParams {
+        FrameParams {
+            cx2: 1.2e4,
+            ..FrameParams::default()
+        }
+    }
+
+    /// With the carbody inputs at zero (+0.0, the default, and -0.0) the right-hand side is
+    /// the fixed carbody's, bit for bit, at a thousand points.
+    #[test]
+    fn a_carbody_at_rest_is_the_fixed_carbody_to_the_bit() {
+        let params = params_with_yaw_damper();
+        for v in points(1000) {
+            let x = [v[0], v[1], v[2], v[3], v[4].abs()];
+            let (front, rear) = (
+                Reaction {
+                    force_y: 1e4 * v[5],
+                    moment_z: 1e4 * v[6],
+                },
+                Reaction {
+                    force_y: 1e4 * v[7],
+                    moment_z: 1e4 * v[8],
+                },
+            );
+            let fixed = FixedCarbody {
+                params,
+                front,
+                rear,
+            };
+            for zero in [0.0, -0.0] {
+                let frame = Frame {
+                    params,
+                    front,
+                    rear,
+                    carbody: FrameMotion {
+                        y: zero,
+                        yd: zero,
+                        psi: zero,
+                        psid: zero,
+                    },
+                };
+                let (got, want) = (frame.derivatives(&x), fixed.derivatives(0.0, &x));
+                assert_eq!(got.map(f64::to_bits), want.map(f64::to_bits), "{x:?}");
+            }
+        }
+    }
+
+    /// A run of 2 s of the frame below a carbody at rest against the fixed carbody's, by the
+    /// same integrator: the same states to the bit at every sample.
+    #[test]
+    fn a_run_below_a_carbody_at_rest_is_the_fixed_carbody_run_to_the_bit() {
+        let params = params_with_yaw_damper();
+        let (front, rear) = (
+            Reaction {
+                force_y: 1500.0,
+                moment_z: 400.0,
+            },
+            Reaction {
+                force_y: -600.0,
+                moment_z: 250.0,
+            },
+        );
+        let frame = Frame {
+            params,
+            front,
+            rear,
+            carbody: FrameMotion::default(),
+        };
+        let fixed = FixedCarbody {
+            params,
+            front,
+            rear,
+        };
+        let x0 = [0.002, -0.01, 0.001, 0.03, 0.0];
+        let (mut a, mut b) = (
+            Dopri5::scaled(1e-9, &FRAME_NOMINALS),
+            Dopri5::scaled(1e-9, &FRAME_NOMINALS),
+        );
+        let (mut ta, mut xa, mut tb, mut xb) = (0.0, x0, 0.0, x0);
+        for k in 1..=200 {
+            let t = k as f64 * 0.01;
+            a.integrate(&frame, &mut ta, &mut xa, t).unwrap();
+            b.integrate(&fixed, &mut tb, &mut xb, t).unwrap();
+            assert_eq!(xa.map(f64::to_bits), xb.map(f64::to_bits), "t = {t}");
+        }
+        assert!(xa[E_SECONDARY] > 0.0 && xa[YF].abs() > 1e-4, "it moved");
+    }
+
+    /// Every row of the analytical Jacobian, over the states, the reactions and the carbody's
+    /// motion, against central differences.
+    #[test]
+    fn jacobian_matches_central_differences() {
+        let frame = Frame {
+            params: params_with_yaw_damper(),
+            front: Reaction {
+                force_y: 1200.0,
+                moment_z: -300.0,
+            },
+            rear: Reaction {
+                force_y: -800.0,
+                moment_z: 150.0,
+            },
+            carbody: FrameMotion {
+                y: -0.0004,
+                yd: 0.006,
+                psi: 0.0003,
+                psid: -0.002,
+            },
+        };
+        let x = [0.002, 0.03, 0.001, 0.02, 5.0];
+        let values = |fr: &Frame, x: &[f64; FRAME_LEN]| {
+            let mut out = fr.derivatives(x).to_vec();
+            for at in [Position::Front, Position::Rear] {
+                let m = fr.motion_at(x, at);
+                out.extend([m.y, m.yd, m.psi, m.psid]);
+            }
+            out.extend([fr.carbody_force_y(x), fr.carbody_moment_z(x)]);
+            out
+        };
+        let jac = frame.jacobian(&x);
+        let rows: Vec<&FrameGradient> = jac
+            .derivatives
+            .iter()
+            .chain(&jac.front)
+            .chain(&jac.rear)
+            .chain(&jac.carbody)
+            .collect();
+        for k in 0..FRAME_LEN + FRAME_INPUT_LEN {
+            let h = if (FRONT_FORCE_Y..CARBODY_Y).contains(&k) {
+                1e-3
+            } else {
+                1e-7
+            };
+            let moved = |delta: f64| {
+                let (mut fr, mut x) = (frame, x);
+                match k {
+                    _ if k < FRAME_LEN => x[k] += delta,
+                    FRONT_FORCE_Y => fr.front.force_y += delta,
+                    FRONT_MOMENT_Z => fr.front.moment_z += delta,
+                    REAR_FORCE_Y => fr.rear.force_y += delta,
+                    REAR_MOMENT_Z => fr.rear.moment_z += delta,
+                    CARBODY_Y => fr.carbody.y += delta,
+                    CARBODY_YD => fr.carbody.yd += delta,
+                    CARBODY_PSI => fr.carbody.psi += delta,
+                    _ => fr.carbody.psid += delta,
+                }
+                values(&fr, &x)
+            };
+            let (up, down) = (moved(h), moved(-h));
+            for (i, row) in rows.iter().enumerate() {
+                let fd = (up[i] - down[i]) / (2.0 * h);
+                let scale = fd.abs().max(row[k].abs()).max(1e-6);
+                assert!(
+                    (row[k] - fd).abs() <= 1e-6 * scale,
+                    "row {i}, column {k}: {} vs {fd}",
+                    row[k]
+                );
+            }
+        }
+    }
+}

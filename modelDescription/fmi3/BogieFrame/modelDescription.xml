@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="BogieFrame" instantiationToken="{33ff6c1c-e494-4f1c-78c9-04c373fc77d2}" description="Bogie frame, lateral and yaw, on a secondary suspension to a fixed carbody, loaded by the suspension reactions of two wheelsets" version="0.1.0" generationTool="wheelset_hunting 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="BogieFrame" instantiationToken="{8858971e-309c-8ba5-dd18-672ab5bbe79f}" description="Bogie frame, lateral and yaw, on a secondary suspension to a carbody (fixed, or moving by its inputs), loaded by the suspension reactions of two wheelsets" version="0.1.0" generationTool="wheelset_hunting 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="BogieFrame" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" needsCompletedIntegratorStep="false"/>
   <CoSimulation modelIdentifier="BogieFrame" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" hasEventMode="false"/>
   <UnitDefinitions>
@@ -110,6 +110,12 @@
     <Float64 name="der(E_diss)" valueReference="33" description="Power dissipated in the secondary dampers" causality="local" variability="continuous" unit="W" derivative="20"/>
     <Float64 name="lateral_frequency" valueReference="34" description="Natural frequency of the frame&apos;s lateral mode on the secondary springs alone, sqrt(2*ky2/mass)/(2*pi)" causality="calculatedParameter" variability="fixed" unit="Hz"/>
     <Float64 name="yaw_frequency" valueReference="35" description="Natural frequency of the frame&apos;s yaw mode on the secondary springs alone, sqrt(2*b2^2*kx2/yaw_inertia)/(2*pi)" causality="calculatedParameter" variability="fixed" unit="Hz"/>
+    <Float64 name="carbody_y" valueReference="40" description="Lateral displacement of the carbody at the pivot above the frame centre, the other end of the secondary springs (0: fixed carbody; a CarBody FMU&apos;s front_pivot_y or rear_pivot_y)" causality="input" variability="continuous" unit="m" displayUnit="mm" min="-1.0" max="1.0" start="0.0"/>
+    <Float64 name="carbody_yd" valueReference="41" description="Lateral velocity of the carbody at the pivot (the other end of the secondary lateral dampers)" causality="input" variability="continuous" unit="m/s" displayUnit="mm/s" min="-50.0" max="50.0" start="0.0"/>
+    <Float64 name="carbody_psi" valueReference="42" description="Yaw angle of the carbody (the other end of the secondary longitudinal springs)" causality="input" variability="continuous" unit="rad" displayUnit="mrad" min="-1.0" max="1.0" start="0.0"/>
+    <Float64 name="carbody_psid" valueReference="43" description="Yaw rate of the carbody (the other end of the secondary yaw dampers)" causality="input" variability="continuous" unit="rad/s" displayUnit="mrad/s" min="-50.0" max="50.0" start="0.0"/>
+    <Float64 name="carbody_force_y" valueReference="44" description="Lateral force of the secondary suspension on the carbody, at the pivot, positive along +y: 2*ky2*(y - carbody_y) + 2*cy2*(yd - carbody_yd); the frame feels its opposite" causality="output" variability="continuous" unit="N" displayUnit="kN"/>
+    <Float64 name="carbody_moment_z" valueReference="45" description="Yaw moment of the secondary suspension on the carbody, about the pivot, positive about +z: 2*b2^2*(kx2*(psi - carbody_psi) + cx2*(psid - carbody_psid)); the frame feels its opposite" causality="output" variability="continuous" unit="N.m" displayUnit="kN.m"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="16" dependencies="16" dependenciesKind="dependent"/>
@@ -125,11 +131,13 @@
     <Output valueReference="26" dependencies="17 19" dependenciesKind="dependent dependent"/>
     <Output valueReference="27" dependencies="18" dependenciesKind="dependent"/>
     <Output valueReference="28" dependencies="19" dependenciesKind="dependent"/>
+    <Output valueReference="44" dependencies="16 17 40 41" dependenciesKind="dependent dependent dependent dependent"/>
+    <Output valueReference="45" dependencies="18 19 42 43" dependenciesKind="dependent dependent dependent dependent"/>
     <ContinuousStateDerivative valueReference="29" dependencies="17" dependenciesKind="dependent"/>
-    <ContinuousStateDerivative valueReference="30" dependencies="12 14 16 17" dependenciesKind="dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="30" dependencies="12 14 16 17 40 41" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
     <ContinuousStateDerivative valueReference="31" dependencies="19" dependenciesKind="dependent"/>
-    <ContinuousStateDerivative valueReference="32" dependencies="12 13 14 15 18 19" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-    <ContinuousStateDerivative valueReference="33" dependencies="17 19" dependenciesKind="dependent dependent"/>
+    <ContinuousStateDerivative valueReference="32" dependencies="12 13 14 15 18 19 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="33" dependencies="17 19 41 43" dependenciesKind="dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="16" dependencies="8" dependenciesKind="dependent"/>
     <InitialUnknown valueReference="17" dependencies="9" dependenciesKind="dependent"/>
     <InitialUnknown valueReference="18" dependencies="10" dependenciesKind="dependent"/>
@@ -144,11 +152,13 @@
     <InitialUnknown valueReference="27" dependencies="10" dependenciesKind="dependent"/>
     <InitialUnknown valueReference="28" dependencies="11" dependenciesKind="dependent"/>
     <InitialUnknown valueReference="29" dependencies="9" dependenciesKind="dependent"/>
-    <InitialUnknown valueReference="30" dependencies="0 3 4 8 9 12 14" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="30" dependencies="0 3 4 8 9 12 14 40 41" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="31" dependencies="11" dependenciesKind="dependent"/>
-    <InitialUnknown valueReference="32" dependencies="1 2 5 6 7 10 11 12 13 14 15" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <InitialUnknown valueReference="33" dependencies="4 6 7 9 11" dependenciesKind="dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="32" dependencies="1 2 5 6 7 10 11 12 13 14 15 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="33" dependencies="4 6 7 9 11 41 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="34" dependencies="0 3" dependenciesKind="dependent dependent"/>
     <InitialUnknown valueReference="35" dependencies="1 5 7" dependenciesKind="dependent dependent dependent"/>
+    <InitialUnknown valueReference="44" dependencies="3 4 8 9 40 41" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="45" dependencies="5 6 7 10 11 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
   </ModelStructure>
 </fmiModelDescription>
