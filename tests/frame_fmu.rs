@@ -162,6 +162,71 @@ fn the_work_of_the_reactions_is_stored_or_dissipated() {
     );
 }
 
+/// Below a carbody moving at constant lateral velocity `v` and yaw rate `w` (the inputs
+/// `carbody_y`, `carbody_psi` ramped by their derivatives), with no wheelset reactions: the
+/// power the carbody delivers is `-(F_c*v + M_c*w)`, and as the frame's momentum is the time
+/// integral of `-F_c` (and its angular momentum that of `-M_c`), kinetic plus potential energy
+/// plus what the dampers dissipated grows by `v*m*(yd - yd0) + w*I*(psid - psid0)` exactly.
+#[test]
+fn the_work_of_a_moving_carbody_is_stored_or_dissipated() {
+    let (v, w) = (0.04, 0.003);
+    let f = started(&[
+        ("y0", 0.004),
+        ("psi0", -0.001),
+        ("carbody_yd", v),
+        ("carbody_psid", w),
+    ]);
+    let energy = |f: &Fmu| {
+        let stroke = f.get("y") - f.get("carbody_y");
+        let twist = f.get("psi") - f.get("carbody_psi");
+        0.5 * MASS * f.get("yd").powi(2)
+            + 0.5 * YAW_INERTIA * f.get("psid").powi(2)
+            + KY2 * stroke * stroke
+            + KX2 * (B2 * twist).powi(2)
+    };
+    let (e0, yd0, psid0) = (energy(&f), f.get("yd"), f.get("psid"));
+    let h = 1e-3;
+    for i in 0..2000 {
+        let refs = [vr("carbody_y"), vr("carbody_psi")];
+        let status = unsafe {
+            fmi2SetRealInputDerivatives(f.c, refs.as_ptr(), 2, [1, 1].as_ptr(), [v, w].as_ptr())
+        };
+        assert_eq!(status, fmi2OK);
+        assert_eq!(f.step(i as f64 * h, h), fmi2OK);
+    }
+    assert!((f.get("carbody_y") - 2.0 * v).abs() < 1e-12);
+    let work = v * MASS * (f.get("yd") - yd0) + w * YAW_INERTIA * (f.get("psid") - psid0);
+    let (stored, dissipated) = (energy(&f) - e0, f.get("E_diss"));
+    println!("work {work:.6e} J, stored {stored:.6e} J, dissipated {dissipated:.6e} J");
+    assert!(work > 0.5 * e0 && dissipated > 0.1 * work, "the carbody did work");
+    assert!(
+        (work - stored - dissipated).abs() < 1e-8 * work,
+        "{work} vs {}",
+        stored + dissipated
+    );
+}
+
+/// Every directional derivative, by every state and input (the wheelsets' reactions and
+/// the carbody's motion), against central differences.
+#[test]
+fn directional_derivatives_match_central_differences() {
+    let f = Fmu::continuous_time(&[("cx2", CX2)]);
+    f.set_states(&[0.002, 0.03, -0.001, 0.02, 7.0]);
+    for (name, value) in [
+        ("front_force_y", 1000.0),
+        ("front_moment_z", 50.0),
+        ("rear_force_y", -400.0),
+        ("rear_moment_z", 20.0),
+        ("carbody_y", -0.0004),
+        ("carbody_yd", 0.006),
+        ("carbody_psi", 0.0003),
+        ("carbody_psid", -0.002),
+    ] {
+        assert_eq!(f.set(name, value), fmi2OK);
+    }
+    common::directional_derivatives_match_central_differences(&f, 1e-6);
+}
+
 #[test]
 fn model_exchange_gives_the_equations_and_the_jacobian() {
     let f = Fmu::instantiate_as(fmi2ModelExchange, false);

@@ -219,3 +219,103 @@ impl Drop for Fmu {
         unsafe { fmi2FreeInstance(self.c) }
     }
 }
+
+impl Fmu {
+    /// A Model Exchange instance in continuous-time mode, `values` set before initialization.
+    pub fn continuous_time(values: &[(&str, f64)]) -> Fmu {
+        let fmu = Fmu::instantiate_as(fmi2ModelExchange, false);
+        for (name, value) in values {
+            assert_eq!(fmu.set(name, *value), fmi2Status::fmi2OK, "{name}");
+        }
+        unsafe {
+            assert_eq!(
+                fmi2SetupExperiment(fmu.c, fmi2False, 0.0, 0.0, fmi2False, 0.0),
+                fmi2Status::fmi2OK
+            );
+            assert_eq!(fmi2EnterInitializationMode(fmu.c), fmi2Status::fmi2OK);
+            assert_eq!(fmi2ExitInitializationMode(fmu.c), fmi2Status::fmi2OK);
+            let mut info = std::mem::zeroed::<fmi2EventInfo>();
+            assert_eq!(fmi2NewDiscreteStates(fmu.c, &mut info), fmi2Status::fmi2OK);
+            assert_eq!(fmi2EnterContinuousTimeMode(fmu.c), fmi2Status::fmi2OK);
+        }
+        fmu
+    }
+
+    pub fn states(&self) -> Vec<f64> {
+        let mut x = vec![0.0; Model::nominals().len()];
+        let status = unsafe { fmi2GetContinuousStates(self.c, x.as_mut_ptr(), x.len()) };
+        assert_eq!(status, fmi2Status::fmi2OK);
+        x
+    }
+
+    pub fn set_states(&self, x: &[f64]) {
+        let status = unsafe { fmi2SetContinuousStates(self.c, x.as_ptr(), x.len()) };
+        assert_eq!(status, fmi2Status::fmi2OK, "{}", self.last_message());
+    }
+
+    /// fmi2GetDirectionalDerivative of `unknowns` along the unit seed of `known`.
+    pub fn directional(&self, unknowns: &[u32], known: u32) -> Vec<f64> {
+        let mut out = vec![f64::NAN; unknowns.len()];
+        let status = unsafe {
+            fmi2GetDirectionalDerivative(
+                self.c,
+                unknowns.as_ptr(),
+                unknowns.len(),
+                &known,
+                1,
+                &1.0,
+                out.as_mut_ptr(),
+            )
+        };
+        assert_eq!(status, fmi2Status::fmi2OK, "{}", self.last_message());
+        out
+    }
+}
+
+/// In continuous-time mode: the directional derivative of every output and state derivative
+/// by every state and every input, against central differences of the values the FMU
+/// returns (relative step 1e-6, agreement to `tolerance` of the larger of both, beyond the
+/// rounding error of the difference).
+pub fn directional_derivatives_match_central_differences(fmu: &Fmu, tolerance: f64) {
+    let vars = Model::variables();
+    let unknowns: Vec<&variables::Variable<Model>> =
+        vars.iter().filter(|v| v.jacobian.is_some()).collect();
+    let unknown_refs: Vec<u32> = unknowns.iter().map(|v| v.vr).collect();
+    let read = || {
+        let mut values = vec![f64::NAN; unknown_refs.len()];
+        let status =
+            unsafe { fmi2GetReal(fmu.c, unknown_refs.as_ptr(), unknown_refs.len(), values.as_mut_ptr()) };
+        assert_eq!(status, fmi2Status::fmi2OK);
+        values
+    };
+    for known in vars.iter().filter(|v| v.jacobian_column().is_some()) {
+        let analytic = fmu.directional(&unknown_refs, known.vr);
+        let set = |value: f64| match known.state {
+            Some(k) => {
+                let mut x = fmu.states();
+                x[k] = value;
+                fmu.set_states(&x);
+            }
+            None => assert_eq!(fmu.set(known.name, value), fmi2Status::fmi2OK),
+        };
+        let x0 = fmu.get(known.name);
+        let h = 1e-6 * x0.abs().max(1e-3);
+        set(x0 + h);
+        let plus = read();
+        set(x0 - h);
+        let minus = read();
+        set(x0);
+        for (i, unknown) in unknowns.iter().enumerate() {
+            let numeric = (plus[i] - minus[i]) / (2.0 * h);
+            let scale = numeric.abs().max(analytic[i].abs());
+            let rounding = 1e-13 * plus[i].abs().max(minus[i].abs()) / h;
+            assert!(
+                (numeric - analytic[i]).abs() <= tolerance * scale + rounding,
+                "d {} / d {}: analytic {}, central difference {numeric}",
+                unknown.name,
+                known.name,
+                analytic[i]
+            );
+        }
+    }
+}
