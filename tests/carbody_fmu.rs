@@ -120,7 +120,10 @@ fn the_modes_on_the_secondary_suspension_are_those_of_a_rigid_body_on_springs() 
         .zip(hz)
         {
             let got = fmu.get(name);
-            assert!((got - want).abs() <= 1e-12 * want, "{name}: {got} vs {want}");
+            assert!(
+                (got - want).abs() <= 1e-12 * want,
+                "{name}: {got} vs {want}"
+            );
         }
     }
 }
@@ -140,7 +143,10 @@ fn the_lower_sway_mode_rolls_about_a_centre_below_the_body_the_upper_one_above()
         let k = (0..3)
             .min_by(|&i, &j| svd.singular_values[i].total_cmp(&svd.singular_values[j]))
             .unwrap();
-        assert!(svd.singular_values[k] < 1e-9 * svd.singular_values.max(), "a mode");
+        assert!(
+            svd.singular_values[k] < 1e-9 * svd.singular_values.max(),
+            "a mode"
+        );
         let mode = v_t.row(k);
         // Lateral motion at height z above the centre of gravity: y - z*phi; zero at the roll
         // centre, z = y/phi.
@@ -173,7 +179,8 @@ fn the_work_of_the_frames_is_stored_or_dissipated() {
             ],
         );
         let energy = |f: &Fmu| {
-            let [y, psi, phi, yd, psid, phid] = f.get_many(&["y", "psi", "phi", "yd", "psid", "phid"])[..]
+            let [y, psi, phi, yd, psid, phid] =
+                f.get_many(&["y", "psi", "phi", "yd", "psid", "phid"])[..]
             else {
                 unreachable!()
             };
@@ -197,7 +204,13 @@ fn the_work_of_the_frames_is_stored_or_dissipated() {
         for i in 0..3000 {
             let refs = [vr("front_frame_y"), vr("rear_frame_y")];
             let status = unsafe {
-                fmi2SetRealInputDerivatives(fmu.c, refs.as_ptr(), 2, [1, 1].as_ptr(), [v, v].as_ptr())
+                fmi2SetRealInputDerivatives(
+                    fmu.c,
+                    refs.as_ptr(),
+                    2,
+                    [1, 1].as_ptr(),
+                    [v, v].as_ptr(),
+                )
             };
             assert_eq!(status, fmi2OK);
             assert_eq!(fmu.step(i as f64 * h, h), fmi2OK);
@@ -242,7 +255,13 @@ fn directional_derivatives_match_central_differences() {
 /// outputs.
 #[test]
 fn each_frame_and_the_carbody_compute_the_same_secondary_suspension() {
-    let secondary = [("cy2", 3e4), ("cx2", 1e4), ("ky2", 2e5), ("kx2", 1.2e5), ("b2", 1.1)];
+    let secondary = [
+        ("cy2", 3e4),
+        ("cx2", 1e4),
+        ("ky2", 2e5),
+        ("kx2", 1.2e5),
+        ("b2", 1.1),
+    ];
     let fmu = Fmu::continuous_time(&secondary);
     fmu.set_states(&[0.003, -0.02, 0.0005, 0.003, -0.001, 0.01, 0.0]);
     for (side, motion) in [
@@ -292,7 +311,11 @@ fn bad_values_are_refused_with_a_message_and_leave_the_instance_usable() {
         ("g", -1.0, "g must be >= 0"),
         ("kz2", f64::NAN, "must be finite"),
         ("front_frame_y", f64::INFINITY, "must be finite"),
-        ("front_pivot_y", 1.0, "front_pivot_y is an output and cannot be set"),
+        (
+            "front_pivot_y",
+            1.0,
+            "front_pivot_y is an output and cannot be set",
+        ),
         ("yaw_frequency", 1.0, "cannot be set"),
     ] {
         assert_eq!(f.set(name, value), fmi2Error, "{name}");
@@ -321,7 +344,11 @@ fn bad_values_are_refused_with_a_message_and_leave_the_instance_usable() {
 /// repeats the run bit for bit.
 #[test]
 fn fmu_states_repeat_the_run() {
-    let f = Fmu::started(1e-9, 10.0, &[("y0", 0.01), ("phi0", 0.002), ("rear_frame_y", 0.003)]);
+    let f = Fmu::started(
+        1e-9,
+        10.0,
+        &[("y0", 0.01), ("phi0", 0.002), ("rear_frame_y", 0.003)],
+    );
     let h = 1e-3;
     f.run(h, 300, |_, _| {});
     let state = f.get_state();
@@ -335,7 +362,10 @@ fn fmu_states_repeat_the_run() {
             .collect()
     };
     let first = run(&f);
-    assert!(first.iter().any(|phi| (phi - first[0]).abs() > 1e-5), "it rolls");
+    assert!(
+        first.iter().any(|phi| (phi - first[0]).abs() > 1e-5),
+        "it rolls"
+    );
     unsafe { assert_eq!(fmi2SetFMUstate(f.c, state), fmi2OK) };
     assert_eq!(run(&f), first, "restored in place");
     let other = Fmu::instantiate_as(fmi2CoSimulation, false);
@@ -350,7 +380,11 @@ fn fmu_states_repeat_the_run() {
         assert_eq!(status, fmi2OK);
         assert_eq!(fmi2SetFMUstate(other.c, restored), fmi2OK);
     }
-    assert_eq!(run(&other), first, "restored from bytes in another instance");
+    assert_eq!(
+        run(&other),
+        first,
+        "restored from bytes in another instance"
+    );
 }
 
 #[test]

@@ -21,7 +21,7 @@ use wheelset_hunting::fmi3::api::*;
 use wheelset_hunting::fmi3::model_description::TIME_REFERENCE;
 use wheelset_hunting::fmi3::types::fmi3Status::*;
 use wheelset_hunting::fmi3::types::*;
-use wheelset_hunting::fmus::{bogie, frame, wheelset};
+use wheelset_hunting::fmus::{bogie, carbody, frame, wheelset};
 
 use common::fmi3::*;
 
@@ -60,10 +60,16 @@ fn instantiation_checks_its_token_and_refuses_event_mode() {
     .err()
     .expect("refused");
     assert!(message.contains("hasEventMode"), "{message}");
-    // The frame's token is not the wheelset's.
+    // The frame's token is not the wheelset's, nor the carbody's the frame's.
     assert!(Fmu::<frame::Values>::instantiate_with(
         Kind::CoSimulation,
         <W as wheelset_hunting::fmi::model::FmuModel>::guid(),
+        false
+    )
+    .is_err());
+    assert!(Fmu::<carbody::Values>::instantiate_with(
+        Kind::CoSimulation,
+        <frame::Values as wheelset_hunting::fmi::model::FmuModel>::guid(),
         false
     )
     .is_err());
@@ -319,6 +325,7 @@ fn variable_dependencies_are_those_of_the_model_structure() {
     dependencies_follow_the_model_structure::<wheelset::Values>();
     dependencies_follow_the_model_structure::<frame::Values>();
     dependencies_follow_the_model_structure::<bogie::Values>();
+    dependencies_follow_the_model_structure::<carbody::Values>();
 }
 
 /// The event indicators' dependencies, derived by perturbation, against their definitions:

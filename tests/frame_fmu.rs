@@ -198,7 +198,10 @@ fn the_work_of_a_moving_carbody_is_stored_or_dissipated() {
     let work = v * MASS * (f.get("yd") - yd0) + w * YAW_INERTIA * (f.get("psid") - psid0);
     let (stored, dissipated) = (energy(&f) - e0, f.get("E_diss"));
     println!("work {work:.6e} J, stored {stored:.6e} J, dissipated {dissipated:.6e} J");
-    assert!(work > 0.5 * e0 && dissipated > 0.1 * work, "the carbody did work");
+    assert!(
+        work > 0.5 * e0 && dissipated > 0.1 * work,
+        "the carbody did work"
+    );
     assert!(
         (work - stored - dissipated).abs() < 1e-8 * work,
         "{work} vs {}",

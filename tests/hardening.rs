@@ -16,22 +16,23 @@ use wheelset_hunting::fmi::base::{Kind, State, Status};
 use wheelset_hunting::fmi::fmu_state::serialize;
 use wheelset_hunting::fmi::guard;
 use wheelset_hunting::fmi::model as variables;
+use wheelset_hunting::fmi::model::FmuModel;
 use wheelset_hunting::fmi::simulation::{Simulation, MAX_TOLERANCE, MIN_TOLERANCE};
 use wheelset_hunting::fmi2::api;
-use wheelset_hunting::fmus::frame;
+use wheelset_hunting::fmus::{carbody, frame};
 
 use wheelset_hunting::fmi2::types::fmi2Status::*;
 use wheelset_hunting::fmi2::types::*;
 
-/// A started bogie-frame instance, through the generic API (its exports would clash with the
-/// wheelset's in one binary; the exports only forward to these functions).
-fn frame_instance() -> fmi2Component {
-    let name = c"frame";
-    let guid =
-        CString::new(<frame::Values as wheelset_hunting::fmi::model::FmuModel>::guid()).unwrap();
+/// A started instance of another model `M` (the bogie frame, the carbody), through the
+/// generic API (its exports would clash with the wheelset's in one binary; the exports only
+/// forward to these functions).
+fn other_instance<M: FmuModel>() -> fmi2Component {
+    let name = c"other";
+    let guid = CString::new(M::guid()).unwrap();
     let callbacks = fmi2CallbackFunctions::SILENT;
     unsafe {
-        let c = api::fmi2Instantiate::<frame::Values>(
+        let c = api::fmi2Instantiate::<M>(
             name.as_ptr(),
             fmi2CoSimulation,
             guid.as_ptr(),
@@ -41,8 +42,8 @@ fn frame_instance() -> fmi2Component {
             fmi2False,
         );
         assert!(!c.is_null());
-        assert_eq!(api::fmi2EnterInitializationMode::<frame::Values>(c), fmi2OK);
-        assert_eq!(api::fmi2ExitInitializationMode::<frame::Values>(c), fmi2OK);
+        assert_eq!(api::fmi2EnterInitializationMode::<M>(c), fmi2OK);
+        assert_eq!(api::fmi2ExitInitializationMode::<M>(c), fmi2OK);
         c
     }
 }
@@ -58,14 +59,16 @@ fn snapshot(fmu: &Fmu) -> Vec<u8> {
 
 #[test]
 fn a_state_of_the_other_model_is_refused_unread() {
+    state_of_another_model_is_refused_unread::<frame::Values>();
+    state_of_another_model_is_refused_unread::<carbody::Values>();
+}
+
+fn state_of_another_model_is_refused_unread<M: FmuModel>() {
     let wheelset = Fmu::started(1e-8, 10.0, &[]);
-    let frame = frame_instance();
+    let other = other_instance::<M>();
     let mut state: fmi2FMUstate = std::ptr::null_mut();
     unsafe {
-        assert_eq!(
-            api::fmi2GetFMUstate::<frame::Values>(frame, &mut state),
-            fmi2OK
-        );
+        assert_eq!(api::fmi2GetFMUstate::<M>(other, &mut state), fmi2OK);
         assert_eq!(fmi2SetFMUstate(wheelset.c, state), fmi2Error);
         assert!(wheelset
             .last_message()
@@ -78,25 +81,16 @@ fn a_state_of_the_other_model_is_refused_unread() {
         let mut theirs = state;
         assert_eq!(fmi2FreeFMUstate(wheelset.c, &mut theirs), fmi2Error);
         assert_eq!(theirs, state, "a refused free leaves the handle alone");
-        // The frame's own state still works for the frame.
-        assert_eq!(api::fmi2SetFMUstate::<frame::Values>(frame, state), fmi2OK);
-        assert_eq!(
-            api::fmi2FreeFMUstate::<frame::Values>(frame, &mut state),
-            fmi2OK
-        );
+        // The other model's own state still works for it.
+        assert_eq!(api::fmi2SetFMUstate::<M>(other, state), fmi2OK);
+        assert_eq!(api::fmi2FreeFMUstate::<M>(other, &mut state), fmi2OK);
         // A component of the other model is not dereferenced either.
-        assert_eq!(fmi2DoStep(frame, 0.0, 1e-3, fmi2True), fmi2Error);
-        assert_eq!(
-            api::fmi2DoStep::<frame::Values>(wheelset.c, 0.0, 1e-3, 1),
-            fmi2Error
-        );
-        api::fmi2FreeInstance::<frame::Values>(frame);
+        assert_eq!(fmi2DoStep(other, 0.0, 1e-3, fmi2True), fmi2Error);
+        assert_eq!(api::fmi2DoStep::<M>(wheelset.c, 0.0, 1e-3, 1), fmi2Error);
+        api::fmi2FreeInstance::<M>(other);
         // Freed: refused, and a second free is harmless.
-        assert_eq!(
-            api::fmi2DoStep::<frame::Values>(frame, 0.0, 1e-3, 1),
-            fmi2Error
-        );
-        api::fmi2FreeInstance::<frame::Values>(frame);
+        assert_eq!(api::fmi2DoStep::<M>(other, 0.0, 1e-3, 1), fmi2Error);
+        api::fmi2FreeInstance::<M>(other);
     }
     assert_eq!(wheelset.step(0.0, 1e-3), fmi2OK);
 }

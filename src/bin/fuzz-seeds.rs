@@ -1,5 +1,5 @@
 //! Writes the seed corpus of the coverage-guided fuzzers (tests/fuzz): genuine serialized
-//! states of the three models in several states, for `deserialize_state`, and a few call
+//! states of the four models in several states, for `deserialize_state`, and a few call
 //! sequences that reach deep into a run, for `call_sequences`.
 //!
 //! usage: fuzz-seeds DIR   (writes DIR/deserialize_state/* and DIR/call_sequences/*)
@@ -13,7 +13,7 @@ use wheelset_hunting::fmi::model::FmuModel;
 use wheelset_hunting::fmi2::api;
 
 use wheelset_hunting::fmi2::types::*;
-use wheelset_hunting::fmus::{bogie, frame, wheelset};
+use wheelset_hunting::fmus::{bogie, carbody, frame, wheelset};
 
 /// Serialized states of model `M` after `steps` steps (none: before initialization; Model
 /// Exchange: initialized, no steps).
@@ -63,6 +63,7 @@ fn main() {
                 (0u8, states::<wheelset::Values>(kind, steps)),
                 (1, states::<frame::Values>(kind, steps)),
                 (8, states::<bogie::Values>(kind, steps)),
+                (9, states::<carbody::Values>(kind, steps)),
             ] {
                 let sealed = [&[model | kind_bit | 4][..], payload(&bytes).unwrap()].concat();
                 let whole = [&[model | kind_bit][..], &bytes[..]].concat();
@@ -94,6 +95,9 @@ fn main() {
     let mut bogie = run.to_vec();
     bogie[1] = 2; // the same calls on a monolithic bogie instance
     write(&calls_dir, "bogie_run_and_states", &bogie);
+    let mut carbody = run.to_vec();
+    carbody[1] = 3; // and on a carbody instance
+    write(&calls_dir, "carbody_run_and_states", &carbody);
     let me: &[u8] = &[
         0, 0, 1, 0, 3, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 4, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0,
         0, 0, 0, 0, 23, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 2, 25, 0, 0, 5, 0, 0, 0, 0,

@@ -315,7 +315,12 @@ impl CarBody {
         ] {
             let (f, c) = (self.frame(at), self.pivot(x, at));
             let lateral = combine(1.0, &power, 4.0 * p.cy2 * (f.yd - c.yd), &relative[1]);
-            power = combine(1.0, &lateral, 4.0 * b2sq * p.cx2 * (f.psid - c.psid), &relative[3]);
+            power = combine(
+                1.0,
+                &lateral,
+                4.0 * b2sq * p.cx2 * (f.psid - c.psid),
+                &relative[3],
+            );
         }
         let scaled = |g: &Gradient, s: f64| g.map(|v| v * s);
         CarBodyJacobian {

@@ -309,8 +309,7 @@ mod tests {
             let (front, rear) = (self.front, self.rear);
             let a = p.semi_wheelbase;
             let b2sq = p.b2 * p.b2;
-            let lateral =
-                front.force_y + rear.force_y - 2.0 * p.ky2 * f[YF] - 2.0 * p.cy2 * f[YDF];
+            let lateral = front.force_y + rear.force_y - 2.0 * p.ky2 * f[YF] - 2.0 * p.cy2 * f[YDF];
             let yaw = front.moment_z + rear.moment_z + a * (front.force_y - rear.force_y)
                 - 2.0 * b2sq * (p.kx2 * f[PSIF] + p.cx2 * f[PSIDF]);
             let power = 2.0 * p.cy2 * f[YDF] * f[YDF] + 2.0 * b2sq * p.cx2 * f[PSIDF] * f[PSIDF];

@@ -283,8 +283,14 @@ pub fn directional_derivatives_match_central_differences(fmu: &Fmu, tolerance: f
     let unknown_refs: Vec<u32> = unknowns.iter().map(|v| v.vr).collect();
     let read = || {
         let mut values = vec![f64::NAN; unknown_refs.len()];
-        let status =
-            unsafe { fmi2GetReal(fmu.c, unknown_refs.as_ptr(), unknown_refs.len(), values.as_mut_ptr()) };
+        let status = unsafe {
+            fmi2GetReal(
+                fmu.c,
+                unknown_refs.as_ptr(),
+                unknown_refs.len(),
+                values.as_mut_ptr(),
+            )
+        };
         assert_eq!(status, fmi2Status::fmi2OK);
         values
     };

@@ -1,6 +1,6 @@
-//! Target (a): the bytes given to `fmi2DeSerializeFMUstate`, for the three models and both
-//! interfaces. Input: model (bit 0: the frame; bit 3: the monolithic bogie, whatever bit 0
-//! says; neither: the wheelset), interface (bit 1) and sealing (bit 2) in the first byte,
+//! Target (a): the bytes given to `fmi2DeSerializeFMUstate`, for the four models and both
+//! interfaces. Input: model (bit 0 alone: the frame; bit 3 alone: the monolithic bogie; both:
+//! the carbody; neither: the wheelset), interface (bit 1) and sealing (bit 2) in the first byte,
 //! then the bytes. Sealed bytes get a correct header and checksum around them, so that the fuzzer
 //! reaches the decoder and the consistency checks behind the checksum.
 //!
@@ -14,7 +14,7 @@ use wheelset_hunting::fmi::fmu_state::seal;
 use wheelset_hunting::fmi2::types::fmi2Status::*;
 use wheelset_hunting::fmi2::types::*;
 use wheelset_hunting_fuzz::{
-    check, deserialize_into, dispatch, instantiate, Bogie, Bytes, Frame, Wheelset,
+    check, deserialize_into, dispatch, instantiate, Bogie, Bytes, Carbody, Frame, Wheelset,
 };
 
 unsafe fn deserialize(model: u8, c: fmi2Component, bytes: &[u8]) -> (fmi2Status, fmi2FMUstate) {
@@ -41,7 +41,7 @@ unsafe fn serialize(model: u8, c: fmi2Component, state: fmi2FMUstate) -> Vec<u8>
 fuzz_target!(|data: &[u8]| {
     let mut input = Bytes(data);
     let flags = input.byte();
-    let model = if flags & 8 != 0 { 2 } else { flags & 1 };
+    let model = (flags & 1) | (((flags >> 3) & 1) << 1);
     let kind = if flags & 2 == 0 {
         fmi2CoSimulation
     } else {
@@ -51,7 +51,8 @@ fuzz_target!(|data: &[u8]| {
         (false, _) => input.0.to_vec(),
         (true, 0) => seal::<Wheelset>(input.0),
         (true, 1) => seal::<Frame>(input.0),
-        (true, _) => seal::<Bogie>(input.0),
+        (true, 2) => seal::<Bogie>(input.0),
+        (true, _) => seal::<Carbody>(input.0),
     };
     let c = instantiate(model, kind, false);
     unsafe {
