@@ -21,13 +21,14 @@ from lxml import etree
 from PIL import Image
 
 from wheelset_hunting.fmi_standard import standard_functions
-from wheelset_hunting.paths import (FMI3_FRAME_FMU, FMI3_WHEELSET_FMU, FRAME_FMU, REPO,
-                                    WHEELSET_FMU)
+from wheelset_hunting.paths import (CARBODY_FMU, FMI3_CARBODY_FMU, FMI3_FRAME_FMU,
+                                    FMI3_WHEELSET_FMU, FRAME_FMU, REPO, WHEELSET_FMU)
 
 FMPY = Path(fmpy.__file__).parent
 EDITIONS = {  # model identifier: (FMI 2.0 edition, FMI 3.0 edition)
     "WheelsetHunting": (WHEELSET_FMU, FMI3_WHEELSET_FMU),
     "BogieFrame": (FRAME_FMU, FMI3_FRAME_FMU),
+    "CarBody": (CARBODY_FMU, FMI3_CARBODY_FMU),
 }
 MODELS = sorted(EDITIONS)
 
@@ -117,6 +118,24 @@ def test_frame_with_inputs_is_bit_identical_to_fmi2():
     assert_bit_identical(*runs)
 
 
+def test_carbody_with_inputs_is_bit_identical_to_fmi2():
+    t = np.linspace(0.0, 3.0, 301)
+    names = ("front_frame_y", "front_frame_yd", "rear_frame_y", "rear_frame_psi")
+    signals = np.zeros(len(t), dtype=[("time", float)] + [(n, float) for n in names])
+    signals["time"] = t
+    signals["front_frame_y"] = 2e-3 * np.sin(2 * np.pi * 0.7 * t)
+    signals["front_frame_yd"] = 2e-3 * 2 * np.pi * 0.7 * np.cos(2 * np.pi * 0.7 * t)
+    signals["rear_frame_y"] = -1e-3 * np.sin(2 * np.pi * 1.1 * t)
+    signals["rear_frame_psi"] = 5e-4 * t
+    runs = [fmpy.simulate_fmu(str(fmu), stop_time=3.0, output_interval=1e-3, input=signals,
+                              output=["y", "psi", "phi", "front_frame_force_y"])
+            for fmu in EDITIONS["CarBody"]]
+    assert runs[1]["time"][-1] == 3.0
+    assert np.max(np.abs(runs[1]["y"])) > 1e-4 and np.max(np.abs(runs[1]["phi"])) > 1e-5, \
+        "the inputs move the carbody"
+    assert_bit_identical(*runs)
+
+
 # -- 3. terminals ---------------------------------------------------------------------------
 
 def terminals(fmu):
@@ -152,6 +171,19 @@ def test_wheelset_frame_terminal_plugs_into_each_frame_terminal(side):
     assert set(wheelset[1]) == set(frame[1]) and len(wheelset[1]) == 6
     for member, name in wheelset[1].items():
         mine, theirs = wheelset_causality[name], frame_causality[frame[1][member]]
+        assert mine in OPPOSITE and theirs == OPPOSITE[mine], (member, name, mine, theirs)
+
+
+@pytest.mark.parametrize("side", ["front", "rear"])
+def test_each_carbody_terminal_plugs_into_the_frame_carbody_terminal(side):
+    carbody = terminals(FMI3_CARBODY_FMU)[side]
+    frame = terminals(FMI3_FRAME_FMU)["carbody"]
+    carbody_causality, frame_causality = variables(FMI3_CARBODY_FMU), variables(FMI3_FRAME_FMU)
+    for attribute in ("terminalKind", "matchingRule"):
+        assert carbody[0].get(attribute) == frame[0].get(attribute), attribute
+    assert set(carbody[1]) == set(frame[1]) and len(carbody[1]) == 8
+    for member, name in carbody[1].items():
+        mine, theirs = carbody_causality[name], frame_causality[frame[1][member]]
         assert mine in OPPOSITE and theirs == OPPOSITE[mine], (member, name, mine, theirs)
 
 

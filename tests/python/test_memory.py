@@ -17,6 +17,7 @@ from wheelset_hunting.paths import REPO
 PROBES = {
     "WheelsetHunting": ("v", "m0", "y", "E_diss", "v_crit_linear"),
     "BogieFrame": ("front_force_y", "mass", "front_y", "E_diss", "lateral_frequency"),
+    "CarBody": ("front_frame_y", "mass", "front_pivot_y", "E_diss", "yaw_frequency"),
 }
 
 
@@ -98,7 +99,8 @@ def test_harnesses_under_address_sanitizer(both_libraries, fmu_path, tmp_path):
 def test_ten_thousand_cycles_under_valgrind(model, fmu_path, frame_fmu, harness, tmp_path):
     valgrind = shutil.which("valgrind")
     assert valgrind, "valgrind is required (apt-get install valgrind)"
-    fmu = fmu_path if model == "WheelsetHunting" else str(frame_fmu)
+    fmu = {"WheelsetHunting": fmu_path, "BogieFrame": str(frame_fmu)}.get(
+        model, str(REPO / "build" / f"{model}.fmu"))
     with zipfile.ZipFile(fmu) as z:
         z.extractall(tmp_path)
     library = tmp_path / "binaries" / "linux64" / f"{model}.so"

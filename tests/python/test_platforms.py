@@ -32,7 +32,8 @@ PLATFORMS = {
                       ".so"),
 }
 # What each FMU's default case reads, and a start value that sets it in motion.
-CASES = {"WheelsetHunting": ("y", None), "BogieFrame": ("y", ("y0", 0.005))}
+CASES = {"WheelsetHunting": ("y", None), "BogieFrame": ("y", ("y0", 0.005)),
+         "CarBody": ("y", ("y0", 0.005))}
 
 
 def need(tool):
