@@ -26,24 +26,36 @@ use crate::common::fmi2::*;
 use crate::common::Fmu;
 use crate::Model;
 
-/// Counts the bytes allocated and not yet freed, to find leaks.
+/// Counts the bytes allocated and not yet freed by the driver's thread, to find leaks. The
+/// FMU starts no thread, so that is all it allocates; the test harness's own thread is left
+/// out: it books the running test (a few hundred bytes, kept until the test ends) at a moment
+/// of its own, which on a loaded machine fell inside the measured run now and then.
 struct Counting;
 static LIVE: AtomicIsize = AtomicIsize::new(0);
 
+thread_local! {
+    /// Whether this thread's allocations are counted (the driver's, while it runs).
+    static COUNTED: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+}
+
+fn count(bytes: isize) {
+    // `try_with`: an allocation while the thread's locals are torn down is not counted.
+    if COUNTED.try_with(|c| c.get()).unwrap_or(false) {
+        LIVE.fetch_add(bytes, Ordering::Relaxed);
+    }
+}
+
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        LIVE.fetch_add(layout.size() as isize, Ordering::Relaxed);
+        count(layout.size() as isize);
         System.alloc(layout)
     }
     unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        LIVE.fetch_sub(layout.size() as isize, Ordering::Relaxed);
+        count(-(layout.size() as isize));
         System.dealloc(ptr, layout)
     }
     unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        LIVE.fetch_add(
-            new_size as isize - layout.size() as isize,
-            Ordering::Relaxed,
-        );
+        count(new_size as isize - layout.size() as isize);
         System.realloc(ptr, layout, new_size)
     }
 }
@@ -425,6 +437,7 @@ pub fn random_call_sequences_never_crash_panic_or_leak() {
         .ok()
         .and_then(|s| s.parse().ok())
         .unwrap_or(20261213);
+    COUNTED.with(|c| c.set(true));
     // Warm up once-only caches (GUID, calculated parameters), then measure.
     fuzz(seed ^ 0xabcdef, 2_000);
     let live_before = LIVE.load(Ordering::Relaxed);
