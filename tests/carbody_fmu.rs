@@ -391,3 +391,158 @@ fn fmu_states_repeat_the_run() {
 fn every_function_in_every_state_returns_what_the_standard_demands() {
     state_tables::every_function_in_every_state_returns_what_the_standard_demands();
 }
+
+/// The whole coupling: a CarBody and two BogieFrames (no wheelsets: each frame hangs on its
+/// secondary suspension alone), co-simulated by a Jacobi master with the inputs held over each
+/// step, each unit sending only its motion, against the exact solution of the joined linear
+/// system, `exp(A t) x0`. The system is assembled here from the energies of the secondary
+/// springs and dampers (stiffness and damping matrices as Hessians), not from either model's
+/// code: a wrong sign or a force counted twice or not at all would not converge. The error
+/// of the co-simulation shrinks in proportion to the step (a first-order master).
+#[test]
+fn carbody_and_two_frames_cosimulated_converge_to_the_joined_system() {
+    use wheelset_hunting::fmi::model::{by_name, inputs};
+    use wheelset_hunting::fmus::{carbody, frame as frame_fmu};
+    use wheelset_hunting::model::frame::FrameParams;
+
+    let fp = FrameParams {
+        cx2: 1e4,
+        ..FrameParams::default()
+    };
+    let (m_f, i_f) = (fp.mass, fp.yaw_inertia);
+    let (cy2, cx2, cz2) = (fp.cy2, fp.cx2, 2.0e4);
+    // Coordinates [y_f1, psi_f1, y_f2, psi_f2, y_c, psi_c, phi_c]. Secondary j: lateral stroke
+    // r_j = y_fj - (y_c + s_j*L*psi_c + h2*phi_c), yaw stroke t_j = psi_fj - psi_c; vertical
+    // strokes +/-b2*phi_c. V = sum(ky2*r^2 + kx2*b2^2*t^2) + 2*kz2*b2^2*phi^2 - m*g*h2*phi^2/2,
+    // and the dissipation function alike with the dampers.
+    let n = 7;
+    let mut k = DMatrix::<f64>::zeros(n, n);
+    let mut c = DMatrix::<f64>::zeros(n, n);
+    let mut add = |g: &[f64], stiffness: f64, damping: f64| {
+        for i in 0..n {
+            for j in 0..n {
+                k[(i, j)] += 2.0 * stiffness * g[i] * g[j];
+                c[(i, j)] += 2.0 * damping * g[i] * g[j];
+            }
+        }
+    };
+    for (j, s) in [(0, 1.0), (2, -1.0)] {
+        let mut lateral = [0.0; 7];
+        lateral[j] = 1.0;
+        lateral[4] = -1.0;
+        lateral[5] = -s * L;
+        lateral[6] = -H2;
+        add(&lateral, KY2, cy2);
+        let mut yaw = [0.0; 7];
+        yaw[j + 1] = B2;
+        yaw[5] = -B2;
+        add(&yaw, KX2, cx2);
+        let mut vertical = [0.0; 7];
+        vertical[6] = B2;
+        add(&vertical, KZ2, cz2);
+    }
+    k[(6, 6)] -= MASS * 9.81 * H2;
+    let masses = [m_f, i_f, m_f, i_f, MASS, YAW_INERTIA, ROLL_INERTIA];
+    let mut a = DMatrix::<f64>::zeros(2 * n, 2 * n);
+    for i in 0..n {
+        a[(i, n + i)] = 1.0;
+        for j in 0..n {
+            a[(n + i, j)] = -k[(i, j)] / masses[i];
+            a[(n + i, n + j)] = -c[(i, j)] / masses[i];
+        }
+    }
+    let q0 = [0.004, 0.002, -0.003, -0.001, 0.01, 0.0005, 0.003];
+    let x0 = nalgebra::DVector::from_fn(2 * n, |i, _| if i < n { q0[i] } else { 0.0 });
+    let t_end = 2.0;
+    let exact = (&a * t_end).exp() * &x0;
+
+    let cosimulate = |h: f64| {
+        let mut body = carbody::Values::default();
+        for (name, x) in [
+            ("y0", q0[4]),
+            ("psi0", q0[5]),
+            ("phi0", q0[6]),
+            ("cx2", cx2),
+        ] {
+            (by_name::<carbody::Values>(name).unwrap().set.unwrap())(&mut body, x);
+        }
+        body.restart_state();
+        let mut frames = [q0[0..2].to_vec(), q0[2..4].to_vec()].map(|q| {
+            let mut f = frame_fmu::Values {
+                params: fp,
+                ..Default::default()
+            };
+            f.init.y0 = q[0];
+            f.init.psi0 = q[1];
+            f.restart_state();
+            f
+        });
+        let mut body_solver = carbody::Values::solver(1e-10);
+        let mut frame_solvers = [
+            frame_fmu::Values::solver(1e-10),
+            frame_fmu::Values::solver(1e-10),
+        ];
+        let held_body = vec![0.0; inputs::<carbody::Values>().count()];
+        let held_frame = vec![0.0; inputs::<frame_fmu::Values>().count()];
+        let steps = (t_end / h).round() as usize;
+        let get_body =
+            |b: &carbody::Values, name: &str| (by_name::<carbody::Values>(name).unwrap().get)(b);
+        let get_frame = |f: &frame_fmu::Values, name: &str| {
+            (by_name::<frame_fmu::Values>(name).unwrap().get)(f)
+        };
+        for step in 0..steps {
+            let (t0, t1) = (step as f64 * h, (step + 1) as f64 * h);
+            // Jacobi: every unit reads the others' outputs at t0, then all step.
+            let motions: Vec<[f64; 4]> = frames
+                .iter()
+                .map(|f| ["y", "yd", "psi", "psid"].map(|q| get_frame(f, q)))
+                .collect();
+            for (side, frame) in ["front", "rear"].iter().zip(frames.iter_mut()) {
+                for q in ["y", "yd", "psi", "psid"] {
+                    let pivot = get_body(&body, &format!("{side}_pivot_{q}"));
+                    (by_name::<frame_fmu::Values>(&format!("carbody_{q}"))
+                        .unwrap()
+                        .set
+                        .unwrap())(frame, pivot);
+                }
+            }
+            for (side, motion) in ["front", "rear"].iter().zip(&motions) {
+                for (q, x) in ["y", "yd", "psi", "psid"].iter().zip(motion) {
+                    (by_name::<carbody::Values>(&format!("{side}_frame_{q}"))
+                        .unwrap()
+                        .set
+                        .unwrap())(&mut body, *x);
+                }
+            }
+            let mut t = t0;
+            body.integrate(&mut body_solver, &mut t, t1, &held_body, t1)
+                .unwrap();
+            for (frame, solver) in frames.iter_mut().zip(&mut frame_solvers) {
+                let mut t = t0;
+                frame
+                    .integrate(solver, &mut t, t1, &held_frame, t1)
+                    .unwrap();
+            }
+        }
+        let coordinates = [
+            get_frame(&frames[0], "y"),
+            get_frame(&frames[0], "psi"),
+            get_frame(&frames[1], "y"),
+            get_frame(&frames[1], "psi"),
+            get_body(&body, "y"),
+            get_body(&body, "psi"),
+            get_body(&body, "phi"),
+        ];
+        // The largest error, relative to each coordinate's start amplitude.
+        coordinates
+            .iter()
+            .enumerate()
+            .map(|(i, x)| (x - exact[i]).abs() / q0[i].abs())
+            .fold(0.0, f64::max)
+    };
+    let (coarse, fine) = (cosimulate(2e-3), cosimulate(1e-3));
+    println!("largest relative error at t = 2 s: {coarse:.3e} (h = 2 ms), {fine:.3e} (h = 1 ms)");
+    assert!(fine < 2e-2, "{fine}");
+    let order = (coarse / fine).log2();
+    assert!((0.8..1.25).contains(&order), "order {order}");
+}
