@@ -38,6 +38,7 @@ from __future__ import annotations
 import tempfile
 import xml.etree.ElementTree as ET
 import zipfile
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -128,54 +129,67 @@ def _xml_bytes(root):
     return ET.tostring(root, encoding="UTF-8", xml_declaration=True)
 
 
-def system_structure(step=1e-3, t_end=2.0, with_frame=True, ssv="inline", integers=None,
-                     **values):
-    """The SystemStructure.ssd (bytes) and the .ssv files {archive path: bytes} it refers to.
-    `integers`: {component: names of its Integer variables} (`integer_variables`)."""
-    sets = parameter_sets(**values)
-    integers = integers or {}
+@dataclass
+class SspSystem:
+    """What an SSD states: its components (the FMU in the archive and the connectors, each
+    (name, kind)), their connections and the values bound to each component."""
+
+    name: str
+    description: str
+    components: dict[str, tuple[str, list[tuple[str, str]]]]
+    connections: list[topology.Connection]
+    sets: dict[str, dict]
+    integers: dict[str, set[str]] = field(default_factory=dict)
+    """{component: names of its Integer variables} (`integer_variables`)."""
+
+
+OMS_NS = "https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd"
+"""OMSimulator's annotation namespace: its command line picks the system's type from the
+annotation of the SSD's system (a fixed-step master: a weakly coupled, co-simulation system)
+and refuses an .ssp without one. SSP does not require it; other tools skip it."""
+ET.register_namespace("oms", OMS_NS)
+
+
+def ssd_bytes(system: SspSystem, step: float, t_end: float, ssv: str = "inline"):
+    """The SystemStructure.ssd (bytes) of `system` and the .ssv files {archive path: bytes}
+    it refers to (ssv="files"; "inline": the values inside the SSD)."""
     root = ET.Element(_q("ssd", "SystemStructureDescription"),
-                      {"version": "1.0", "name": "Bogie",
-                       "generationTool": "wheelset_hunting scripts/bogie_ssp.py"})
-    system = _sub(root, "ssd", "System", name="bogie",
-                  description="Two wheelsets (front at +a, rear at -a) on a bogie frame")
-    elements = _sub(system, "ssd", "Elements")
+                      {"version": "1.0", "name": system.name,
+                       "generationTool": "wheelset_hunting"})
+    element = _sub(root, "ssd", "System", name=system.name.lower(),
+                   description=system.description)
+    elements = _sub(element, "ssd", "Elements")
     ssv_files = {}
-    wheelset_connectors = ([(n, "input") for n in topology.wheelset_inputs()]
-                           + [(n, "output")
-                              for n in topology.wheelset_reactions() + WHEELSET_OBSERVED])
-    components = {side: ("resources/WheelsetHunting.fmu", wheelset_connectors)
-                  for side in topology.SIDES}
-    if with_frame:
-        components[topology.FRAME] = ("resources/BogieFrame.fmu",
-                               [(n, "input") for n in FRAME_INPUTS]
-                               + [(n, "output") for n in FRAME_OUTPUTS])
-    for name, (source, connectors) in components.items():
+    for name, (source, connectors) in system.components.items():
         comp = _sub(elements, "ssd", "Component", name=name, type=FMU_TYPE, source=source)
         conns = _sub(comp, "ssd", "Connectors")
         for cname, kind in connectors:
-            if kind == "input" and not with_frame:
-                continue  # fmpy's simulate_ssp fails on an input connector left unconnected
             c = _sub(conns, "ssd", "Connector", name=cname, kind=kind)
             _sub(c, "ssc", "Real")
         bindings = _sub(comp, "ssd", "ParameterBindings")
+        integers = system.integers.get(name, frozenset())
         if ssv == "inline":
             binding = _sub(bindings, "ssd", "ParameterBinding")
-            _parameter_set_element(_sub(binding, "ssd", "ParameterValues"), name, sets[name],
-                                   integers.get(name, frozenset()))
+            _parameter_set_element(_sub(binding, "ssd", "ParameterValues"), name,
+                                   system.sets[name], integers)
         elif ssv == "files":
             path = f"resources/{name}.ssv"
             _sub(bindings, "ssd", "ParameterBinding", type="application/x-ssp-parameter-set",
                  source=path)
-            ssv_files[path] = _xml_bytes(_parameter_set_element(
-                None, name, sets[name], integers.get(name, frozenset())))
+            ssv_files[path] = _xml_bytes(_parameter_set_element(None, name, system.sets[name],
+                                                                integers))
         else:
             raise ValueError(f"ssv must be 'inline' or 'files', not {ssv!r}")
-    if with_frame:
-        links = _sub(system, "ssd", "Connections")
-        for c in connections():
+    if system.connections:
+        links = _sub(element, "ssd", "Connections")
+        for c in system.connections:
             _sub(links, "ssd", "Connection", startElement=c.source, startConnector=c.output,
                  endElement=c.target, endConnector=c.input)
+    oms = _sub(_sub(element, "ssd", "Annotations"), "ssc", "Annotation", type="org.openmodelica")
+    info = ET.SubElement(ET.SubElement(oms, f"{{{OMS_NS}}}Annotations"),
+                         f"{{{OMS_NS}}}SimulationInformation")
+    ET.SubElement(info, f"{{{OMS_NS}}}FixedStepMaster",
+                  {"description": "oms-ma", "stepSize": _fmt(step)})
     experiment = _sub(root, "ssd", "DefaultExperiment", startTime="0.0", stopTime=_fmt(t_end))
     # libcosim's fixed-step algorithm and its step; other tools skip the annotation.
     annotation = _sub(_sub(experiment, "ssd", "Annotations"), "ssc", "Annotation",
@@ -183,6 +197,39 @@ def system_structure(step=1e-3, t_end=2.0, with_frame=True, ssv="inline", intege
     _sub(_sub(annotation, "osp", "Algorithm"), "osp", "FixedStepAlgorithm",
          baseStepSize=_fmt(step))
     return _xml_bytes(root), ssv_files
+
+
+def write_archive(path, ssd: bytes, ssv_files: dict, fmus: dict[str, Path]):
+    """The .ssp at `path`: the SSD, its .ssv files and the FMUs {archive path: file}."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with zipfile.ZipFile(path, "w", zipfile.ZIP_DEFLATED) as z:
+        z.writestr("SystemStructure.ssd", ssd)
+        for source, fmu in fmus.items():
+            z.write(fmu, source)
+        for name, data in ssv_files.items():
+            z.writestr(name, data)
+    return path
+
+
+def system_structure(step=1e-3, t_end=2.0, with_frame=True, ssv="inline", integers=None,
+                     **values):
+    """The bogie's SystemStructure.ssd (bytes) and the .ssv files {archive path: bytes} it
+    refers to. `integers`: {component: names of its Integer variables} (`integer_variables`)."""
+    # fmpy's simulate_ssp fails on an input connector left unconnected: none without a frame.
+    wheelset_connectors = ([(n, "input") for n in topology.wheelset_inputs() if with_frame]
+                           + [(n, "output")
+                              for n in topology.wheelset_reactions() + WHEELSET_OBSERVED])
+    components = {side: ("resources/WheelsetHunting.fmu", wheelset_connectors)
+                  for side in topology.SIDES}
+    if with_frame:
+        components[topology.FRAME] = ("resources/BogieFrame.fmu",
+                                      [(n, "input") for n in FRAME_INPUTS]
+                                      + [(n, "output") for n in FRAME_OUTPUTS])
+    system = SspSystem("Bogie", "Two wheelsets (front at +a, rear at -a) on a bogie frame",
+                       components, connections(with_frame), parameter_sets(**values),
+                       integers or {})
+    return ssd_bytes(system, step, t_end, ssv)
 
 
 def fmu_variables(wheelset_fmu, frame_fmu) -> dict[str, dict]:
@@ -250,17 +297,12 @@ def write_ssp(path=DEFAULT_SSP, wheelset_fmu=DEFAULT_WHEELSET, frame_fmu=DEFAULT
     # first, each on an instance of its own.
     checked.probe({name: checked.Unit(fmu, sets[name]) for name, fmu in fmus.items()
                    if name in variables}, connections(frame_fmu is not None))
-    path.parent.mkdir(parents=True, exist_ok=True)
     ssd, ssv_files = system_structure(step=step, t_end=t_end, with_frame=frame_fmu is not None,
                                       ssv=ssv, integers=integer_variables(variables), **values)
-    with zipfile.ZipFile(path, "w", zipfile.ZIP_DEFLATED) as z:
-        z.writestr("SystemStructure.ssd", ssd)
-        z.write(wheelset_fmu, "resources/WheelsetHunting.fmu")
-        if frame_fmu is not None:
-            z.write(frame_fmu, "resources/BogieFrame.fmu")
-        for name, data in ssv_files.items():
-            z.writestr(name, data)
-    return path
+    archived = {"resources/WheelsetHunting.fmu": wheelset_fmu}
+    if frame_fmu is not None:
+        archived["resources/BogieFrame.fmu"] = frame_fmu
+    return write_archive(path, ssd, ssv_files, archived)
 
 
 # ---------------------------------------------------------------------------------------------
