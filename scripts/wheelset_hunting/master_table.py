@@ -103,15 +103,21 @@ def coupling_error(run, ref, a=None) -> float:
     """`bogie_cosim.coupling_error` at any communication points: the reference is read there
     through its cubic spline (each signal over its peak at those points, as there); points
     beyond the reference are an error."""
+    a = bogie_cosim.frame_parameters()["a"] if a is None else a
+    return spline_error(run, ref, {name: a if name == "frame.psi" else 1.0 for name in SIGNALS})
+
+
+def spline_error(run, ref, scales: dict[str, float]) -> float:
+    """The largest deviation of each signal of `scales` (times its scale: a length for an
+    angle) at the run's communication points from the reference read there through its cubic
+    spline, over the peak of the reference there; points beyond the reference are an error."""
     from scipy.interpolate import CubicSpline
 
-    a = bogie_cosim.frame_parameters()["a"] if a is None else a
     times = np.asarray(run["time"])
     if times.min() < ref["time"][0] - 1e-12 or times.max() > ref["time"][-1] + 1e-12:
         raise ValueError("the run reaches beyond the reference")
     worst = 0.0
-    for name in SIGNALS:
-        scale = a if name == "frame.psi" else 1.0
+    for name, scale in scales.items():
         exact = CubicSpline(ref["time"], scale * ref[name])(times)
         worst = max(worst, np.abs(scale * np.asarray(run[name]) - exact).max()
                     / np.abs(exact).max())

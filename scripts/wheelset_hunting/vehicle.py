@@ -137,3 +137,114 @@ def write_ssp(path=DEFAULT_SSP, step=1e-3, t_end=2.0, ssv="inline", **values) ->
         path.unlink(missing_ok=True)
         raise
     return path
+
+
+# ---------------------------------------------------------------------------------------------
+# Against the vehicle as one unit
+
+
+MASTERS = ("libcosim", "fmpy simulate_ssp", "Ecos")
+"""The fixed-step masters of the seven FMUs; with them the error-controlled one (`adaptive`)."""
+REFERENCE_STEP = 1e-4
+REFERENCE_TOLERANCE = 1e-10
+FMU_TOLERANCE = 1e-8
+
+
+def monolithic_name(key: str) -> str:
+    """The VehicleHunting variable of a signal of `SIGNALS`: `front_lead.y` is `front.lead.y`,
+    `front_frame.y` is `front.frame.y`, `carbody.y` itself."""
+    component, variable = key.split(".", 1)
+    return f"{component.replace('_', '.')}.{variable}"
+
+
+def monolithic_values(v=BOGIE_SPEED, y0=PAPER_Y0) -> dict[str, float]:
+    """The start values of VehicleHunting.fmu for the case of `parameter_sets`: its speed and
+    each wheelset's start (its own parameters are the defaults the seven FMUs also have)."""
+    values = {"v": v}
+    values.update({f"{b}.{w}.y0": (y0 if (b, w) == ("front", "lead") else 0.0)
+                   for b in BOGIES for w in AXLES})
+    return values
+
+
+def reference(t_end=2.0, v=BOGIE_SPEED, y0=PAPER_Y0, dt=REFERENCE_STEP, fmu=None):
+    """VehicleHunting.fmu run by fmpy every dt at the tolerance 1e-10: {time, key of
+    `SIGNALS`: ...}."""
+    import fmpy
+    import numpy as np
+
+    from wheelset_hunting.paths import VEHICLE_FMU
+
+    fmu = VEHICLE_FMU if fmu is None else fmu
+    names = {key: monolithic_name(key) for key in SIGNALS}
+    run = fmpy.simulate_fmu(str(fmu), fmi_type="CoSimulation", stop_time=t_end, step_size=dt,
+                            output_interval=dt, relative_tolerance=REFERENCE_TOLERANCE,
+                            start_values=monolithic_values(v, y0), output=list(names.values()))
+    out = {key: np.asarray(run[name], dtype=float) for key, name in names.items()}
+    out["time"] = np.asarray(run["time"], dtype=float)
+    return out
+
+
+def scales() -> dict[str, float]:
+    """Each signal's weight in the error: 1 for a displacement, the pivot's lever L (the
+    carbody's default) for its yaw and its height h2 for its roll, so each is a length."""
+    from wheelset_hunting.fmu import physical_parameters
+
+    carbody = physical_parameters(CARBODY_FMU)
+    return {key: carbody["L"] if key == "carbody.psi" else carbody["h2"] if key == "carbody.phi"
+            else 1.0 for key in SIGNALS}
+
+
+def run_master(master: str, h: float, t_end: float, folder, v=BOGIE_SPEED, y0=PAPER_Y0):
+    """One fixed-step master's run of the seven FMUs at step h: {time, key: ...}."""
+    from wheelset_hunting import ecos
+
+    if master == "Ecos":
+        return ecos.simulate(ecos.separate_files(fmu_files(), folder), connections(),
+                             parameter_sets(v=v, y0=y0), SIGNALS, t_end, h)
+    path = write_ssp(Path(folder) / "vehicle.ssp", step=h, t_end=t_end, v=v, y0=y0)
+    if master == "libcosim":
+        return bogie_ssp.run_libcosim(path, t_end, h, signals=SIGNALS)
+    return bogie_ssp.run_fmpy_ssp(path, t_end, h, signals=SIGNALS)
+
+
+def measure(t_end=2.0, steps=(1e-3, 5e-4, 2e-4, 1e-4), tolerances=(1e-3, 1e-4, 1e-5),
+            v=BOGIE_SPEED, y0=PAPER_Y0, masters=MASTERS, progress=None):
+    """Every master against VehicleHunting.fmu: the error (`master_table.spline_error` over
+    `scales`), the communication steps and the wall time of each run, as
+    `master_table.Measurement`s."""
+    import math
+    import tempfile
+    import time as clock
+
+    from wheelset_hunting import adaptive, master_table
+
+    ref = reference(t_end, v, y0)
+    weights = scales()
+    results = []
+    for h in steps:
+        bogie_ssp.whole_steps(t_end, h)
+        for master in masters:
+            with tempfile.TemporaryDirectory() as folder:
+                started = clock.perf_counter()
+                run = run_master(master, h, t_end, folder, v, y0)
+                wall = clock.perf_counter() - started
+            error = master_table.spline_error(run, ref, weights)
+            results.append(master_table.Measurement(master, h, error if math.isfinite(error)
+                                                    else math.inf, int(round(t_end / h)), wall))
+            if progress:
+                progress(results[-1])
+    recorded = [f"{c}.{var}" for c, var in SIGNALS.values()]
+    for tol in tolerances:
+        started = clock.perf_counter()
+        result = adaptive.cosimulate(units(v=v, y0=y0), connections(), tol=tol, t_end=t_end,
+                                     recorded=recorded, tolerance=FMU_TOLERANCE)
+        wall = clock.perf_counter() - started
+        signals = {"time": result.signals["time"],
+                   **{key: result.signals[f"{c}.{var}"] for key, (c, var) in SIGNALS.items()}}
+        results.append(master_table.Measurement(master_table.ADAPTIVE, tol,
+                                                master_table.spline_error(signals, ref, weights),
+                                                result.steps, wall, result.rejected,
+                                                result.mean_step_s))
+        if progress:
+            progress(results[-1])
+    return results
