@@ -1,7 +1,8 @@
 //! A bogie: two wheelsets of the paper (eq. 1-4) on a frame with lateral and yaw freedom,
-//! joined to a carbody taken as fixed by the secondary suspension (the frame model's carbody
-//! inputs held at zero). One ODE, the monolithic reference against which co-simulations of
-//! two wheelset units and a frame are measured.
+//! joined to a carbody by the secondary suspension. One ODE, the monolithic reference against
+//! which co-simulations of two wheelset units and a frame are measured. The carbody is fixed
+//! (the frame model's carbody inputs held at zero) unless the `_below` methods are given its
+//! motion at the pivot, as [`super::vehicle`] gives each of its two bogies.
 //!
 //! The frame, its geometry and its equations are those of [`super::frame`] (the model of the
 //! `BogieFrame` FMU): each wheelset sees the frame motion `y_f +/- a*psi_f`, `psi_f` (and
@@ -21,7 +22,7 @@ use crate::integrator::{IntegrationError, Integrator, OdeSystem};
 
 /// The bogie's carbody does not move (the `BogieFrame` FMU takes its motion as inputs; here
 /// they stay zero, which is the frame's fixed-carbody model to the bit).
-const FIXED_CARBODY: FrameMotion = FrameMotion {
+pub const FIXED_CARBODY: FrameMotion = FrameMotion {
     y: 0.0,
     yd: 0.0,
     psi: 0.0,
@@ -166,12 +167,24 @@ impl Bogie {
     /// The frame without reactions: for what does not depend on them (its motion at the
     /// wheelsets, its energy, its Jacobian).
     fn bare_frame(&self) -> Frame {
+        self.frame_below(FIXED_CARBODY)
+    }
+
+    /// The frame without reactions below a carbody moving as `carbody` at the pivot: for
+    /// what depends only on the frame's states and that motion (its secondary forces on the
+    /// carbody, its Jacobian).
+    pub fn frame_below(&self, carbody: FrameMotion) -> Frame {
         Frame {
             params: self.frame,
             front: Reaction::default(),
             rear: Reaction::default(),
-            carbody: FIXED_CARBODY,
+            carbody,
         }
+    }
+
+    /// The frame states of the bogie state (`y_f, yd_f, psi_f, psid_f, e_secondary`).
+    pub fn frame_states(x: &[f64; BOGIE_LEN]) -> [f64; FRAME_LEN] {
+        Self::frame_state(x)
     }
 
     /// The wheelset model at one position, with the frame motion there as its input.
@@ -211,6 +224,18 @@ impl Bogie {
         track_front: TrackInput,
         track_rear: TrackInput,
     ) -> [f64; BOGIE_LEN] {
+        self.derivatives_below(x, track_front, track_rear, FIXED_CARBODY)
+    }
+
+    /// Right-hand side on the track under each wheelset, below a carbody that moves as
+    /// `carbody` at the pivot (the other end of the secondary suspension).
+    pub fn derivatives_below(
+        &self,
+        x: &[f64; BOGIE_LEN],
+        track_front: TrackInput,
+        track_rear: TrackInput,
+        carbody: FrameMotion,
+    ) -> [f64; BOGIE_LEN] {
         let mut dx = [0.0; BOGIE_LEN];
         for (at, track) in [(Position::Front, track_front), (Position::Rear, track_rear)] {
             let mut ws = self.wheelset_at(x, at);
@@ -223,7 +248,7 @@ impl Bogie {
             params: self.frame,
             front: self.reaction(x, Position::Front, track_front),
             rear: self.reaction(x, Position::Rear, track_rear),
-            carbody: FIXED_CARBODY,
+            carbody,
         }
         .derivatives(&f);
         dx[FRAME..].copy_from_slice(&df);
@@ -261,7 +286,15 @@ impl Bogie {
     /// Kinetic plus potential energy of the three bodies and all springs [J]. With no creep
     /// (`chi = 0`) this plus the three dissipated energies stays constant.
     pub fn mechanical_energy(&self, x: &[f64; BOGIE_LEN]) -> f64 {
-        let mut energy = self.bare_frame().mechanical_energy(&Self::frame_state(x));
+        self.mechanical_energy_below(x, FIXED_CARBODY)
+    }
+
+    /// [`Bogie::mechanical_energy`] below a carbody moving as `carbody` at the pivot: the
+    /// secondary springs stretched by the relative motion.
+    pub fn mechanical_energy_below(&self, x: &[f64; BOGIE_LEN], carbody: FrameMotion) -> f64 {
+        let mut energy = self
+            .frame_below(carbody)
+            .mechanical_energy(&Self::frame_state(x));
         for at in [Position::Front, Position::Rear] {
             let p = self.wheelset_params(at);
             let w = Self::wheelset_state(x, at);
@@ -291,6 +324,19 @@ impl Bogie {
         track_front: TrackInput,
         track_rear: TrackInput,
     ) -> BogieJacobian {
+        self.jacobian_below(x, track_front, track_rear, FIXED_CARBODY)
+    }
+
+    /// [`Bogie::jacobian_on_track`] below a carbody moving as `carbody` at the pivot. The
+    /// columns of that motion are the frame's (`Frame::jacobian` of
+    /// [`Bogie::frame_below`]): the wheelsets do not see it.
+    pub fn jacobian_below(
+        &self,
+        x: &[f64; BOGIE_LEN],
+        track_front: TrackInput,
+        track_rear: TrackInput,
+        carbody: FrameMotion,
+    ) -> BogieJacobian {
         let a = self.frame.semi_wheelbase;
         let mut jac = BogieJacobian {
             derivatives: [[0.0; BOGIE_KNOWNS]; BOGIE_LEN],
@@ -300,7 +346,7 @@ impl Bogie {
         // The frame's own rows (by its states), and by its inputs the reactions, which the
         // chain rule below takes through the wheelsets.
         let frame = self
-            .bare_frame()
+            .frame_below(carbody)
             .jacobian(&Self::frame_state(x))
             .derivatives;
         for (i, row) in frame.iter().enumerate() {
@@ -486,10 +532,34 @@ fn simulate<S: OdeSystem<BOGIE_LEN, BOGIE_SWITCH_LEN>>(
     dt: f64,
     rel_tol: f64,
     horizon: f64,
-    mut sample: impl FnMut(f64, &[f64; BOGIE_LEN]),
+    sample: impl FnMut(f64, &[f64; BOGIE_LEN]),
 ) -> Result<[f64; BOGIE_LEN], IntegrationError> {
+    simulate_scaled(
+        system,
+        &BOGIE_NOMINALS,
+        x0,
+        t_end,
+        dt,
+        rel_tol,
+        horizon,
+        sample,
+    )
+}
+
+/// [`simulate`] for any system of `N` states with nominals `nominals` (the vehicle's too).
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn simulate_scaled<const N: usize, const M: usize, S: OdeSystem<N, M>>(
+    system: &S,
+    nominals: &[f64; N],
+    x0: [f64; N],
+    t_end: f64,
+    dt: f64,
+    rel_tol: f64,
+    horizon: f64,
+    mut sample: impl FnMut(f64, &[f64; N]),
+) -> Result<[f64; N], IntegrationError> {
     // The FMU's integrator: the pair for the tolerance, steps across the samples.
-    let mut solver = Integrator::scaled(rel_tol, &BOGIE_NOMINALS);
+    let mut solver = Integrator::scaled(rel_tol, nominals);
     let mut x = x0;
     let mut t = 0.0;
     sample(t, &x);

@@ -10,6 +10,7 @@ pub mod damper;
 pub mod frame;
 pub mod linear;
 pub mod params;
+pub mod vehicle;
 pub mod wheelset;
 
 pub use damper::DamperLaw;
