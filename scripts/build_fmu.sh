@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
-# Builds the release libraries and assembles the four FMUs of the workspace, in two editions:
+# Builds the release libraries and assembles the five FMUs of the workspace, in two editions:
 #   build/WheelsetHunting.fmu  (fmus/wheelset)      the wheelset of the paper       FMI 2.0
 #   build/BogieFrame.fmu       (fmus/bogie_frame)   the bogie frame for two wheelsets
 #   build/BogieHunting.fmu     (fmus/bogie_hunting) the whole bogie as one unit
 #   build/CarBody.fmu          (fmus/carbody)       the carbody on two bogie frames
-#   build/fmi3/*.fmu           the same four                                        FMI 3.0
+#   build/VehicleHunting.fmu   (fmus/vehicle)       the whole vehicle as one unit
+#   build/fmi3/*.fmu           the same five                                        FMI 3.0
 # FMI 2.0: modelDescription.xml, model.png (its icon), documentation/index.html and the binaries
 #   binaries/linux64/<modelIdentifier>.so
 #   binaries/win64/<modelIdentifier>.dll          (MinGW, statically linked: imports system DLLs only)
@@ -21,7 +22,7 @@
 # in sorted order with fixed permissions, and the Windows DLL's time stamp is the commit's.
 # build/SHA256SUMS lists each .fmu's digest.
 #
-# FMUS="WheelsetHunting ..." builds only those (all four by default).
+# FMUS="WheelsetHunting ..." builds only those (all five by default).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 if [ -z "${SOURCE_DATE_EPOCH:-}" ]; then
@@ -31,8 +32,8 @@ export SOURCE_DATE_EPOCH
 target_dir=${CARGO_TARGET_DIR:-target}
 # modelIdentifier and crate of each FMU to build.
 declare -A CRATES=([WheelsetHunting]=wheelset_hunting_fmu [BogieFrame]=bogie_frame_fmu
-    [BogieHunting]=bogie_hunting_fmu [CarBody]=carbody_fmu)
-read -r -a models <<<"${FMUS:-WheelsetHunting BogieFrame BogieHunting CarBody}"
+    [BogieHunting]=bogie_hunting_fmu [CarBody]=carbody_fmu [VehicleHunting]=vehicle_hunting_fmu)
+read -r -a models <<<"${FMUS:-WheelsetHunting BogieFrame BogieHunting CarBody VehicleHunting}"
 packages=()
 for model_identifier in "${models[@]}"; do
     [ -n "${CRATES[$model_identifier]:-}" ] || { echo "unknown FMU $model_identifier" >&2; exit 2; }

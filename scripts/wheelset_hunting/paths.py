@@ -9,6 +9,8 @@ MONOLITHIC_FMU = REPO / "build" / "BogieHunting.fmu"
 """The monolithic bogie as an FMU: the model of `bogie-reference` (below)."""
 CARBODY_FMU = REPO / "build" / "CarBody.fmu"
 """The carbody on the secondary suspensions of two bogie frames."""
+VEHICLE_FMU = REPO / "build" / "VehicleHunting.fmu"
+"""The whole vehicle (carbody, two bogies, four wheelsets) as one unit."""
 FMI3_BUILD = REPO / "build" / "fmi3"
 """The FMI 3.0 edition of the same two FMUs (same file names, same binaries), built by
 scripts/build_fmu.sh."""

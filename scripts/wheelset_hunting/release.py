@@ -19,7 +19,8 @@ from pathlib import Path
 
 from wheelset_hunting.paths import REPO
 
-FMU_CRATES = ("wheelset_hunting_fmu", "bogie_frame_fmu", "bogie_hunting_fmu", "carbody_fmu")
+FMU_CRATES = ("wheelset_hunting_fmu", "bogie_frame_fmu", "bogie_hunting_fmu", "carbody_fmu",
+              "vehicle_hunting_fmu")
 """The cdylib crates whose libraries go into the .fmu files."""
 TARGETS = tomllib.loads((REPO / "about.toml").read_text())["targets"]
 NOTICES = "documentation/licenses/third-party.html"

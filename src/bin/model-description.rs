@@ -4,7 +4,7 @@
 //! `scripts/build_fmu.sh`).
 //!
 //! ```text
-//! model-description [WheelsetHunting|BogieFrame|BogieHunting|CarBody] [html|png|fmi3|terminals]
+//! model-description [WheelsetHunting|BogieFrame|BogieHunting|CarBody|VehicleHunting] [html|png|fmi3|terminals]
 //! ```
 //! With `SOURCE_DATE_EPOCH` set (scripts/build_fmu.sh sets it to the commit's time), the
 //! descriptions carry it as `generationDateAndTime`.
@@ -15,7 +15,7 @@ use wheelset_hunting::fmi::model::FmuModel;
 use wheelset_hunting::fmi::{description, documentation, icon};
 use wheelset_hunting::fmi2::model_description;
 use wheelset_hunting::fmi3;
-use wheelset_hunting::fmus::{bogie, carbody, frame, wheelset};
+use wheelset_hunting::fmus::{bogie, carbody, frame, vehicle, wheelset};
 
 fn print<M: FmuModel>(what: Option<&str>) {
     let date = std::env::var("SOURCE_DATE_EPOCH").ok().map(|text| {
@@ -53,9 +53,10 @@ fn main() {
         Some("BogieFrame") => print::<frame::Values>(what.as_deref()),
         Some("BogieHunting") => print::<bogie::Values>(what.as_deref()),
         Some("CarBody") => print::<carbody::Values>(what.as_deref()),
+        Some("VehicleHunting") => print::<vehicle::Values>(what.as_deref()),
         Some(other) => {
             eprintln!(
-                "usage: model-description [WheelsetHunting|BogieFrame|BogieHunting|CarBody] [html|png|fmi3|terminals]  (unknown model {other:?})"
+                "usage: model-description [WheelsetHunting|BogieFrame|BogieHunting|CarBody|VehicleHunting] [html|png|fmi3|terminals]  (unknown model {other:?})"
             );
             std::process::exit(2);
         }

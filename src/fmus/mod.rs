@@ -1,4 +1,4 @@
-//! The four models as FMUs: each model's FMI side in one folder (its values, its one
+//! The five models as FMUs: each model's FMI side in one folder (its values, its one
 //! variable table, its documentation page and its icon), and what binds a model to both
 //! editions: its GUID, and [`export_fmu!`](crate::export_fmu), which gives a cdylib the
 //! entry points of FMI 2.0 and FMI 3.0 for it.
@@ -15,6 +15,7 @@ use crate::model::InitialState;
 pub mod bogie;
 pub mod carbody;
 pub mod frame;
+pub mod vehicle;
 pub mod wheelset;
 
 #[cfg(test)]

@@ -1,9 +1,9 @@
-//! Tests of the shared layer on the four real models: their tables, the input ramp, the
+//! Tests of the shared layer on the five real models: their tables, the input ramp, the
 //! descriptions' date, the icons.
 
 use crate::fmi::model::{inputs, FmuModel, Ramp};
 use crate::fmi::table::checks::*;
-use crate::fmus::{bogie, carbody, frame, wheelset};
+use crate::fmus::{bogie, carbody, frame, vehicle, wheelset};
 use crate::integrator;
 use crate::model::DamperLaw;
 
@@ -106,6 +106,7 @@ fn every_table_is_consistent() {
     table_is_consistent::<frame::Values>();
     table_is_consistent::<bogie::Values>();
     table_is_consistent::<carbody::Values>();
+    table_is_consistent::<vehicle::Values>();
 }
 
 #[test]
@@ -116,6 +117,31 @@ fn initial_dependencies_of_the_carbody_hold_by_perturbation() {
     other.params.g = 0.0;
     other.params.h2 = -0.4;
     initial_dependencies_hold(&[carbody::Values::generic_point(), other]);
+}
+
+/// The vehicle at its generic point, and with dampers whose nonlinear term enters the
+/// linearisation (alpha = 0, beta = 1) at every wheelset, so that `v_crit_linear` sees every
+/// damper coefficient it depends on.
+#[test]
+fn initial_dependencies_of_the_vehicle_hold_by_perturbation() {
+    let generic = vehicle::Values::generic_point();
+    let linear_limit = DamperLaw {
+        c: 300.0,
+        a: 2e3,
+        alpha: 0.0,
+        beta: 1.0,
+        eps: 0.3,
+    };
+    let mut linear_dampers = generic.clone();
+    for w in [
+        &mut linear_dampers.front_lead,
+        &mut linear_dampers.front_trail,
+        &mut linear_dampers.rear_lead,
+        &mut linear_dampers.rear_trail,
+    ] {
+        *w = w.with_dampers(linear_limit);
+    }
+    initial_dependencies_hold(&[generic, linear_dampers]);
 }
 
 #[test]
@@ -153,6 +179,7 @@ fn every_icon_draws_something_and_leaves_a_transparent_ground() {
         wheelset::icon::SHAPES,
         frame::icon::SHAPES,
         carbody::icon::SHAPES,
+        vehicle::icon::SHAPES,
     ] {
         let image = pixels(shapes);
         let opaque = image.iter().filter(|p| p[3] == 255).count();
@@ -192,6 +219,7 @@ fn no_table_takes_the_reference_of_time() {
     assert!(by_reference::<frame::Values>(TIME_REFERENCE).is_none());
     assert!(by_reference::<bogie::Values>(TIME_REFERENCE).is_none());
     assert!(by_reference::<carbody::Values>(TIME_REFERENCE).is_none());
+    assert!(by_reference::<vehicle::Values>(TIME_REFERENCE).is_none());
 }
 
 /// On an immovable frame, the bogie on a sampled track against the wheelset FMU's own input

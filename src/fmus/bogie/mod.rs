@@ -9,7 +9,9 @@ pub mod documentation;
 
 use serde::{Deserialize, Serialize};
 
-use super::frame::{frame_parameters, start_state as frame_start_state, CENTRED};
+use super::frame::{
+    frame_body_parameters, secondary_parameters, start_state as frame_start_state, CENTRED,
+};
 use super::wheelset::{contact_parameters, damper_parameters, wheelset_parameters};
 use crate::fmi::model::{FmuModel, ModelInfo, Variable};
 use crate::fmi::table::{self, ranges, start_values, units::*};
@@ -113,6 +115,11 @@ impl Values {
             .derivatives_on_track(&self.x, self.front_track, self.rear_track)
     }
 
+    /// The switching functions of the wheelsets (the event indicators).
+    fn switching(&self) -> [f64; BOGIE_SWITCH_LEN] {
+        self.bogie().switching(&self.x)
+    }
+
     /// The outputs of the wheelset at `at`, on its track.
     fn wheelset_outputs(&self, at: Position) -> crate::model::Outputs {
         let bogie = self.bogie();
@@ -204,10 +211,11 @@ impl FmuModel for Values {
     }
 }
 
-/// The outputs of the wheelset at `$at` (its first state; `$position`, its place in the
-/// Jacobian `$jacobian`), named `$prefix` + the wheelset FMU's names.
+/// The outputs of the wheelset at `$at` (its first state; `$position`, the argument of the
+/// values' `wheelset_outputs` that names it; `$jacobian`, the path of its rows in the
+/// Jacobian), named `$prefix` + the wheelset FMU's names: the bogie's and the vehicle's.
 macro_rules! wheelset_outputs {
-    ($model:ty; $prefix:literal $which:literal $at:ident $position:ident $jacobian:ident) => {
+    ($model:ty; $prefix:literal $which:literal $at:ident ($($position:tt)+) ($($jacobian:tt)+)) => {
         table::table!(@rows $model;
             output (concat!($prefix, "y")) get(|v| v.x[$at]) unit(M) state($at)
                 jacobian(|_| unit($at)), concat!("Lateral displacement of the ", $which, " wheelset");
@@ -221,23 +229,25 @@ macro_rules! wheelset_outputs {
                 jacobian(|_| unit($at + 4)),
                 concat!("Energy dissipated by the ", $which, " wheelset's dampers");
             output (concat!($prefix, "Y"))
-                get(|v| v.wheelset_outputs(Position::$position).lateral_force)
-                unit(FORCE) jacobian(|j| j.$jacobian.lateral_force)
+                get(|v| v.wheelset_outputs($($position)+).lateral_force)
+                unit(FORCE) jacobian(|j| j.$($jacobian)+.lateral_force)
                 uses(concat!($prefix, "e ", $prefix, "r ", $prefix, "lambda ", $prefix, "Q ",
                     $prefix, "chi ", $prefix, "creep_law ", $prefix, "mu")),
                 concat!("Lateral wheel-rail force of the ", $which, " wheelset, 2*Ty");
             output (concat!($prefix, "flange_force"))
-                get(|v| v.wheelset_outputs(Position::$position).flange_force)
-                unit(FORCE) jacobian(|j| j.$jacobian.flange_force)
+                get(|v| v.wheelset_outputs($($position)+).flange_force)
+                unit(FORCE) jacobian(|j| j.$($jacobian)+.flange_force)
                 uses(concat!($prefix, "flange_stiffness ", $prefix, "flange_clearance")),
                 concat!("Flange force on the ", $which, " wheelset");
         )
     };
 }
+pub(crate) use wheelset_outputs;
 
-/// The state derivatives of the wheelset at `$at`, eq. (3), named as the wheelset FMU's.
+/// The state derivatives of the wheelset at `$at`, eq. (3), named as the wheelset FMU's; the
+/// semi-wheelbase of its frame is `$frame` + `a`.
 macro_rules! wheelset_derivatives {
-    ($model:ty; $prefix:literal $which:literal $at:ident) => {
+    ($model:ty; $prefix:literal $which:literal $at:ident $frame:literal) => {
         table::table!(@rows $model;
             derivative (concat!("der(", $prefix, "y)")) get(|v| v.derivatives_now()[$at])
                 of($at) unit(M_S) jacobian(|j| j.derivatives[$at]),
@@ -247,7 +257,7 @@ macro_rules! wheelset_derivatives {
                 uses(concat!($prefix, "m0 ", $prefix, "e ", $prefix, "r ", $prefix, "lambda ",
                     $prefix, "Q ", $prefix, "chi ", $prefix, "creep_law ", $prefix, "mu ",
                     $prefix, "ky ", $prefix, "damper_y.* ", $prefix, "flange_stiffness ",
-                    $prefix, "flange_clearance frame.a")),
+                    $prefix, "flange_clearance ", $frame, "a")),
                 concat!("Time derivative of ", $prefix, "yd, eq. (3)");
             derivative (concat!("der(", $prefix, "psi)")) get(|v| v.derivatives_now()[$at + 2])
                 of($at + 2) unit(RAD_S) jacobian(|j| j.derivatives[$at + 2]),
@@ -261,11 +271,13 @@ macro_rules! wheelset_derivatives {
             derivative (concat!("der(", $prefix, "E_diss)"))
                 get(|v| v.derivatives_now()[$at + 4]) of($at + 4) unit(POWER)
                 jacobian(|j| j.derivatives[$at + 4])
-                uses(concat!($prefix, "b ", $prefix, "damper_x.* ", $prefix, "damper_y.* frame.a")),
+                uses(concat!($prefix, "b ", $prefix, "damper_x.* ", $prefix, "damper_y.* ",
+                    $frame, "a")),
                 concat!("Power dissipated by the ", $which, " wheelset's dampers");
         )
     };
 }
+pub(crate) use wheelset_derivatives;
 
 /// The six event indicators of the wheelset whose first is indicator `$first`, named
 /// `switching.$which.` + the wheelset FMU's names, in its order.
@@ -280,12 +292,14 @@ macro_rules! wheelset_indicators {
      $($name:ident $k:literal ($($unit:tt)*)),*) => {
         table::table!(@rows $model; $(
             local (concat!("switching.", $which, ".", stringify!($name)))
-                get(|v| v.bogie().switching(&v.x)[$first + $k]) $($unit)* indicator($first + $k),
+                get(|v| v.switching()[$first + $k]) $($unit)* indicator($first + $k),
                 concat!("Event indicator ", $k, " of the ", $which,
                     " wheelset (as the wheelset FMU's switching.", stringify!($name), ")");
         )*)
     };
 }
+
+pub(crate) use wheelset_indicators;
 
 table::table! {
     /// The bogie's variables.
@@ -298,7 +312,8 @@ table::table! {
     from 40 { damper_parameters!("rear." rear damper_x "longitudinal") }
     from 45 { damper_parameters!("rear." rear damper_y "lateral") }
     from 50 { contact_parameters!("rear." rear) }
-    from 60 { frame_parameters!("frame." frame) }
+    from 60 { frame_body_parameters!("frame." frame) }
+    from 63 { secondary_parameters!("frame." frame) }
     from 70 { start_values!("front." front_init FRONT) }
     from 74 { start_values!("rear." rear_init REAR) }
     from 78 { start_values!("frame." frame_init FRAME) }
@@ -312,8 +327,8 @@ table::table! {
         input "rear.track_yd" [rear_track.yd] unit(M_S) within(ranges::LATERAL_RATE), "Time rate of rear.track_y";
         input "v" [v] unit(SPEED) within(ranges::SPEED), "Forward speed of the bogie";
     }
-    from 100 { wheelset_outputs!("front." "front" FRONT Front front) }
-    from 107 { wheelset_outputs!("rear." "rear" REAR Rear rear) }
+    from 100 { wheelset_outputs!("front." "front" FRONT (Position::Front) (front)) }
+    from 107 { wheelset_outputs!("rear." "rear" REAR (Position::Rear) (rear)) }
     from 114 {
         output "frame.y" get(|v| v.x[FRAME]) unit(M) state(FRAME) jacobian(|_| unit(FRAME)),
             "Lateral displacement of the frame centre";
@@ -327,8 +342,8 @@ table::table! {
             jacobian(|_| unit(FRAME + 4)),
             "Energy dissipated in the secondary dampers";
     }
-    from 140 { wheelset_derivatives!("front." "front" FRONT) }
-    from 145 { wheelset_derivatives!("rear." "rear" REAR) }
+    from 140 { wheelset_derivatives!("front." "front" FRONT "frame.") }
+    from 145 { wheelset_derivatives!("rear." "rear" REAR "frame.") }
     from 150 {
         derivative "der(frame.y)" get(|v| v.derivatives_now()[FRAME]) of(FRAME) unit(M_S)
             jacobian(|j| j.derivatives[FRAME]), "Time derivative of frame.y";

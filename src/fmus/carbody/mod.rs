@@ -63,7 +63,7 @@ impl Default for Values {
 }
 
 /// The state at the start values, nothing dissipated.
-fn start_state(init: &InitialState, roll: &RollStart) -> [f64; STATE_LEN] {
+pub(crate) fn start_state(init: &InitialState, roll: &RollStart) -> [f64; STATE_LEN] {
     [
         init.y0, init.yd0, init.psi0, init.psid0, roll.phi0, roll.phid0, 0.0,
     ]
@@ -265,47 +265,58 @@ macro_rules! side_outputs {
     };
 }
 
+/// The parameters of the carbody and its two secondary suspensions, named `$prefix` + name,
+/// in the [`CarBodyParams`] field `$field` of the values: the carbody FMU's (`""`, `params`)
+/// and a vehicle's carbody's (`"carbody."`).
+macro_rules! carbody_parameters {
+    ($model:ty; $prefix:literal $field:ident) => {{
+        use $crate::fmi::table::{ranges, units::*};
+        $crate::fmi::table::table!(@rows $model;
+            parameter (concat!($prefix, "mass")) [$field.mass] unit(KG) within(ranges::MASS),
+                "Carbody mass m_c (Manchester benchmark vehicle 1: 32 t)";
+            parameter (concat!($prefix, "roll_inertia")) [$field.roll_inertia] unit(KG_M2) within(ranges::INERTIA),
+                "Roll moment of inertia I_cx of the carbody about its centre of gravity";
+            parameter (concat!($prefix, "yaw_inertia")) [$field.yaw_inertia] unit(KG_M2) within(ranges::INERTIA),
+                "Yaw moment of inertia I_cz of the carbody";
+            parameter (concat!($prefix, "L")) [$field.semi_pivot] unit(M) within(ranges::LENGTH),
+                "Half the distance between the bogie pivots: the front pivot sits at +L, the rear \
+                 one at -L";
+            parameter (concat!($prefix, "h2")) [$field.h2] unit(M) within(ranges::HEIGHT),
+                "Height of the carbody's centre of gravity above the secondary springs (positive: \
+                 the springs below it), the lever of the lateral secondary forces on roll";
+            parameter (concat!($prefix, "ky2")) [$field.ky2] unit(STIFFNESS) within(ranges::STIFFNESS),
+                "Lateral stiffness of each of the two secondary springs of each bogie (as the \
+                 BogieFrame's ky2: set both alike)";
+            parameter (concat!($prefix, "cy2")) [$field.cy2] unit(DAMPING) tunable() within(ranges::DAMPING),
+                "Lateral coefficient of each of the two secondary dampers of each bogie (as the \
+                 BogieFrame's cy2)";
+            parameter (concat!($prefix, "kx2")) [$field.kx2] unit(STIFFNESS) within(ranges::STIFFNESS),
+                "Longitudinal stiffness of each of the two secondary springs of each bogie, at \
+                 +/-b2: yaw stiffness 2*b2^2*kx2 per bogie (as the BogieFrame's kx2)";
+            parameter (concat!($prefix, "cx2")) [$field.cx2] unit(DAMPING) tunable() within(ranges::DAMPING),
+                "Longitudinal coefficient of each of the two secondary (yaw) dampers of each \
+                 bogie, at +/-b2 (as the BogieFrame's cx2)";
+            parameter (concat!($prefix, "kz2")) [$field.kz2] unit(STIFFNESS) within(ranges::STIFFNESS),
+                "Vertical stiffness of each of the two secondary springs of each bogie, at +/-b2: \
+                 roll stiffness 2*b2^2*kz2 per bogie (Manchester benchmark: 430 kN/m)";
+            parameter (concat!($prefix, "cz2")) [$field.cz2] unit(DAMPING) tunable() within(ranges::DAMPING),
+                "Vertical coefficient of each of the two secondary dampers of each bogie, at \
+                 +/-b2 (Manchester benchmark: 20 kN s/m)";
+            parameter (concat!($prefix, "b2")) [$field.b2] unit(M) within(ranges::LENGTH),
+                "Lateral semi-spacing of the secondary springs and dampers (as the BogieFrame's \
+                 b2)";
+            parameter (concat!($prefix, "g")) [$field.g] unit(ACCELERATION) within(ranges::GRAVITY),
+                "Gravitational acceleration of the destabilising roll moment m_c*g*h2*phi of the \
+                 weight on the secondary springs; 0 leaves it out";
+        )
+    }};
+}
+pub(crate) use carbody_parameters;
+
 table::table! {
     /// The carbody's variables, a `static` that the compiler builds, never allocated.
     static VARIABLES: [Values];
-    from 0 {
-        parameter "mass" [params.mass] unit(KG) within(ranges::MASS),
-            "Carbody mass m_c (Manchester benchmark vehicle 1: 32 t)";
-        parameter "roll_inertia" [params.roll_inertia] unit(KG_M2) within(ranges::INERTIA),
-            "Roll moment of inertia I_cx of the carbody about its centre of gravity";
-        parameter "yaw_inertia" [params.yaw_inertia] unit(KG_M2) within(ranges::INERTIA),
-            "Yaw moment of inertia I_cz of the carbody";
-        parameter "L" [params.semi_pivot] unit(M) within(ranges::LENGTH),
-            "Half the distance between the bogie pivots: the front pivot sits at +L, the rear \
-             one at -L";
-        parameter "h2" [params.h2] unit(M) within(ranges::HEIGHT),
-            "Height of the carbody's centre of gravity above the secondary springs (positive: \
-             the springs below it), the lever of the lateral secondary forces on roll";
-        parameter "ky2" [params.ky2] unit(STIFFNESS) within(ranges::STIFFNESS),
-            "Lateral stiffness of each of the two secondary springs of each bogie (as the \
-             BogieFrame's ky2: set both alike)";
-        parameter "cy2" [params.cy2] unit(DAMPING) tunable() within(ranges::DAMPING),
-            "Lateral coefficient of each of the two secondary dampers of each bogie (as the \
-             BogieFrame's cy2)";
-        parameter "kx2" [params.kx2] unit(STIFFNESS) within(ranges::STIFFNESS),
-            "Longitudinal stiffness of each of the two secondary springs of each bogie, at \
-             +/-b2: yaw stiffness 2*b2^2*kx2 per bogie (as the BogieFrame's kx2)";
-        parameter "cx2" [params.cx2] unit(DAMPING) tunable() within(ranges::DAMPING),
-            "Longitudinal coefficient of each of the two secondary (yaw) dampers of each \
-             bogie, at +/-b2 (as the BogieFrame's cx2)";
-        parameter "kz2" [params.kz2] unit(STIFFNESS) within(ranges::STIFFNESS),
-            "Vertical stiffness of each of the two secondary springs of each bogie, at +/-b2: \
-             roll stiffness 2*b2^2*kz2 per bogie (Manchester benchmark: 430 kN/m)";
-        parameter "cz2" [params.cz2] unit(DAMPING) tunable() within(ranges::DAMPING),
-            "Vertical coefficient of each of the two secondary dampers of each bogie, at \
-             +/-b2 (Manchester benchmark: 20 kN s/m)";
-        parameter "b2" [params.b2] unit(M) within(ranges::LENGTH),
-            "Lateral semi-spacing of the secondary springs and dampers (as the BogieFrame's \
-             b2)";
-        parameter "g" [params.g] unit(ACCELERATION) within(ranges::GRAVITY),
-            "Gravitational acceleration of the destabilising roll moment m_c*g*h2*phi of the \
-             weight on the secondary springs; 0 leaves it out";
-    }
+    from 0 { carbody_parameters!("" params) }
     from 20 { start_values!("" init 0) }
     from 24 {
         parameter "phi0" [roll_init.phi0] unit(RAD) within(ranges::ANGLE) start_of(PHI),

@@ -188,10 +188,11 @@ pub fn by_name(name: &str) -> Option<&'static Variable<Values>> {
     crate::fmi::model::by_name::<Values>(name)
 }
 
-/// The parameters of the bogie frame and its secondary suspension, named `$prefix` + name, in
-/// the [`FrameParams`] field `$field` of the values: the frame FMU's (`""`, `params`) and the
-/// frame's of a bogie.
-macro_rules! frame_parameters {
+/// The parameters of the bogie frame as a body, named `$prefix` + name, in the
+/// [`FrameParams`] field `$field` of the values: the frame FMU's (`""`, `params`), the
+/// frame's of a bogie and those of each of a vehicle's frames (whose secondary suspension is
+/// the carbody's).
+macro_rules! frame_body_parameters {
     ($model:ty; $prefix:literal $field:ident) => {{
         use $crate::fmi::table::{ranges, units::*};
         $crate::fmi::table::table!(@rows $model;
@@ -200,6 +201,17 @@ macro_rules! frame_parameters {
                 "Yaw moment of inertia I_fz of the frame";
             parameter (concat!($prefix, "a")) [$field.semi_wheelbase] unit(M) within(ranges::LENGTH),
                 "Semi-wheelbase: the front wheelset sits at +a, the rear one at -a";
+        )
+    }};
+}
+pub(crate) use frame_body_parameters;
+
+/// The parameters of the frame's secondary suspension, as [`frame_body_parameters`] (they
+/// follow its three rows in the frame's and the bogie's tables).
+macro_rules! secondary_parameters {
+    ($model:ty; $prefix:literal $field:ident) => {{
+        use $crate::fmi::table::{ranges, units::*};
+        $crate::fmi::table::table!(@rows $model;
             parameter (concat!($prefix, "ky2")) [$field.ky2] unit(STIFFNESS) within(ranges::STIFFNESS),
                 "Lateral stiffness of each of the two secondary springs";
             parameter (concat!($prefix, "cy2")) [$field.cy2] unit(DAMPING) tunable() within(ranges::DAMPING),
@@ -214,7 +226,7 @@ macro_rules! frame_parameters {
         )
     }};
 }
-pub(crate) use frame_parameters;
+pub(crate) use secondary_parameters;
 
 /// The frame's motion at the wheelset on side `$side` (`+a` ahead for the front, `-a` for the
 /// rear: `$sign`), the inputs `frame_*` of that wheelset FMU.
@@ -242,7 +254,8 @@ macro_rules! side_motion {
 table::table! {
     /// The bogie frame's variables, a `static` that the compiler builds, never allocated.
     static VARIABLES: [Values];
-    from 0 { frame_parameters!("" params) }
+    from 0 { frame_body_parameters!("" params) }
+    from 3 { secondary_parameters!("" params) }
     from 8 { start_values!("" init 0) }
     from 12 {
         input "front_force_y" [front.force_y] unit(FORCE) within(ranges::FORCE),
