@@ -21,7 +21,7 @@ use wheelset_hunting::fmi3::api::*;
 use wheelset_hunting::fmi3::model_description::TIME_REFERENCE;
 use wheelset_hunting::fmi3::types::fmi3Status::*;
 use wheelset_hunting::fmi3::types::*;
-use wheelset_hunting::fmus::{bogie, carbody, frame, wheelset};
+use wheelset_hunting::fmus::{bogie, carbody, frame, vehicle, wheelset};
 
 use common::fmi3::*;
 
@@ -70,6 +70,12 @@ fn instantiation_checks_its_token_and_refuses_event_mode() {
     assert!(Fmu::<carbody::Values>::instantiate_with(
         Kind::CoSimulation,
         <frame::Values as wheelset_hunting::fmi::model::FmuModel>::guid(),
+        false
+    )
+    .is_err());
+    assert!(Fmu::<vehicle::Values>::instantiate_with(
+        Kind::CoSimulation,
+        <bogie::Values as wheelset_hunting::fmi::model::FmuModel>::guid(),
         false
     )
     .is_err());
@@ -326,6 +332,7 @@ fn variable_dependencies_are_those_of_the_model_structure() {
     dependencies_follow_the_model_structure::<frame::Values>();
     dependencies_follow_the_model_structure::<bogie::Values>();
     dependencies_follow_the_model_structure::<carbody::Values>();
+    dependencies_follow_the_model_structure::<vehicle::Values>();
 }
 
 /// The event indicators' dependencies, derived by perturbation, against their definitions:

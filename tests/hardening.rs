@@ -19,7 +19,7 @@ use wheelset_hunting::fmi::model as variables;
 use wheelset_hunting::fmi::model::FmuModel;
 use wheelset_hunting::fmi::simulation::{Simulation, MAX_TOLERANCE, MIN_TOLERANCE};
 use wheelset_hunting::fmi2::api;
-use wheelset_hunting::fmus::{carbody, frame};
+use wheelset_hunting::fmus::{carbody, frame, vehicle};
 
 use wheelset_hunting::fmi2::types::fmi2Status::*;
 use wheelset_hunting::fmi2::types::*;
@@ -61,6 +61,7 @@ fn snapshot(fmu: &Fmu) -> Vec<u8> {
 fn a_state_of_the_other_model_is_refused_unread() {
     state_of_another_model_is_refused_unread::<frame::Values>();
     state_of_another_model_is_refused_unread::<carbody::Values>();
+    state_of_another_model_is_refused_unread::<vehicle::Values>();
 }
 
 fn state_of_another_model_is_refused_unread<M: FmuModel>() {

@@ -1,5 +1,5 @@
 //! The wheelset FMU against the FMI 2.0 state tables of the standard (`state_tables`), and
-//! the four models against the FMI 3.0 ones (`state_tables::fmi3`).
+//! the five models against the FMI 3.0 ones (`state_tables::fmi3`).
 
 /// The model under test (see `common`).
 type Model = wheelset_hunting::fmus::wheelset::Values;

@@ -1,5 +1,5 @@
 //! Writes the seed corpus of the coverage-guided fuzzers (tests/fuzz): genuine serialized
-//! states of the four models in several states, for `deserialize_state`, and a few call
+//! states of the five models in several states, for `deserialize_state`, and a few call
 //! sequences that reach deep into a run, for `call_sequences`.
 //!
 //! usage: fuzz-seeds DIR   (writes DIR/deserialize_state/* and DIR/call_sequences/*)
@@ -13,7 +13,7 @@ use wheelset_hunting::fmi::model::FmuModel;
 use wheelset_hunting::fmi2::api;
 
 use wheelset_hunting::fmi2::types::*;
-use wheelset_hunting::fmus::{bogie, carbody, frame, wheelset};
+use wheelset_hunting::fmus::{bogie, carbody, frame, vehicle, wheelset};
 
 /// Serialized states of model `M` after `steps` steps (none: before initialization; Model
 /// Exchange: initialized, no steps).
@@ -56,7 +56,7 @@ fn main() {
     let calls_dir = dir.join("call_sequences");
     std::fs::create_dir_all(&states_dir).unwrap();
     std::fs::create_dir_all(&calls_dir).unwrap();
-    // deserialize_state: flags byte (model bits 0 and 3, interface, sealed) + bytes.
+    // deserialize_state: flags byte (model bits 0, 3 and 4, interface, sealed) + bytes.
     for (kind_bit, kind) in [(0u8, fmi2CoSimulation), (2, fmi2ModelExchange)] {
         for (tag, steps) in [("new", None), ("run", Some(3))] {
             for (model, bytes) in [
@@ -64,6 +64,7 @@ fn main() {
                 (1, states::<frame::Values>(kind, steps)),
                 (8, states::<bogie::Values>(kind, steps)),
                 (9, states::<carbody::Values>(kind, steps)),
+                (16, states::<vehicle::Values>(kind, steps)),
             ] {
                 let sealed = [&[model | kind_bit | 4][..], payload(&bytes).unwrap()].concat();
                 let whole = [&[model | kind_bit][..], &bytes[..]].concat();
@@ -98,6 +99,9 @@ fn main() {
     let mut carbody = run.to_vec();
     carbody[1] = 3; // and on a carbody instance
     write(&calls_dir, "carbody_run_and_states", &carbody);
+    let mut vehicle = run.to_vec();
+    vehicle[1] = 4; // and on a vehicle instance
+    write(&calls_dir, "vehicle_run_and_states", &vehicle);
     let me: &[u8] = &[
         0, 0, 1, 0, 3, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 4, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0,
         0, 0, 0, 0, 23, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 2, 25, 0, 0, 5, 0, 0, 0, 0,

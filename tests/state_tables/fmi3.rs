@@ -7,7 +7,7 @@ use wheelset_hunting::fmi::base::Kind;
 use wheelset_hunting::fmi::model::FmuModel;
 
 use wheelset_hunting::fmi3::types::fmi3Status::*;
-use wheelset_hunting::fmus::{carbody, frame, wheelset};
+use wheelset_hunting::fmus::{carbody, frame, vehicle, wheelset};
 
 use crate::common::fmi3::*;
 
@@ -32,10 +32,11 @@ fn every_function_in_every_state<M: FmuModel>() {
     assert_eq!(checked, 2 * 6 * 39);
 }
 
-/// The table for the four models.
+/// The table for the five models.
 pub fn every_fmi3_function_in_every_state_returns_what_the_standard_demands() {
     every_function_in_every_state::<wheelset::Values>();
     every_function_in_every_state::<frame::Values>();
     every_function_in_every_state::<wheelset_hunting::fmus::bogie::Values>();
     every_function_in_every_state::<carbody::Values>();
+    every_function_in_every_state::<vehicle::Values>();
 }

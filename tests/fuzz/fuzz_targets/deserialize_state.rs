@@ -1,6 +1,7 @@
-//! Target (a): the bytes given to `fmi2DeSerializeFMUstate`, for the four models and both
-//! interfaces. Input: model (bit 0 alone: the frame; bit 3 alone: the monolithic bogie; both:
-//! the carbody; neither: the wheelset), interface (bit 1) and sealing (bit 2) in the first byte,
+//! Target (a): the bytes given to `fmi2DeSerializeFMUstate`, for the five models and both
+//! interfaces. Input: model (bit 4: the vehicle, whatever bits 0 and 3 say; else bit 0 alone:
+//! the frame; bit 3 alone: the monolithic bogie; both: the carbody; neither: the wheelset),
+//! interface (bit 1) and sealing (bit 2) in the first byte,
 //! then the bytes. Sealed bytes get a correct header and checksum around them, so that the fuzzer
 //! reaches the decoder and the consistency checks behind the checksum.
 //!
@@ -14,7 +15,7 @@ use wheelset_hunting::fmi::fmu_state::seal;
 use wheelset_hunting::fmi2::types::fmi2Status::*;
 use wheelset_hunting::fmi2::types::*;
 use wheelset_hunting_fuzz::{
-    check, deserialize_into, dispatch, instantiate, Bogie, Bytes, Carbody, Frame, Wheelset,
+    check, deserialize_into, dispatch, instantiate, Bogie, Bytes, Carbody, Frame, Vehicle, Wheelset,
 };
 
 unsafe fn deserialize(model: u8, c: fmi2Component, bytes: &[u8]) -> (fmi2Status, fmi2FMUstate) {
@@ -41,7 +42,11 @@ unsafe fn serialize(model: u8, c: fmi2Component, state: fmi2FMUstate) -> Vec<u8>
 fuzz_target!(|data: &[u8]| {
     let mut input = Bytes(data);
     let flags = input.byte();
-    let model = (flags & 1) | (((flags >> 3) & 1) << 1);
+    let model = if flags & 16 != 0 {
+        4
+    } else {
+        (flags & 1) | (((flags >> 3) & 1) << 1)
+    };
     let kind = if flags & 2 == 0 {
         fmi2CoSimulation
     } else {
@@ -52,7 +57,8 @@ fuzz_target!(|data: &[u8]| {
         (true, 0) => seal::<Wheelset>(input.0),
         (true, 1) => seal::<Frame>(input.0),
         (true, 2) => seal::<Bogie>(input.0),
-        (true, _) => seal::<Carbody>(input.0),
+        (true, 3) => seal::<Carbody>(input.0),
+        (true, _) => seal::<Vehicle>(input.0),
     };
     let c = instantiate(model, kind, false);
     unsafe {

@@ -1,7 +1,7 @@
-//! What both fuzz targets share: the four models behind one dispatch, a logger that checks
+//! What both fuzz targets share: the five models behind one dispatch, a logger that checks
 //! how the FMU calls it, and a reader of the fuzzer's bytes.
 //!
-//! The four FMUs' code runs in one process, as the wheelset and frame FMUs do in every
+//! The five FMUs' code runs in one process, as the wheelset and frame FMUs do in every
 //! bogie co-simulation: the generic functions of `wheelset_hunting::fmi2::api` (and `fmi3::api`) are what each
 //! library's exports forward to.
 #![allow(clippy::missing_safety_doc)]
@@ -11,18 +11,19 @@ use std::sync::atomic::{AtomicPtr, Ordering};
 
 use wheelset_hunting::fmi::model::FmuModel;
 use wheelset_hunting::fmi2::types::*;
-use wheelset_hunting::fmus::{bogie, carbody, frame, wheelset};
+use wheelset_hunting::fmus::{bogie, carbody, frame, vehicle, wheelset};
 
 pub type Wheelset = wheelset::Values;
 pub type Frame = frame::Values;
 pub type Bogie = bogie::Values;
 pub type Carbody = carbody::Values;
+pub type Vehicle = vehicle::Values;
 
 /// The number of models behind [`dispatch!`].
-pub const MODELS: u8 = 4;
+pub const MODELS: u8 = 5;
 
 /// Calls `wheelset_hunting::$edition::api::$function` for the model numbered `$model` (0:
-/// wheelset, 1: bogie frame, 2: the monolithic bogie, else the carbody): what [`dispatch!`] and
+/// wheelset, 1: bogie frame, 2: the monolithic bogie, 3: the carbody, else the vehicle): what [`dispatch!`] and
 /// [`dispatch3!`] expand to.
 #[macro_export]
 macro_rules! dispatch_in {
@@ -31,7 +32,8 @@ macro_rules! dispatch_in {
             0 => wheelset_hunting::$edition::api::$function::<$crate::Wheelset>($($arg),*),
             1 => wheelset_hunting::$edition::api::$function::<$crate::Frame>($($arg),*),
             2 => wheelset_hunting::$edition::api::$function::<$crate::Bogie>($($arg),*),
-            _ => wheelset_hunting::$edition::api::$function::<$crate::Carbody>($($arg),*),
+            3 => wheelset_hunting::$edition::api::$function::<$crate::Carbody>($($arg),*),
+            _ => wheelset_hunting::$edition::api::$function::<$crate::Vehicle>($($arg),*),
         }
     };
 }
@@ -107,7 +109,8 @@ fn model_guid(model: u8) -> CString {
         0 => Wheelset::guid(),
         1 => Frame::guid(),
         2 => Bogie::guid(),
-        _ => Carbody::guid(),
+        3 => Carbody::guid(),
+        _ => Vehicle::guid(),
     })
     .unwrap()
 }
