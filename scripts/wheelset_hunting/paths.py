@@ -17,6 +17,7 @@ scripts/build_fmu.sh."""
 FMI3_WHEELSET_FMU = FMI3_BUILD / WHEELSET_FMU.name
 FMI3_FRAME_FMU = FMI3_BUILD / FRAME_FMU.name
 FMI3_CARBODY_FMU = FMI3_BUILD / CARBODY_FMU.name
+FMI3_VEHICLE_FMU = FMI3_BUILD / VEHICLE_FMU.name
 REFERENCE_BINARY = REPO / "target" / "release" / "bogie-reference"
 """The monolithic bogie in Rust (src/bin/bogie-reference.rs), built by
 `cargo build --release --bin bogie-reference`."""

@@ -69,7 +69,7 @@ int main(int argc, char **argv) {
                                        (fmi2ValueReference)atol(argv[7]),
                                        (fmi2ValueReference)atol(argv[8])};
     const size_t nx = (size_t)atol(argv[9]), nz = (size_t)atol(argv[10]);
-    if (nx < 1 || nx > 16 || nz > 16) { fprintf(stderr, "NX, NZ out of range\n"); return 2; }
+    if (nx < 1 || nx > 64 || nz > 64) { fprintf(stderr, "NX, NZ out of range\n"); return 2; }
     double out[3], last_y = 0.0;
     int failures = 0;
     for (long i = 0; i < n; i++) {
@@ -115,7 +115,7 @@ int main(int argc, char **argv) {
             /* A Model Exchange instance beside it. */
             fmi2Component me = fmi2Instantiate("me", fmi2ModelExchange, argv[2], NULL, &callbacks,
                                                fmi2False, fmi2False);
-            double x[16] = {0.002, 0.01}, dx[16], z[16];
+            double x[64] = {0.002, 0.01}, dx[64], z[64];
             failures += me == NULL;
             failures += fmi2EnterInitializationMode(me) != fmi2OK;
             failures += fmi2ExitInitializationMode(me) != fmi2OK;
@@ -126,7 +126,7 @@ int main(int argc, char **argv) {
             failures += fmi2GetDerivatives(me, dx, nx) != fmi2OK;
             failures += fmi2GetEventIndicators(me, z, nz) != fmi2OK;
             /* States far beyond any motion overflow the forces: never returned with OK. */
-            double far[16];
+            double far[64];
             for (int k = 0; k < nx; k++) far[k] = 1e307;
             failures += fmi2SetContinuousStates(me, far, nx) != fmi2OK;
             failures += fmi2GetDerivatives(me, dx, nx) != fmi2Discard;

@@ -22,13 +22,15 @@ from PIL import Image
 
 from wheelset_hunting.fmi_standard import standard_functions
 from wheelset_hunting.paths import (CARBODY_FMU, FMI3_CARBODY_FMU, FMI3_FRAME_FMU,
-                                    FMI3_WHEELSET_FMU, FRAME_FMU, REPO, WHEELSET_FMU)
+                                    FMI3_VEHICLE_FMU, FMI3_WHEELSET_FMU, FRAME_FMU, REPO,
+                                    VEHICLE_FMU, WHEELSET_FMU)
 
 FMPY = Path(fmpy.__file__).parent
 EDITIONS = {  # model identifier: (FMI 2.0 edition, FMI 3.0 edition)
     "WheelsetHunting": (WHEELSET_FMU, FMI3_WHEELSET_FMU),
     "BogieFrame": (FRAME_FMU, FMI3_FRAME_FMU),
     "CarBody": (CARBODY_FMU, FMI3_CARBODY_FMU),
+    "VehicleHunting": (VEHICLE_FMU, FMI3_VEHICLE_FMU),
 }
 MODELS = sorted(EDITIONS)
 

@@ -11,7 +11,8 @@ import pytest
 from wheelset_hunting.paths import REPO
 
 
-@pytest.mark.parametrize("model", ["WheelsetHunting", "BogieFrame", "CarBody"])
+@pytest.mark.parametrize("model", ["WheelsetHunting", "BogieFrame", "CarBody",
+                                   "VehicleHunting"])
 def test_the_fmu_carries_its_icon(model):
     with zipfile.ZipFile(REPO / "build" / f"{model}.fmu") as z:
         assert "model.png" in z.namelist()

@@ -18,6 +18,7 @@ PROBES = {
     "WheelsetHunting": ("v", "m0", "y", "E_diss", "v_crit_linear"),
     "BogieFrame": ("front_force_y", "mass", "front_y", "E_diss", "lateral_frequency"),
     "CarBody": ("front_frame_y", "mass", "front_pivot_y", "E_diss", "yaw_frequency"),
+    "VehicleHunting": ("v", "carbody.mass", "front.lead.y", "E_diss", "v_crit_linear"),
 }
 
 

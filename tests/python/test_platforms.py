@@ -33,7 +33,7 @@ PLATFORMS = {
 }
 # What each FMU's default case reads, and a start value that sets it in motion.
 CASES = {"WheelsetHunting": ("y", None), "BogieFrame": ("y", ("y0", 0.005)),
-         "CarBody": ("y", ("y0", 0.005))}
+         "CarBody": ("y", ("y0", 0.005)), "VehicleHunting": ("front.lead.y", None)}
 
 
 def need(tool):

@@ -20,7 +20,7 @@ FMUS = sorted((REPO / "build").glob("*.fmu")) + sorted((REPO / "build" / "fmi3")
 
 def test_every_fmu_is_built():
     names = {str(p.relative_to(REPO / "build")) for p in FMUS}
-    models = ("WheelsetHunting", "BogieFrame", "BogieHunting", "CarBody")
+    models = ("WheelsetHunting", "BogieFrame", "BogieHunting", "CarBody", "VehicleHunting")
     assert {f"{edition}{m}.fmu" for m in models for edition in ("", "fmi3/")} == names
 
 
