@@ -369,8 +369,8 @@ impl Vehicle {
             for (i, row) in frame.iter().enumerate() {
                 for (k, pivot_row) in pivot_rows.iter().enumerate() {
                     let coefficient = row[CARBODY_Y + k];
-                    for s in 0..carbody::STATE_LEN {
-                        jac.derivatives[o + FRAME + i][CARBODY + s] += coefficient * pivot_row[s];
+                    for (s, entry) in pivot_row[..carbody::STATE_LEN].iter().enumerate() {
+                        jac.derivatives[o + FRAME + i][CARBODY + s] += coefficient * entry;
                     }
                 }
             }

@@ -307,7 +307,7 @@ fn the_jacobian_matches_central_differences() {
                 x[k] += delta * VEHICLE_NOMINALS[k];
             } else if k < SPEED {
                 let track = &mut t[(k - TRACK) / 2];
-                if (k - TRACK) % 2 == 0 {
+                if (k - TRACK).is_multiple_of(2) {
                     track.y += delta * 1e-2;
                 } else {
                     track.yd += delta * 1e-2;
