@@ -207,6 +207,19 @@ def run_master(master: str, h: float, t_end: float, folder, v=BOGIE_SPEED, y0=PA
     return bogie_ssp.run_fmpy_ssp(path, t_end, h, signals=SIGNALS)
 
 
+def run_adaptive(tol: float, t_end: float, v=BOGIE_SPEED, y0=PAPER_Y0):
+    """The error-controlled master (`adaptive`) on the seven FMUs: ({time, key of `SIGNALS`:
+    ...} at its accepted points, its `adaptive.Result`)."""
+    from wheelset_hunting import adaptive
+
+    recorded = [f"{c}.{var}" for c, var in SIGNALS.values()]
+    result = adaptive.cosimulate(units(v=v, y0=y0), connections(), tol=tol, t_end=t_end,
+                                 recorded=recorded, tolerance=FMU_TOLERANCE)
+    signals = {"time": result.signals["time"],
+               **{key: result.signals[f"{c}.{var}"] for key, (c, var) in SIGNALS.items()}}
+    return signals, result
+
+
 def measure(t_end=2.0, steps=(1e-3, 5e-4, 2e-4, 1e-4), tolerances=(1e-3, 1e-4, 1e-5),
             v=BOGIE_SPEED, y0=PAPER_Y0, masters=MASTERS, progress=None):
     """Every master against VehicleHunting.fmu: the error (`master_table.spline_error` over
@@ -216,7 +229,7 @@ def measure(t_end=2.0, steps=(1e-3, 5e-4, 2e-4, 1e-4), tolerances=(1e-3, 1e-4, 1
     import tempfile
     import time as clock
 
-    from wheelset_hunting import adaptive, master_table
+    from wheelset_hunting import master_table
 
     ref = reference(t_end, v, y0)
     weights = scales()
@@ -233,14 +246,10 @@ def measure(t_end=2.0, steps=(1e-3, 5e-4, 2e-4, 1e-4), tolerances=(1e-3, 1e-4, 1
                                                     else math.inf, int(round(t_end / h)), wall))
             if progress:
                 progress(results[-1])
-    recorded = [f"{c}.{var}" for c, var in SIGNALS.values()]
     for tol in tolerances:
         started = clock.perf_counter()
-        result = adaptive.cosimulate(units(v=v, y0=y0), connections(), tol=tol, t_end=t_end,
-                                     recorded=recorded, tolerance=FMU_TOLERANCE)
+        signals, result = run_adaptive(tol, t_end, v, y0)
         wall = clock.perf_counter() - started
-        signals = {"time": result.signals["time"],
-                   **{key: result.signals[f"{c}.{var}"] for key, (c, var) in SIGNALS.items()}}
         results.append(master_table.Measurement(master_table.ADAPTIVE, tol,
                                                 master_table.spline_error(signals, ref, weights),
                                                 result.steps, wall, result.rejected,

@@ -64,11 +64,15 @@ def test_an_immovable_carbody_leaves_each_bogie_a_bogie_hunting_unit():
 
 
 def test_model_exchange_agrees_with_co_simulation():
-    common = dict(stop_time=2.0, output_interval=1e-3, relative_tolerance=1e-9,
+    """fmpy's CVode on the Model Exchange interface (which adds output rows at the state
+    events of the dampers' switching functions: read at the Co-Simulation's times) against
+    the FMU's own integrator, both at 1e-10."""
+    common = dict(stop_time=2.0, output_interval=1e-3, relative_tolerance=1e-10,
                   output=["front.lead.y", "rear.trail.y", "carbody.y", "carbody.phi"])
     cs = fmpy.simulate_fmu(str(VEHICLE_FMU), fmi_type="CoSimulation", **common)
-    me = fmpy.simulate_fmu(str(VEHICLE_FMU), fmi_type="ModelExchange", **common)
+    me = fmpy.simulate_fmu(str(VEHICLE_FMU), fmi_type="ModelExchange", solver="CVode", **common)
     for name in common["output"]:
         scale = np.max(np.abs(cs[name]))
         assert scale > 0, name
-        assert np.max(np.abs(cs[name] - me[name])) <= 1e-5 * scale + 1e-9, name
+        deviation = np.abs(np.interp(cs["time"], me["time"], me[name]) - cs[name]).max()
+        assert deviation < 1e-6 * scale, (name, deviation / scale)

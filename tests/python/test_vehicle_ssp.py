@@ -90,3 +90,23 @@ def test_with_an_immovable_carbody_each_bogie_is_the_bogies_own_ssp(tmp_path, li
     # And with the carbody free, the same start reaches it and the rear bogie.
     assert np.abs(libcosim_run["carbody.y"]).max() > 1e-5
     assert np.abs(libcosim_run["rear_lead.y"]).max() > 1e-7
+
+
+def test_the_seven_fmus_converge_to_the_vehicle_as_one_unit(libcosim_run, tmp_path):
+    """VehicleHunting.fmu (the same model as one unit, at 1e-10) is what the co-simulations
+    converge to: libcosim's error halves with its step (a first-order master: inputs held over
+    the step), and the error-controlled master at TOL = 1e-4 is within 1e-3 of it in under a
+    thousand steps. The error of each signal over its peak, yaw and roll as the lengths L psi
+    and h2 phi."""
+    from wheelset_hunting import master_table
+
+    ref = vehicle.reference(T_END, V)
+    weights = vehicle.scales()
+    coarse = master_table.spline_error(libcosim_run, ref, weights)
+    finer = master_table.spline_error(vehicle.run_master("libcosim", H / 2, T_END, tmp_path, V),
+                                      ref, weights)
+    assert 1.8 < coarse / finer < 2.2, (coarse, finer)
+    assert finer < 0.06
+    signals, result = vehicle.run_adaptive(1e-4, T_END, V)
+    assert master_table.spline_error(signals, ref, weights) < 1e-3
+    assert result.steps < 1000
