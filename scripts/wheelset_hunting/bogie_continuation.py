@@ -37,7 +37,7 @@ from dataclasses import dataclass
 
 from wheelset_hunting import bogie_critical as bc
 from wheelset_hunting.laws import LAWS, V_300
-from wheelset_hunting.paths import MONOLITHIC_FMU, WHEELSET_FMU
+from wheelset_hunting.paths import MONOLITHIC_FMU, VEHICLE_FMU, WHEELSET_FMU
 from wheelset_hunting.study.branches import NEWTON, SHOOTING_TOLERANCE
 
 
@@ -67,10 +67,13 @@ class Point:
 
 
 def case(law: str, chi: float, vehicle: str, frame: dict) -> tuple:
-    """(FMU, values by short name) of one row."""
+    """(FMU, values by short name) of one row: the bogie, the single wheelset, or the whole
+    vehicle (`VehicleHunting.fmu`, its names in `frame` its own: `carbody.cx2`, ...)."""
     values = {"chi": float(chi), **LAWS[law]}
     if vehicle == "bogie":
         return MONOLITHIC_FMU, {**values, **frame}
+    if vehicle == "vehicle":
+        return VEHICLE_FMU, {**values, **frame}
     return WHEELSET_FMU, values
 
 
@@ -134,6 +137,11 @@ def critical_speeds(law: str, chi: float, vehicle: str, frame: dict, s) -> bc.Cr
         row.hysteresis = False
         row.status_300kmh = "unbounded" if V_300 > hopf else "equilibrium"
         row.amplitude_300kmh_mm = row.max_Y_300kmh_kN = math.inf if V_300 > hopf else 0.0
+    elif not [p for p in branch.points if p.kind != "HB"]:
+        # No cycle at all: the continuation could not start, which says nothing of the speeds.
+        row.v_cycle = row.v_amplitude_limit = row.v_force_limit = math.nan
+        row.status_300kmh, row.amplitude_300kmh_mm, row.max_Y_300kmh_kN = "not continued", math.nan, math.nan
+        row.note = f"the continuation stopped at its start: {branch.reason}"
     else:
         end = stable_end(branch)
         other = branch_from_run(flow, s, end.p) if end is not None else None

@@ -192,12 +192,16 @@ pub fn terminals_and_icons<M: FmuModel>() -> String {
         w.create_element("fmiTerminalsAndIcons")
             .with_attribute(("fmiVersion", "3.0"))
             .write_inner_content(|w| {
-                w.create_element("Terminals").write_inner_content(|w| {
-                    for terminal in M::INFO.terminals {
-                        write_terminal::<M>(w, terminal)?;
-                    }
-                    Ok(())
-                })?;
+                // The schema wants one Terminal at least in a Terminals element: a model
+                // without terminals (the vehicle as one unit) writes none.
+                if !M::INFO.terminals.is_empty() {
+                    w.create_element("Terminals").write_inner_content(|w| {
+                        for terminal in M::INFO.terminals {
+                            write_terminal::<M>(w, terminal)?;
+                        }
+                        Ok(())
+                    })?;
+                }
                 Ok(())
             })?;
         Ok(())

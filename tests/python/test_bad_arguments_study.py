@@ -120,6 +120,11 @@ ROWS = [
      "leave nothing to time", None),
     (["study-benchmark", "--methods", "continuation,guess"], "--methods: unknown method 'guess'", None),
     (["study-benchmark", "--baseline", "nowhere"], "--baseline nowhere: no folder paper", None),
+    # The whole vehicle.
+    (["vehicle", "--chi", "0"], "argument --chi: ", None),
+    (["vehicle", "--nonlinear-chi", "nan"], "argument --nonlinear-chi: ", None),
+    (["vehicle", "--v", "-1"], "argument --v: must be > 0, got -1", None),
+    (["vehicle", "--chi", "2e4", "--no-nonlinear"], "chi must be <= 10000 (got 20000)", None),
 ]
 
 

@@ -18,8 +18,9 @@ from wheelset_hunting.paths import REPO, WHEELSET_FMU
 
 EXPECTED = ["simulate", "study", "map", "contact", "bogie", "cosim", "couple", "ssp",
             "compare-masters", "cross-check", "track", "benchmark", "study-benchmark",
-            "peak-accuracy", "continue"]
-"""The subcommands of issue 25, one per script, and the continuation of issue 27."""
+            "peak-accuracy", "continue", "vehicle"]
+"""The subcommands of issue 25, one per script, the continuation of issue 27 and the whole
+vehicle of issue 28."""
 HEAVY = ["fmpy", "dask", "distributed", "matplotlib", "scipy", "pandas", "pyarrow", "libcosimpy"]
 """Modules that building the parser and printing a help must not import."""
 ENTRY_POINT = Path(sys.executable).parent / "wheelset-hunting"

@@ -33,6 +33,9 @@ EDITIONS = {  # model identifier: (FMI 2.0 edition, FMI 3.0 edition)
     "VehicleHunting": (VEHICLE_FMU, FMI3_VEHICLE_FMU),
 }
 MODELS = sorted(EDITIONS)
+WITHOUT_TERMINALS = {"VehicleHunting"}
+"""The vehicle as one unit connects to no other FMU: no terminals (and no empty Terminals
+element, which the schema refuses)."""
 
 
 def fmi3_path(model):
@@ -156,6 +159,9 @@ def test_terminals_validate_against_the_schema(model):
     assert schema.validate(document), schema.error_log
     names = variables(fmi3_path(model))
     members = [m.get("variableName") for m in document.iter("TerminalMemberVariable")]
+    if model in WITHOUT_TERMINALS:
+        assert document.find("Terminals") is None and not members
+        return
     assert members, "terminals with members"
     assert [name for name in members if name not in names] == []
 

@@ -76,3 +76,17 @@ def test_model_exchange_agrees_with_co_simulation():
         assert scale > 0, name
         deviation = np.abs(np.interp(cs["time"], me["time"], me[name]) - cs[name]).max()
         assert deviation < 1e-6 * scale, (name, deviation / scale)
+
+
+def test_the_mode_shape_is_taken_at_the_fmus_linear_critical_speed():
+    """The mode shape's Hopf point (the continuation's eigenvalues, from the FMU's
+    directional derivatives, Python's linear algebra) is the FMU's own `v_crit_linear`
+    (nalgebra's Schur form of the model's state matrix), and its amplitudes are normalised:
+    the largest is 1, every one in (0, 1]."""
+    from wheelset_hunting import vehicle_critical as vc
+
+    shape = vc.mode_shape("displacement", 100.0)
+    assert abs(shape["speed"] - vc.linear_critical("displacement", 100.0, False)) < 1e-6
+    amplitudes = [a for _, a, _ in shape["coordinates"]]
+    assert max(amplitudes) == 1.0 and min(amplitudes) > 0.0
+    assert 1.0 < shape["frequency_hz"] < 10.0

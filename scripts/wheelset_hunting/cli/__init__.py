@@ -39,6 +39,7 @@ COMMANDS = {
     "study-benchmark": "study_benchmark",
     "peak-accuracy": "peak_accuracy",
     "continue": "continuation",
+    "vehicle": "vehicle",
 }
 """Subcommand: its module in wheelset_hunting.cli."""
 
