@@ -38,8 +38,9 @@ from fmpy.cross_check.validate_vendor_repo import (validate_cross_check_result, 
 from wheelset_hunting import ecos, track
 from wheelset_hunting.errors import UsageError
 from wheelset_hunting.fmu import start_values
-from wheelset_hunting.paths import (FMI3_FRAME_FMU, FMI3_WHEELSET_FMU, FRAME_FMU,
-                                    WHEELSET_FMU)
+from wheelset_hunting.paths import (CARBODY_FMU, FMI3_CARBODY_FMU, FMI3_FRAME_FMU,
+                                    FMI3_VEHICLE_FMU, FMI3_WHEELSET_FMU, FRAME_FMU,
+                                    VEHICLE_FMU, WHEELSET_FMU)
 
 TOOL = "wheelset_hunting"
 START, STOP, STEP, REFERENCE_STEP = 0.0, 10.0, 0.01, 0.001
@@ -83,6 +84,15 @@ class TestModel:
         columns = {name: np.full_like(t, value) for name, value in inputs.items()}
         if self.name == "WheelsetHunting":
             _, columns["track_y"], columns["track_yd"] = track.time_signal(inputs["v"], STOP, STEP)
+        elif self.name == "VehicleHunting":
+            # The track under the front bogie's leading wheelset (the others straight).
+            _, columns["front.lead.track_y"], columns["front.lead.track_yd"] = \
+                track.time_signal(inputs["v"], STOP, STEP)
+        elif self.name == "CarBody":
+            # The front frame swaying 2 mm near the carbody's lower sway mode (0.52 Hz).
+            w = 2 * np.pi * 0.5
+            columns["front_frame_y"] = 0.002 * np.sin(w * t)
+            columns["front_frame_yd"] = 0.002 * w * np.cos(w * t)
         else:
             # A lateral push of the front wheelset near the frame's lateral mode (1.7 Hz).
             columns["front_force_y"] = 2000.0 * np.sin(2 * np.pi * 1.5 * t)
@@ -90,15 +100,20 @@ class TestModel:
         return np.array(list(zip(t, *columns.values())), dtype=dtype)
 
 
-def models(wheelset_fmu=WHEELSET_FMU, frame_fmu=FRAME_FMU) -> list[TestModel]:
-    """The two test models of one edition (the FMI 2.0 one unless given other files)."""
+def models(wheelset_fmu=WHEELSET_FMU, frame_fmu=FRAME_FMU, carbody_fmu=CARBODY_FMU,
+           vehicle_fmu=VEHICLE_FMU) -> list[TestModel]:
+    """The four test models of one edition (the FMI 2.0 one unless given other files): the
+    wheelset, the frame, the carbody and the vehicle as one unit."""
     return [TestModel(Path(wheelset_fmu), ("y", "psi", "Y")),
-            TestModel(Path(frame_fmu), ("y", "psi", "front_y"))]
+            TestModel(Path(frame_fmu), ("y", "psi", "front_y")),
+            TestModel(Path(carbody_fmu), ("y", "psi", "phi")),
+            TestModel(Path(vehicle_fmu), ("front.lead.y", "front.frame.y", "carbody.y"))]
 
 
-def models3(wheelset_fmu=FMI3_WHEELSET_FMU, frame_fmu=FMI3_FRAME_FMU) -> list[TestModel]:
-    """The two test models of the FMI 3.0 edition."""
-    return models(wheelset_fmu, frame_fmu)
+def models3(wheelset_fmu=FMI3_WHEELSET_FMU, frame_fmu=FMI3_FRAME_FMU,
+            carbody_fmu=FMI3_CARBODY_FMU, vehicle_fmu=FMI3_VEHICLE_FMU) -> list[TestModel]:
+    """The four test models of the FMI 3.0 edition."""
+    return models(wheelset_fmu, frame_fmu, carbody_fmu, vehicle_fmu)
 
 
 def write_csv(path: Path, data: np.ndarray):

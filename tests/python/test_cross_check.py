@@ -29,9 +29,11 @@ def test_the_cross_check_folder_validates_and_the_masters_pass(fmu_path, frame_f
     assert cross_check.validate(out) == (fmus, results, [])
     platforms = {"2.0": {"linux64", "win64"},
                  "3.0": {"x86_64-linux", "x86_64-windows", "aarch64-linux"}}
-    assert fmus == 2 * 2 * (len(platforms["2.0"]) + len(platforms["3.0"]))
+    n = len(models["2.0"])
+    assert n == len(models["3.0"]) == 4
+    assert fmus == n * 2 * (len(platforms["2.0"]) + len(platforms["3.0"]))
     # fmpy CS and ME, libcosim and Ecos CS on 2.0; fmpy CS and ME and Ecos CS on 3.0.
-    assert results == len(verdicts) == 2 * 4 + 2 * 3
+    assert results == len(verdicts) == n * 4 + n * 3
     assert {importer for (fmi, _, importer, _) in verdicts if fmi == "3.0"} == {"fmpy", "Ecos"}
 
     for fmi, edition in models.items():
