@@ -873,15 +873,6 @@ mod tests {
         assert_eq!(track.at(9.0), TrackInput { y: -2e-3, yd: 3.0 });
     }
 
-    /// Peaks of a sampled signal (local maxima of |s|), as (time, value).
-    fn peaks(samples: &[(f64, f64)]) -> Vec<(f64, f64)> {
-        samples
-            .windows(3)
-            .filter(|w| w[1].1.abs() > w[0].1.abs() && w[1].1.abs() >= w[2].1.abs())
-            .map(|w| (w[1].0, w[1].1.abs()))
-            .collect()
-    }
-
     /// With linear dampers the bogie is a linear ODE: the envelope of its motion grows or
     /// decays at the rate of the rightmost eigenvalue of the state matrix. The simulated
     /// rate, from the peaks of the front wheelset's displacement, must match it on both
@@ -904,7 +895,7 @@ mod tests {
                 .unwrap();
             // The last six seconds: the faster modes have died out by then.
             let late: Vec<_> = samples.into_iter().filter(|(t, _)| *t > 6.0).collect();
-            let p = peaks(&late);
+            let p = crate::model::peaks(&late);
             let (first, last) = (p[1], p[p.len() - 2]);
             let measured = (last.1 / first.1).ln() / (last.0 - first.0);
             assert!(

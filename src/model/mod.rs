@@ -32,3 +32,14 @@ pub fn sgn(x: f64) -> f64 {
         0.0
     }
 }
+
+/// Peaks of a sampled signal (local maxima of |s|), as (time, value): the envelope that the
+/// models' tests hold against the rightmost eigenvalue.
+#[cfg(test)]
+pub(crate) fn peaks(samples: &[(f64, f64)]) -> Vec<(f64, f64)> {
+    samples
+        .windows(3)
+        .filter(|w| w[1].1.abs() > w[0].1.abs() && w[1].1.abs() >= w[2].1.abs())
+        .map(|w| (w[1].0, w[1].1.abs()))
+        .collect()
+}

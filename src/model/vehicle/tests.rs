@@ -341,15 +341,6 @@ fn the_jacobian_matches_central_differences() {
     println!("Jacobian: worst relative difference from central differences {worst:.2e}");
 }
 
-/// Peaks of a sampled signal (local maxima of |s|), as (time, value).
-fn peaks(samples: &[(f64, f64)]) -> Vec<(f64, f64)> {
-    samples
-        .windows(3)
-        .filter(|w| w[1].1.abs() > w[0].1.abs() && w[1].1.abs() >= w[2].1.abs())
-        .map(|w| (w[1].0, w[1].1.abs()))
-        .collect()
-}
-
 /// With linear dampers the vehicle is a linear ODE: the envelope of a small motion grows or
 /// decays at the rate of the rightmost eigenvalue of the state matrix. The rate measured on
 /// the peaks of the front leading wheelset's displacement matches it at 0.9 and 1.1 times the
@@ -372,7 +363,7 @@ fn the_growth_of_a_small_motion_is_the_rightmost_eigenvalue() {
         .unwrap();
         // The last eight seconds: the faster modes have died out by then.
         let late: Vec<_> = samples.into_iter().filter(|(t, _)| *t > 8.0).collect();
-        let p = peaks(&late);
+        let p = crate::model::peaks(&late);
         let (first, last) = (p[1], p[p.len() - 2]);
         let measured = (last.1 / first.1).ln() / (last.0 - first.0);
         println!(
