@@ -155,7 +155,9 @@ def critical_speeds(law: str, chi: float, vehicle: str, frame: dict, s) -> bc.Cr
         elif end is not None:
             row.note = (f"the branch loses its stability at {end.kind or 'a change of its multipliers'} "
                         f"at {end.p:.2f} m/s: what it does not reach is left empty, and stable "
-                        "cycles on other branches are not on it: --method simulation answers")
+                        "cycles on other branches are not on it"
+                        + (": --method simulation answers" if vehicle != "vehicle" else
+                           " (no simulation study of the whole vehicle is built)"))
         # Not reached on the stable parts: inf, or unknown where the last part ends before the top.
         missing = math.inf if end is None else math.nan
         for name, key, level in (("v_cycle", "amplitude_y", s.cycle_amplitude),
