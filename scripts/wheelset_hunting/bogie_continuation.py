@@ -112,6 +112,10 @@ def branch_from_run(flow, s, v_end: float):
     return None
 
 
+def _loses_stability(end) -> str:
+    return f"loses its stability at {end.kind or 'a change of its multipliers'} at {end.p:.2f} m/s"
+
+
 def _stable_folds(branch) -> list:
     """The folds of the branch next to a stable cycle (where stable cycles begin or end)."""
     pts = branch.points
@@ -147,14 +151,13 @@ def critical_speeds(law: str, chi: float, vehicle: str, frame: dict, s) -> bc.Cr
         other = branch_from_run(flow, s, end.p) if end is not None else None
         if other is not None:
             pairs.append(other)
-            row.note = (f"the branch from the Hopf point loses its stability at "
-                        f"{end.kind or 'a change of its multipliers'} at {end.p:.2f} m/s; the "
+            row.note = (f"the branch from the Hopf point {_loses_stability(end)}; the "
                         f"columns are read on it and on the branch through the cycle a run "
                         f"from 5 mm settles on above it ({len(other[1].points)} cycles)")
             end = stable_end(other[1])
         elif end is not None:
-            row.note = (f"the branch loses its stability at {end.kind or 'a change of its multipliers'} "
-                        f"at {end.p:.2f} m/s: what it does not reach is left empty, and stable "
+            row.note = (f"the branch {_loses_stability(end)}: what it does not reach is left "
+                        "empty, and stable "
                         "cycles on other branches are not on it"
                         + (": --method simulation answers" if vehicle != "vehicle" else
                            " (no simulation study of the whole vehicle is built)"))

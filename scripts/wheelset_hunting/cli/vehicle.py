@@ -40,7 +40,7 @@ def add_arguments(parser):
 
 
 def run(args):
-    import csv
+    import pandas as pd
 
     from wheelset_hunting import bogie_critical as bc
     from wheelset_hunting import master_table, vehicle
@@ -50,7 +50,7 @@ def run(args):
     v = BOGIE_SPEED if args.v is None else args.v
     args.out.mkdir(parents=True, exist_ok=True)
     linear = vc.linear_table(args.chi)
-    _write_csv(csv, args.out / "vehicle_linear.csv", linear)
+    pd.DataFrame(linear).to_csv(args.out / "vehicle_linear.csv", index=False)
     print("law           chi   v_linear  with yaw dampers [m/s]")
     for row in linear:
         print(f"{row['law']:12s} {row['chi']:5g} {row['v_linear']:9.3f} "
@@ -69,7 +69,7 @@ def run(args):
                       f"{r.v_linear:.3f}, v_nonlinear {r.v_nonlinear:.3f} m/s"
                       + (f" ({r.note})" if getattr(r, "note", "") else ""))
     if nonlinear:
-        _write_csv(csv, args.out / "vehicle_nonlinear.csv", nonlinear)
+        pd.DataFrame(nonlinear).to_csv(args.out / "vehicle_nonlinear.csv", index=False)
     for yaw in (False, True):
         shape = vc.mode_shape("displacement", 100.0, yaw)
         name = "mode_yaw_dampers.png" if yaw else "mode.png"
@@ -82,9 +82,3 @@ def run(args):
         (args.out / "masters.md").write_text(table)
         print(table)
 
-
-def _write_csv(csv, path, rows):
-    with open(path, "w", newline="") as handle:
-        writer = csv.DictWriter(handle, fieldnames=list(rows[0]))
-        writer.writeheader()
-        writer.writerows(rows)

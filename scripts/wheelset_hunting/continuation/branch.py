@@ -27,8 +27,8 @@ import numpy as np
 from wheelset_hunting.continuation.flow import FlowMap
 from wheelset_hunting.continuation.hopf import HopfPoint, hopf_point
 from wheelset_hunting.continuation.measures import MEASURES, CycleMeasures
-from wheelset_hunting.continuation.shooting import (NewtonFailed, Phase, floquet,
-                                                    linearise, newton, tangent)
+from wheelset_hunting.continuation.shooting import (NewtonFailed, Phase, at_parameter,
+                                                    floquet, linearise, newton, tangent)
 
 
 @dataclass(frozen=True)
@@ -242,12 +242,7 @@ class Continuation:
             def extra(zz):
                 return float(t @ (zz - z_pred)), t
         else:
-            n = self.flow.n
-            unit = np.zeros(n + 2)
-            unit[n + 1] = 1.0
-
-            def extra(zz):
-                return float(zz[n + 1] - at / self.scale[n + 1]), unit
+            extra = at_parameter(self.flow.n, at / self.scale[self.flow.n + 1])
         sol = newton(self.flow, z_pred * self.scale, self.scale, phase, extra,
                      tol=self.s.newton_tol, chord=self.chord, exact=exact)
         # The new tangent points on from the step just taken (the secant), which a sharp
@@ -259,12 +254,18 @@ class Continuation:
 
     # -- the branch -----------------------------------------------------------------------
     def run(self) -> Branch:
+        """The branch from the Hopf point."""
+        return self._counted(self._run)
+
+    def _counted(self, follow) -> Branch:
+        """A new branch filled by `follow(branch)`, with the flow maps, field evaluations and
+        seconds it cost (also when it raises)."""
         start_time = time.perf_counter()
         flow = self.flow
         e0, f0 = flow.evaluations, flow.field_evaluations
         branch = Branch(flow.parameter_name, list(flow.orbit.states), None)
         try:
-            self._run(branch)
+            follow(branch)
         finally:
             branch.evaluations = flow.evaluations - e0
             branch.field_evaluations = flow.field_evaluations - f0
@@ -390,17 +391,8 @@ class Continuation:
         in arclength order. `shape`: each state's scale relative to the reference state's
         (default: |x0| relative to the reference's, floored at 1e-3). No Hopf point
         (`hopf` is None); the reason names both parts' ends."""
-        start_time = time.perf_counter()
-        flow, s, n = self.flow, self.s, self.flow.n
-        e0, f0 = flow.evaluations, flow.field_evaluations
-        branch = Branch(flow.parameter_name, list(flow.orbit.states), None)
-        try:
-            self._run_from_cycle(branch, np.asarray(x0, dtype=float), float(T), float(p), shape)
-        finally:
-            branch.evaluations = flow.evaluations - e0
-            branch.field_evaluations = flow.field_evaluations - f0
-            branch.seconds = time.perf_counter() - start_time
-        return branch
+        return self._counted(lambda branch: self._run_from_cycle(
+            branch, np.asarray(x0, dtype=float), float(T), float(p), shape))
 
     def _run_from_cycle(self, branch, x0, T, p, shape):
         flow, s, n = self.flow, self.s, self.flow.n
@@ -410,13 +402,10 @@ class Continuation:
         p_unit = s.parameter_unit or 0.01 * max(abs(p), 1e-12)
         self.scale = np.concatenate([shape * s.amplitude_unit, [T, p_unit]])
         sx = self.scale[:n]
-        unit = np.zeros(n + 2)
-        unit[n + 1] = 1.0
         phase = Phase.at(x0, flow.rate(x0, p), sx)
         try:
             sol = newton(flow, np.concatenate([x0, [T, p]]), self.scale, phase,
-                         lambda zz: (float(zz[n + 1] - p / p_unit), unit),
-                         tol=s.newton_tol, max_iter=20)
+                         at_parameter(n, p / p_unit), tol=s.newton_tol, max_iter=20)
         except NewtonFailed as failed:
             branch.status, branch.reason = "stopped", f"no cycle near the one given: {failed}"
             return

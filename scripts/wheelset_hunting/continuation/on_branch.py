@@ -13,7 +13,7 @@ import math
 import numpy as np
 
 from wheelset_hunting.continuation.branch import Branch, BranchPoint, Continuation, illinois
-from wheelset_hunting.continuation.shooting import NewtonFailed, Phase, newton
+from wheelset_hunting.continuation.shooting import NewtonFailed, Phase, at_parameter, newton
 
 
 def cycles(branch: Branch) -> list[BranchPoint]:
@@ -32,19 +32,16 @@ def cycle_at(cont: Continuation, a: BranchPoint, b: BranchPoint, p: float,
     guess = np.concatenate([x0, [a.T + w * (b.T - a.T), p]])
     sx = cont.scale[:n]
     phase = Phase.at(x0, cont.flow.rate(x0, p), sx)
-    unit = np.zeros(n + 2)
-    unit[n + 1] = 1.0
-    target = p / cont.scale[n + 1]
+    fixed = at_parameter(n, p / cont.scale[n + 1])
     try:
-        sol = newton(cont.flow, guess, cont.scale, phase,
-                     lambda z: (float(z[n + 1] - target), unit), tol=cont.s.newton_tol,
+        sol = newton(cont.flow, guess, cont.scale, phase, fixed, tol=cont.s.newton_tol,
                      max_iter=12)
     except NewtonFailed:
         if depth >= 6:
             raise
         halfway = cycle_at(cont, a, b, 0.5 * (a.p + p), kind, depth + 1)
         return cycle_at(cont, halfway, b, p, kind, depth + 1)
-    return cont._point(sol, unit, 0.0, kind)  # no tangent: a point off the continuation's steps
+    return cont._point(sol, fixed.gradient, 0.0, kind)  # no tangent: a point off the steps
 
 
 def segments(branch: Branch, stable: bool | None = True):

@@ -175,6 +175,20 @@ def newton(flow: FlowMap, u: np.ndarray, scale: np.ndarray, phase: Phase, extra,
     raise NewtonFailed(f"no convergence in {limit} iterations (last update {last:.3g})")
 
 
+def at_parameter(n: int, p_scaled: float):
+    """The extra equation of `newton` that holds the parameter (scaled) at `p_scaled`: a
+    cycle at a given speed (natural-parameter shooting). Its gradient, the unit vector of the
+    parameter, is also the callable's `gradient`."""
+    unit = np.zeros(n + 2)
+    unit[n + 1] = 1.0
+
+    def extra(z):
+        return float(z[n + 1] - p_scaled), unit
+
+    extra.gradient = unit
+    return extra
+
+
 def tangent(lin: Linearisation, phase: Phase, previous=None) -> tuple[np.ndarray, float]:
     """The unit tangent of the branch in scaled unknowns (null vector of the Jacobian of
     residual and phase), oriented like `previous`; and the ratio of the two smallest
