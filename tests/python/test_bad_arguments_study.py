@@ -189,13 +189,14 @@ def test_a_refusal_survives_pickling():
     assert isinstance(refused, FmuRefused) and "chi must be >= 0" in str(refused)
 
 
-def test_a_refusal_on_a_dask_worker_reaches_the_client():
+@pytest.mark.parametrize("scheduler", ["local", "dask"])
+def test_a_refusal_on_a_worker_reaches_the_client(scheduler):
     """A task refused on a worker (past the checks before the sweep) arrives as FmuRefused
     with the FMU's reason, not as fmpy's exception, which cannot be unpickled."""
     from wheelset_hunting.study.runner import Runner
     from wheelset_hunting.study.settings import Settings
 
-    runner = Runner(WHEELSET_FMU, None, "local", workers=1, progress=False)
+    runner = Runner(WHEELSET_FMU, None, scheduler, workers=1, progress=False)
     try:
         with pytest.raises(FmuRefused, match=r"refused: .*chi.*-5"):
             runner.map("critical", [{"values": {**LAWS["linear"], "chi": -5.0},

@@ -393,9 +393,11 @@ def test_study_on_a_cluster_of_namespaces_equals_a_local_run(cluster, tmp_path, 
     assert executed >= computed > 0
 
     # The local run: a LocalCluster of 2 workers in this namespace, from nothing (no cache).
+    # (A dask LocalCluster, not the local pool: its workers are new processes, which load
+    # OpenBLAS anew with the kernel below; the pool's forked workers keep this process's.)
     local = tmp_path / "local"
     monkeypatch.setenv("OPENBLAS_CORETYPE", OTHER_KERNEL)  # the LocalCluster's workers inherit it
-    raw_local, runner = study_tables("local", local, fmu)
+    raw_local, runner = study_tables("dask", local, fmu)
     assert runner.computed == computed
     # Every task's whole result (sweeps, time histories, cycles), not only what the tables
     # keep: exactly, but for what went through LAPACK.

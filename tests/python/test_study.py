@@ -193,10 +193,15 @@ def test_energy_per_cycle_of_a_harmonic_stroke(model, damper):
     assert eq7 - math.pi * damper["c"] * omega * y0**2 == pytest.approx(nonlinear * (2 - damper["eps"]) / 2, rel=1e-12)
 
 
-def test_dask_sweep_equals_serial_run(fmu_path, tmp_path):
-    """The same points through a 2-worker LocalCluster and in this process: equal to the last
-    bit (a linear law's bisection, nonlinear laws' sweeps, a time history). Then a serial run
-    on the cache the dask run left computes nothing and returns the same (resume)."""
+@pytest.mark.parametrize("scheduler", ["local", "dask"])
+def test_a_parallel_sweep_equals_a_serial_run(fmu_path, tmp_path, scheduler):
+    """The same points through 2 workers (the local pool of processes, a dask LocalCluster)
+    and in this process: equal to the last bit (a linear law's bisection, nonlinear laws'
+    sweeps, a time history). Then a serial run on the cache the parallel run left computes
+    nothing and returns the same (resume); the workers' extracted FMUs are gone once the
+    runner is closed."""
+    import tempfile
+
     settings = an.Settings(sweep_low=56.0, sweep_high=90.0, sweep_step=4.0).as_dict()
     specs = [{"values": {"chi": chi, **LAWS[law]}, "settings": settings}
              for law, chi in (("linear", 100.0), ("power_alpha0", 200.0), ("displacement", 400.0))]
@@ -204,19 +209,23 @@ def test_dask_sweep_equals_serial_run(fmu_path, tmp_path):
                 "t_end": 3.0, "step": 0.01}]
     serial = Runner(fmu_path, None, "serial", progress=False)
     expected = serial.map("critical", specs), serial.map("history", history)
-    dask = Runner(fmu_path, tmp_path, "local", workers=2, progress=False)
+    temporary = Path(tempfile.gettempdir())
+    before = set(temporary.glob(f"wheelset-fmu-{serial.digest}-*"))
+    parallel = Runner(fmu_path, tmp_path, scheduler, workers=2, progress=False)
     try:
-        got = dask.map("critical", specs), dask.map("history", history)
-        assert len(dask.client.scheduler_info()["workers"]) == 2
+        got = parallel.map("critical", specs), parallel.map("history", history)
+        assert len(parallel.worker_peak_memory_mb()) == 2
     finally:
-        dask.close()
+        parallel.close()
     assert_same(got, expected)
-    assert dask.computed == 4
+    assert parallel.computed == 4
     # Not trivially equal: the points differ from each other.
     assert expected[0][0]["v_sim"] != expected[0][1]["v_amplitude_limit"]
     resumed = Runner(fmu_path, tmp_path, "serial", progress=False)
     assert_same((resumed.map("critical", specs), resumed.map("history", history)), expected)
     assert (resumed.computed, resumed.from_cache) == (0, 4)
+    if scheduler == "local":  # (dask's nanny may outlive close by a moment)
+        assert set(temporary.glob(f"wheelset-fmu-{serial.digest}-*")) == before
 
 
 def assert_same(a, b, path="result"):

@@ -5,8 +5,9 @@ OUT/critical_speed.csv and the Parquet/CSV tables. Its relatives: `wheelset-hunt
 (the critical speed over a grid of parameters, with a heat map) and `wheelset-hunting contact`
 (saturated creep and a flange, issue 12).
 
-Runs go to a dask.distributed LocalCluster (--workers processes) unless --scheduler gives the
-address of an existing cluster, or 'serial' runs them in this process. Every finished task is
+Runs go to a pool of --workers processes on this machine unless --scheduler says 'dask' (a
+dask.distributed LocalCluster, with its dashboard), gives the address of an existing dask
+cluster, or says 'serial' (in this process). Every finished task is
 cached in OUT/cache: an interrupted run resumes where it stopped.
 """
 
@@ -44,9 +45,10 @@ def common_options(parser, limits=True, chi_default=DEFAULT_CHI):
     number_argument(parser, "--sweep-step", default("sweep_step"),
                     "speed step of the bifurcation sweeps in m/s", type=positive)
     parser.add_argument("--scheduler", default=default("scheduler"),
-                        help="'local' (a LocalCluster), 'serial' (no dask), or the address of a "
-                             "running dask scheduler, tcp://host:8786 (default: %(default)s)")
-    number_argument(parser, "--workers", default("workers"), "LocalCluster worker processes",
+                        help="'local' (a pool of worker processes), 'dask' (a dask LocalCluster), "
+                             "'serial' (in this process), or the address of a running dask "
+                             "scheduler, tcp://host:8786 (default: %(default)s)")
+    number_argument(parser, "--workers", default("workers"), "local worker processes",
                     type=count)
     parser.add_argument("--cache", type=Path, default=default("cache"),
                         help="cache folder (default: OUT/cache)")

@@ -3,10 +3,10 @@ critical-speed table, of a damper map, of the contact study and of the bogie's t
 method (`--method continuation` and `--method simulation`) side by side in one run.
 
 - the whole reproduction of the paper (`wheelset-hunting study --out DIR` as a process of its
-  own: imports, cluster, tasks, tables, figures, report);
+  own: imports, workers, tasks, tables, figures, report);
 - the paper's critical-speed table (critical_speed.csv: 15 chi x the study's five laws) and
   the 60-point damper map (15 chi x 4 damper laws: linear, power alpha=1, power alpha=0,
-  displacement-dependent): their tasks on a cluster already up, and with its start-up; the
+  displacement-dependent): their tasks on the workers already up (the study's local pool), and with their start-up; the
   peak memory (max RSS) of each worker after them;
 - the contact study for 15 chi (`wheelset-hunting contact`) and the bogie's table
   (`wheelset-hunting bogie`), each as a process of its own, with where the continuation's
@@ -36,7 +36,7 @@ METHODS_OF = {"paper": METHODS, "table": METHODS, "map": METHODS, "contact": MET
 
 def add_arguments(parser):
     parser.add_argument("--workers", type=count, default=field_default(Options, "workers"),
-                        help="dask worker processes (default: %(default)s)")
+                        help="worker processes (default: %(default)s)")
     parser.add_argument("--repeat", type=count, default=1,
                         help="runs of each, alternating; the median is reported (default: %(default)s)")
     fmu_argument(parser, field_default(Options, "fmu"), "the wheelset .fmu")
@@ -83,7 +83,7 @@ def specs_of(points):
 
 def cpu_seconds() -> float:
     """User + system time of this process and of its children that ended (the study's
-    process and the dask workers with it): the work, which a loaded machine spreads over a
+    process and the worker processes with it): the work, which a loaded machine spreads over a
     longer wall time."""
     import resource
 
@@ -91,17 +91,10 @@ def cpu_seconds() -> float:
     return own.ru_utime + own.ru_stime + children.ru_utime + children.ru_stime
 
 
-def peak_rss_mb() -> float:
-    """This process's peak resident memory [MB] (run on each worker)."""
-    import resource
-
-    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
-
-
 def time_tasks(workers, fmu, keep: Path | None, method: str, kind: str):
     """The critical speeds of the points of `kind` ('map': `map_points`, 'table':
-    `table_points`) by `method` on a new cluster, empty cache: (wall with the cluster's
-    start-up, wall of the tasks alone, peak RSS of each worker, CPU seconds)."""
+    `table_points`) by `method` on a new pool of workers, empty cache: (wall with the
+    workers' start-up, wall of the tasks alone, peak RSS of each worker, CPU seconds)."""
     import shutil
     import tempfile
     import time
@@ -116,11 +109,11 @@ def time_tasks(workers, fmu, keep: Path | None, method: str, kind: str):
     start = time.perf_counter()
     runner = Runner(fmu, cache, "local", workers, progress=False)
     try:
-        runner._connect()
+        runner.start()
         ready = time.perf_counter()
         results = map_critical(runner, specs_of(points), kind, method)
         done = time.perf_counter()
-        memory = sorted(runner.client.run(peak_rss_mb).values())
+        memory = runner.worker_peak_memory_mb()
     finally:
         runner.close()
         shutil.rmtree(cache, ignore_errors=True)
@@ -289,7 +282,7 @@ def run(args):
     def stats(walls):
         return f"median {statistics.median(walls):6.1f} s (runs: {', '.join(f'{w:.1f}' for w in walls)})"
 
-    print(f"{args.workers} dask workers, empty cache, {args.fmu}, load average at the start "
+    print(f"{args.workers} worker processes, empty cache, {args.fmu}, load average at the start "
           f"{' '.join(load_at_start)}")
     def side_by_side(label, runs):
         """Each method's medians of (wall, CPU) runs, and their ratio where both ran."""
@@ -307,7 +300,7 @@ def run(args):
         points = map_points() if kind == "map" else table_points()
         laws = MAP_LAWS if kind == "map" else sorted({law for law, _ in points}, key=[p[0] for p in points].index)
         print(f"{kind} ({len(points)} points: 15 chi x {', '.join(laws)}), the tasks alone on the "
-              "cluster up (its start-up apart):")
+              "workers up (their start-up apart):")
         for method, walls in runs.items():
             print(f"  {method:12s}: tasks {stats([a for _, a, _ in walls])}; with the start-up "
                   f"{stats([w for w, _, _ in walls])}; CPU {stats([c for _, _, c in walls])}")

@@ -18,7 +18,7 @@ from wheelset_hunting.study import analysis as an
 from wheelset_hunting.study import figures as fg
 from wheelset_hunting.study import report as rp
 from wheelset_hunting.study.checks import contact_laws
-from wheelset_hunting.study.options import DEFAULT_CHI, contact_values
+from wheelset_hunting.study.options import DEFAULT_CHI, contact_values, describe
 from wheelset_hunting.study.paper import csv_cell
 from wheelset_hunting.study.reproduction import make_runner
 
@@ -192,8 +192,7 @@ def contact_study(args):
            "tolerance": settings.tolerance, "wall": wall, "computed": runner.computed,
            "from_cache": runner.from_cache, "large_start": LARGE_START,
            "unstable_tol": UNSTABLE_REL_TOL, "csv_header": CSV_HEADER,
-           "where": (f"{args.workers} dask workers (LocalCluster)" if args.scheduler == "local"
-                     else args.scheduler)}
+           "where": describe(args.scheduler, args.workers)}
     (args.out / "report_contact.md").write_text(rp.contact_report(ctx))
     print(f"wrote {args.out / 'report_contact.md'}, {args.out / 'critical_speed_contact.csv'}, "
           f"bifurcation_contact.csv and {len(figures)} diagrams in {wall:.1f} s "

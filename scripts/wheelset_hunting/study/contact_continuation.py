@@ -24,6 +24,7 @@ import pandas as pd
 
 from wheelset_hunting.laws import V_300, law_values
 from wheelset_hunting.study.branches import NEWTON, SHOOTING_TOLERANCE
+from wheelset_hunting.study.options import describe
 
 STATES = ("y", "yd", "psi", "psid")
 SATURATED = 1 - 1e-9
@@ -284,14 +285,13 @@ def contact_study_continued(args, laws, chis, contact):
     kinks.to_csv(args.out / "newton_at_kinks.csv", index=False)
     table.to_csv(args.out / "branches_contact.csv", index=False)  # the costs per branch too
     figures = draw_figures(args.out, chis, laws, results, contact, limits["amplitude_limit"] * 1e3,
-                           args.workers if args.scheduler == "local" else 1)
+                           args.workers if args.scheduler in ("local", "dask") else 1)
     wall = time.perf_counter() - start
     ctx = {"table": table, "bifurcation": bif, "kinks": kinks, "figures": figures,
            "results": results, "contact": contact, "laws": laws, "chis": chis,
            "out_name": args.out.name, "fmu_name": args.fmu.name, "digest": runner.digest,
            "wall": wall, "computed": runner.computed, "from_cache": runner.from_cache,
-           "top_speed": args.top_speed, "where": (f"{args.workers} dask workers (LocalCluster)"
-                                                  if args.scheduler == "local" else args.scheduler)}
+           "top_speed": args.top_speed, "where": describe(args.scheduler, args.workers)}
     (args.out / "report_contact.md").write_text(report(ctx))
     print(f"wrote {args.out / 'report_contact.md'}, {args.out / 'critical_speed_contact.csv'}, "
           f"bifurcation_contact.csv, branches_contact.csv, newton_at_kinks.csv and {len(figures)} diagrams in "

@@ -111,3 +111,18 @@ def contact_values(args) -> dict:
         raise UsageError(f"{args.fmu} has no parameter {', '.join(missing)}: rebuild it "
                          "(scripts/build_fmu.sh)")
     return chosen
+
+
+SCHEDULERS = {"local": "a pool of worker processes on this machine",
+              "dask": "a dask.distributed LocalCluster on this machine",
+              "serial": "in this process"}
+"""The schedulers by name; any other --scheduler is the address of a running dask scheduler."""
+
+
+def describe(scheduler: str, workers: int) -> str:
+    """Where the tasks run, for the reports."""
+    if scheduler == "local":
+        return f"{workers} worker processes"
+    if scheduler == "dask":
+        return f"{workers} dask workers (LocalCluster)"
+    return scheduler

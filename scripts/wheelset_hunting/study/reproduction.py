@@ -20,7 +20,7 @@ from wheelset_hunting.study import figures as fg
 from wheelset_hunting.study import paper
 from wheelset_hunting.study import report as rp
 from wheelset_hunting.study.checks import map_grid
-from wheelset_hunting.study.options import DEFAULT_CHI, MAP_CHI, expand
+from wheelset_hunting.study.options import DEFAULT_CHI, MAP_CHI, describe, expand
 from wheelset_hunting.study.runner import Runner
 
 
@@ -191,8 +191,7 @@ def reproduce(args):
         "out_name": args.out.name, "fmu_name": args.fmu.name, "digest": runner.digest,
         "tolerance": settings.tolerance, "time_history_tolerance": TOLERANCE, "wall": wall,
         "n_runs": runner.computed + runner.from_cache,
-        "where": (f"{args.workers} dask workers (LocalCluster)" if args.scheduler == "local"
-                  else args.scheduler) + (f", {runner.from_cache} tasks from the cache" if runner.from_cache else ""),
+        "where": describe(args.scheduler, args.workers) + (f", {runner.from_cache} tasks from the cache" if runner.from_cache else ""),
         "force_how": force_how(args),
         "python_diff": max(abs(crit[k]["v_python"] - crit[k]["v_linear"]) / crit[k]["v_linear"] for k in crit),
         "sim_vs_linear": max(abs(r.v_sim - r.v_linear) / r.v_linear for r in lin),

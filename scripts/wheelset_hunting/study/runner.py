@@ -1,9 +1,10 @@
-"""Runs study tasks serially or on dask.distributed, with every finished result cached on
-disk under the hash of its spec, so that an interrupted sweep resumes where it stopped.
+"""Runs study tasks serially, on a pool of worker processes of this machine, or on
+dask.distributed, with every finished result cached on disk under the hash of its spec, so
+that an interrupted sweep resumes where it stopped.
 
-The FMU travels to the workers as bytes (scattered once, broadcast), so any cluster works,
-also one whose workers cannot see this machine's files; on a remote cluster the study's own
-code is uploaded as a zip.
+On dask the FMU travels to the workers as bytes (scattered once, broadcast), so any cluster
+works, also one whose workers cannot see this machine's files; on a remote cluster the
+study's own code is uploaded as a zip.
 """
 
 from __future__ import annotations
@@ -11,6 +12,7 @@ from __future__ import annotations
 import hashlib
 import json
 import logging
+import multiprocessing
 import os
 import pickle
 import sys
@@ -19,6 +21,7 @@ import time
 import zipfile
 from pathlib import Path
 
+from wheelset_hunting import fmu as fmu_module
 from wheelset_hunting.errors import UsageError
 from wheelset_hunting.fmu import fmu_digest, model_from_bytes
 from wheelset_hunting.study.tasks import TASKS, execute
@@ -59,12 +62,44 @@ class Progress:
             print(line, file=sys.stderr, flush=True)
 
 
+# -- the local pool's workers -----------------------------------------------------------------
+_POOL_FMU: bytes | None = None
+_POOL_BARRIER = None
+
+
+def _pool_worker_start(data: bytes, barrier):
+    """A worker process of the local pool: keeps the FMU's bytes; forked, it leaves the
+    parent's loaded models to the parent (their folders are the parent's) and loads its
+    own on first use, freed when the worker ends (multiprocessing ends forked workers with
+    os._exit, past atexit)."""
+    global _POOL_FMU, _POOL_BARRIER
+    _POOL_FMU, _POOL_BARRIER = data, barrier
+    fmu_module._MODELS.clear()
+    multiprocessing.util.Finalize(None, fmu_module._free_models, exitpriority=10)
+
+
+def _pool_execute(kind: str, spec: dict):
+    return execute(kind, spec, _POOL_FMU)
+
+
+def _pool_peak_rss_mb() -> tuple[int, float]:
+    """(pid, peak RSS [MB]) of the worker that runs it, once all workers hold one (the
+    barrier), so that each worker answers exactly once."""
+    import resource
+
+    _POOL_BARRIER.wait(timeout=60)
+    return os.getpid(), resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+
+
 class Runner:
     """Executes lists of (kind, spec) with a cache.
 
-    scheduler: "serial" (in this process, no dask), "local" (a LocalCluster of `workers`
-    processes, one thread each: the FMU integration holds the GIL through ctypes calls only
-    briefly, but processes give true parallelism), or the address of an existing scheduler.
+    scheduler (`SCHEDULERS`): "local" (a pool of `workers` processes, forked on Linux, so
+    that they start in milliseconds with the study's modules already imported: a dask
+    LocalCluster takes ~1.5 s to start and ~1 s of scheduling on a 2-core machine, as much
+    as the continuation's whole table), "dask" (a dask LocalCluster of `workers` processes,
+    one thread each, with its dashboard), "serial" (in this process), or the address of an
+    existing dask scheduler.
     """
 
     def __init__(self, fmu_path, cache_dir=None, scheduler="local", workers=2, progress=True):
@@ -78,6 +113,7 @@ class Runner:
         self.progress = progress
         self.client = None
         self.cluster = None
+        self.pool = None
         self._fmu_future = None
         self.computed = 0
         self.from_cache = 0
@@ -88,7 +124,7 @@ class Runner:
             return
         from dask.distributed import Client, LocalCluster
 
-        if self.scheduler == "local":
+        if self.scheduler == "dask":
             # Workers are new processes of this Python, where the package is installed.
             self.cluster = LocalCluster(n_workers=self.workers, threads_per_worker=1,
                                         processes=True, dashboard_address=":0",
@@ -111,7 +147,49 @@ class Runner:
                 z.write(f, f"{PACKAGE.name}/{f.relative_to(PACKAGE)}")
         return target
 
+    def _start_pool(self):
+        if self.pool is not None:
+            return
+        from concurrent.futures import ProcessPoolExecutor
+
+        # fork where it is safe (Linux: no Objective-C runtime, the study starts no threads
+        # of its own before its tasks); spawn elsewhere.
+        context = multiprocessing.get_context("fork" if sys.platform == "linux" else "spawn")
+        self.pool = ProcessPoolExecutor(self.workers, mp_context=context,
+                                        initializer=_pool_worker_start,
+                                        initargs=(self.fmu, context.Barrier(self.workers)))
+
+    def start(self):
+        """Starts the workers now (else on the first map that computes)."""
+        if self.scheduler == "local":
+            self._start_pool()
+        elif self.scheduler != "serial":
+            self._connect()
+
+    def worker_peak_memory_mb(self) -> list[float]:
+        """The peak resident memory of each worker process [MB], sorted."""
+        if self.scheduler == "serial":
+            import resource
+
+            return [resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024]
+        if self.scheduler == "local":
+            self._start_pool()
+            answers = dict(f.result() for f in [self.pool.submit(_pool_peak_rss_mb)
+                                               for _ in range(self.workers)])
+            return sorted(answers.values())
+        self._connect()
+
+        def peak():
+            import resource
+
+            return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+
+        return sorted(self.client.run(peak).values())
+
     def close(self):
+        if self.pool is not None:
+            self.pool.shutdown()
+            self.pool = None
         if self.client is not None:
             self.client.close()
         if self.cluster is not None:
@@ -163,6 +241,21 @@ class Runner:
                 results[i] = TASKS[kind](model, specs[i])
                 self._store(keys[i], results[i])
                 progress.step()
+        elif todo and self.scheduler == "local":
+            from concurrent.futures import as_completed
+
+            self._start_pool()
+            futures = {self.pool.submit(_pool_execute, kind, specs[i]): i for i in todo}
+            try:
+                for future in as_completed(futures):
+                    i = futures[future]
+                    results[i] = future.result()
+                    self._store(keys[i], results[i])
+                    progress.step()
+            except BaseException:
+                for future in futures:
+                    future.cancel()  # a refusal (or ^C) ends the map, not only its wait
+                raise
         elif todo:
             from dask.distributed import as_completed
 
