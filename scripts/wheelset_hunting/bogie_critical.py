@@ -292,23 +292,31 @@ def critical_speeds(law: str, chi: float, vehicle: str, s: an.Settings,
     """Every critical speed of one law, chi and vehicle (see the module docstring)."""
     values = {**law_values(law, chi), **vehicles_to_run[vehicle]}
     v_linear, wheelset_lin = linear_critical(values)
-    row = CriticalSpeeds(law, chi, vehicle, v_linear, wheelset_lin)
-    s = sweep_settings(v_linear, s)
-    if law == "linear":
-        v_sim = an.critical_speed_bisection(BOGIE, values, s).v_sim
+    return simulated_speeds(CriticalSpeeds(law, chi, vehicle, v_linear, wheelset_lin), BOGIE,
+                            values, s)
+
+
+def simulated_speeds(row: CriticalSpeeds, sim: an.Simulator, values: dict,
+                     s: an.Settings) -> CriticalSpeeds:
+    """The simulated columns of `row` (its law, chi and v_linear given) on the vehicle `sim`
+    at `values`, by the definitions of the module docstring: the bogie's (`BOGIE`) and the
+    whole vehicle's (`vehicle_critical.VehicleFmu`)."""
+    s = sweep_settings(row.v_linear, s)
+    if an.is_linear_law(values):
+        v_sim = an.critical_speed_bisection(sim, values, s).v_sim
         if math.isnan(v_sim):  # it grows already at 0.5 v_linear
             v_sim = s.bisection_low
         row.v_sim = row.v_cycle = row.v_amplitude_limit = row.v_force_limit = v_sim
     else:
-        row.branches = {d: an.sweep(BOGIE, values, s, d) for d in s.sweep_directions}
+        row.branches = {d: an.sweep(sim, values, s, d) for d in s.sweep_directions}
         for name, key, level, hopf in (
-                ("v_cycle", "amplitude_y", s.cycle_amplitude, v_linear),
+                ("v_cycle", "amplitude_y", s.cycle_amplitude, row.v_linear),
                 ("v_amplitude_limit", "amplitude_y", s.amplitude_limit, None),
                 ("v_force_limit", "max_Y", s.force_limit, None)):
-            setattr(row, name, min(an.limit_speed(BOGIE, values, b, key, level, s, hopf).v
+            setattr(row, name, min(an.limit_speed(sim, values, b, key, level, s, hopf).v
                                    for b in row.branches.values()))
         row.hysteresis = hysteresis(row.branches, s) if "up" in row.branches else None
-    at_300 = an.steady_state(BOGIE, values, V_300, BOGIE.lateral_start(PAPER_Y0), s)
+    at_300 = an.steady_state(sim, values, V_300, sim.lateral_start(PAPER_Y0), s)
     row.status_300kmh = at_300.status
     row.amplitude_300kmh_mm = at_300.amplitude_y * 1e3
     row.max_Y_300kmh_kN = at_300.max_Y / 1e3

@@ -22,6 +22,7 @@ import collections
 import ctypes
 import functools
 import hashlib
+import multiprocessing.util
 import os
 import shutil
 import tempfile
@@ -38,6 +39,22 @@ TOLERANCE = 1e-8
 """Relative tolerance handed to fmi2SetupExperiment (the FMUs' default experiment)."""
 
 _MODELS: dict[str, "Fmu"] = {}
+_MODELS_PID: int | None = None
+"""The process whose models `_MODELS` holds: a forked child inherits its parent's."""
+
+
+def _own_models() -> dict[str, "Fmu"]:
+    """This process's loaded models. A forked child (a worker of a process pool) leaves its
+    parent's to the parent, whose folders they are, loads its own and frees them when it
+    ends: at exit, and by multiprocessing's finaliser too, since multiprocessing ends a
+    forked worker by os._exit, past atexit."""
+    global _MODELS_PID
+    if _MODELS_PID != os.getpid():
+        _MODELS.clear()
+        _MODELS_PID = os.getpid()
+        atexit.register(_free_models)
+        multiprocessing.util.Finalize(None, _free_models, exitpriority=10)
+    return _MODELS
 
 
 def fmu_problem(path) -> str | None:
@@ -100,7 +117,8 @@ def model_from_bytes(data: bytes) -> "Fmu":
     """The process-wide instance for these FMU bytes: extracted and loaded on first use only,
     freed and its folder removed when the process exits (`_free_models`)."""
     key = fmu_digest(data)
-    if key not in _MODELS:
+    models = _own_models()
+    if key not in models:
         folder = Path(tempfile.gettempdir()) / f"wheelset-fmu-{key}-{os.getpid()}"
         if not (folder / "modelDescription.xml").exists():
             archive = folder.with_suffix(".fmu")
@@ -110,15 +128,16 @@ def model_from_bytes(data: bytes) -> "Fmu":
 
             fmpy.extract(str(archive), unzipdir=str(folder))
             archive.unlink()
-        if not _MODELS:
-            atexit.register(_free_models)
-        _MODELS[key] = Fmu(folder, None, quiet=True, owns_folder=True)
-    return _MODELS[key]
+        models[key] = Fmu(folder, None, quiet=True, owns_folder=True)
+    return models[key]
 
 
 def _free_models():
-    """Frees the process-wide instances and removes their folders (a process killed
-    outright leaves its folder in the temporary directory)."""
+    """Frees this process's instances and removes their folders (a process killed outright
+    leaves its folder in the temporary directory); a forked child's inherited handler leaves
+    the parent's alone."""
+    if _MODELS_PID != os.getpid():
+        return
     while _MODELS:
         _, model = _MODELS.popitem()
         try:
@@ -377,17 +396,17 @@ class Fmu:
     @_refusals
     def run(self, values: dict[str, float], segments: list[Segment], outputs: list[str],
             abort_above: float | None = None,
-            tolerance: float = TOLERANCE) -> dict[str, np.ndarray]:
+            tolerance: float = TOLERANCE, abort_on: str = "y") -> dict[str, np.ndarray]:
         """Simulates from t = 0 through `segments`; returns the recorded outputs and `time`.
 
-        `abort_above`: stop early once |y| exceeds it (an unbounded linear motion would
-        otherwise overflow); the result then has `aborted` = True.
+        `abort_above`: stop early once |y| (the output `abort_on`) exceeds it (an unbounded
+        linear motion would otherwise overflow); the result then has `aborted` = True.
         """
         self.start(values, tolerance)
         parts = [self.sample(outputs)]
         aborted = False
         for seg in segments:
-            part = self.advance(seg.t_end, seg.step, outputs, seg.record, abort_above)
+            part = self.advance(seg.t_end, seg.step, outputs, seg.record, abort_above, abort_on)
             parts.append(part)
             if part["aborted"]:
                 aborted = True
@@ -418,10 +437,11 @@ class Fmu:
 
     @_refusals
     def advance(self, t_end: float, step: float, outputs: list[str], record: bool = True,
-                abort_above: float | None = None) -> dict:
+                abort_above: float | None = None, abort_on: str = "y") -> dict:
         """Steps from the current time to `t_end` with bare ctypes calls (no per-call checks
         of fmpy's wrappers); returns the outputs after each step (or only at `t_end` if not
-        `record`), and `aborted` if |y| passed `abort_above` or the FMU refused a step after
+        `record`), and `aborted` if |y| (the output `abort_on`, recorded) passed
+        `abort_above` or the FMU refused a step after
         the first of the run (the state stopped being finite: a status above fmi2Warning).
         A refusal of the first step, from the start values the FMU accepted, is about the
         case (its values, the step), not a motion grown out of bounds: FmuRefused. (It is
@@ -440,7 +460,7 @@ class Fmu:
         data = np.empty((max(n_steps, 1) if record else 1, n_out))
         address, row = data.ctypes.data, 8 * n_out
         flat = memoryview(data).cast("B").cast("d")
-        y_at = outputs.index("y") if abort_above is not None else -1
+        y_at = outputs.index(abort_on) if abort_above is not None else -1
         t0, t, done, aborted = self.time, self.time, 0, False
         for k in range(n_steps):
             since = self.logged

@@ -5,10 +5,13 @@ on two bogies of two wheelsets each, 30 mechanical states.
   every chi and damper law of the paper, with and without secondary yaw dampers (200 kN s/m
   per side, as the bogie's study: `carbody.cx2`, which both bogies' secondary suspension
   use);
-- nonlinear: the hunting branch by continuation (`bogie_continuation.critical_speeds`, the
-  vehicle as a third kind of row beside the bogie and the single wheelset): the Hopf point,
-  where the stable branch crosses 0.1 mm, 5 mm and 35 kN, its folds, and where its stable
-  part ends otherwise (a torus: the motion beyond is not periodic);
+- nonlinear, by the study's simulation (`simulated_row`: the bogie's definitions of
+  `bogie_critical` on `VehicleFmu`) for the paper's four laws, since the continuation cannot
+  follow the vehicle's hunting past its nearly double Hopf point; and by continuation
+  (`nonlinear_row`, `bogie_continuation.critical_speeds`, the vehicle as a third kind of row
+  beside the bogie and the single wheelset): the Hopf point, where the stable branch crosses
+  0.1 mm, 5 mm and 35 kN, its folds, and where its stable part ends otherwise (a torus: the
+  motion beyond is not periodic);
 - the unstable mode at the linear critical speed: the critical eigenvector of the FMU's
   Jacobian (directional derivatives) at the Hopf point, each body's lateral displacement
   (and the carbody's yaw and roll as the lateral motion they give at the pivots and the
@@ -23,6 +26,7 @@ from pathlib import Path
 import numpy as np
 
 from wheelset_hunting.laws import LAWS
+from wheelset_hunting.study.simulator import is_linear_law
 from wheelset_hunting.paths import VEHICLE_FMU
 
 PAPER_LAWS = ("none", "linear", "power", "displacement")
@@ -66,6 +70,133 @@ def nonlinear_row(law: str, chi: float, yaw_dampers: bool, settings):
     from wheelset_hunting import bogie_continuation as bk
 
     return bk.critical_speeds(law, chi, "vehicle", YAW_DAMPERS if yaw_dampers else {}, settings)
+
+
+WHEELSETS = ("front.lead", "front.trail", "rear.lead", "rear.trail")
+SIGNALS = ("y", "yd", "psi", "psid", "Y")
+"""What each wheelset gives the study's measurements (`study.cycles`)."""
+
+
+class VehicleFmu:
+    """The whole vehicle (`VehicleHunting.fmu`) as a `Simulator` of the study's measurements
+    (`study.analysis`, as `bogie_critical.BogieReference` is the bogie): each chunk holds the
+    four wheelsets' y, yd, psi, psid and Y (the front bogie's leading wheelset first, which
+    the growth-rate windows read), and the 30 states' start values that continue the run from
+    its end. `values` by short name (`chi` is every wheelset's). A run stops once the front
+    leading wheelset's |y| passes `Settings.cap`."""
+
+    def __init__(self, fmu=VEHICLE_FMU):
+        from wheelset_hunting.continuation.flow import orbit_states
+        from wheelset_hunting.fmu import model_description, model_from_path
+
+        self.model = model_from_path(fmu)
+        self.description = model_description(fmu)
+        orbit = orbit_states(self.description)
+        self.continues = dict(zip(orbit.states, orbit.starts))
+        self.signals = [f"{w}.{n}" for w in WHEELSETS for n in SIGNALS]
+        self.recorded = self.signals + [x for x in orbit.states if x not in self.signals]
+
+    def lateral_start(self, y0: float) -> dict:
+        return {"front.lead.y0": y0}
+
+    def _values(self, values, v, start):
+        from wheelset_hunting.continuation.flow import spread
+
+        return {**spread(self.description, values), **start, "v": float(v)}
+
+    def chunks(self, values, v, start, t_end, s):
+        from wheelset_hunting.study.simulator import Chunk
+
+        model = self.model
+        model.start(self._values(values, v, start), s.tolerance)
+        while model.time < t_end - 1e-9:
+            part = model.advance(model.time + s.chunk, s.sample_step, self.recorded, True,
+                                 s.cap, abort_on="front.lead.y")
+            if part["aborted"]:
+                yield Chunk(model.time, part["time"], [], None, aborted=True)
+                return
+            wheelsets = [{n: part[f"{w}.{n}"] for n in SIGNALS} for w in WHEELSETS]
+            state = {start: float(part[x][-1]) for x, start in self.continues.items()}
+            yield Chunk(model.time, part["time"], wheelsets, state)
+
+    def windows(self, values, v, start, s):
+        from wheelset_hunting.fmu import Segment
+        from wheelset_hunting.study.simulator import Record
+
+        (a0, a1), (b0, b1) = s.window_a, s.window_b
+        h = s.sample_step
+        segments = [Segment(a0, a0, False), Segment(a1, h), Segment(b0, b0 - a1, False),
+                    Segment(b1, h)]
+        names = ["front.lead.y", "front.lead.yd"]
+        run = self.model.run(self._values(values, v, start), segments, names,
+                             abort_above=s.cap, tolerance=s.tolerance, abort_on=names[0])
+        return None if run["aborted"] else Record(run["time"], run[names[0]], run[names[1]])
+
+
+def settings():
+    """The vehicle's settings of the simulated critical speeds: the bogie's
+    (`bogie_critical.SETTINGS`: its late growth-rate windows, the envelope of the beat of two
+    nearly alike modes, which the vehicle's two bogies have too), swept from 100 m/s, above
+    300 km/h, down in steps of 2 m/s; below the Hopf point a cycle is only one a run settles
+    on (`Settings.trend_below_hopf`)."""
+    from dataclasses import replace
+
+    from wheelset_hunting import bogie_critical as bc
+
+    return replace(bc.SETTINGS, sweep_high=100.0, trend_below_hopf=False)
+
+
+def simulated_row(law: str, chi: float, yaw_dampers: bool, s=None):
+    """The simulation study's row (`bogie_critical.CriticalSpeeds`) of the vehicle, by the
+    bogie's definitions (`bogie_critical`'s docstring) on `VehicleFmu`: where the
+    continuation cannot answer (the two bogies' nearly double Hopf point)."""
+    from wheelset_hunting import bogie_critical as bc
+
+    v_linear = linear_critical(law, chi, yaw_dampers)
+    if not math.isfinite(v_linear):  # the FMU's eigenvalue scan gave up: the Hopf point
+        v_linear = mode_shape(law, chi, yaw_dampers)["speed"]
+    row = bc.CriticalSpeeds(law, chi, "vehicle", v_linear, math.nan)
+    case = values(law, chi, yaw_dampers)
+    row = bc.simulated_speeds(row, VehicleFmu(), case, s if s is not None else settings())
+    if is_linear_law(case):
+        # A linear motion grows above the eigenvalue critical speed and decays below it, so
+        # that is the answer; the growth-rate bisection (v_sim) stays as the cross-check. It
+        # lands between the two bogies' Hopf speeds: the second bogie's mode decays at
+        # ~0.002 1/s next to the first, and windows 10 s apart cannot tell the two apart.
+        row.v_cycle = row.v_amplitude_limit = row.v_force_limit = v_linear
+    return row
+
+
+SIMULATED_COLUMNS = ("v_linear", "v_sim", "v_cycle", "v_amplitude_limit", "v_force_limit",
+                     "v_nonlinear", "hysteresis", "status_300kmh", "amplitude_300kmh_mm",
+                     "max_Y_300kmh_kN")
+
+
+def _simulated(job) -> dict:
+    import time
+
+    law, chi, yaw_dampers, s = job
+    started = time.perf_counter()
+    row = simulated_row(law, chi, yaw_dampers, s)
+    return {"law": law, "chi": float(chi), "yaw_dampers": int(yaw_dampers),
+            **{k: getattr(row, k) for k in SIMULATED_COLUMNS},
+            "seconds": time.perf_counter() - started}
+
+
+def simulated_table(chis, laws=PAPER_LAWS, workers: int = 2, s=None) -> list[dict]:
+    """`simulated_row` for every law and chi, without and with yaw dampers, as dicts (with
+    each row's wall time), on `workers` processes."""
+    jobs = [(law, float(chi), yaw, s) for law in laws for chi in chis for yaw in (False, True)]
+    if workers <= 1 or len(jobs) <= 1:
+        return [_simulated(job) for job in jobs]
+    from concurrent.futures import ProcessPoolExecutor
+
+    # The nonlinear laws' rows are the dear ones (sweeps): first, so that the workers end
+    # together.
+    order = sorted(range(len(jobs)), key=lambda k: PAPER_LAWS.index(jobs[k][0]) < 2)
+    with ProcessPoolExecutor(min(workers, len(jobs))) as pool:
+        done = dict(zip(order, pool.map(_simulated, [jobs[k] for k in order])))
+    return [done[k] for k in range(len(jobs))]
 
 
 def mode_shape(law: str, chi: float, yaw_dampers: bool = False, fmu=VEHICLE_FMU) -> dict:

@@ -125,6 +125,7 @@ ROWS = [
     (["vehicle", "--nonlinear-chi", "nan"], "argument --nonlinear-chi: ", None),
     (["vehicle", "--v", "-1"], "argument --v: must be > 0, got -1", None),
     (["vehicle", "--chi", "2e4", "--no-nonlinear"], "chi must be <= 10000 (got 20000)", None),
+    (["vehicle", "--workers", "0"], "argument --workers: ", None),
 ]
 
 

@@ -2,20 +2,22 @@
 
 On build/VehicleHunting.fmu (a carbody on two bogies of two wheelsets each): the linear
 critical speed (the FMU's eigenvalues) for every chi and damper law of the paper, without and
-with secondary yaw dampers; the nonlinear ones by continuation at --nonlinear-chi (the linear
-and displacement-dependent laws, as the bogie's study); a picture
-of the unstable mode at the linear critical speed (each body's amplitude and phase); and the
-vehicle's .ssp (four wheelset, two frame and one carbody FMU), with --masters run by
-libcosim, fmpy's simulate_ssp, Ecos and the adaptive master against VehicleHunting.fmu.
-Writes OUT/vehicle_linear.csv, vehicle_nonlinear.csv, mode_*.png, vehicle.ssp (and
-masters.md). Example: wheelset-hunting vehicle --chi 50,100,400 --nonlinear-chi 100
+with secondary yaw dampers; the nonlinear ones at --nonlinear-chi for the paper's four laws by
+the study's simulation (the continuation cannot follow the vehicle's hunting: its two bogies
+make a nearly double Hopf point), and with --continuation also what the continuation finds
+(the linear and displacement-dependent laws); a picture of the unstable mode at the linear
+critical speed (each body's amplitude and phase); and the vehicle's .ssp (four wheelset, two
+frame and one carbody FMU), with --masters run by libcosim, fmpy's simulate_ssp, Ecos and the
+adaptive master against VehicleHunting.fmu. Writes OUT/vehicle_linear.csv,
+vehicle_nonlinear.csv (vehicle_continuation.csv), mode_*.png, vehicle.ssp (and masters.md).
+Example: wheelset-hunting vehicle --chi 50,100,400 --nonlinear-chi 100
 """
 
 from __future__ import annotations
 
 from pathlib import Path
 
-from wheelset_hunting.cli.common import number_list, positive
+from wheelset_hunting.cli.common import count, number_list, positive
 from wheelset_hunting.paths import OUT
 
 DEFAULT_CHI = [50.0 + 25.0 * k for k in range(15)]
@@ -28,10 +30,16 @@ def add_arguments(parser):
                         help="creep coefficients of the linear table, comma-separated "
                              "(default: 50 to 400 by 25)")
     parser.add_argument("--nonlinear-chi", type=number_list(positive), default=[100.0],
-                        help="creep coefficients of the continuation, comma-separated "
-                             "(default: 100)")
+                        help="creep coefficients of the nonlinear critical speeds, "
+                             "comma-separated (default: 100)")
     parser.add_argument("--no-nonlinear", action="store_true",
-                        help="no continuation (the linear table, the modes and the .ssp only)")
+                        help="no nonlinear critical speeds (the linear table, the modes and "
+                             "the .ssp only)")
+    parser.add_argument("--continuation", action="store_true",
+                        help="also continue the hunting branch of the linear and "
+                             "displacement-dependent laws (vehicle_continuation.csv)")
+    parser.add_argument("--workers", type=count, default=2,
+                        help="processes for the nonlinear rows (default: %(default)s)")
     parser.add_argument("--masters", action="store_true",
                         help="also run the .ssp in every master against VehicleHunting.fmu "
                              "(~40 s)")
@@ -55,21 +63,30 @@ def run(args):
     for row in linear:
         print(f"{row['law']:12s} {row['chi']:5g} {row['v_linear']:9.3f} "
               f"{row['v_linear_yaw_dampers']:9.3f}")
-    nonlinear = []
-    for chi in [] if args.no_nonlinear else args.nonlinear_chi:
+    if not args.no_nonlinear:
+        rows = vc.simulated_table(args.nonlinear_chi, workers=args.workers)
+        pd.DataFrame(rows).to_csv(args.out / "vehicle_nonlinear.csv", index=False)
+        print("nonlinear, by simulation: law  chi  yaw dampers  v_linear  v_cycle  "
+              "v_amplitude_limit  v_force_limit  v_nonlinear [m/s]")
+        for r in rows:
+            print(f"{r['law']:12s} {r['chi']:5g} {'yes' if r['yaw_dampers'] else 'no ':3s} "
+                  + " ".join(f"{r[k]:8.3f}" for k in ("v_linear", "v_cycle", "v_amplitude_limit",
+                                                       "v_force_limit", "v_nonlinear")))
+    continued = []
+    for chi in args.nonlinear_chi if args.continuation else []:
         for law in vc.NONLINEAR_LAWS:
             for yaw in (False, True):
                 r = vc.nonlinear_row(law, chi, yaw, bc.SETTINGS)
-                nonlinear.append({"law": law, "chi": chi, "yaw_dampers": int(yaw),
+                continued.append({"law": law, "chi": chi, "yaw_dampers": int(yaw),
                                   **{k: getattr(r, k) for k in
                                      ("v_linear", "v_cycle", "v_amplitude_limit",
                                       "v_force_limit", "v_nonlinear", "status_300kmh")},
                                   "note": getattr(r, "note", "")})
-                print(f"{law} chi {chi:g}{', yaw dampers' if yaw else ''}: v_linear "
-                      f"{r.v_linear:.3f}, v_nonlinear {r.v_nonlinear:.3f} m/s"
+                print(f"continuation, {law} chi {chi:g}{', yaw dampers' if yaw else ''}: "
+                      f"v_linear {r.v_linear:.3f}, v_nonlinear {r.v_nonlinear:.3f} m/s"
                       + (f" ({r.note})" if getattr(r, "note", "") else ""))
-    if nonlinear:
-        pd.DataFrame(nonlinear).to_csv(args.out / "vehicle_nonlinear.csv", index=False)
+    if continued:
+        pd.DataFrame(continued).to_csv(args.out / "vehicle_continuation.csv", index=False)
     for yaw in (False, True):
         shape = vc.mode_shape("displacement", 100.0, yaw)
         name = "mode_yaw_dampers.png" if yaw else "mode.png"

@@ -178,7 +178,8 @@ def limit_speed(sim: Simulator, values: dict, branch: list[Point], key: str, lim
     the centre is stable and only a subcritical branch could hold a cycle, a grid point counts
     only if it settled on a cycle over the limit (`Point.settled_cycle`), and a bisection
     speed the trend says is under the limit is tried once more, continued from the branch's
-    cycle over the limit.
+    cycle over the limit; with `Settings.trend_below_hopf` False, one the trend says is over
+    counts only if its run settles on a cycle over the limit.
 
     `lowest`: a limit speed already found on another branch. Once the bracket lies at or above
     it this branch's speed cannot be the lower one: the bisection stops there and `v` is the
@@ -198,6 +199,9 @@ def limit_speed(sim: Simulator, values: dict, branch: list[Point], key: str, lim
     def over(mid):
         if key == "amplitude_y":
             over_mid, decided = exceeds(sim, values, mid, start, limit, s)
+            if over_mid and below_hopf(mid) and not s.trend_below_hopf:
+                point = steady_state(sim, values, mid, start, s)
+                over_mid, decided = point.settled_cycle(limit), True
             if not over_mid and below_hopf(mid) and branch_start:
                 point = steady_state(sim, values, mid, branch_start, s)
                 over_mid, decided = point.settled_cycle(limit), True

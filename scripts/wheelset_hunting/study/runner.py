@@ -21,7 +21,6 @@ import time
 import zipfile
 from pathlib import Path
 
-from wheelset_hunting import fmu as fmu_module
 from wheelset_hunting.errors import UsageError
 from wheelset_hunting.fmu import fmu_digest, model_from_bytes
 from wheelset_hunting.study.tasks import TASKS, execute
@@ -68,14 +67,10 @@ _POOL_BARRIER = None
 
 
 def _pool_worker_start(data: bytes, barrier):
-    """A worker process of the local pool: keeps the FMU's bytes; forked, it leaves the
-    parent's loaded models to the parent (their folders are the parent's) and loads its
-    own on first use, freed when the worker ends (multiprocessing ends forked workers with
-    os._exit, past atexit)."""
+    """A worker process of the local pool keeps the FMU's bytes (its model is loaded on first
+    use and freed when it ends: `fmu.model_from_bytes`)."""
     global _POOL_FMU, _POOL_BARRIER
     _POOL_FMU, _POOL_BARRIER = data, barrier
-    fmu_module._MODELS.clear()
-    multiprocessing.util.Finalize(None, fmu_module._free_models, exitpriority=10)
 
 
 def _pool_execute(kind: str, spec: dict):

@@ -83,6 +83,13 @@ class Settings:
     envelope: bool = False
     """A chunk's amplitude of y: its largest peak, or (True) the geometric mean of its peaks,
     the envelope at the peaks' mean time."""
+    trend_below_hopf: bool = True
+    """Whether, below the Hopf point, a run from the cycle level whose amplitude grows says
+    that a cycle over the level exists (`limits.limit_speed`). True where the slow amplitude
+    dynamics is one-dimensional (the wheelset, the bogie); False for the whole vehicle, whose
+    two bogies' nearly equal hunting modes trade their energy, so that the largest
+    wheelset's amplitude rises for a while on a motion that decays: there only a run that
+    settles on a cycle over the level says so."""
 
     def as_dict(self):
         return asdict(self)
