@@ -309,9 +309,12 @@ def simulated_speeds(row: CriticalSpeeds, sim: an.Simulator, values: dict,
         row.v_sim = row.v_cycle = row.v_amplitude_limit = row.v_force_limit = v_sim
     else:
         row.branches = {d: an.sweep(sim, values, s, d) for d in s.sweep_directions}
+        # Below the Hopf point only a settled cycle counts for the cycle level, and for the
+        # amplitude limit too where the trend misleads there (`Settings.trend_below_hopf`).
         for name, key, level, hopf in (
                 ("v_cycle", "amplitude_y", s.cycle_amplitude, row.v_linear),
-                ("v_amplitude_limit", "amplitude_y", s.amplitude_limit, None),
+                ("v_amplitude_limit", "amplitude_y", s.amplitude_limit,
+                 None if s.trend_below_hopf else row.v_linear),
                 ("v_force_limit", "max_Y", s.force_limit, None)):
             setattr(row, name, min(an.limit_speed(sim, values, b, key, level, s, hopf).v
                                    for b in row.branches.values()))

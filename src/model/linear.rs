@@ -37,18 +37,23 @@ pub fn state_matrix(p: &WheelsetParams, v: f64) -> Matrix4<f64> {
 const SCHUR_MAX_ITERATIONS: usize = 10_000;
 
 /// Largest real part of the eigenvalues of a square matrix, or NaN if they cannot be
-/// computed (non-finite entries, no convergence of the Schur iteration).
+/// computed (non-finite entries, no convergence). nalgebra's Schur form first; where it does
+/// not converge, the Francis iteration with exceptional shifts of
+/// [`super::eigenvalues`]: nalgebra's has none, and on the vehicle's state matrix (30 x 30,
+/// whose two bogies give pairs of nearly equal eigenvalues) it stalls at some speeds of the
+/// scan, at chi = 100 with yaw dampers at 12 of its 155, some not converged after 5 million
+/// iterations.
 pub fn largest_real_part(matrix: DMatrix<f64>) -> f64 {
     if !matrix.iter().all(|x| x.is_finite()) {
         return f64::NAN;
     }
-    match Schur::try_new(matrix, f64::EPSILON, SCHUR_MAX_ITERATIONS) {
-        Some(schur) => schur
-            .complex_eigenvalues()
-            .iter()
-            .map(|l| l.re)
-            .fold(f64::NEG_INFINITY, f64::max),
-        None => f64::NAN,
+    let largest = |values: &mut dyn Iterator<Item = f64>| values.fold(f64::NEG_INFINITY, f64::max);
+    match Schur::try_new(matrix.clone(), f64::EPSILON, SCHUR_MAX_ITERATIONS) {
+        Some(schur) => largest(&mut schur.complex_eigenvalues().iter().map(|l| l.re)),
+        None => match super::eigenvalues::eigenvalues(matrix) {
+            Some(values) => largest(&mut values.iter().map(|l| l.re)),
+            None => f64::NAN,
+        },
     }
 }
 
@@ -73,35 +78,41 @@ pub fn critical_speed(p: &WheelsetParams) -> f64 {
 /// The lowest speed at which `spectral_abscissa(v)` turns positive: a geometric scan from
 /// [`SCAN_MIN_SPEED`] and a bisection to machine precision. Infinite if it stays negative up
 /// to [`SCAN_MAX_SPEED`], 0 if already positive at the lowest speed, NaN if the eigenvalues
-/// cannot be computed at the ends of the scan. Shared by the wheelset and the bogie.
+/// cannot be computed at the ends of the scan or at any speed it looks at (a speed whose
+/// eigenvalues are unknown cannot be counted as stable). Shared by the wheelset, the bogie
+/// and the vehicle.
 pub fn first_unstable_speed(spectral_abscissa: impl Fn(f64) -> f64) -> f64 {
-    if spectral_abscissa(SCAN_MIN_SPEED).is_nan() || spectral_abscissa(SCAN_MAX_SPEED).is_nan() {
+    let unstable = |v: f64| {
+        let sigma = spectral_abscissa(v);
+        (!sigma.is_nan()).then_some(sigma > 0.0)
+    };
+    let (Some(at_low), Some(at_high)) = (unstable(SCAN_MIN_SPEED), unstable(SCAN_MAX_SPEED)) else {
         return f64::NAN;
-    }
-    let unstable = |v: f64| spectral_abscissa(v) > 0.0;
-    if unstable(SCAN_MIN_SPEED) {
+    };
+    if at_low {
         return 0.0;
     }
     let mut lo = SCAN_MIN_SPEED;
     let mut hi = loop {
         let next = lo * 1.05;
         if next > SCAN_MAX_SPEED {
-            if unstable(SCAN_MAX_SPEED) {
+            if at_high {
                 break SCAN_MAX_SPEED;
             }
             return f64::INFINITY;
         }
-        if unstable(next) {
-            break next;
+        match unstable(next) {
+            None => return f64::NAN,
+            Some(true) => break next,
+            Some(false) => lo = next,
         }
-        lo = next;
     };
     while hi - lo > 1e-13 * hi {
         let mid = 0.5 * (lo + hi);
-        if unstable(mid) {
-            hi = mid;
-        } else {
-            lo = mid;
+        match unstable(mid) {
+            None => return f64::NAN,
+            Some(true) => hi = mid,
+            Some(false) => lo = mid,
         }
     }
     0.5 * (lo + hi)

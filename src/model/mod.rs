@@ -7,6 +7,7 @@ pub mod carbody;
 pub mod contact;
 pub mod creep;
 pub mod damper;
+pub mod eigenvalues;
 pub mod frame;
 pub mod linear;
 pub mod params;

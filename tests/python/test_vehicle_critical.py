@@ -89,10 +89,17 @@ def test_the_displacement_laws_hopf_point_is_supercritical_on_the_vehicle(displa
 
 
 def test_a_linear_law_is_answered_by_its_eigenvalues_and_checked_by_growth_rates():
-    """The linear law's columns are its eigenvalue critical speed; the growth-rate bisection
-    lands a little above it (never below: the second bogie's mode, still decaying there,
-    only slows the measured growth) and within 0.1 m/s."""
+    """The linear law's columns are its eigenvalue critical speed; at chi = 100 without yaw
+    dampers the growth-rate bisection lands a little above it, within 0.1 m/s (the second
+    bogie's mode, still decaying there, slows the measured growth)."""
     row = vc.simulated_row("linear", 100.0, False)
     assert row.v_cycle == row.v_amplitude_limit == row.v_force_limit == row.v_linear
     assert row.v_linear - 0.01 < row.v_sim < row.v_linear + 0.1
     assert math.isinf(row.amplitude_300kmh_mm) and row.status_300kmh == "unbounded"
+
+
+def test_the_nonlinear_table_is_taken_at_the_bogies_creep_coefficients():
+    from wheelset_hunting import bogie_critical
+    from wheelset_hunting.cli import vehicle
+
+    assert vehicle.NONLINEAR_CHI == bogie_critical.CHIS

@@ -87,6 +87,10 @@ def test_the_mode_shape_is_taken_at_the_fmus_linear_critical_speed():
 
     shape = vc.mode_shape("displacement", 100.0)
     assert abs(shape["speed"] - vc.linear_critical("displacement", 100.0, False)) < 1e-6
+    # With yaw dampers too, where nalgebra's Schur iteration stalls at some speeds of the
+    # FMU's scan and the FMU falls back on its own Francis iteration (it read NaN before).
+    with_yaw_dampers = vc.mode_shape("displacement", 100.0, True)["speed"]
+    assert abs(with_yaw_dampers - vc.linear_critical("displacement", 100.0, True)) < 1e-6
     amplitudes = [a for _, a, _ in shape["coordinates"]]
     assert max(amplitudes) == 1.0 and min(amplitudes) > 0.0
     assert 1.0 < shape["frequency_hz"] < 10.0

@@ -21,6 +21,8 @@ from wheelset_hunting.cli.common import count, number_list, positive
 from wheelset_hunting.paths import OUT
 
 DEFAULT_CHI = [50.0 + 25.0 * k for k in range(15)]
+NONLINEAR_CHI = (50.0, 100.0, 200.0, 300.0, 400.0)
+"""As the bogie's table (`bogie_critical.CHIS`)."""
 
 
 def add_arguments(parser):
@@ -29,9 +31,11 @@ def add_arguments(parser):
     parser.add_argument("--chi", type=number_list(positive), default=DEFAULT_CHI,
                         help="creep coefficients of the linear table, comma-separated "
                              "(default: 50 to 400 by 25)")
-    parser.add_argument("--nonlinear-chi", type=number_list(positive), default=[100.0],
+    parser.add_argument("--nonlinear-chi", type=number_list(positive),
+                        default=list(NONLINEAR_CHI),
                         help="creep coefficients of the nonlinear critical speeds, "
-                             "comma-separated (default: 100)")
+                             "comma-separated (default: the bogie's table's, "
+                             + ",".join(f"{c:g}" for c in NONLINEAR_CHI) + ")")
     parser.add_argument("--no-nonlinear", action="store_true",
                         help="no nonlinear critical speeds (the linear table, the modes and "
                              "the .ssp only)")

@@ -89,7 +89,8 @@ class Settings:
     dynamics is one-dimensional (the wheelset, the bogie); False for the whole vehicle, whose
     two bogies' nearly equal hunting modes trade their energy, so that the largest
     wheelset's amplitude rises for a while on a motion that decays: there only a run that
-    settles on a cycle over the level says so."""
+    settles on a cycle over the level says so, for the cycle level and the amplitude limit
+    alike (`bogie_critical.simulated_speeds`)."""
 
     def as_dict(self):
         return asdict(self)

@@ -393,3 +393,51 @@ fn critical_speeds_of_the_default_vehicle() {
         assert!(v.is_finite() && v > 1.0, "{v}");
     }
 }
+
+/// With yaw dampers (cx2 = 2e5 N s/m) at chi = 75 and 100 nalgebra's Schur iteration stalls
+/// on the state matrix at some speeds of the scan (10.8 to 12.5 m/s at chi = 100); the
+/// Francis iteration with exceptional shifts converges there. The critical speed is then
+/// finite and the abscissa changes sign across it; at the stalled speeds every eigenvalue
+/// found makes A - lambda I singular (its smallest singular value under 1e-9 of the largest)
+/// and the eigenvalues sum to the trace.
+#[test]
+fn the_critical_speed_with_yaw_dampers_is_found_where_the_schur_iteration_stalls() {
+    let carbody = CarBodyParams {
+        cx2: 2e5,
+        ..CarBodyParams::default()
+    };
+    for chi in [75.0, 100.0] {
+        let params = WheelsetParams {
+            chi,
+            ..WheelsetParams::default()
+        };
+        let vehicle = default_vehicle(params, carbody, 50.0);
+        let v = vehicle.critical_speed();
+        println!("chi = {chi}, yaw dampers: v_crit_linear = {v:.6} m/s");
+        assert!(v.is_finite() && v > 10.0, "{v}");
+        assert!(vehicle.at_speed(v * (1.0 - 1e-9)).spectral_abscissa() <= 0.0);
+        assert!(vehicle.at_speed(v * (1.0 + 1e-9)).spectral_abscissa() > 0.0);
+    }
+    let params = WheelsetParams::default();
+    let vehicle = default_vehicle(params, carbody, 50.0);
+    for speed in [10.8117, 11.3523, 11.92, 12.5159] {
+        let a = vehicle.at_speed(speed).state_matrix();
+        assert!(nalgebra::Schur::try_new(a.clone(), f64::EPSILON, 10_000).is_none());
+        let values = crate::model::eigenvalues::eigenvalues(a.clone()).unwrap();
+        assert_eq!(values.len(), a.nrows());
+        let complex = a.map(|x| nalgebra::Complex::new(x, 0.0));
+        let largest = complex.singular_values()[0];
+        for lambda in &values {
+            let shifted =
+                &complex - nalgebra::DMatrix::from_diagonal_element(a.nrows(), a.nrows(), *lambda);
+            let smallest = shifted.singular_values().min();
+            assert!(smallest < 1e-9 * largest, "{speed}: {lambda}: {smallest:e}");
+        }
+        let sum: f64 = values.iter().map(|l| l.re).sum();
+        assert!(
+            (sum - a.trace()).abs() < 1e-9 * largest,
+            "{sum} against {}",
+            a.trace()
+        );
+    }
+}

@@ -325,7 +325,13 @@ impl Session {
             }
             1 => dispatch3!(model, fmi3ExitInitializationMode(c)),
             2 => {
-                let h = [1e-3, 0.1, reals[1]][input.below(3)];
+                // A finite step over 1 s would spend the step budget of one call (1e6
+                // steps, tests/hardening.rs) for minutes under AddressSanitizer: the fuzzer's
+                // slowest units (513 s) were such steps. The refusals are all kept.
+                let h = match [1e-3, 0.1, reals[1]][input.below(3)] {
+                    h if h.is_finite() && h > 1.0 => 1.0,
+                    h => h,
+                };
                 let (mut a, mut b, mut e, mut last) = (false, false, false, 0.0);
                 let status = dispatch3!(
                     model,
