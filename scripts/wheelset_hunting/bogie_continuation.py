@@ -116,15 +116,9 @@ def _loses_stability(end) -> str:
     return f"loses its stability at {end.kind or 'a change of its multipliers'} at {end.p:.2f} m/s"
 
 
-def _stable_folds(branch) -> list:
-    """The folds of the branch next to a stable cycle (where stable cycles begin or end)."""
-    pts = branch.points
-    return [p for k, p in enumerate(pts) if p.kind == "LP"
-            and any(q.stable for q in pts[max(k - 1, 0):k + 2] if q is not p)]
-
-
 def critical_speeds(law: str, chi: float, vehicle: str, frame: dict, s) -> bc.CriticalSpeeds:
     from wheelset_hunting.continuation import Continuation, FlowMap
+    from wheelset_hunting.continuation.branch import folds_next_to_stable
     from wheelset_hunting.continuation.on_branch import (lowest_stable_level,
                                                          stable_cycles_at, stable_end)
 
@@ -168,7 +162,7 @@ def critical_speeds(law: str, chi: float, vehicle: str, frame: dict, s) -> bc.Cr
                                  ("v_force_limit", "max_Y", s.force_limit)):
             found = [f.p for c, b in pairs if (f := lowest_stable_level(c, b, key, level))]
             setattr(row, name, min(found) if found else missing)
-        row.hysteresis = (any(_stable_folds(b) for _, b in pairs) or branch.hopf_type == "subcritical"
+        row.hysteresis = (any(folds_next_to_stable(b.points) for _, b in pairs) or branch.hopf_type == "subcritical"
                           or (None if end is not None else False))
         at = [c for cc, b in pairs for c in stable_cycles_at(cc, b, V_300) if c.amplitude_y < s.cap]
         if at:

@@ -159,36 +159,54 @@ def _fixed_step_run(master, h, t_end, v, front_y0, wheelset_fmu, frame_fmu, fold
                                   tolerance=FMU_TOLERANCE)
 
 
-def measure_fixed_step(master, h, ref, *, t_end=2.0, v=BOGIE_SPEED, front_y0=PAPER_Y0,
-                       wheelset_fmu=WHEELSET_FMU, frame_fmu=FRAME_FMU) -> Measurement:
-    """One fixed-step master at step h against the reference; a failing run counts as
-    error inf."""
+def timed_fixed_step(master, h, t_end, run, error) -> Measurement:
+    """A fixed-step master's run, `run(folder)` in a temporary folder, timed (with its
+    scoring) and scored by `error(result)`; a failing run, or an error that is not finite,
+    counts as error inf: a diverging master is a result too."""
     with tempfile.TemporaryDirectory() as folder:
         started = clock.perf_counter()
         try:
-            run = _fixed_step_run(master, h, t_end, v, front_y0, wheelset_fmu, frame_fmu,
-                                  folder)
-            error = coupling_error(run, ref)
-            if not math.isfinite(error):
-                error = math.inf
-        except Exception:  # noqa: BLE001 - a diverging master is a result too
-            error = math.inf
+            found = error(run(folder))
+            if not math.isfinite(found):
+                found = math.inf
+        except Exception:  # noqa: BLE001
+            found = math.inf
         wall = clock.perf_counter() - started
-    return Measurement(master, h, error, int(round(t_end / h)), wall)
+    return Measurement(master, h, found, int(round(t_end / h)), wall)
+
+
+def timed_adaptive(tol, run, error) -> Measurement:
+    """The adaptive master's run, `run()` -> (signals, `adaptive` result), timed and scored
+    by `error(signals)`; a failing run counts as error inf."""
+    started = clock.perf_counter()
+    try:
+        signals, result = run()
+    except Exception:  # noqa: BLE001
+        return Measurement(ADAPTIVE, tol, math.inf, 0, clock.perf_counter() - started)
+    wall = clock.perf_counter() - started
+    return Measurement(ADAPTIVE, tol, error(signals), result.steps, wall, result.rejected,
+                       result.mean_step_s)
+
+
+def measure_fixed_step(master, h, ref, *, t_end=2.0, v=BOGIE_SPEED, front_y0=PAPER_Y0,
+                       wheelset_fmu=WHEELSET_FMU, frame_fmu=FRAME_FMU) -> Measurement:
+    """One fixed-step master at step h against the reference."""
+    return timed_fixed_step(
+        master, h, t_end,
+        lambda folder: _fixed_step_run(master, h, t_end, v, front_y0, wheelset_fmu, frame_fmu,
+                                       folder),
+        lambda run: coupling_error(run, ref))
 
 
 def measure_adaptive(tol, ref, *, t_end=2.0, v=BOGIE_SPEED, front_y0=PAPER_Y0,
                      wheelset_fmu=WHEELSET_FMU, frame_fmu=FRAME_FMU) -> Measurement:
     """The adaptive master at tolerance tol against the reference."""
     units = coupling.bogie_units(wheelset_fmu, frame_fmu, v=v, front_y0=front_y0)
-    started = clock.perf_counter()
-    try:
+    def run():
         result = adaptive.cosimulate(units, tol=tol, t_end=t_end, tolerance=FMU_TOLERANCE)
-    except Exception:  # noqa: BLE001
-        return Measurement(ADAPTIVE, tol, math.inf, 0, clock.perf_counter() - started)
-    wall = clock.perf_counter() - started
-    return Measurement(ADAPTIVE, tol, coupling_error(result.signals, ref), result.steps, wall,
-                       result.rejected, result.mean_step_s)
+        return result.signals, result
+
+    return timed_adaptive(tol, run, lambda signals: coupling_error(signals, ref))
 
 
 def check(t_end, v, front_y0, wheelset_fmu, frame_fmu, tolerances=()):

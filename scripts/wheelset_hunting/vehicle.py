@@ -225,35 +225,26 @@ def measure(t_end=2.0, steps=(1e-3, 5e-4, 2e-4, 1e-4), tolerances=(1e-3, 1e-4, 1
     """Every master against VehicleHunting.fmu: the error (`master_table.spline_error` over
     `scales`), the communication steps and the wall time of each run, as
     `master_table.Measurement`s."""
-    import math
-    import tempfile
-    import time as clock
-
     from wheelset_hunting import master_table
 
     ref = reference(t_end, v, y0)
     weights = scales()
+
+    def error(signals):
+        return master_table.spline_error(signals, ref, weights)
+
     results = []
     for h in steps:
         bogie_ssp.whole_steps(t_end, h)
         for master in masters:
-            with tempfile.TemporaryDirectory() as folder:
-                started = clock.perf_counter()
-                run = run_master(master, h, t_end, folder, v, y0)
-                wall = clock.perf_counter() - started
-            error = master_table.spline_error(run, ref, weights)
-            results.append(master_table.Measurement(master, h, error if math.isfinite(error)
-                                                    else math.inf, int(round(t_end / h)), wall))
+            results.append(master_table.timed_fixed_step(
+                master, h, t_end, lambda folder: run_master(master, h, t_end, folder, v, y0),
+                error))
             if progress:
                 progress(results[-1])
     for tol in tolerances:
-        started = clock.perf_counter()
-        signals, result = run_adaptive(tol, t_end, v, y0)
-        wall = clock.perf_counter() - started
-        results.append(master_table.Measurement(master_table.ADAPTIVE, tol,
-                                                master_table.spline_error(signals, ref, weights),
-                                                result.steps, wall, result.rejected,
-                                                result.mean_step_s))
+        results.append(master_table.timed_adaptive(
+            tol, lambda: run_adaptive(tol, t_end, v, y0), error))
         if progress:
             progress(results[-1])
     return results

@@ -145,6 +145,29 @@ pub struct FrameJacobian {
 }
 
 impl Frame {
+    /// The frame with `params`, loaded by both wheelsets and below a moving carbody, so that
+    /// every term of its equations acts: where its Jacobian is tested, and the generic point
+    /// of the FMU's dependencies.
+    pub fn loaded(params: FrameParams) -> Frame {
+        Frame {
+            params,
+            front: Reaction {
+                force_y: 1200.0,
+                moment_z: -300.0,
+            },
+            rear: Reaction {
+                force_y: -800.0,
+                moment_z: 150.0,
+            },
+            carbody: FrameMotion {
+                y: -0.0004,
+                yd: 0.006,
+                psi: 0.0003,
+                psid: -0.002,
+            },
+        }
+    }
+
     /// `[yd_f, ydd_f, psid_f, psidd_f, power dissipated in the secondary dampers]`, the
     /// equations of the module header.
     pub fn derivatives(&self, f: &[f64; FRAME_LEN]) -> [f64; FRAME_LEN] {
@@ -434,23 +457,7 @@ mod tests {
     /// motion, against central differences.
     #[test]
     fn jacobian_matches_central_differences() {
-        let frame = Frame {
-            params: params_with_yaw_damper(),
-            front: Reaction {
-                force_y: 1200.0,
-                moment_z: -300.0,
-            },
-            rear: Reaction {
-                force_y: -800.0,
-                moment_z: 150.0,
-            },
-            carbody: FrameMotion {
-                y: -0.0004,
-                yd: 0.006,
-                psi: 0.0003,
-                psid: -0.002,
-            },
-        };
+        let frame = Frame::loaded(params_with_yaw_damper());
         let x = [0.002, 0.03, 0.001, 0.02, 5.0];
         let values = |fr: &Frame, x: &[f64; FRAME_LEN]| {
             let mut out = fr.derivatives(x).to_vec();

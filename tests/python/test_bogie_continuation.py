@@ -117,6 +117,7 @@ def test_the_branch_through_a_simulated_cycle_answers_the_yaw_damper_bogie():
     above the fold. Plain runs of the FMU from the continued cycles: from the fold's cycle
     the hunting persists 0.05 m/s above the fold and dies out 0.05 m/s below it; from the
     5 mm cycle it settles under 5 mm 0.03 m/s below the crossing and over it 0.03 m/s above."""
+    from wheelset_hunting.continuation.branch import folds_next_to_stable
     from wheelset_hunting.continuation.on_branch import lowest_stable_level, stable_end
 
     row = bk.critical_speeds("displacement", 100.0, "bogie", YAW_DAMPERS, bc.SETTINGS)
@@ -124,7 +125,7 @@ def test_the_branch_through_a_simulated_cycle_answers_the_yaw_damper_bogie():
     assert row.hysteresis and row.v_cycle < row.v_linear - 5.0
     flow, branch = hopf_branch(100.0)
     cont, other = bk.branch_from_run(flow, bc.SETTINGS, stable_end(branch).p)
-    fold = min(bk._stable_folds(other), key=lambda f: f.p)
+    fold = min(folds_next_to_stable(other.points), key=lambda f: f.p)
     assert row.v_cycle == pytest.approx(fold.p, abs=1e-6)
     for dv, persists in ((0.05, True), (-0.05, False)):
         t, y = fmu_run(flow, fold, fold.p + dv)

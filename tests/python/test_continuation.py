@@ -199,3 +199,23 @@ def test_a_branch_in_chi_meets_the_branch_in_v_at_the_same_cycle():
     assert abs(a.amplitude_y - b.amplitude_y) < 1e-5 * a.amplitude_y, (a.amplitude_y, b.amplitude_y)
     assert a.stable and b.stable
     assert abs(a.multipliers[0] - b.multipliers[0]) < 1e-6, (a.multipliers, b.multipliers)
+
+
+def test_a_fold_counts_as_next_to_stable_cycles_by_its_neighbours_alone():
+    """The three readings of the branch (the table's crossing, the level on the branch, the
+    bogie's hysteresis) share one rule: a fold is next to a stable part when a neighbour is
+    stable; its own flag, read with a multiplier at +1, does not count."""
+    from types import SimpleNamespace
+
+    from wheelset_hunting.continuation.branch import folds_next_to_stable
+
+    def points(*flags):
+        return [SimpleNamespace(kind=kind, stable=stable) for kind, stable in flags]
+
+    opening = points(("", False), ("LP", False), ("", True))
+    assert folds_next_to_stable(opening) == [opening[1]]
+    between_unstable = points(("", False), ("LP", True), ("", False))
+    assert folds_next_to_stable(between_unstable) == []
+    at_the_end = points(("", True), ("LP", False))
+    assert folds_next_to_stable(at_the_end) == [at_the_end[1]]
+    assert folds_next_to_stable(points(("", True), ("", True))) == []

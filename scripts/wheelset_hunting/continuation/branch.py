@@ -150,10 +150,7 @@ class Branch:
         """The lowest parameter where the stable branch crosses the limit of `key`."""
         found = [p.p for p in self.crossings(key) if p.stable]
         # A stable part that begins at a fold already over the limit.
-        for k, p in enumerate(self.points):
-            near = self.points[max(k - 1, 0):k + 2]
-            if p.kind == "LP" and getattr(p, key) > limit and any(q.stable for q in near):
-                found.append(p.p)
+        found += [p.p for p in folds_next_to_stable(self.points) if getattr(p, key) > limit]
         return min(found) if found else math.inf
 
     def at(self, p: float) -> list[BranchPoint]:
@@ -184,6 +181,14 @@ class Branch:
             writer = csv.DictWriter(handle, fieldnames=list(rows[0]))
             writer.writeheader()
             writer.writerows(rows)
+
+
+def folds_next_to_stable(points: list[BranchPoint]) -> list[BranchPoint]:
+    """The folds among `points` (in the branch's order) next to a stable cycle: where a
+    stable part begins or ends. The fold's own flag does not count: one of its multipliers
+    sits at +1, so which side of the unit circle it reads is the rounding's."""
+    return [p for k, p in enumerate(points) if p.kind == "LP"
+            and any(q.stable for q in points[max(k - 1, 0):k + 2] if q is not p)]
 
 
 def reference_index(states: list[str]) -> int:

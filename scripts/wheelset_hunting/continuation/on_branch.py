@@ -12,7 +12,8 @@ import math
 
 import numpy as np
 
-from wheelset_hunting.continuation.branch import Branch, BranchPoint, Continuation, illinois
+from wheelset_hunting.continuation.branch import (Branch, BranchPoint, Continuation,
+                                                  folds_next_to_stable, illinois)
 from wheelset_hunting.continuation.shooting import NewtonFailed, Phase, at_parameter, newton
 
 
@@ -111,12 +112,10 @@ def lowest_stable_level(cont: Continuation, branch: Branch, key: str, level: flo
     a fold already above the level: that fold. None if the stable branch stays below it."""
     best = None
     pts = cycles(branch)
-    for k, a in enumerate(pts):
+    for a in folds_next_to_stable(pts):
         # A fold opening a stable part above the level (the branch jumps onto it).
-        near = pts[max(k - 1, 0):k + 2]
-        if a.kind == "LP" and getattr(a, key) > level and any(q.stable for q in near):
-            if best is None or a.p < best.p:
-                best = a
+        if getattr(a, key) > level and (best is None or a.p < best.p):
+            best = a
     for a, b in segments(branch, True):
         ga, gb = getattr(a, key) - level, getattr(b, key) - level
         if ga * gb > 0 or ga == gb or (best is not None and min(a.p, b.p) >= best.p):

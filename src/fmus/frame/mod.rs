@@ -136,27 +136,18 @@ impl FmuModel for Values {
     /// default), so that every term acts.
     fn generic_point() -> Values {
         let init = super::GENERIC_START;
-        let mut point = Values {
+        let loaded = Frame::loaded(FrameParams {
+            cx2: 1e4,
+            ..FrameParams::default()
+        });
+        Values {
             init,
             x: start_state(&init),
-            front: Reaction {
-                force_y: 1200.0,
-                moment_z: -300.0,
-            },
-            rear: Reaction {
-                force_y: -800.0,
-                moment_z: 150.0,
-            },
-            carbody: FrameMotion {
-                y: -0.0004,
-                yd: 0.006,
-                psi: 0.0003,
-                psid: -0.002,
-            },
-            ..Values::default()
-        };
-        point.params.cx2 = 1e4;
-        point
+            params: loaded.params,
+            front: loaded.front,
+            rear: loaded.rear,
+            carbody: loaded.carbody,
+        }
     }
 
     fn restart_state(&mut self) {
