@@ -91,8 +91,9 @@ class Runner:
 
     scheduler (`SCHEDULERS`): "local" (a pool of `workers` processes, forked on Linux, so
     that they start in milliseconds with the study's modules already imported: a dask
-    LocalCluster takes ~1.5 s to start and ~1 s of scheduling on a 2-core machine, as much
-    as the continuation's whole table), "dask" (a dask LocalCluster of `workers` processes,
+    LocalCluster took 1.4 s to start on a 2-core machine, and the continuation's table 5.3 s
+    and 12.4 CPU s on it against 3.6 s and 7.1 CPU s on the pool, its scheduler and event
+    loops competing with the tasks), "dask" (a dask LocalCluster of `workers` processes,
     one thread each, with its dashboard), "serial" (in this process), or the address of an
     existing dask scheduler.
     """
