@@ -161,8 +161,8 @@ def simulated_row(law: str, chi: float, yaw_dampers: bool, s=None):
     if is_linear_law(case):
         # A linear motion grows above the eigenvalue critical speed and decays below it, so
         # that is the answer; the growth-rate bisection (v_sim) stays as the cross-check. It
-        # lands between the two bogies' Hopf speeds: the second bogie's mode decays at
-        # ~0.002 1/s next to the first, and windows 10 s apart cannot tell the two apart.
+        # misses by up to 0.8 m/s: the second bogie's mode decays at ~0.002 1/s next to the
+        # first, and windows 10 s apart cannot tell the two apart.
         row.v_cycle = row.v_amplitude_limit = row.v_force_limit = v_linear
     return row
 
@@ -193,7 +193,7 @@ def simulated_table(chis, laws=PAPER_LAWS, workers: int = 2, s=None) -> list[dic
 
     # The nonlinear laws' rows are the dear ones (sweeps): first, so that the workers end
     # together.
-    order = sorted(range(len(jobs)), key=lambda k: PAPER_LAWS.index(jobs[k][0]) < 2)
+    order = sorted(range(len(jobs)), key=lambda k: is_linear_law(LAWS[jobs[k][0]]))
     with ProcessPoolExecutor(min(workers, len(jobs))) as pool:
         done = dict(zip(order, pool.map(_simulated, [jobs[k] for k in order])))
     return [done[k] for k in range(len(jobs))]
