@@ -103,3 +103,13 @@ def test_the_nonlinear_table_is_taken_at_the_bogies_creep_coefficients():
     from wheelset_hunting.cli import vehicle
 
     assert vehicle.NONLINEAR_CHI == bogie_critical.CHIS
+
+
+def test_the_table_on_two_workers_holds_each_row_once_in_order():
+    """`simulated_table` on two worker processes: one row per law, chi and yaw damper case, in
+    the order asked, each the row `simulated_row` computes in this process."""
+    rows = vc.simulated_table([100.0, 200.0], laws=("linear",), workers=2)
+    assert [(r["chi"], r["yaw_dampers"]) for r in rows] == [(100.0, 0), (100.0, 1),
+                                                            (200.0, 0), (200.0, 1)]
+    alone = vc.simulated_row("linear", 200.0, True)
+    assert rows[3]["v_nonlinear"] == alone.v_nonlinear and rows[3]["v_sim"] == alone.v_sim
