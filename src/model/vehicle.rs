@@ -43,6 +43,17 @@ pub const REAR_TRAIL: usize = REAR_BOGIE + REAR;
 /// First state of each frame.
 pub const FRONT_FRAME: usize = FRONT_BOGIE + FRAME;
 pub const REAR_FRAME: usize = REAR_BOGIE + FRAME;
+/// The four wheelsets, the front bogie's leading one first.
+pub const WHEELSETS: [usize; 4] = [FRONT_LEAD, FRONT_TRAIL, REAR_LEAD, REAR_TRAIL];
+/// The bogies' six bodies, bogie by bogie: four mechanical states each, then an energy.
+pub const BOGIE_BODIES: [usize; 6] = [
+    FRONT_LEAD,
+    FRONT_TRAIL,
+    FRONT_FRAME,
+    REAR_LEAD,
+    REAR_TRAIL,
+    REAR_FRAME,
+];
 /// The knowns of [`VehicleGradient`] after the states: the track (`y`, `yd`) under the front
 /// bogie's leading and trailing wheelset, then the rear bogie's, then the speed (the order of
 /// the vehicle FMU's inputs).
@@ -295,7 +306,7 @@ impl Vehicle {
     /// primary dampers and the carbody's quadrature (both secondary suspensions, which the
     /// frames' quadratures count again, and the vertical dampers).
     pub fn dissipated(x: &[f64; VEHICLE_LEN]) -> f64 {
-        [FRONT_LEAD, FRONT_TRAIL, REAR_LEAD, REAR_TRAIL]
+        WHEELSETS
             .iter()
             .map(|&o| x[o + wheelset::E_DISS])
             .sum::<f64>()
@@ -467,14 +478,7 @@ impl Vehicle {
 fn mechanical_indices() -> [usize; MECHANICAL_LEN] {
     let mut idx = [0; MECHANICAL_LEN];
     let mut n = 0;
-    for body in [
-        FRONT_LEAD,
-        FRONT_TRAIL,
-        FRONT_FRAME,
-        REAR_LEAD,
-        REAR_TRAIL,
-        REAR_FRAME,
-    ] {
+    for body in BOGIE_BODIES {
         for i in 0..4 {
             idx[n] = body + i;
             n += 1;

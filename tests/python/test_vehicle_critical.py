@@ -100,9 +100,10 @@ def test_a_linear_law_is_answered_by_its_eigenvalues_and_checked_by_growth_rates
 
 def test_the_nonlinear_table_is_taken_at_the_bogies_creep_coefficients():
     from wheelset_hunting import bogie_critical
-    from wheelset_hunting.cli import vehicle
+    from wheelset_hunting.cli import build_parser
 
-    assert vehicle.NONLINEAR_CHI == bogie_critical.CHIS
+    args = build_parser().parse_args(["vehicle"])
+    assert tuple(args.nonlinear_chi) == bogie_critical.CHIS
 
 
 def test_the_table_on_two_workers_holds_each_row_once_in_order():

@@ -17,12 +17,11 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from wheelset_hunting import bogie_critical as bc
 from wheelset_hunting.cli.common import count, number_list, positive
 from wheelset_hunting.paths import OUT
 
 DEFAULT_CHI = [50.0 + 25.0 * k for k in range(15)]
-NONLINEAR_CHI = (50.0, 100.0, 200.0, 300.0, 400.0)
-"""As the bogie's table (`bogie_critical.CHIS`)."""
 
 
 def add_arguments(parser):
@@ -32,10 +31,10 @@ def add_arguments(parser):
                         help="creep coefficients of the linear table, comma-separated "
                              "(default: 50 to 400 by 25)")
     parser.add_argument("--nonlinear-chi", type=number_list(positive),
-                        default=list(NONLINEAR_CHI),
+                        default=list(bc.CHIS),
                         help="creep coefficients of the nonlinear critical speeds, "
                              "comma-separated (default: the bogie's table's, "
-                             + ",".join(f"{c:g}" for c in NONLINEAR_CHI) + ")")
+                             + ",".join(f"{c:g}" for c in bc.CHIS) + ")")
     parser.add_argument("--no-nonlinear", action="store_true",
                         help="no nonlinear critical speeds (the linear table, the modes and "
                              "the .ssp only)")
@@ -54,7 +53,6 @@ def add_arguments(parser):
 def run(args):
     import pandas as pd
 
-    from wheelset_hunting import bogie_critical as bc
     from wheelset_hunting import master_table, vehicle
     from wheelset_hunting import vehicle_critical as vc
     from wheelset_hunting.coupling import BOGIE_SPEED

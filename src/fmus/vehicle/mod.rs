@@ -26,7 +26,7 @@ use crate::model::frame::FrameParams;
 use crate::model::vehicle::{
     Tracks, Vehicle, VehicleGradient, VehicleJacobian, VehicleOnTrack, CARBODY, FRONT_BOGIE,
     FRONT_FRAME, FRONT_LEAD, FRONT_TRAIL, REAR_BOGIE, REAR_FRAME, REAR_LEAD, REAR_TRAIL,
-    VEHICLE_LEN, VEHICLE_NOMINALS, VEHICLE_SWITCH_LEN,
+    VEHICLE_LEN, VEHICLE_NOMINALS, VEHICLE_SWITCH_LEN, WHEELSETS,
 };
 use crate::model::{unit, InitialState, Outputs, TrackInput, WheelsetParams};
 
@@ -534,7 +534,7 @@ table::table! {
 /// The row of `E_diss`: the four wheelsets' quadratures and the carbody's.
 fn total_dissipation() -> VehicleGradient {
     let mut row = [0.0; crate::model::vehicle::VEHICLE_KNOWNS];
-    for o in [FRONT_LEAD, FRONT_TRAIL, REAR_LEAD, REAR_TRAIL] {
+    for o in WHEELSETS {
         row[o + crate::model::wheelset::E_DISS] = 1.0;
     }
     row[CARBODY + carbody::E_DISS] = 1.0;

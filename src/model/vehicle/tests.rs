@@ -229,17 +229,7 @@ fn mixed_vehicle(v: f64) -> Vehicle {
 }
 
 fn is_energy(i: usize) -> bool {
-    [
-        FRONT_LEAD,
-        FRONT_TRAIL,
-        FRONT_FRAME,
-        REAR_LEAD,
-        REAR_TRAIL,
-        REAR_FRAME,
-    ]
-    .iter()
-    .any(|&o| i == o + wheelset::E_DISS)
-        || i == CARBODY + carbody::E_DISS
+    BOGIE_BODIES.iter().any(|&o| i == o + wheelset::E_DISS) || i == CARBODY + carbody::E_DISS
 }
 
 /// y -> -y, psi -> -psi, phi -> -phi of every body (and of the track) gives the mirrored
